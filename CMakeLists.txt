@@ -1,0 +1,29 @@
+# cohesive-disk: a LAMMPS plugin package for 2D cohesive powders, and its post-processors.
+cmake_minimum_required(VERSION 3.16)
+project(cohesive_disk VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Build out of source: cmake -S . -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(COHESIVE_DISK_PLUGIN "Build the LAMMPS plugin (needs LAMMPS_SOURCE_DIR)" ON)
+option(COHESIVE_DISK_TESTS "Build the C++ unit tests" ON)
+
+enable_testing()
+
+if(COHESIVE_DISK_PLUGIN)
+  include(cmake/LammpsPlugin.cmake)
+  add_subdirectory(src)
+endif()
+add_subdirectory(analysis)
+if(COHESIVE_DISK_TESTS)
+  add_subdirectory(tests)
+endif()

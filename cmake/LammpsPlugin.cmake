@@ -1,0 +1,18 @@
+# Interface target `lammps_headers`: what a plugin needs to compile against a LAMMPS source tree.
+# The plugin does not link liblammps: the symbols come from the lmp executable that loads it.
+set(LAMMPS_SOURCE_DIR "$ENV{LAMMPS_SOURCE_DIR}" CACHE PATH "LAMMPS source tree (holds src/lammps.h)")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/lammps.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' has no src/lammps.h; "
+                      "run tools/lammps.sh or point it at your LAMMPS source tree")
+endif()
+set(LAMMPS_ROOT "$ENV{LAMMPS_ROOT}" CACHE PATH "LAMMPS build or install folder (holds lmp)")
+
+file(STRINGS "${LAMMPS_SOURCE_DIR}/src/version.h" _lmp_version_line REGEX "LAMMPS_VERSION")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" LAMMPS_BUILT_VERSION "${_lmp_version_line}")
+message(STATUS "Building cohesive-disk against LAMMPS ${LAMMPS_BUILT_VERSION} in ${LAMMPS_SOURCE_DIR}")
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(lammps_headers INTERFACE)
+target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}/src")
+target_compile_definitions(lammps_headers INTERFACE LAMMPS_SMALLBIG)
+target_link_libraries(lammps_headers INTERFACE MPI::MPI_CXX)

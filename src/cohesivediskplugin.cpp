@@ -1,0 +1,42 @@
+// Registers the styles of cohesive-disk with a LAMMPS that loads this file by `plugin load`.
+// Refuses to register into a LAMMPS of another version than the one it was compiled against:
+// a plugin reads LAMMPS's classes directly, so their layout must be the one it was built with.
+
+#include "lammpsplugin.h"
+
+#include "error.h"
+#include "lammps.h"
+#include "version.h"
+
+#include "pair_cohesive_disk.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static Pair *pair_cohesive_disk_creator(LAMMPS *lmp)
+{
+  return new PairCohesiveDisk(lmp);
+}
+
+extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
+{
+  auto *lmp = static_cast<LAMMPS *>(lmp_ptr);
+  if (std::strcmp(lmp->version, COHESIVE_DISK_EXPECTED_LAMMPS_VERSION) != 0)
+    lmp->error->all(FLERR,
+                    "cohesive-disk plugin was built for LAMMPS {} but this is LAMMPS {}: "
+                    "rebuild the plugin against this LAMMPS",
+                    COHESIVE_DISK_EXPECTED_LAMMPS_VERSION, lmp->version);
+
+  auto register_style = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.author = "cohesive-disk developers";
+  plugin.handle = handle;
+
+  plugin.style = "pair";
+  plugin.name = "cohesive/disk";
+  plugin.info = "2D adhesive elastic-frictional disks with rolling resistance";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_cohesive_disk_creator;
+  register_style(&plugin, lmp);
+}
