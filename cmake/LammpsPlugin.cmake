@@ -16,3 +16,11 @@ add_library(lammps_headers INTERFACE)
 target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}/src")
 target_compile_definitions(lammps_headers INTERFACE LAMMPS_SMALLBIG)
 target_link_libraries(lammps_headers INTERFACE MPI::MPI_CXX)
+
+# The lmp executable that loads the plugin: an install tree (bin/lmp) or a build tree (lmp).
+find_program(LAMMPS_EXECUTABLE NAMES lmp lmp_mpi PATHS "${LAMMPS_ROOT}/bin" "${LAMMPS_ROOT}"
+  NO_DEFAULT_PATH)
+if(NOT LAMMPS_EXECUTABLE)
+  message(FATAL_ERROR "No lmp executable in LAMMPS_ROOT='${LAMMPS_ROOT}' (bin/lmp or lmp)")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/env.sh.in ${PROJECT_BINARY_DIR}/env.sh @ONLY)

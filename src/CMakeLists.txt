@@ -2,7 +2,7 @@
 file(GLOB PAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/PAIR_COHESIVE_DISK/*.cpp)
 file(GLOB FIX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/FIX_PR_BARO/*.cpp)
 
-function(add_cohesive_disk_plugin target expected_version)
+function(add_cohesive_disk_plugin target expected_version output_dir)
   add_library(${target} MODULE cohesivediskplugin.cpp ${PAIR_SOURCES} ${FIX_SOURCES})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/PAIR_COHESIVE_DISK ${CMAKE_CURRENT_SOURCE_DIR}/FIX_PR_BARO)
@@ -11,11 +11,13 @@ function(add_cohesive_disk_plugin target expected_version)
     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION="${expected_version}")
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
   set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so"
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} LINK_FLAGS "-rdynamic")
+    LIBRARY_OUTPUT_DIRECTORY ${output_dir} LINK_FLAGS "-rdynamic")
 endfunction()
 
-add_cohesive_disk_plugin(cohesivediskplugin "${LAMMPS_BUILT_VERSION}")
+add_cohesive_disk_plugin(cohesivediskplugin "${LAMMPS_BUILT_VERSION}" ${PROJECT_BINARY_DIR})
 # The same plugin built for a LAMMPS version that does not exist: the tests check it is refused.
+# It stays out of build/ itself, which LAMMPS_PLUGIN_PATH makes lmp autoload.
 if(COHESIVE_DISK_TESTS)
-  add_cohesive_disk_plugin(cohesivediskplugin_wrongversion "1 Jan 1970")
+  add_cohesive_disk_plugin(cohesivediskplugin_wrongversion "1 Jan 1970"
+    ${PROJECT_BINARY_DIR}/test-plugins)
 endif()

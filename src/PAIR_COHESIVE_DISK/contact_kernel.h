@@ -1,0 +1,148 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: one pair interaction, composed at compile time from the features a scene
+   switches on.  Conventions are those of contact_law.h (n from i to j, t = z x n, forces of i
+   on j, repulsion positive).
+
+   A feature that is off is not evaluated and reads or writes no history:
+     Cohesion  - F0 > 0: the attraction across a gap 0 <= h <= D0 and -F0 in contact;
+     Damping   - zeta > 0: the viscous normal force in contact;
+     Friction  - mu > 0: the tangential spring with the Coulomb limit mu N^e;
+     Rolling   - mu_r > 0: the rolling spring with the limit mu_r N^e.
+------------------------------------------------------------------------- */
+
+#ifndef COHESIVE_DISK_CONTACT_KERNEL_H
+#define COHESIVE_DISK_CONTACT_KERNEL_H
+
+#include "contact_law.h"
+#include "elastic_plastic_spring.h"
+
+#include <cmath>
+
+namespace CohesiveDisk {
+
+template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Features {
+  static constexpr bool cohesion = COHESION;
+  static constexpr bool damping = DAMPING;
+  static constexpr bool friction = FRICTION;
+  static constexpr bool rolling = ROLLING;
+  static constexpr int index = (COHESION ? 1 : 0) | (DAMPING ? 2 : 0) | (FRICTION ? 4 : 0) |
+      (ROLLING ? 8 : 0);
+};
+
+// Geometry and kinematics of a pair, in the plane.
+struct PairState {
+  double dx, dy;            // r_ij = r_j - r_i (minimum image)
+  double rsq;               // |r_ij|^2
+  double radius_i, radius_j;
+  double mass_i, mass_j;
+  double dvx, dvy;          // v_j - v_i
+  double omega_i, omega_j;  // angular velocities about z
+};
+
+// What one interaction produces.  Only the fields of the features switched on are set.
+struct Interaction {
+  double normal = 0.0;          // N, total normal force of i on j (repulsive > 0)
+  double elastic_normal = 0.0;  // N^e
+  double viscous_normal = 0.0;  // N^v
+  double tangential = 0.0;      // T
+  double rolling_moment = 0.0;  // Gamma^r, on j
+  double gap = 0.0;             // h
+  double fx = 0.0, fy = 0.0;    // F_ij, the force of i on j
+  double torque_i = 0.0;        // moment on i
+  double torque_j = 0.0;        // moment on j
+  double energy = 0.0;          // potential energy of the pair
+  int kind = 0;                 // 1 contact, 0 distant attraction, -1 no interaction
+};
+
+// Largest centre distance at which a pair interacts.
+inline double interaction_cutoff(const ContactCoefficients &c, double radius_sum)
+{
+  return radius_sum + c.interaction_range;
+}
+
+// Evaluate the law for one pair.  History (the elastic parts of the tangential displacement and
+// of the rolling rotation) is advanced by dt when `advance` is set; it is reset when the pair is
+// not in contact.  `tangential_spring` and `rolling_spring` may be null when the feature is off.
+template <class F>
+inline Interaction interact(const ContactCoefficients &c, const PairState &p, double dt,
+                            bool advance, double *tangential_spring, double *rolling_spring)
+{
+  Interaction out;
+  const double r = std::sqrt(p.rsq);
+  const double radius_sum = p.radius_i + p.radius_j;
+  const double h = r - radius_sum;
+  out.gap = h;
+
+  if (h >= 0.0) {
+    if constexpr (F::friction) *tangential_spring = 0.0;
+    if constexpr (F::rolling) *rolling_spring = 0.0;
+    if constexpr (F::cohesion) {
+      if (h <= c.interaction_range && c.interaction_range > 0.0) {
+        out.kind = 0;
+        out.normal = attraction_force(h, c.f0, c.d0);
+        out.energy = attraction_energy(h, c.f0, c.d0);
+        const double scale = out.normal / r;
+        out.fx = scale * p.dx;
+        out.fy = scale * p.dy;
+        return out;
+      }
+    }
+    out.kind = -1;
+    return out;
+  }
+
+  out.kind = 1;
+  const double inv_r = 1.0 / r;
+  const double nx = p.dx * inv_r, ny = p.dy * inv_r;
+  const double tx = -ny, ty = nx;
+
+  const double ne = elastic_normal(h, c.kn);
+  out.elastic_normal = ne;
+  double normal = ne;
+  if constexpr (F::cohesion) {
+    normal -= c.f0;
+    out.energy = contact_normal_energy(h, c.kn, c.f0, c.d0);
+  } else {
+    out.energy = 0.5 * c.kn * h * h;
+  }
+  if constexpr (F::damping) {
+    const double eta = damping_coefficient(c.damping_prefactor, p.mass_i, p.mass_j);
+    out.viscous_normal = viscous_normal(eta, nx * p.dvx + ny * p.dvy);
+    normal += out.viscous_normal;
+  }
+  out.normal = normal;
+
+  double tangential = 0.0;
+  if constexpr (F::friction) {
+    // velocity of j's contact point relative to i's, along t
+    const double slip_rate =
+        tx * p.dvx + ty * p.dvy - (p.omega_i * p.radius_i + p.omega_j * p.radius_j);
+    if (advance)
+      *tangential_spring = advance_elastic_part(*tangential_spring, slip_rate, dt, c.kt,
+                                                coulomb_limit(c.mu, ne));
+    tangential = spring_force(c.kt, *tangential_spring);
+    out.tangential = tangential;
+    out.energy += spring_energy(c.kt, *tangential_spring);
+  }
+
+  double rolling = 0.0;
+  if constexpr (F::rolling) {
+    if (advance)
+      *rolling_spring = advance_elastic_part(*rolling_spring, p.omega_j - p.omega_i, dt, c.kr,
+                                             rolling_limit(c.mur, ne));
+    rolling = spring_force(c.kr, *rolling_spring);
+    out.rolling_moment = rolling;
+    out.energy += spring_energy(c.kr, *rolling_spring);
+  }
+
+  out.fx = normal * nx + tangential * tx;
+  out.fy = normal * ny + tangential * ty;
+  // eq. (gamma): moment of i on j is -T R_j + Gamma^r; j's reaction on i is -T R_i - Gamma^r
+  out.torque_j = -tangential * p.radius_j + rolling;
+  out.torque_i = -tangential * p.radius_i - rolling;
+  return out;
+}
+
+}    // namespace CohesiveDisk
+
+#endif

@@ -1,0 +1,116 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: the interaction law of Gilabert, Roux & Castellanos (2006), section II.B.
+
+   Conventions, stated once for the whole law:
+   - Disks i and j; r_ij = r_j - r_i, n = r_ij / |r_ij| (from i to j), t = z x n, so (n, t)
+     is a direct basis of the plane.
+   - h = |r_ij| - (R_i + R_j) is the gap: h > 0 apart, h < 0 overlapping (in contact).
+   - Forces are those exerted by i onto j, F_ij = N n + T t.  Repulsion is positive: N > 0
+     pushes j away from i.  Moments are about the z axis, counter-clockwise positive.
+   - Units are the user's; the paper's are a (largest diameter), F0 and T0 = sqrt(m a / F0).
+
+   Each equation of the paper lives in exactly one function below.  These are plain inline
+   functions of scalars: the pair style composes them in a template kernel (contact_kernel.h).
+------------------------------------------------------------------------- */
+
+#ifndef COHESIVE_DISK_CONTACT_LAW_H
+#define COHESIVE_DISK_CONTACT_LAW_H
+
+#include <cmath>
+
+namespace CohesiveDisk {
+
+// Coefficients of one pair of disk types, in the form the kernel uses them.
+struct ContactCoefficients {
+  double kn = 0.0;      // normal stiffness K_N
+  double kt = 0.0;      // tangential stiffness K_T
+  double kr = 0.0;      // rolling stiffness K_r
+  double f0 = 0.0;      // maximal tensile force F0
+  double d0 = 0.0;      // attraction range D0
+  double mu = 0.0;      // friction coefficient
+  double mur = 0.0;     // rolling friction length mu_r
+  double zeta = 0.0;    // damping, fraction of the critical value
+  // derived in PairCohesiveDisk::init_one()
+  double damping_prefactor = 0.0;    // 2 zeta sqrt(K_N): eta = prefactor * sqrt(m_eff)
+  double interaction_range = 0.0;    // largest gap with a force: D0 if F0 > 0, else 0
+};
+
+// Distant attraction, 0 <= h <= D0: N^a = -F0 (1 - h/D0).                       eq. (attrac)
+inline double attraction_force(double h, double f0, double d0)
+{
+  return -f0 * (1.0 - h / d0);
+}
+
+// Potential of the distant attraction, zero at h = D0: N^a = -dU/dh.             eq. (attrac)
+inline double attraction_energy(double h, double f0, double d0)
+{
+  const double reach = 1.0 - h / d0;
+  return -0.5 * f0 * d0 * reach * reach;
+}
+
+// Unilateral linear elastic repulsion in contact, h < 0: N^e = -K_N h.     eq. (totalforce)
+inline double elastic_normal(double h, double kn)
+{
+  return -kn * h;
+}
+
+// Potential of the contact, h < 0: elastic spring plus the constant attraction -F0,
+// continuous with attraction_energy() at h = 0.                            eq. (totalforce)
+inline double contact_normal_energy(double h, double kn, double f0, double d0)
+{
+  return 0.5 * kn * h * h + f0 * h - 0.5 * f0 * d0;
+}
+
+// Damping coefficient, a fraction zeta of the critical one:
+// eta = zeta sqrt(4 K_N m_i m_j / (m_i + m_j)) = damping_prefactor sqrt(m_eff).  eq. (damping)
+inline double damping_coefficient(double damping_prefactor, double mi, double mj)
+{
+  return damping_prefactor * std::sqrt(mi * mj / (mi + mj));
+}
+
+// Viscous normal force opposing the normal relative (receding) velocity n.(v_j - v_i).
+inline double viscous_normal(double eta, double normal_velocity)
+{
+  return -eta * normal_velocity;
+}
+
+// Coulomb condition on the elastic repulsive part alone: |T| <= mu N^e.        eq. (coulomb)
+inline double coulomb_limit(double mu, double elastic_normal_force)
+{
+  return mu * elastic_normal_force;
+}
+
+// Rolling friction condition: |Gamma^r| <= mu_r N^e.                          eq. (ineqRR)
+inline double rolling_limit(double mur, double elastic_normal_force)
+{
+  return mur * elastic_normal_force;
+}
+
+// Equilibrium deflection of an isolated pair under the adhesion: h0 = F0/K_N.      eq. (h0)
+inline double equilibrium_deflection(double f0, double kn)
+{
+  return f0 / kn;
+}
+
+// Normal restitution coefficient of a binary collision without cohesion (F0 = 0).
+inline double restitution_coefficient(double zeta)
+{
+  return std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta));
+}
+
+// Characteristic velocity of the adhesion, V* = sqrt(F0 D0).                     eq. (vsep)
+inline double adhesion_velocity(double f0, double d0)
+{
+  return std::sqrt(f0 * d0);
+}
+
+// Period of the undamped normal oscillation of a contact, tau_c = 2 pi sqrt(m_eff/K_N):
+// the time scale the time step must resolve.
+inline double contact_period(double kn, double mi, double mj)
+{
+  return 2.0 * M_PI * std::sqrt(mi * mj / (mi + mj) / kn);
+}
+
+}    // namespace CohesiveDisk
+
+#endif

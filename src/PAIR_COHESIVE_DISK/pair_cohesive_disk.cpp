@@ -1,0 +1,497 @@
+/* ----------------------------------------------------------------------
+   cohesive-disk: pair style cohesive/disk.  See pair_cohesive_disk.h and
+   docs/pair_cohesive_disk.rst.
+------------------------------------------------------------------------- */
+
+#include "pair_cohesive_disk.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace CohesiveDisk;
+
+const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt",  "zeta", "mu",
+                                                                 "f0", "d0", "kr",   "mur"};
+
+// every combination of features, indexed by Features<...>::index
+const PairCohesiveDisk::Kernel PairCohesiveDisk::kernels[16] = {
+    &PairCohesiveDisk::eval<Features<false, false, false, false>>,
+    &PairCohesiveDisk::eval<Features<true, false, false, false>>,
+    &PairCohesiveDisk::eval<Features<false, true, false, false>>,
+    &PairCohesiveDisk::eval<Features<true, true, false, false>>,
+    &PairCohesiveDisk::eval<Features<false, false, true, false>>,
+    &PairCohesiveDisk::eval<Features<true, false, true, false>>,
+    &PairCohesiveDisk::eval<Features<false, true, true, false>>,
+    &PairCohesiveDisk::eval<Features<true, true, true, false>>,
+    &PairCohesiveDisk::eval<Features<false, false, false, true>>,
+    &PairCohesiveDisk::eval<Features<true, false, false, true>>,
+    &PairCohesiveDisk::eval<Features<false, true, false, true>>,
+    &PairCohesiveDisk::eval<Features<true, true, false, true>>,
+    &PairCohesiveDisk::eval<Features<false, false, true, true>>,
+    &PairCohesiveDisk::eval<Features<true, false, true, true>>,
+    &PairCohesiveDisk::eval<Features<false, true, true, true>>,
+    &PairCohesiveDisk::eval<Features<true, true, true, true>>,
+};
+
+/* ---------------------------------------------------------------------- */
+
+PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
+    Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
+    history_size(0), tangential_slot(-1), rolling_slot(-1), fix_history(nullptr), neighprev(0)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  single_extra = 7;
+  svector = new double[single_extra];
+  nondefault_history_transfer = 1;
+  for (auto &array : input) array = nullptr;
+
+  // placeholder for the history fix, so that the fix keeps its place in the input order
+  history_id = "NEIGH_HISTORY_CD" + std::to_string(instance_me);
+  modify->add_fix(history_id + "_DUMMY all DUMMY");
+}
+
+PairCohesiveDisk::~PairCohesiveDisk()
+{
+  if (copymode) return;
+  delete[] svector;
+  if (modify->get_fix_by_id(history_id)) modify->delete_fix(history_id);
+  if (modify->get_fix_by_id(history_id + "_DUMMY")) modify->delete_fix(history_id + "_DUMMY");
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    for (auto &array : input) memory->destroy(array);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCohesiveDisk::compute(int eflag, int vflag)
+{
+  select_features();
+  const int index = Features<false, false, false, false>::index | (cohesion ? 1 : 0) |
+      (damping ? 2 : 0) | (friction ? 4 : 0) | (rolling ? 8 : 0);
+  (this->*kernels[index])(eflag, vflag);
+}
+
+template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  const bool advance = !update->setupflag;
+
+  constexpr bool with_history = F::friction || F::rolling;
+  int **firsttouch = with_history ? fix_history->firstflag : nullptr;
+  double **firstvalue = with_history ? fix_history->firstvalue : nullptr;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1];
+    const double radius_i = radius[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = with_history ? firsttouch[i] : nullptr;
+    double *values = with_history ? firstvalue[i] : nullptr;
+    double fxi = 0.0, fyi = 0.0, torque_i = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const ContactCoefficients &c = coefficients(itype, type[j]);
+      const double dx = x[j][0] - xi;
+      const double dy = x[j][1] - yi;
+      const double rsq = dx * dx + dy * dy;
+      const double cut = interaction_cutoff(c, radius_i + radius[j]);
+      double *spring = with_history ? &values[history_size * jj] : nullptr;
+
+      if (rsq >= cut * cut) {
+        if constexpr (with_history) {
+          touch[jj] = 0;
+          for (int m = 0; m < history_size; m++) spring[m] = 0.0;
+        }
+        continue;
+      }
+
+      const PairState p{dx,        dy,           rsq,          radius_i,     radius[j],
+                        rmass[i],  rmass[j],     v[j][0] - v[i][0], v[j][1] - v[i][1],
+                        omega[i][2], omega[j][2]};
+      const Interaction it =
+          interact<F>(c, p, dt, advance, F::friction ? spring + tangential_slot : nullptr,
+                      F::rolling ? spring + rolling_slot : nullptr);
+      if constexpr (with_history) touch[jj] = (it.kind == 1);
+
+      fxi -= it.fx;
+      fyi -= it.fy;
+      torque_i += it.torque_i;
+      if (newton_pair || j < nlocal) {
+        f[j][0] += it.fx;
+        f[j][1] += it.fy;
+        torque[j][2] += it.torque_j;
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy,
+                     0.0);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    torque[i][2] += torque_i;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a scene pays only for what some type pair switches on
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::select_features()
+{
+  cohesion = damping = friction = rolling = false;
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      const ContactCoefficients &c = coefficients(i, j);
+      cohesion |= c.f0 > 0.0;
+      damping |= c.zeta > 0.0;
+      friction |= c.mu > 0.0;
+      rolling |= c.mur > 0.0;
+    }
+  if ((friction && tangential_slot < 0) || (rolling && rolling_slot < 0))
+    error->all(FLERR,
+               "Pair cohesive/disk: {} was switched on after the contact history was set up "
+               "without it; give it a non-zero value before the first run",
+               friction && tangential_slot < 0 ? "mu" : "mur");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCohesiveDisk::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (auto &array : input) memory->create(array, n + 1, n + 1, "pair:coefficient");
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      for (auto &array : input) array[i][j] = 0.0;
+    }
+  law_stride = n + 1;
+  law.assign((n + 1) * (n + 1), ContactCoefficients());
+  maxrad.assign(n + 1, 0.0);
+}
+
+void PairCohesiveDisk::settings(int narg, char **arg)
+{
+  if (narg > 0) error->all(FLERR, "Pair style cohesive/disk takes no arguments, got '{}'", arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn V kt V zeta V mu V f0 V d0 V [kr V mur V]
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::coeff(int narg, char **arg)
+{
+  if (narg < 2) utils::missing_cmd_args(FLERR, "pair_coeff cohesive/disk", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  double value[NCOEFF] = {0.0};
+  bool given[NCOEFF] = {false};
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    int which = -1;
+    for (int m = 0; m < NCOEFF; m++)
+      if (strcmp(arg[iarg], coefficient_names[m]) == 0) which = m;
+    if (which < 0)
+      error->all(FLERR,
+                 "Pair cohesive/disk: unknown pair_coeff keyword '{}' (expected kn kt zeta mu f0 "
+                 "d0 [kr mur])",
+                 arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' needs a value", arg[iarg]);
+    if (given[which])
+      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' given twice", arg[iarg]);
+    value[which] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    given[which] = true;
+    if (!std::isfinite(value[which]) || value[which] < 0.0)
+      error->all(FLERR, "Pair cohesive/disk: {} must be >= 0, got {}", arg[iarg], value[which]);
+  }
+  for (int m = KN; m <= D0; m++)
+    if (!given[m])
+      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' is required",
+                 coefficient_names[m]);
+  if (given[KR] != given[MUR])
+    error->all(FLERR, "Pair cohesive/disk: kr and mur go together: '{}' is missing",
+               given[KR] ? "mur" : "kr");
+  if (value[KN] <= 0.0)
+    error->all(FLERR, "Pair cohesive/disk: kn must be > 0, got {}", value[KN]);
+  if (value[MU] > 0.0 && value[KT] <= 0.0)
+    error->all(FLERR, "Pair cohesive/disk: mu {} > 0 needs kt > 0, got kt {}", value[MU],
+               value[KT]);
+  if (value[MUR] > 0.0 && value[KR] <= 0.0)
+    error->all(FLERR, "Pair cohesive/disk: mur {} > 0 needs kr > 0, got kr {}", value[MUR],
+               value[KR]);
+  if (value[F0] > 0.0 && value[D0] <= 0.0)
+    error->all(FLERR, "Pair cohesive/disk: f0 {} > 0 needs an attraction range d0 > 0, got d0 {}",
+               value[F0], value[D0]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      for (int m = 0; m < NCOEFF; m++) input[m][i][j] = value[m];
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCohesiveDisk::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Pair cohesive/disk requires 'dimension 2' (it models disks in the plane)");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair cohesive/disk requires atom attributes radius, rmass, omega and torque "
+               "(atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair cohesive/disk requires ghost atoms to store velocity: use "
+                      "'comm_modify vel yes'");
+
+  // what must be remembered per contact is fixed when the history is first set up
+  bool need_friction = false, need_rolling = false;
+  double range = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j])
+        error->all(FLERR, "Pair cohesive/disk: coefficients for types {} {} are not set", i, j);
+      need_friction |= input[MU][i][j] > 0.0;
+      need_rolling |= input[MUR][i][j] > 0.0;
+      if (input[F0][i][j] > 0.0) range = MAX(range, input[D0][i][j]);
+    }
+
+  if (!fix_history && (need_friction || need_rolling)) {
+    tangential_slot = need_friction ? 0 : -1;
+    rolling_slot = need_rolling ? (need_friction ? 1 : 0) : -1;
+    history_size = (need_friction ? 1 : 0) + (need_rolling ? 1 : 0);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, history_size),
+        1));
+    fix_history->pair = this;
+  }
+  if (fix_history)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  else
+    neighbor->add_request(this, NeighConst::REQ_SIZE);
+
+  // size lists hold pairs with a gap below the skin when they are built
+  if (range > 0.0 && neighbor->skin <= range)
+    error->all(FLERR,
+               "Pair cohesive/disk: the neighbor skin {} must exceed the attraction range d0 {} "
+               "(use a larger skin in the 'neighbor' command)",
+               neighbor->skin, range);
+
+  // largest radius of each type, for the cutoffs
+  std::vector<double> local(atom->ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
+  maxrad.assign(atom->ntypes + 1, 0.0);
+  MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // the time step must resolve the stiffest, lightest contact
+  double min_mass = std::numeric_limits<double>::max(), max_kn = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) min_mass = MIN(min_mass, atom->rmass[i]);
+  double global_min_mass;
+  MPI_Allreduce(&min_mass, &global_min_mass, 1, MPI_DOUBLE, MPI_MIN, world);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) max_kn = MAX(max_kn, input[KN][i][j]);
+  if (global_min_mass < std::numeric_limits<double>::max()) {
+    const double period = contact_period(max_kn, global_min_mass, global_min_mass);
+    if (update->dt > period / 10.0 && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest contact "
+                     "period {:.6g}; use about 1/50 of it",
+                     update->dt, period);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairCohesiveDisk::init_one(int i, int j)
+{
+  if (!setflag[i][j])
+    error->all(FLERR, "Pair cohesive/disk: coefficients for types {} {} are not set", i, j);
+
+  ContactCoefficients c;
+  c.kn = input[KN][i][j];
+  c.kt = input[KT][i][j];
+  c.zeta = input[ZETA][i][j];
+  c.mu = input[MU][i][j];
+  c.f0 = input[F0][i][j];
+  c.d0 = input[D0][i][j];
+  c.kr = input[KR][i][j];
+  c.mur = input[MUR][i][j];
+  c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
+  c.interaction_range = c.f0 > 0.0 ? c.d0 : 0.0;
+  const int n = atom->ntypes + 1;
+  law[i * n + j] = law[j * n + i] = c;
+  for (auto &array : input) array[j][i] = array[i][j];
+
+  return maxrad[i] + maxrad[j] + c.interaction_range;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCohesiveDisk::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j])
+        for (auto &array : input) fwrite(&array[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairCohesiveDisk::read_restart(FILE *fp)
+{
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j])
+        for (auto &array : input) {
+          if (me == 0) utils::sfread(FLERR, &array[i][j], sizeof(double), 1, fp, nullptr, error);
+          MPI_Bcast(&array[i][j], 1, MPI_DOUBLE, 0, world);
+        }
+    }
+}
+
+/* ----------------------------------------------------------------------
+   one pair, for compute pair/local: p1..p7 = N, N^e, N^v, T, Gamma^r, h, kind
+------------------------------------------------------------------------- */
+
+double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
+                                double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  select_features();
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const PairState p{x[j][0] - x[i][0], x[j][1] - x[i][1], rsq,
+                    atom->radius[i],   atom->radius[j],   atom->rmass[i],
+                    atom->rmass[j],    v[j][0] - v[i][0], v[j][1] - v[i][1],
+                    omega[i][2],       omega[j][2]};
+
+  // the stored history, seen from i to j
+  double tangential = 0.0, rolling_part = 0.0;
+  if (fix_history) {
+    bool swapped = false;
+    const double *spring = find_history(i, j, swapped);
+    if (spring) {
+      if (tangential_slot >= 0) tangential = spring[tangential_slot];
+      if (rolling_slot >= 0) rolling_part = swapped ? -spring[rolling_slot] : spring[rolling_slot];
+    }
+  }
+
+  const ContactCoefficients &c = coefficients(itype, jtype);
+  const Interaction it = interact<Features<true, true, true, true>>(
+      c, p, update->dt, false, &tangential, &rolling_part);
+  // the kernel with every feature evaluates what the coefficients switch on: a feature that is
+  // off has a zero coefficient (f0, zeta, mu or mur) and so contributes nothing
+
+  svector[0] = it.normal;
+  svector[1] = it.elastic_normal;
+  svector[2] = it.viscous_normal;
+  svector[3] = it.tangential;
+  svector[4] = it.rolling_moment;
+  svector[5] = it.gap;
+  svector[6] = it.kind;
+  fforce = it.kind >= 0 ? it.normal / std::sqrt(rsq) : 0.0;
+  return it.energy;
+}
+
+// The history values of pair (i,j) in the pair style's own list; `swapped` when the pair is
+// stored as (j,i).
+double *PairCohesiveDisk::find_history(int i, int j, bool &swapped)
+{
+  auto search = [&](int owner, int partner) -> double * {
+    if (owner >= list->inum + list->gnum) return nullptr;
+    const int jnum = list->numneigh[owner];
+    const int *jlist = list->firstneigh[owner];
+    for (int jj = 0; jj < jnum; jj++)
+      if ((jlist[jj] & NEIGHMASK) == partner) return &fix_history->firstvalue[owner][history_size * jj];
+    return nullptr;
+  };
+  swapped = false;
+  if (double *values = search(i, j)) return values;
+  swapped = true;
+  if (j < atom->nlocal) return search(j, i);
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   the stored order of a pair flips (i,j) -> (j,i): n and t change sign, so
+   - the tangential elastic displacement, measured along t of j's contact point relative to
+     i's, is unchanged: (-dv).(-t) = dv.t;
+   - the rolling elastic rotation, integrated from omega_j - omega_i, changes sign.
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::transfer_history(double *source, double *target, int, int)
+{
+  if (tangential_slot >= 0) target[tangential_slot] = source[tangential_slot];
+  if (rolling_slot >= 0) target[rolling_slot] = -source[rolling_slot];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairCohesiveDisk::extract(const char *str, int &dim)
+{
+  dim = 2;
+  for (int m = 0; m < NCOEFF; m++)
+    if (strcmp(str, coefficient_names[m]) == 0) return (void *) input[m];
+  return nullptr;
+}
+
+double PairCohesiveDisk::memory_usage()
+{
+  const double n = atom->ntypes + 1;
+  return NCOEFF * n * n * sizeof(double) + law.size() * sizeof(ContactCoefficients);
+}

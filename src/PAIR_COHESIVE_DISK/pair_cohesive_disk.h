@@ -1,0 +1,73 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: pair style cohesive/disk, adhesive elastic-frictional disks with rolling
+   resistance in two dimensions (Gilabert, Roux & Castellanos 2006, section II.B).
+   The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h; this
+   class reads input, keeps the contact history and loops over the neighbor list.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_COHESIVE_DISK_H
+#define LMP_PAIR_COHESIVE_DISK_H
+
+#include "contact_kernel.h"
+#include "pair.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixDummy;
+class FixNeighHistory;
+
+class PairCohesiveDisk : public Pair {
+ public:
+  PairCohesiveDisk(class LAMMPS *);
+  ~PairCohesiveDisk() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override {}
+  void read_restart_settings(FILE *) override {}
+  double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *, int, int) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // the per type-pair input values, in the order of the pair_coeff keywords
+  enum Coefficient { KN, KT, ZETA, MU, F0, D0, KR, MUR, NCOEFF };
+  static const char *const coefficient_names[NCOEFF];
+
+ protected:
+  double **input[NCOEFF];                              // [NCOEFF][ntypes+1][ntypes+1]
+  std::vector<CohesiveDisk::ContactCoefficients> law;  // [(ntypes+1)^2], derived in init_one
+  std::vector<double> maxrad;                          // largest radius of each type
+  int law_stride;                                      // ntypes + 1
+
+  // features a scene switches on (any type pair), chosen anew before every compute()
+  bool cohesion, damping, friction, rolling;
+  // history layout, fixed when the history fix is created
+  int history_size, tangential_slot, rolling_slot;
+  std::string history_id;
+  FixNeighHistory *fix_history;
+  int neighprev;
+
+  void allocate();
+  void select_features();
+  const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
+  {
+    return law[itype * law_stride + jtype];
+  }
+  template <class F> void eval(int eflag, int vflag);
+  using Kernel = void (PairCohesiveDisk::*)(int, int);
+  static const Kernel kernels[16];
+  double *find_history(int i, int j, bool &swapped);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
