@@ -8,6 +8,8 @@
 #include "lammps.h"
 #include "version.h"
 
+#include "compute_cohesive_equilibrium.h"
+#include "fix_pr_baro.h"
 #include "pair_cohesive_disk.h"
 
 #include <cstring>
@@ -17,6 +19,16 @@ using namespace LAMMPS_NS;
 static Pair *pair_cohesive_disk_creator(LAMMPS *lmp)
 {
   return new PairCohesiveDisk(lmp);
+}
+
+static Fix *fix_pr_baro_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixPRBaro(lmp, argc, argv);
+}
+
+static Compute *compute_cohesive_equilibrium_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCohesiveEquilibrium(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
@@ -38,5 +50,17 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.name = "cohesive/disk";
   plugin.info = "2D adhesive elastic-frictional disks with rolling resistance";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_cohesive_disk_creator;
+  register_style(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "pr/baro";
+  plugin.info = "Parrinello-Rahman-like diagonal stress control of a periodic 2D cell";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_pr_baro_creator;
+  register_style(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "cohesive/equilibrium";
+  plugin.info = "equilibrium criterion of cohesive disk packings (forces, moments, stress, KE)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_cohesive_equilibrium_creator;
   register_style(&plugin, lmp);
 }

@@ -1,0 +1,164 @@
+/* ----------------------------------------------------------------------
+   cohesive-disk: compute cohesive/equilibrium, the paper's equilibrium criterion.
+
+   compute ID group cohesive/equilibrium [f1 F1] [length A] [baro FIXID]
+
+   vector [1..4] = max_i |F_i|/F1, max_i |Gamma_i|/(F1 a), |P_I - P_M|/(F1/a),
+   kinetic energy per disk/(F1 a); scalar = 1 when all four are below the paper's tolerances
+   (section II.D), else 0. P_I and P_M are the imposed and measured mean stresses of the
+   fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
+------------------------------------------------------------------------- */
+
+#include "compute_cohesive_equilibrium.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "update.h"
+#include "utils.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), force_unit(0.0), length_unit(0.0), baro(nullptr)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword != "f1" && keyword != "length" && keyword != "baro")
+      error->all(FLERR,
+                 "compute cohesive/equilibrium: unknown keyword '{}' (expected f1, length or baro)",
+                 keyword);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "compute cohesive/equilibrium: keyword '{}' needs a value", keyword);
+    if (keyword == "baro") {
+      baro_id = arg[iarg + 1];
+    } else {
+      const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (value <= 0.0)
+        error->all(FLERR, "compute cohesive/equilibrium: {} must be > 0, got {}", keyword, value);
+      (keyword == "f1" ? force_unit : length_unit) = value;
+    }
+    iarg += 2;
+  }
+
+  scalar_flag = vector_flag = 1;
+  size_vector = 4;
+  extscalar = extvector = 0;
+  vector = new double[size_vector];
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeCohesiveEquilibrium::~ComputeCohesiveEquilibrium()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::init()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "compute cohesive/equilibrium requires atom_style sphere (radius, rmass, "
+                      "omega, torque)");
+  baro = nullptr;
+  if (!baro_id.empty()) {
+    baro = modify->get_fix_by_id(baro_id);
+    int dim = -1;
+    if (!baro || !baro->extract("pressure", dim))
+      error->all(FLERR, "compute cohesive/equilibrium: baro '{}' is not a fix pr/baro", baro_id);
+  }
+  if (force_unit <= 0.0 && pair_force_unit() < 0.0)
+    error->all(FLERR, "compute cohesive/equilibrium: no f1 given and the pair style has no f0");
+}
+
+/* ----------------------------------------------------------------------
+   F0 = the largest f0 of the pair style over type pairs, -1 if it has none
+------------------------------------------------------------------------- */
+
+double ComputeCohesiveEquilibrium::pair_force_unit() const
+{
+  if (!force->pair) return -1.0;
+  int dim = -1;
+  auto f0 = static_cast<double **>(force->pair->extract("f0", dim));
+  if (!f0 || dim != 2) return -1.0;
+  double largest = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) largest = std::max(largest, f0[i][j]);
+  return largest;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+
+  double **f = atom->f;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // largest |F_i|, |Gamma_i| and diameter; kinetic energy and number of disks in the group
+  double local_max[3] = {0.0, 0.0, 0.0};
+  double local_sum[2] = {0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    local_max[2] = std::max(local_max[2], 2.0 * radius[i]);
+    if (!(mask[i] & groupbit)) continue;
+    local_max[0] = std::max(local_max[0], std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]));
+    local_max[1] = std::max(local_max[1], std::fabs(torque[i][2]));
+    const double disk_inertia = 0.5 * rmass[i] * radius[i] * radius[i];    // m d^2/8
+    local_sum[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]) +
+        0.5 * disk_inertia * omega[i][2] * omega[i][2];
+    local_sum[1] += 1.0;
+  }
+  double largest[3], sum[2];
+  MPI_Allreduce(local_max, largest, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local_sum, sum, 2, MPI_DOUBLE, MPI_SUM, world);
+
+  int dim;
+  const double nktv2p = force->nktv2p;    // 2D stress in pressure units -> force per length
+  const double imposed = baro ? *static_cast<double *>(baro->extract("pressure", dim)) : 0.0;
+  const double measured =
+      baro ? *static_cast<double *>(baro->extract("measured_pressure", dim)) : 0.0;
+  const double a = length_unit > 0.0 ? length_unit : largest[2];
+  const double F1 = force_unit > 0.0 ? force_unit
+                                     : std::max(pair_force_unit(), std::fabs(imposed) * a / nktv2p);
+  if (!(F1 > 0.0) || !(a > 0.0))
+    error->all(FLERR,
+               "compute cohesive/equilibrium: the force unit F1 = max(F0, P a) = {} and the length "
+               "a = {} must be > 0: give f1 (and length)",
+               F1, a);
+
+  vector[0] = largest[0] / F1;
+  vector[1] = largest[1] / (F1 * a);
+  vector[2] = std::fabs(imposed - measured) / nktv2p / (F1 / a);
+  vector[3] = sum[1] > 0.0 ? force->mvv2e * sum[0] / sum[1] / (F1 * a) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   1 when every criterion holds, else 0
+------------------------------------------------------------------------- */
+
+double ComputeCohesiveEquilibrium::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  if (invoked_vector != update->ntimestep) compute_vector();
+  scalar = 1.0;
+  for (int k = 0; k < size_vector; k++)
+    if (!(vector[k] < TOLERANCE[k])) scalar = 0.0;
+  return scalar;
+}

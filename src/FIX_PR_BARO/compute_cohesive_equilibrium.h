@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: compute cohesive/equilibrium, the paper's equilibrium criterion
+   (Gilabert, Roux & Castellanos 2006, section II.D) with F1 = max(F0, P a):
+   max |F_i| < 1e-4 F1, max |Gamma_i| < 1e-4 F1 a, |P_I - P_M| < 1e-4 F1/a,
+   kinetic energy per disk < 5e-8 F1 a (disk inertia m d^2/8).
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(cohesive/equilibrium,ComputeCohesiveEquilibrium);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_COHESIVE_EQUILIBRIUM_H
+#define LMP_COMPUTE_COHESIVE_EQUILIBRIUM_H
+
+#include "compute.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class ComputeCohesiveEquilibrium : public Compute {
+ public:
+  ComputeCohesiveEquilibrium(class LAMMPS *, int, char **);
+  ~ComputeCohesiveEquilibrium() override;
+  void init() override;
+  double compute_scalar() override;
+  void compute_vector() override;
+
+  // the paper's tolerances on vector[1..4]
+  static constexpr double TOLERANCE[4] = {1e-4, 1e-4, 1e-4, 5e-8};
+
+ private:
+  double force_unit;     // F1 from the f1 keyword, <= 0: max(F0, P a)
+  double length_unit;    // a from the length keyword, <= 0: largest disk diameter
+  std::string baro_id;
+  class Fix *baro;
+
+  double pair_force_unit() const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

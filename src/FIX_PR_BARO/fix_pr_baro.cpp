@@ -1,0 +1,332 @@
+/* ----------------------------------------------------------------------
+   cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell.
+
+   fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX]
+   fix ID all pr/baro iso P [mass M] [erate EMAX]
+
+   Each stress-controlled axis a obeys M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with
+   eps_dot_a = -Ldot_a / L0_a (paper eq. cell). The cell is advanced by velocity Verlet around
+   the particle integrator: in initial_integrate a half kick with the stress of the previous
+   step, then the cell lengths change by Ldot dt with all positions remapped homogeneously; in
+   final_integrate (after the particle integrator's, which must be defined before this fix)
+   the stress of this step's forces and velocities, then the second half kick. Particle
+   velocities are peculiar: the remap does not add the affine velocity to them.
+------------------------------------------------------------------------- */
+
+#include "fix_pr_baro.h"
+
+#include "cell_equation_of_motion.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using CohesiveDisk::capped_strain_rate;
+using CohesiveDisk::length_rate;
+using CohesiveDisk::strain_acceleration;
+
+static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i / L (paper II.A)
+static constexpr int RESTART_SIZE = 5;    // eps_dot_x, eps_dot_y, L0_x, L0_y, M
+static const char *const AXIS_NAME[2] = {"x", "y"};
+
+/* ---------------------------------------------------------------------- */
+
+FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false),
+    imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Fix pr/baro requires 'dimension 2' (it controls the stress of a 2D cell)");
+  if (domain->triclinic) error->all(FLERR, "Fix pr/baro requires an orthogonal (not triclinic) box");
+  if (igroup != 0)
+    error->all(FLERR,
+               "Fix pr/baro: group must be 'all', got '{}' (the cell stress and the homogeneous "
+               "remap involve every disk)",
+               arg[1]);
+
+  for (int a = 0; a < NAXES; a++) {
+    controlled[a] = 0;
+    imposed[a] = measured[a] = strain_rate[a] = 0.0;
+  }
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword == "z")
+      error->all(FLERR, "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation has not");
+    if (keyword != "x" && keyword != "y" && keyword != "iso" && keyword != "mass" &&
+        keyword != "erate")
+      error->all(FLERR,
+                 "Fix pr/baro: unknown keyword '{}' (expected x, y, iso, mass or erate)", keyword);
+    if (iarg + 1 >= narg) error->all(FLERR, "Fix pr/baro: keyword '{}' needs a value", keyword);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (keyword == "x" || keyword == "y") {
+      const int a = keyword == "x" ? 0 : 1;
+      if (controlled[a]) error->all(FLERR, "Fix pr/baro: the {} stress is given twice", keyword);
+      controlled[a] = 1;
+      imposed[a] = value;
+    } else if (keyword == "iso") {
+      if (controlled[0] || controlled[1])
+        error->all(FLERR, "Fix pr/baro: 'iso' sets both axes: do not combine it with 'x' or 'y'");
+      controlled[0] = controlled[1] = 1;
+      imposed[0] = imposed[1] = value;
+    } else if (keyword == "mass") {
+      if (value <= 0.0) error->all(FLERR, "Fix pr/baro: mass must be > 0, got {}", value);
+      cell_mass = value;
+      mass_given = true;
+    } else {
+      if (value <= 0.0)
+        error->all(FLERR, "Fix pr/baro: erate (the strain-rate cap) must be > 0, got {}", value);
+      strain_rate_cap = value;
+    }
+    iarg += 2;
+  }
+  if (!controlled[0] && !controlled[1])
+    error->all(FLERR, "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY' or 'iso P'");
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a] && !domain->periodicity[a])
+      error->all(FLERR, "Fix pr/baro: the {} axis is stress controlled but not periodic",
+                 AXIS_NAME[a]);
+
+  int ncontrolled = 0;
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a]) {
+      imposed_mean += imposed[a];
+      ncontrolled++;
+    }
+  imposed_mean /= ncontrolled;
+
+  initial_length[0] = domain->xprd;
+  initial_length[1] = domain->yprd;
+  if (!mass_given) {
+    double local_mass = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      local_mass += atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    double total_mass = 0.0;
+    MPI_Allreduce(&local_mass, &total_mass, 1, MPI_DOUBLE, MPI_SUM, world);
+    if (total_mass <= 0.0)
+      error->all(FLERR,
+                 "Fix pr/baro: the default mass 0.3 sum(m)/L needs the disks: define the fix "
+                 "after creating them, or give 'mass'");
+    cell_mass = DEFAULT_MASS_FRACTION * total_mass / std::sqrt(domain->xprd * domain->yprd);
+  }
+
+  box_change |= (controlled[0] ? BOX_CHANGE_X : 0) | (controlled[1] ? BOX_CHANGE_Y : 0);
+  no_change_box = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+
+  // the contact part of sigma^M; the kinetic part is summed here from rmass and v
+  id_virial = utils::strdup(std::string(id) + "_virial");
+  modify->add_compute(fmt::format("{} all pressure NULL virial", id_virial));
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixPRBaro::~FixPRBaro()
+{
+  if (modify && id_virial) modify->delete_compute(id_virial);
+  delete[] id_virial;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPRBaro::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPRBaro::init()
+{
+  virial = modify->get_compute_by_id(id_virial);
+  if (!virial) error->all(FLERR, "Fix pr/baro: its virial compute {} was deleted", id_virial);
+
+  // sigma^M needs this step's velocities: every particle integrator must run before this fix
+  const auto &fixes = modify->get_fix_list();
+  bool after_this = false;
+  for (const auto &ifix : fixes) {
+    if (ifix == this) {
+      after_this = true;
+    } else if (after_this && ifix->time_integrate) {
+      error->all(FLERR,
+                 "Fix pr/baro must be defined after the time integration fix {} ({}): it "
+                 "measures the stress with the velocities that fix completes in final_integrate",
+                 ifix->id, ifix->style);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPRBaro::setup(int /*vflag*/)
+{
+  measure_stress();
+  virial->addstep(update->ntimestep + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPRBaro::initial_integrate(int /*vflag*/)
+{
+  half_kick();
+  deform_cell();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPRBaro::final_integrate()
+{
+  measure_stress();
+  half_kick();
+  virial->addstep(update->ntimestep + 1);
+}
+
+/* ----------------------------------------------------------------------
+   sigma^M_aa (eq. cell), over every disk, in pressure units
+------------------------------------------------------------------------- */
+
+void FixPRBaro::measure_stress()
+{
+  virial->compute_vector();
+
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  double local_kinetic[NAXES] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    for (int a = 0; a < NAXES; a++) local_kinetic[a] += m * v[i][a] * v[i][a];
+  }
+  double kinetic[NAXES];
+  MPI_Allreduce(local_kinetic, kinetic, NAXES, MPI_DOUBLE, MPI_SUM, world);
+
+  const double area = domain->xprd * domain->yprd;
+  const double to_pressure = force->mvv2e * force->nktv2p;
+  double measured_sum = 0.0;
+  int ncontrolled = 0;
+  for (int a = 0; a < NAXES; a++) {
+    measured[a] = CohesiveDisk::measured_stress(to_pressure * kinetic[a], area, virial->vector[a]);
+    if (controlled[a]) {
+      measured_sum += measured[a];
+      ncontrolled++;
+    }
+  }
+  measured_mean = measured_sum / ncontrolled;
+}
+
+/* ----------------------------------------------------------------------
+   eps_dot_a += dt/2 (sigma^I_aa - sigma^M_aa)/M, then the cap
+------------------------------------------------------------------------- */
+
+void FixPRBaro::half_kick()
+{
+  // stress/M in pressure units per mass -> strain per time^2
+  const double to_strain_acceleration = force->ftm2v / force->nktv2p;
+  const double half_dt = 0.5 * update->dt;
+  for (int a = 0; a < NAXES; a++) {
+    if (!controlled[a]) continue;
+    strain_rate[a] += half_dt * to_strain_acceleration *
+        strain_acceleration(imposed[a], measured[a], cell_mass);
+    strain_rate[a] = capped_strain_rate(strain_rate[a], strain_rate_cap);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   L_a += Ldot_a dt about the cell centre, all positions remapped homogeneously
+------------------------------------------------------------------------- */
+
+void FixPRBaro::deform_cell()
+{
+  domain->x2lamda(atom->nlocal);
+  for (int a = 0; a < NAXES; a++) {
+    if (!controlled[a]) continue;
+    const double centre = 0.5 * (domain->boxlo[a] + domain->boxhi[a]);
+    const double length = domain->boxhi[a] - domain->boxlo[a] +
+        update->dt * length_rate(strain_rate[a], initial_length[a]);
+    if (length <= 0.0)
+      error->one(FLERR, "Fix pr/baro: the {} length of the cell became {}: the cell collapsed",
+                 AXIS_NAME[a], length);
+    domain->boxlo[a] = centre - 0.5 * length;
+    domain->boxhi[a] = centre + 0.5 * length;
+  }
+  domain->set_global_box();
+  domain->set_local_box();
+  domain->lamda2x(atom->nlocal);
+}
+
+/* ----------------------------------------------------------------------
+   the cell's state: strain rates, L0, M (the stress is measured again at setup)
+------------------------------------------------------------------------- */
+
+void FixPRBaro::write_restart(FILE *fp)
+{
+  const double list[RESTART_SIZE] = {strain_rate[0], strain_rate[1], initial_length[0],
+                                     initial_length[1], cell_mass};
+  if (comm->me == 0) {
+    const int size = RESTART_SIZE * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), RESTART_SIZE, fp);
+  }
+}
+
+void FixPRBaro::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  for (int a = 0; a < NAXES; a++) {
+    strain_rate[a] = controlled[a] ? list[a] : 0.0;
+    initial_length[a] = list[NAXES + a];
+  }
+  if (!mass_given) cell_mass = list[2 * NAXES];
+}
+
+/* ----------------------------------------------------------------------
+   [1..6] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y
+------------------------------------------------------------------------- */
+
+double FixPRBaro::compute_vector(int n)
+{
+  switch (n) {
+    case 0:
+    case 1:
+      return strain_rate[n];
+    case 2:
+    case 3:
+      return measured[n - 2];
+    case 4:
+      return domain->xprd;
+    default:
+      return domain->yprd;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   "pressure": imposed mean stress, "measured_pressure": measured mean stress, both over the
+   controlled axes (for compute cohesive/equilibrium)
+------------------------------------------------------------------------- */
+
+void *FixPRBaro::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (std::strcmp(str, "pressure") == 0) return &imposed_mean;
+  if (std::strcmp(str, "measured_pressure") == 0) return &measured_mean;
+  return nullptr;
+}

@@ -1,0 +1,58 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell after
+   Parrinello-Rahman (Gilabert, Roux & Castellanos 2006, section II.A, eq. cell).
+   The cell lengths are dynamic variables with inertia M, integrated by velocity Verlet around
+   the particle integrator; the equation itself is in cell_equation_of_motion.h.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(pr/baro,FixPRBaro);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PR_BARO_H
+#define LMP_FIX_PR_BARO_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixPRBaro : public Fix {
+ public:
+  FixPRBaro(class LAMMPS *, int, char **);
+  ~FixPRBaro() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double compute_vector(int) override;
+  void *extract(const char *, int &) override;
+
+ private:
+  static constexpr int NAXES = 2;    // x, y: the fix is two-dimensional
+  int controlled[NAXES];             // 1 if the axis is stress controlled
+  double imposed[NAXES];             // sigma^I_aa, pressure units, compression positive
+  double measured[NAXES];            // sigma^M_aa of the last force evaluation
+  double strain_rate[NAXES];         // eps_dot_a = -Ldot_a / L0_a
+  double initial_length[NAXES];      // L0_a
+  double cell_mass;                  // M
+  double strain_rate_cap;            // eps_dot_max, <= 0: no cap
+  bool mass_given;
+  double imposed_mean, measured_mean;    // over the controlled axes, for extract()
+
+  char *id_virial;
+  class Compute *virial;    // compute pressure NULL virial: the contact part of sigma^M
+
+  void measure_stress();
+  void half_kick();
+  void deform_cell();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
