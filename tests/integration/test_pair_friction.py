@@ -1,0 +1,134 @@
+"""Sliding and rolling friction: thresholds shifted by the adhesion, and the history rules."""
+import math
+
+import numpy as np
+import pytest
+
+from lammps_runner import HEAD_2D, requires_lammps, run_lammps
+
+pytestmark = requires_lammps
+
+KN, F0, D0 = 1.0e4, 1.0, 1.0e-3
+UNIT_DISC_DENSITY = 4.0 / math.pi
+
+
+def base_and_disk(coeffs, gap=-F0 / KN):
+    """Disk 1 (group base) is never integrated and stays put; disk 2 (group free) touches it."""
+    return HEAD_2D + f"""
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {1.0 + gap!r} 0 0
+set atom * diameter 1.0
+set atom * density/disc {UNIT_DISC_DENSITY}
+group base id 1
+group free id 2
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+pair_style cohesive/disk
+pair_coeff * * {coeffs}
+compute pf all pair/local p1 p2 p3 p4 p5 p6 p7
+compute T all reduce sum c_pf[4] inputs local
+compute Ne all reduce sum c_pf[2] inputs local
+compute Gr all reduce sum c_pf[5] inputs local
+compute kind all reduce sum c_pf[7] inputs local
+timestep 1e-3
+"""
+
+
+# normal load on disk 2 along n (x): + pulls it away (tensile), - pushes it on disk 1
+@pytest.mark.parametrize("normal_load", [0.5 * F0, 0.0, -1.0 * F0])
+@pytest.mark.parametrize("fraction, slides", [(0.97, False), (1.03, True)])
+def test_coulomb_cone_tip_at_minus_F0(tmp_path, normal_load, fraction, slides):
+    """In equilibrium N = -load, so N^e = F0 - load and the contact holds |T| < mu (N + F0):
+    a contact under no load sustains mu F0 although N = 0."""
+    mu = 0.5
+    threshold = mu * (F0 - normal_load)
+    push = fraction * threshold
+    script = base_and_disk(f"kn {KN} kt {KN} zeta 0.8 mu {mu} f0 {F0} d0 {D0}") + f"""
+variable ramp equal ((time<0.5)*time/0.5+(time>=0.5))
+variable fx equal {normal_load}*v_ramp
+variable fy equal {push}*v_ramp
+fix load free addforce v_fx v_fy 0.0
+fix move free nve
+fix 2d all enforce2d
+run 3000
+print "END $(y[2]) $(c_Ne) $(c_kind)"
+"""
+    y, ne, kind = run_lammps(script, tmp_path).printed("END")[0]
+    if slides:
+        assert abs(y) > 30 * threshold / KN
+    else:
+        assert kind == 1 and abs(y) < 3 * push / KN
+        assert ne == pytest.approx(F0 - normal_load, rel=1e-3)
+
+
+@pytest.mark.parametrize("fraction, rolls", [(0.97, False), (1.03, True)])
+def test_rolling_threshold_is_mur_Ne_over_R(tmp_path, fraction, rolls):
+    """A tangential force F at the centre of a disk held by sticking friction is balanced by the
+    rolling moment, |Gamma^r| = F R: the disk rolls away once F R > mu_r N^e (eq. ineqRR)."""
+    mur, radius = 0.05, 0.5
+    threshold = mur * F0 / radius
+    push = fraction * threshold
+    script = base_and_disk(f"kn {KN} kt {KN} zeta 0.8 mu 10 f0 {F0} d0 {D0} kr 100 mur {mur}") + f"""
+variable fy equal {push}*((time<2.0)*time/2.0+(time>=2.0))
+fix load free addforce 0.0 v_fy 0.0
+fix move free nve/sphere disc
+fix 2d all enforce2d
+run 8000
+print "END $(y[2]) $(c_Gr) $(c_Ne)"
+"""
+    y, gr, ne = run_lammps(script, tmp_path).printed("END")[0]
+    if rolls:
+        assert abs(y) > 0.01
+    else:
+        assert abs(y) < 1e-3
+        assert abs(gr) < mur * ne
+
+
+def test_tangential_spring_follows_slip_then_saturates_at_mu_Ne(tmp_path):
+    """Disk 2 driven at constant tangential speed u: T = -K_T u t until |T| = mu N^e."""
+    mu, kt, u, dt = 0.5, 2.0e4, 1.0e-3, 1e-4
+    script = base_and_disk(f"kn {KN} kt {kt} zeta 0.8 mu {mu} f0 {F0} d0 {D0}") + f"""
+timestep {dt}
+fix drive free move linear 0.0 {u} 0.0
+thermo_style custom step c_T c_Ne
+thermo_modify format float %.15g norm no
+thermo 1
+run 400
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    t = th["Step"] * dt
+    expected = np.maximum(-kt * u * t, -mu * th["c_Ne"])
+    assert np.allclose(th["c_T"], expected, rtol=1e-6, atol=1e-12)
+    assert th["c_T"][-1] == pytest.approx(-mu * th["c_Ne"][-1], rel=1e-12)
+    assert (th["c_T"] > -mu * th["c_Ne"]).sum() > 10  # both regimes were seen
+
+
+def test_history_is_reset_when_the_contact_opens(tmp_path):
+    """Shear a contact, pull the disks apart past D0, bring them back: T starts again at 0."""
+    mu, u = 0.5, 1.0e-3
+    script = base_and_disk(f"kn {KN} kt {KN} zeta 0.8 mu {mu} f0 {F0} d0 {D0} kr 1 mur 0.01") + f"""
+timestep 1e-4
+fix drive free move linear 0.0 {u} 0.0
+run 100
+print "SHEARED $(c_T) $(c_kind)"
+unfix drive
+fix drive free move linear 0.05 0.0 0.0
+run 100
+print "OPEN $(c_T) $(c_kind)"
+unfix drive
+fix drive free move linear -0.05 0.0 0.0
+run 100
+unfix drive
+velocity free set 0 0 0
+run 0
+print "BACK $(c_T) $(c_Gr) $(c_kind)"
+"""
+    run = run_lammps(script, tmp_path)
+    sheared, opened, back = run.printed("SHEARED")[0], run.printed("OPEN")[0], run.printed("BACK")[0]
+    assert sheared[0] < -1e-3 and sheared[1] == 1
+    assert opened[1] <= 0  # no contact left (0: attraction only or -1: not interacting)
+    # what is left is the slip of the few steps since the new contact formed (the approach is
+    # not exactly along the normal), not the sheared history
+    assert back[2] == 1 and abs(back[0]) < 1e-3 * abs(sheared[0]) and abs(back[1]) < 1e-9
