@@ -110,8 +110,8 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::stri
   while (src.next(line)) {
     if (split(line).empty()) continue;
     // Optional items LAMMPS writes with dump_modify units/time yes.
-    if (starts_with(line, "ITEM: UNITS") || starts_with(line, "ITEM: TIME") &&
-                                                   !starts_with(line, "ITEM: TIMESTEP")) {
+    const bool time_item = starts_with(line, "ITEM: TIME") && !starts_with(line, "ITEM: TIMESTEP");
+    if (starts_with(line, "ITEM: UNITS") || time_item) {
       src.require("value");
       continue;
     }

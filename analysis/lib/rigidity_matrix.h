@@ -1,0 +1,66 @@
+// Rigidity matrix G (appendix, eqs. defu, deprel1, deprel), degrees of force indeterminacy h and
+// of floppy modes k with N_f + h = M + k, and the stiffness matrix K = G^T Kc G (eq. defstiff).
+//
+// Degrees of freedom per disk: displacement (u_x, u_y) and, except in the frictionless model,
+// a*dtheta (a = length unit, so every column is a length); plus a*eps_x, a*eps_y for the cell
+// unless the cell is fixed. Rows per pair: contacts give the normal relative displacement, the
+// tangential one (friction, rolling) and a*(dtheta_j - dtheta_i) (rolling); a distant attractive
+// pair gives the normal one only.
+#pragma once
+
+#include <string>
+
+#include "sparse_linear_algebra.h"
+#include "state.h"
+
+namespace cohesive_disk {
+
+enum class RigidityModel { friction, rolling, frictionless };
+RigidityModel parse_rigidity_model(const std::string& name);
+std::string to_string(RigidityModel model);
+
+struct ContactStiffness {
+  double kn = 1e5, kt = 1e5, kr = 10.0, f0 = 1.0, d0 = 1e-3;
+};
+
+struct RigidityOptions {
+  RigidityModel model = RigidityModel::friction;
+  bool fixed_cell = false;
+  double length_unit = 1.0;  // a
+  ContactStiffness stiffness;
+};
+
+struct RigidityResult {
+  std::string model;
+  bool fixed_cell = false;
+  long N = 0, n_contacts = 0, n_distant = 0;
+  long N_f = 0, M = 0;
+  long rank = 0, rank_transpose = 0;
+  long h = 0, k = 0;
+  bool identity_holds = false;  // N_f + h == M + k with h, k from independent factorisations
+  long clusters = 0;            // connected clusters of the pair network
+  long k_rigid_body = 0;        // rigid-body modes of the clusters (fixed cell only)
+  long k_internal = 0;          // k - k_rigid_body (fixed cell only)
+  bool positive_definite = false;  // K, the global translations removed
+  long cholesky_small_pivots = 0;
+  double cholesky_min_pivot_ratio = 0.0;
+};
+
+class RigidityMatrix {
+ public:
+  RigidityMatrix(const State& state, const RigidityOptions& options);
+  const SparseMatrix& matrix() const { return g_; }
+  const std::vector<double>& row_stiffness() const { return kc_; }  // diagonal of Kc
+  long dofs_per_disk() const { return dofs_per_disk_; }
+  // K = G^T Kc G, upper triangle, without the columns listed in `removed` (sorted).
+  SparseMatrix stiffness_matrix(const std::vector<long>& removed = {}) const;
+
+ private:
+  SparseMatrix g_;
+  std::vector<double> kc_;
+  long dofs_per_disk_ = 3;
+};
+
+RigidityResult compute_rigidity(const State& state, const RigidityOptions& options);
+
+}  // namespace cohesive_disk

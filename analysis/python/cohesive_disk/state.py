@@ -1,0 +1,83 @@
+"""The State of a dumped configuration: disks, interacting pairs and the periodic cell.
+
+Conventions (the paper's): for a pair (i, j) the unit vector n points from i to j (minimum
+image), t = z x n; the force of i on j is F = N n + T t with repulsion N > 0; Gr is the rolling
+moment on j; h is the gap (negative = overlap); contact is 1 for h < 0 and 0 for a distant
+attractive pair.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+PAIR_COLUMNS = ("id1", "id2", "N", "Ne", "Nv", "T", "Gr", "h", "contact")
+
+
+@dataclass
+class Box:
+    lo: np.ndarray                      # (xlo, ylo)
+    hi: np.ndarray                      # (xhi, yhi)
+    periodic: tuple = (True, True)
+
+    @property
+    def lengths(self):
+        return self.hi - self.lo
+
+    @property
+    def area(self):
+        return float(np.prod(self.lengths))
+
+    def minimum_image(self, d):
+        """Separation vectors d (..., 2) brought to their minimum image."""
+        d = np.array(d, dtype=float, copy=True)
+        for axis in range(2):
+            if self.periodic[axis]:
+                length = self.lengths[axis]
+                d[..., axis] -= length * np.round(d[..., axis] / length)
+        return d
+
+
+@dataclass
+class State:
+    timestep: int
+    box: Box
+    ids: np.ndarray                      # (N,) int
+    types: np.ndarray                    # (N,) int
+    x: np.ndarray                        # (N, 2)
+    radius: np.ndarray                   # (N,)
+    mass: np.ndarray = None              # (N,) or None
+    pairs: dict = field(default_factory=dict)  # column name -> (M,) array, see PAIR_COLUMNS
+
+    @property
+    def n_disks(self):
+        return len(self.ids)
+
+    @property
+    def n_pairs(self):
+        return len(self.pairs.get("id1", ()))
+
+    def index_of(self, ids):
+        """Row indices of the given atom ids (KeyError for an unknown id)."""
+        lookup = {int(i): k for k, i in enumerate(self.ids)}
+        return np.array([lookup[int(i)] for i in np.ravel(ids)], dtype=int)
+
+    def pair_indices(self):
+        return self.index_of(self.pairs["id1"]), self.index_of(self.pairs["id2"])
+
+    def branch_vectors(self):
+        """r_ij = r_j - r_i (minimum image) of every pair, shape (M, 2)."""
+        i, j = self.pair_indices()
+        return self.box.minimum_image(self.x[j] - self.x[i])
+
+    def pair_forces(self):
+        """Force of i on j, F = N n + T t, shape (M, 2)."""
+        r = self.branch_vectors()
+        n = r / np.linalg.norm(r, axis=1)[:, None]
+        t = np.column_stack([-n[:, 1], n[:, 0]])
+        return self.pairs["N"][:, None] * n + self.pairs["T"][:, None] * t
+
+    def solid_fraction(self):
+        return float(np.sum(np.pi * self.radius ** 2) / self.box.area)
+
+    def largest_diameter(self):
+        return float(2.0 * self.radius.max())

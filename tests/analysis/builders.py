@@ -1,0 +1,75 @@
+"""Hand-made states for the tests (geometry chosen so that the answers are known)."""
+
+import numpy as np
+
+from cohesive_disk import Box, State, write_state
+
+
+def make_state(x, radius, pairs, box=(100.0, 100.0), timestep=0, forces=None):
+    """State with disks at x (N, 2) and the given pairs [(i, j, contact), ...] (0-based indices).
+    forces: optional dict column -> per-pair values (N, Ne, Nv, T, Gr)."""
+    x = np.asarray(x, float)
+    radius = np.broadcast_to(np.asarray(radius, float), (len(x),)).copy()
+    b = Box(np.zeros(2), np.asarray(box, float))
+    s = State(timestep, b, np.arange(1, len(x) + 1), np.ones(len(x), int), x, radius,
+              mass=(2 * radius) ** 2)
+    pairs = list(pairs)
+    m = len(pairs)
+    i = np.array([p[0] for p in pairs], int)
+    j = np.array([p[1] for p in pairs], int)
+    r = b.minimum_image(x[j] - x[i]) if m else np.zeros((0, 2))
+    gap = np.linalg.norm(r, axis=1) - radius[i] - radius[j] if m else np.zeros(0)
+    s.pairs = {"id1": i + 1, "id2": j + 1, "h": gap,
+               "contact": np.array([p[2] for p in pairs], int)}
+    for c in ("N", "Ne", "Nv", "T", "Gr"):
+        s.pairs[c] = np.asarray((forces or {}).get(c, np.zeros(m)), float) * np.ones(m)
+    return s
+
+
+def neighbour_pairs(x, radius, box, contact_gap=0.0, distant_gap=None):
+    """Pairs with gap < contact_gap (contacts) or < distant_gap (distant pairs)."""
+    x = np.asarray(x, float)
+    radius = np.broadcast_to(np.asarray(radius, float), (len(x),))
+    b = Box(np.zeros(2), np.asarray(box, float))
+    pairs = []
+    for i in range(len(x)):
+        for j in range(i + 1, len(x)):
+            gap = np.linalg.norm(b.minimum_image(x[j] - x[i])) - radius[i] - radius[j]
+            if gap < contact_gap:
+                pairs.append((i, j, 1))
+            elif distant_gap is not None and gap < distant_gap:
+                pairs.append((i, j, 0))
+    return pairs
+
+
+def save(tmp_path, name, state):
+    prefix = tmp_path / name
+    write_state(prefix, state)
+    return prefix
+
+
+# Clusters of unit-diameter disks, touching with an overlap of 1e-6.
+D = 1.0 - 1e-6
+
+
+def triangle():
+    return np.array([[50, 50], [50 + D, 50], [50 + D / 2, 50 + D * np.sqrt(3) / 2]])
+
+
+def double_triangle():
+    return np.vstack([triangle(), [[50 + D / 2, 50 - D * np.sqrt(3) / 2]]])
+
+
+def ring(n):
+    # n disks on a circle with neighbours touching: chord = D
+    rad = D / (2 * np.sin(np.pi / n))
+    ang = 2 * np.pi * np.arange(n) / n
+    return 50 + rad * np.column_stack([np.cos(ang), np.sin(ang)])
+
+
+def chain(n):
+    return np.column_stack([50 + D * np.arange(n), np.full(n, 50.0)])
+
+
+def cluster_state(x, box=(100.0, 100.0)):
+    return make_state(x, 0.5, neighbour_pairs(x, 0.5, box), box)
