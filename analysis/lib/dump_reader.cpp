@@ -1,5 +1,6 @@
 #include "dump_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -133,6 +134,7 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::stri
     }
     frame.box = read_box(src, expect_item(src, src.require("'ITEM: BOX BOUNDS'"), "BOX BOUNDS"));
     frame.columns = split(expect_item(src, src.require("'ITEM: " + table_item + "'"), table_item));
+    frame.header_line = src.line();
     if (frame.columns.empty()) throw src.error("no column names after 'ITEM: " + table_item + "'");
     {
       std::set<std::string> seen;
@@ -157,7 +159,8 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::stri
     }
     frames.push_back(std::move(frame));
   }
-  if (frames.empty()) throw InputError(path, src.line(), "no timestep found (empty file?)");
+  if (frames.empty())
+    throw InputError(path, std::max(1L, src.line()), "no timestep found (empty file?)");
   return frames;
 }
 
@@ -166,7 +169,7 @@ namespace {
 std::size_t column(const DumpFrame& f, const std::string& path, const std::string& name) {
   for (std::size_t c = 0; c < f.columns.size(); ++c)
     if (f.columns[c] == name) return c;
-  throw InputError(path, f.first_line, "missing column '" + name + "' (timestep " +
+  throw InputError(path, f.header_line, "missing column '" + name + "' (timestep " +
                                            std::to_string(f.timestep) + ")");
 }
 

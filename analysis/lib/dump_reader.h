@@ -26,7 +26,8 @@ struct DumpFrame {
   std::vector<std::string> columns;
   std::vector<double> values;  // row-major, rows x columns.size()
   std::vector<long> row_lines;  // line number of each row, for messages
-  long first_line = 0;
+  long first_line = 0;   // line of ITEM: TIMESTEP
+  long header_line = 0;  // line of ITEM: ATOMS / ITEM: ENTRIES
   std::size_t rows() const { return row_lines.size(); }
   double at(std::size_t row, std::size_t col) const { return values[row * columns.size() + col]; }
 };

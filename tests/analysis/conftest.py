@@ -1,41 +1,9 @@
-"""Shared set-up of the analysis tests: the Python package on sys.path, the built programs
-(COHESIVE_DISK_BUILD, default /work/main/build, + /bin) and small helpers."""
+"""Set-up of the analysis tests: the Python package (analysis/python) and this folder on
+sys.path. The helpers live in analysis_programs.py and analysis_builders.py."""
 
-import json
-import os
-import subprocess
 import sys
 from pathlib import Path
-
-import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "analysis" / "python"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-BIN = Path(os.environ.get("COHESIVE_DISK_BUILD", str(REPO / "build"))) / "bin"
-
-
-def program(name):
-    path = BIN / name
-    if not path.exists():
-        pytest.skip(f"{name} is not built (looked in {BIN}; set COHESIVE_DISK_BUILD)")
-    return str(path)
-
-
-def run(name, *args, check=True):
-    """Run one of the programs; returns the CompletedProcess."""
-    proc = subprocess.run([program(name), *map(str, args)], capture_output=True, text=True,
-                          timeout=120)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{name} failed ({proc.returncode}):\n{proc.stderr}")
-    return proc
-
-
-def run_json(name, prefix, *args):
-    """Run a program on PREFIX.atoms / PREFIX.contacts and return its JSON output."""
-    out = f"{prefix}.{name}.json"
-    run(name, "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts", "--json", out,
-        *args)
-    with open(out) as f:
-        return json.load(f)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from builders import cluster_state, chain, double_triangle, make_state, neighbour_pairs, ring, save, triangle
-from conftest import run_json
+from analysis_builders import cluster_state, chain, double_triangle, make_state, neighbour_pairs, ring, save, triangle
+from analysis_programs import run_json
 
 MODELS = ("friction", "rolling", "frictionless")
 

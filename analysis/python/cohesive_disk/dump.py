@@ -66,6 +66,7 @@ def _frames(path, table_item):
                 raise DumpError(path, pos, "box bounds line needs two numbers")
             bounds.append((number(words[0], "box bound"), number(words[1], "box bound")))
         columns = item(take("ITEM: " + table_item), table_item).split()
+        header = pos
         rows = np.empty((count, len(columns)))
         for r in range(count):
             words = take(f"{count} rows").split()
@@ -75,9 +76,9 @@ def _frames(path, table_item):
         periodic = tuple(f == "pp" for f in (flags + ["pp", "pp"])[:2])
         box = Box(np.array([bounds[0][0], bounds[1][0]]), np.array([bounds[0][1], bounds[1][1]]),
                   periodic)
-        frames.append((timestep, box, columns, rows, first))
+        frames.append((timestep, box, columns, rows, first, header))
     if not frames:
-        raise DumpError(path, len(lines), "no timestep found (empty file?)")
+        raise DumpError(path, max(1, len(lines)), "no timestep found (empty file?)")
     return frames
 
 
@@ -100,24 +101,24 @@ def read_states(prefix_or_paths):
     atom_frames = _frames(atoms_path, "ATOMS")
     pair_frames = {f[0]: f for f in _frames(contacts_path, "ENTRIES")}
     states = []
-    for timestep, box, columns, rows, line in atom_frames:
+    for timestep, box, columns, rows, line, header in atom_frames:
         if timestep not in pair_frames:
             raise DumpError(atoms_path, line, f"timestep {timestep} has no frame in {contacts_path}")
         if len(rows) == 0:
             raise DumpError(atoms_path, line, f"empty state: no atoms at timestep {timestep}")
-        _, _, pcols, prows, pline = pair_frames[timestep]
-        get = lambda name: _column(columns, rows, name, atoms_path, line)  # noqa: E731
+        _, _, pcols, prows, pline, pheader = pair_frames[timestep]
+        get = lambda name: _column(columns, rows, name, atoms_path, header)  # noqa: E731
         mass = get("mass") if "mass" in columns else None
         types = get("type").astype(int) if "type" in columns else np.ones(len(rows), int)
         state = State(timestep, box, get("id").astype(np.int64), types,
                       np.column_stack([get("x"), get("y")]), get("radius"), mass)
-        state.pairs = {c: _column(pcols, prows, c, contacts_path, pline) for c in PAIR_COLUMNS}
+        state.pairs = {c: _column(pcols, prows, c, contacts_path, pheader) for c in PAIR_COLUMNS}
         for c in ("id1", "id2", "contact"):
             state.pairs[c] = state.pairs[c].astype(np.int64)
         known = set(state.ids.tolist())
         for k, (i, j) in enumerate(zip(state.pairs["id1"], state.pairs["id2"])):
             if i not in known or j not in known:
-                raise DumpError(contacts_path, pline + 9 + k,
+                raise DumpError(contacts_path, pheader + 1 + k,
                                 f"pair ({i}, {j}) names an atom id not in {atoms_path}")
         states.append(state)
     extra = set(pair_frames) - {f[0] for f in atom_frames}

@@ -1,0 +1,81 @@
+"""A corpus of broken dumps: every program (and the Python reader) must stop with a message
+naming the file, the line and the problem, and a non-zero exit code; never crash."""
+
+from pathlib import Path
+
+import pytest
+
+from cohesive_disk import DumpError, read_states
+from analysis_programs import run
+
+DATA = Path(__file__).resolve().parent / "data"
+GOOD_ATOMS, GOOD_CONTACTS = DATA / "good.atoms", DATA / "good.contacts"
+
+# (atoms, contacts, file named in the message, line, words of the problem)
+CORPUS = [
+    ("bad/truncated.atoms", None, "truncated.atoms", 11, "truncated"),
+    ("bad/malformed.atoms", None, "malformed.atoms", 11, "cannot read column 'x'"),
+    ("bad/nan.atoms", None, "nan.atoms", 12, "NaN"),
+    ("bad/missing_column.atoms", None, "missing_column.atoms", 9, "missing column 'radius'"),
+    ("bad/empty_state.atoms", None, "empty_state.atoms", 1, "empty state"),
+    ("bad/empty_file.atoms", None, "empty_file.atoms", 1, "no timestep"),
+    ("bad/bad_header.atoms", None, "bad_header.atoms", 3, "NUMBER OF ATOMS"),
+    (None, "bad/unknown_id.contacts", "unknown_id.contacts", 11, "not an atom id"),
+    (None, "bad/mismatched_timestep.contacts", "good.atoms", 1, "timestep 1000"),
+    (None, "bad/missing_column.contacts", "missing_column.contacts", 9, "missing column 'contact'"),
+    (None, "bad/short_row.contacts", "short_row.contacts", 12, "expected 9"),
+    (None, "bad/truncated.contacts", "truncated.contacts", 12, "truncated"),
+    (None, "bad/inf.contacts", "inf.contacts", 10, "not finite"),
+]
+
+
+def paths(atoms, contacts):
+    return (DATA / atoms if atoms else GOOD_ATOMS), (DATA / contacts if contacts else GOOD_CONTACTS)
+
+
+@pytest.mark.parametrize("program", ["cd-rigidity", "cd-forces", "cd-structure"])
+@pytest.mark.parametrize("atoms,contacts,file,line,problem", CORPUS)
+def test_programs_reject_bad_input(program, atoms, contacts, file, line, problem):
+    a, c = paths(atoms, contacts)
+    proc = run(program, "--atoms", a, "--contacts", c, check=False)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stdout == ""
+    message = proc.stderr.strip()
+    assert message.startswith(f"{program}: error: ") and "\n" not in message
+    assert f"{file}:{line}: " in message and problem.lower() in message.lower(), message
+
+
+@pytest.mark.parametrize("atoms,contacts,file,line,problem", CORPUS)
+def test_python_reader_rejects_bad_input(atoms, contacts, file, line, problem):
+    with pytest.raises(DumpError) as err:
+        read_states(paths(atoms, contacts))
+    assert f"{file}:" in str(err.value)
+
+
+def test_good_input_is_read():
+    (state,) = read_states((GOOD_ATOMS, GOOD_CONTACTS))
+    assert state.timestep == 1000 and state.n_disks == 3 and state.n_pairs == 3
+    proc = run("cd-forces", "--atoms", GOOD_ATOMS, "--contacts", GOOD_CONTACTS)
+    assert '"z": 2.0' in proc.stdout
+
+
+@pytest.mark.parametrize("args,problem", [
+    (["--model", "sticky"], "unknown --model"),
+    (["--bogus", "1"], "unknown option --bogus"),
+    (["--kn"], "needs a value"),
+    (["--kn", "abc"], "not a number"),
+    (["--timestep", "5"], "no frame at timestep 5"),
+])
+def test_bad_options(args, problem):
+    proc = run("cd-rigidity", "--atoms", GOOD_ATOMS, "--contacts", GOOD_CONTACTS, *args, check=False)
+    assert proc.returncode == 2 and problem in proc.stderr
+
+
+def test_missing_files_and_help():
+    proc = run("cd-forces", "--atoms", "/nonexistent.atoms", "--contacts", GOOD_CONTACTS, check=False)
+    assert proc.returncode == 2 and "/nonexistent.atoms: cannot open file" in proc.stderr
+    proc = run("cd-forces", "--contacts", GOOD_CONTACTS, check=False)
+    assert proc.returncode == 2 and "--atoms is required" in proc.stderr
+    for program in ("cd-rigidity", "cd-forces", "cd-structure"):
+        proc = run(program, "--help")
+        assert proc.returncode == 0 and proc.stdout.startswith("usage: " + program)

@@ -1,0 +1,63 @@
+"""The Python package: reading, writing and comparing states."""
+
+import numpy as np
+import pytest
+
+from analysis_builders import make_state, save
+from cohesive_disk import assert_states_close, compare_states, read_state, read_states, write_state
+
+
+def two_disks(shift=0.0, n=0.5):
+    return make_state([[0.2 + shift, 5.0], [9.3 + shift, 5.0]], 0.5, [(0, 1, 1)], (10.0, 10.0),
+                      timestep=7, forces={"N": [n], "Ne": [n + 1], "T": [0.1], "Gr": [0.01]})
+
+
+def test_write_read_round_trip(tmp_path):
+    state = two_disks()
+    prefix = save(tmp_path, "rt", state)
+    back = read_state(prefix)
+    assert back.timestep == 7 and back.n_disks == 2 and back.n_pairs == 1
+    assert np.array_equal(back.x, state.x) and np.array_equal(back.pairs["N"], state.pairs["N"])
+    assert compare_states(state, back).ok
+    # the pair crosses the periodic boundary: |r_ij| = 0.9
+    assert np.linalg.norm(back.branch_vectors()[0]) == pytest.approx(0.9)
+    assert back.solid_fraction() == pytest.approx(2 * np.pi * 0.25 / 100)
+
+
+def test_positions_are_compared_modulo_the_cell(tmp_path):
+    a, b = two_disks(), two_disks()
+    b.x[0, 0] += 10.0  # the same disk, one periodic image away
+    assert compare_states(a, b, pos_tol=1e-12).ok
+    b.x[1, 1] += 1e-6
+    report = compare_states(a, b, pos_tol=1e-8)
+    assert not report.ok and "id 2 by 1e-06" in report.message
+    assert report.max_position_difference == pytest.approx(1e-6)
+
+
+def test_reversed_pair_is_the_same_pair():
+    a, b = two_disks(), two_disks()
+    b.pairs["id1"], b.pairs["id2"] = b.pairs["id2"].copy(), b.pairs["id1"].copy()
+    b.pairs["Gr"] = -b.pairs["Gr"]
+    assert compare_states(a, b).ok
+
+
+def test_force_and_contact_set_differences_are_reported():
+    a, b = two_disks(), two_disks(n=0.5 + 1e-3)
+    report = compare_states(a, b, force_tol=1e-6)
+    assert not report.ok and "differ in N" in report.message and "differ in Ne" in report.message
+    assert compare_states(a, b, force_tol=1e-2).ok
+    c = make_state(a.x, 0.5, [], (10.0, 10.0), timestep=7)
+    report = compare_states(a, c)
+    assert report.pairs_only_in_a == [(1, 2)] and "contact sets differ" in report.message
+    with pytest.raises(AssertionError, match="contact sets differ"):
+        assert_states_close(a, c)
+
+
+def test_multi_state_files(tmp_path):
+    states = [two_disks(), two_disks(shift=0.1)]
+    states[1].timestep = 8
+    write_state(tmp_path / "m", states)
+    assert [s.timestep for s in read_states(tmp_path / "m")] == [7, 8]
+    assert read_state(tmp_path / "m", timestep=7).x[0, 0] == pytest.approx(0.2)
+    with pytest.raises(KeyError):
+        read_state(tmp_path / "m", timestep=9)

@@ -1,0 +1,116 @@
+"""I(k), its fractal-blob fit and holes, against analytic results."""
+
+import csv
+
+import numpy as np
+import pytest
+from scipy.special import gamma, hyp2f1, j1
+
+from analysis_builders import make_state, save
+from analysis_programs import run, run_json
+
+
+def single_disk(tmp_path, radius=1.0, box=16.0):
+    state = make_state([[box / 2 + 0.123, box / 2 - 0.071]], radius, [], (box, box))
+    return save(tmp_path, "disk", state)
+
+
+def modes(box, n):
+    """|k| of every mode of an n x n grid of a box x box cell (full plane, k = 0 excluded)."""
+    m = np.fft.fftfreq(n, d=1.0 / n)
+    kx, ky = np.meshgrid(2 * np.pi * m / box, 2 * np.pi * m / box)
+    k = np.hypot(kx, ky).ravel()
+    return k[k > 0]
+
+
+def test_one_disk_matches_the_form_factor(tmp_path):
+    radius, box = 1.0, 16.0
+    out = run_json("cd-structure", single_disk(tmp_path, radius, box), "--no-fit", "--nbins", "40")
+    n = round(box / (2 * radius / 100))
+    k_all = modes(box, n)
+    analytic = lambda k: (2 * np.pi * radius ** 2 * j1(k * radius) / (k * radius)) ** 2 / box ** 2  # noqa: E731
+    peak = analytic(1e-9)
+    checked = 0
+    for k, i, lo, hi, count in zip(out["k"], out["I"], out["k_lo"], out["k_hi"], out["n_modes"]):
+        inside = k_all[(k_all >= lo) & (k_all < hi)]
+        assert len(inside) == count
+        if k * radius > 10:
+            continue
+        expected = analytic(inside).mean()
+        assert i == pytest.approx(expected, rel=0.02, abs=2e-4 * peak)
+        checked += 1
+    assert checked > 15
+
+
+def test_parseval(tmp_path):
+    out = run_json("cd-structure", single_disk(tmp_path), "--no-fit")
+    area = 16.0 ** 2
+    # sum over every mode of I / A = C(0) = phi (grid), the k = 0 mode included
+    total = (np.dot(out["I"], out["n_modes"]) + out["I_zero"]) / area
+    assert total == pytest.approx(out["phi_grid"], rel=1e-9)
+    assert out["parseval_sum_I_over_A"] == pytest.approx(out["phi_grid"], rel=1e-9)
+    assert out["phi_grid"] == pytest.approx(np.pi / area, rel=2e-3)
+    assert out["I_zero"] == pytest.approx(out["phi_grid"] ** 2 * area, rel=1e-9)
+
+
+def fractal_blob(k, dF, xi, ell, cst, phi):
+    """eq. (sk-exp), with scipy's 2F1."""
+    return cst + phi * 2 * np.pi * ell ** 2 * gamma(dF) * (xi / ell) ** dF * \
+        hyp2f1((1 + dF) / 2, dF / 2, 1, -(xi * k) ** 2)
+
+
+@pytest.mark.parametrize("true", [(1.55, 8.0, 0.4, 0.02), (1.9, 20.0, 0.5, 0.005)])
+def test_fit_recovers_synthetic_parameters(tmp_path, true):
+    rng = np.random.default_rng(7)
+    phi = 0.3
+    k = np.geomspace(0.03, 6.0, 50)
+    exact = fractal_blob(k, *true, phi)
+    noisy = exact * (1 + 0.01 * rng.standard_normal(k.size))
+    path = tmp_path / "ik.csv"
+    with open(path, "w") as f:
+        f.write("k,I,I_err\n")
+        for row in zip(k, noisy, 0.01 * exact):
+            f.write(",".join(f"{v:.12g}" for v in row) + "\n")
+    out_path = tmp_path / "fit.json"
+    run("cd-structure", "--fit-input", path, "--phi", phi, "--fit-kmax", 10, "--json", out_path)
+    import json
+    fit = json.load(open(out_path))["fit"]
+    dF, xi, ell, cst = true
+    assert fit["converged"]
+    assert fit["dF"] == pytest.approx(dF, abs=max(4 * fit["dF_err"], 0.01))
+    assert fit["xi"] == pytest.approx(xi, abs=max(4 * fit["xi_err"], 0.02 * xi))
+    assert fit["ell"] == pytest.approx(ell, rel=0.1)
+    assert fit["dF_err"] < 0.05 and fit["chi2"] / (fit["n_points"] - 4) < 2.0
+
+
+def test_hole_inside_a_ring_of_overlapping_disks(tmp_path):
+    # 60 disks of radius 0.5 centred on a circle of radius 5: an annulus closed on itself.
+    ang = 2 * np.pi * np.arange(60) / 60
+    x = 10 + 5 * np.column_stack([np.cos(ang), np.sin(ang)])
+    prefix = save(tmp_path, "ring", make_state(x, 0.5, [], (20, 20)))
+    out = run_json("cd-structure", prefix, "--no-fit", "--csv-prefix", tmp_path / "ring")
+    holes = out["holes"]
+    # the disk inside the ring and the outer empty space, which wraps the periodic cell
+    assert holes["count"] == 2 and holes["wrapping"] == 1 and holes["percolating"] is True
+    # the hole's boundary runs between radius 4.5 (disk tips) and the inner intersections of
+    # neighbouring disks; R_H of a disk is its radius, so R_H lies between these two radii
+    half_chord = 5 * np.sin(np.pi / 60)
+    outer = 5 * np.cos(np.pi / 60) - np.sqrt(0.25 - half_chord ** 2)
+    assert 4.5 - 0.01 < holes["Rw"] < outer + 0.01
+    with open(tmp_path / "ring_holes.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert sorted(int(r["wraps"]) for r in rows) == [0, 1]
+
+
+def test_states_are_averaged_with_standard_errors(tmp_path):
+    from cohesive_disk import write_state
+    a = make_state([[4.0, 4.0]], 1.0, [], (16, 16), timestep=1)
+    b = make_state([[4.0, 4.0], [12.0, 12.0]], 1.0, [], (16, 16), timestep=2)
+    write_state(tmp_path / "two", [a, b])
+    both = run_json("cd-structure", tmp_path / "two", "--no-fit")
+    one = run_json("cd-structure", tmp_path / "two", "--no-fit", "--timestep", "1")
+    two = run_json("cd-structure", tmp_path / "two", "--no-fit", "--timestep", "2")
+    assert both["n_states"] == 2
+    i1, i2 = np.array(one["I"]), np.array(two["I"])
+    assert np.allclose(both["I"], (i1 + i2) / 2)
+    assert np.allclose(both["I_err"], np.abs(i1 - i2) / 2)
