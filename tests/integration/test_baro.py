@@ -1,0 +1,270 @@
+"""fix pr/baro: the periodic cell obeys M d^2 eps/dt^2 = sigma^I - sigma^M (paper eq. cell).
+
+Each test compares the cell with a result that does not come from the fix itself: LAMMPS's own
+pressure and kinetic-energy tensors, the analytic stiffness of a square lattice of disks, the
+strain-rate cap, and trajectories that must not depend on ranks or restarts.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from lammps_runner import HEAD_2D, ROOT, requires_lammps, run_lammps
+from test_pair_many_body import DUMP_FINAL, assert_same_state, final_state
+
+sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
+from make_istate import make_istate, write_data  # noqa: E402
+
+pytestmark = requires_lammps
+
+KN = 1.0e4
+COHESIONLESS = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 0 d0 0"
+COHESIVE = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 1.0 d0 1e-3"
+# contact period of the lightest pair (d = a/2, m = 1/4): tau_c = 2 pi sqrt(m_eff/K_N) = 0.022
+DT = 4e-4
+
+
+def istate(path, n=150, phi=0.27, seed=7):
+    """An I-state data file (read by every rank alike, so atom ids do not depend on ranks)."""
+    pos, diam, side = make_istate(n, phi, seed)
+    write_data(path, pos, diam, side)
+    return str(path)
+
+
+def packing_scene(data, coeffs, baro, dt=DT):
+    return HEAD_2D + f"""
+read_data {data}
+neighbor 0.1 bin
+pair_style cohesive/disk
+pair_coeff * * {coeffs}
+fix int all nve/sphere disc
+fix 2d all enforce2d
+fix baro all pr/baro {baro}
+timestep {dt}
+"""
+
+
+@pytest.fixture(scope="module")
+def packing_data(tmp_path_factory):
+    return istate(tmp_path_factory.mktemp("istate") / "istate.data")
+
+
+# ---------------------------------------------------------------------------------------------
+# ideal gas: sigma^M is sum m v_x^2 / A, with the full m v^2 and the 2D area
+
+
+def test_ideal_gas_kinetic_stress_balances_imposed_stress(tmp_path):
+    """Tiny elastic disks at area fraction 2e-4 (collisions are rare but exchange v_x and v_y).
+    The cell oscillates without damping about A = sum m v_x^2 / SXX, so the time average of
+    LAMMPS's own kinetic stress (compute temp's tensor over the area) must equal SXX, within
+    three standard errors of one-period block means."""
+    script = HEAD_2D + """
+region box block 0 40 0 40 -0.5 0.5
+create_box 1 box
+create_atoms 1 random 200 5531 NULL overlap 0.1
+set type 1 diameter 0.05
+set type 1 mass 1.0
+velocity all create 1.0 8812 dist gaussian
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0 mu 0 f0 0 d0 0
+neighbor 0.1 bin
+fix int all nve/sphere disc
+fix 2d all enforce2d
+compute kinetic all temp
+thermo_style custom step c_kinetic[1] vol
+run 0
+variable sxx equal $(1.1*c_kinetic[1]/vol)
+print "SXX ${sxx}"
+fix baro all pr/baro x ${sxx} mass 0.0125
+variable kinetic_xx equal c_kinetic[1]/vol
+compute stress all pressure kinetic
+fix series all ave/time 1 1 1 v_kinetic_xx c_stress[1] f_baro[5] file series.txt
+timestep 1e-3
+thermo 1000
+run 40000
+"""
+    run = run_lammps(script, tmp_path)
+    sxx = run.printed("SXX")[0, 0]
+    kinetic, pxx, lx = np.loadtxt(run.path("series.txt"))[:, 1:].T
+    assert lx.max() - lx.min() > 0.1 * 40.0, "the cell moves"
+    # block means over ~one cell period (2 pi sqrt(M / sigma) ~ 2 time units = 2000 steps)
+    blocks = kinetic[: len(kinetic) // 2000 * 2000].reshape(-1, 2000).mean(axis=1)
+    error = 3.0 * blocks.std(ddof=1) / math.sqrt(len(blocks))
+    assert abs(kinetic.mean() - sxx) < error, (kinetic.mean(), sxx, error)
+    assert error < 0.01 * sxx
+    # the gas is ideal: the contact virial (pxx minus kinetic part) is a small correction
+    assert abs((pxx - kinetic).mean()) < 1e-3 * sxx
+
+
+# ---------------------------------------------------------------------------------------------
+# a square lattice: sigma_xx = N_x / s_y with N_x = K_N (d - s_x), stiffness K_N s_x0 / s_y
+
+
+LATTICE = HEAD_2D + """
+lattice sq $(1.0/0.999^2)
+region box block 0 10 0 10 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+set type 1 diameter 1.0
+set type 1 density/disc $(4.0/PI)
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0
+neighbor 0.1 bin
+fix int all nve/sphere disc
+fix 2d all enforce2d
+"""
+
+
+def lattice_stress_series(tmp_path, baro, steps):
+    script = LATTICE + f"""fix baro all pr/baro {baro}
+compute stress all pressure thermo_temp
+fix series all ave/time 1 1 1 f_baro[1] f_baro[3] f_baro[5] c_stress[1] file series.txt
+timestep 1e-3
+run {steps}
+"""
+    run_lammps(script, tmp_path)
+    return np.loadtxt(os.path.join(tmp_path, "series.txt"))
+
+
+def oscillation_period(t, signal):
+    """Mean spacing of the upward zero crossings (linearly interpolated)."""
+    k = np.nonzero((signal[:-1] < 0) & (signal[1:] >= 0))[0]
+    crossings = t[k] - signal[k] * (t[k + 1] - t[k]) / (signal[k + 1] - signal[k])
+    return np.diff(crossings).mean()
+
+
+@pytest.mark.parametrize("mass", [3.0, 12.0])
+def test_lattice_cell_oscillates_with_the_analytic_period(tmp_path, mass):
+    """Disks at spacing s0 = 0.999 (overlap 1e-3, sigma_xx = 10.01) under SXX = 20.04, whose
+    equilibrium is s = 0.998: the lattice stays perfect, peculiar velocities stay zero, so the
+    cell is an undamped harmonic oscillator of period 2 pi sqrt(M s_y / (K_N s0))."""
+    series = lattice_stress_series(tmp_path, f"x 20.04 mass {mass}", 2000)
+    step, sigma_xx, pxx = series[:, 0], series[:, 2], series[:, 4]
+    np.testing.assert_allclose(sigma_xx, pxx, rtol=1e-12, atol=1e-12)   # LAMMPS's own stress
+    assert sigma_xx.min() == pytest.approx(10.01001, rel=1e-4)
+    assert sigma_xx.max() == pytest.approx(2 * 20.04 - 10.01001, rel=1e-3)
+    period = oscillation_period(step * 1e-3, sigma_xx - 20.04)
+    assert period == pytest.approx(2 * math.pi * math.sqrt(mass / KN), rel=2e-3)
+
+
+def test_cell_period_scales_as_sqrt_mass(tmp_path):
+    periods = []
+    for mass in (3.0, 12.0):
+        series = lattice_stress_series(tmp_path / f"m{mass}", f"x 20.04 mass {mass}", 2000)
+        periods.append(oscillation_period(series[:, 0] * 1e-3, series[:, 2] - 20.04))
+    assert periods[1] / periods[0] == pytest.approx(2.0, rel=2e-3)
+
+
+def test_axis_not_named_keeps_its_length_and_default_mass(tmp_path):
+    """Default M = 0.3 sum m / sqrt(Lx Ly) = 0.3 * 100 / 9.99."""
+    series = lattice_stress_series(tmp_path, "x 20.04", 1000)
+    period = oscillation_period(series[:, 0] * 1e-3, series[:, 2] - 20.04)
+    assert period == pytest.approx(2 * math.pi * math.sqrt(0.3 * 100 / 9.99 / KN), rel=2e-3)
+    run = run_lammps(LATTICE + "fix baro all pr/baro x 20.04\ntimestep 1e-3\nrun 300\n"
+                     'print "L $(f_baro[5]) $(f_baro[6]) $(f_baro[2])"\n', tmp_path / "y")
+    lx, ly, rate_y = run.printed("L")[0]
+    assert ly == 9.99 and rate_y == 0.0 and lx < 9.99
+
+
+# ---------------------------------------------------------------------------------------------
+# the strain-rate cap
+
+
+@pytest.mark.parametrize("cap", [None, 0.05])
+def test_strain_rate_never_exceeds_the_cap(tmp_path, packing_data, cap):
+    """Compaction of a loose (Phi = 0.27) cohesionless packing at P/K_N = 1e-5: without a cap
+    the cell reaches |eps_dot| ~ 0.15 before jamming, with erate 0.05 it is held at the cap."""
+    baro = "iso 0.1" + (f" erate {cap}" if cap else "")
+    script = packing_scene(packing_data, COHESIONLESS, baro) + """
+fix series all ave/time 1 1 1 f_baro[1] f_baro[2] file series.txt
+run 15000
+"""
+    run_lammps(script, tmp_path)
+    rates = np.abs(np.loadtxt(os.path.join(tmp_path, "series.txt"))[:, 1:])
+    if cap:
+        assert rates.max() <= cap * (1 + 1e-14)
+        assert rates.max() == pytest.approx(cap, rel=1e-12)   # the cap was active
+        assert (rates >= cap * (1 - 1e-12)).sum() > 1000
+    else:
+        assert rates.max() > 0.1
+
+
+# ---------------------------------------------------------------------------------------------
+# ranks and restarts
+
+
+COMPACTION_STEPS = 6000  # from the I-state into the first contacts (they form near step 4000)
+UNDAMPED = COHESIVE.replace("zeta 0.8", "zeta 0")
+
+
+def compaction(tmp_path, data, nprocs=1, coeffs=COHESIVE, steps=COMPACTION_STEPS):
+    script = packing_scene(data, coeffs, "iso 0.1") + f'print "L0 $(lx:%.17g)"\nrun {steps}\n' + (
+        'print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"\n'
+        + DUMP_FINAL)
+    run = run_lammps(script, tmp_path, nprocs=nprocs)
+    assert run.printed("CELL")[0][2] < 0.85 * run.printed("L0")[0][0], "the cell has shrunk"
+    return run.printed("CELL")[0], final_state(run)
+
+
+def test_one_and_two_ranks_agree(tmp_path, packing_data):
+    cell1, state1 = compaction(tmp_path / "np1", packing_data)
+    cell2, state2 = compaction(tmp_path / "np2", packing_data, nprocs=2)
+    np.testing.assert_allclose(cell2, cell1, rtol=1e-10, atol=1e-12)
+    assert_same_state(state2, state1, rtol=1e-10)
+
+
+def test_restart_continues_identically(tmp_path, packing_data):
+    """write_restart at mid-compaction; the restarted run (plugin loaded, fixes redefined with
+    the same IDs, no mass given) takes eps_dot, L0 and M from the file. Undamped contacts make
+    the continuation exact (with damping the first restarted force uses full-step velocities)."""
+    half = COMPACTION_STEPS // 2
+    ref_cell, ref_state = compaction(tmp_path / "ref", packing_data, coeffs=UNDAMPED)
+    first = packing_scene(packing_data, UNDAMPED, "iso 0.1") + (
+        f"run {half}\nwrite_restart half.restart\n")
+    run_lammps(first, tmp_path / "a")
+    second = HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {tmp_path / 'a' / 'half.restart'}
+neighbor 0.1 bin
+fix int all nve/sphere disc
+fix 2d all enforce2d
+fix baro all pr/baro iso 0.1
+run {half}
+print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"
+""" + DUMP_FINAL
+    run = run_lammps(second, tmp_path / "b")
+    np.testing.assert_allclose(run.printed("CELL")[0], ref_cell, rtol=1e-10, atol=1e-12)
+    assert_same_state(final_state(run), ref_state, rtol=1e-10)
+
+
+# ---------------------------------------------------------------------------------------------
+# bad input: each a LAMMPS ERROR naming what is wrong
+
+
+BAD_INPUT = {
+    "unknown keyword": ("fix baro all pr/baro x 1.0 couple xy", "unknown keyword 'couple'"),
+    "negative mass": ("fix baro all pr/baro iso 1.0 mass -2", "mass must be > 0, got -2"),
+    "negative cap": ("fix baro all pr/baro iso 1.0 erate -0.1", "erate (the strain-rate cap)"),
+    "z stress in 2D": ("fix baro all pr/baro x 1.0 z 1.0", "keyword 'z' sets a z stress"),
+    "no axis": ("fix baro all pr/baro mass 1.0", "no axis is stress controlled"),
+    "missing value": ("fix baro all pr/baro x", "keyword 'x' needs a value"),
+    "not a number": ("fix baro all pr/baro x high", "Expected floating point"),
+    "iso and x": ("fix baro all pr/baro iso 1.0 x 1.0", "the x stress is given twice"),
+    "group": ("group half id 1:50\nfix baro half pr/baro iso 1.0", "group must be 'all'"),
+    "non-periodic axis": ("change_box all boundary p f p\nfix baro all pr/baro y 1.0",
+                          "the y axis is stress controlled but not periodic"),
+    "another fix changes x": ("fix baro all pr/baro x 1.0\nfix squeeze all deform 1 x scale 0.9",
+                              "Must not have multiple fixes change box parameter x"),
+    "defined before the integrator": (
+        "unfix int\nfix baro all pr/baro iso 1.0\nfix int all nve/sphere disc",
+        "Fix pr/baro must be defined after the time integration fix int"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_INPUT))
+def test_bad_input_is_a_clear_error(tmp_path, case):
+    command, message = BAD_INPUT[case]
+    run = run_lammps(LATTICE + command + "\nrun 10\n", tmp_path, check=False)
+    assert run.returncode != 0
+    assert run.error() is not None and message in run.error(), run.error()
