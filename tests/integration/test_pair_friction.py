@@ -132,3 +132,44 @@ print "BACK $(c_T) $(c_Gr) $(c_kind)"
     # what is left is the slip of the few steps since the new contact formed (the approach is
     # not exactly along the normal), not the sheared history
     assert back[2] == 1 and abs(back[0]) < 1e-3 * abs(sheared[0]) and abs(back[1]) < 1e-9
+
+
+def test_history_survives_pairs_flipping_in_the_neighbor_list(tmp_path):
+    """Shear and twist a contact, then spin the pair rigidly about its centre while the lists
+    are rebuilt every step: as the line of centres turns, the stored order of the pair flips
+    (i <-> j) and FixNeighHistory hands the history to the other partner (transfer_history).
+    The rolling rotation, integrated from omega_j - omega_i = 0, must stay constant; the
+    tangential one only drifts by the small slip Omega h dt a step that the law's use of the radii
+    (not |r|/2) gives a rigid rotation.  A wrong sign in the hand-over would show as a jump."""
+    gap = -F0 / KN
+    script = base_and_disk(f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0} kr 1 mur 0.05")
+    script = script.replace("check yes", "check no")
+    period, dt = 0.4, 1e-4
+    script += f"""
+timestep {dt}
+fix shear free move linear 0.0 2e-4 0.0
+run 20
+unfix shear
+set atom 2 omega 0 0 0.02
+fix twist free nve/sphere disc
+fix hold free setforce 0 0 NULL
+run 20
+unfix twist
+unfix hold
+fix spin all move rotate {0.5 + gap / 2} 0 0 0 0 1 {period}
+compute ids all property/local patom1 patom2
+compute id1 all reduce sum c_ids[1] inputs local
+thermo_style custom step c_T c_Gr c_kind c_id1
+thermo_modify format float %.15g norm no
+thermo 1
+run 4000
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    assert np.all(th["c_kind"] == 1)
+    # Gamma^r is the moment on the second disk of the dumped pair: orient it as on disk 2
+    rolling = np.where(th["c_id1"] == 1, 1.0, -1.0) * th["c_Gr"]
+    assert len(set(th["c_id1"])) == 2  # the dumped order flipped too
+    assert abs(th["c_T"][0]) > 1e-3 and abs(rolling[0]) > 1e-5
+    assert np.allclose(rolling, rolling[0], rtol=1e-9)
+    drift = KN * (2 * math.pi / period) * abs(gap) * dt
+    assert np.max(np.abs(np.diff(th["c_T"]))) < 1.01 * drift

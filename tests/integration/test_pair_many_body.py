@@ -1,0 +1,246 @@
+"""Many-disk checks of cohesive/disk: conservation laws, an independent numpy evaluation of the
+law, and trajectories that must not depend on ranks, newton, atom order or restarts."""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from lammps_runner import HEAD_2D, ROOT, read_dump, requires_lammps, run_lammps
+
+sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
+from make_istate import make_istate, write_data  # noqa: E402
+
+pytestmark = requires_lammps
+
+KN, F0, D0 = 1.0e4, 1.0, 1.0e-3
+FULL = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0} kr {1e-4 * KN} mur 0.05"
+
+
+def gas(path, n=200, phi=0.4, v0=0.5, seed=3, reverse=False):
+    """A cohesive granular gas: I-state positions with random velocities and spins."""
+    pos, diam, side = make_istate(n, phi, seed)
+    rng = np.random.default_rng(seed + 100)
+    vel = rng.normal(0.0, v0 / math.sqrt(2), (n, 2))
+    mass = diam ** 2
+    vel -= (mass[:, None] * vel).sum(axis=0) / mass.sum()  # zero total momentum
+    if reverse:
+        pos, diam, vel = pos[::-1].copy(), diam[::-1].copy(), vel[::-1].copy()
+    write_data(path, pos, diam, side, velocities=vel)
+    return str(path)
+
+
+def scene(data, coeffs, extra=""):
+    return HEAD_2D + f"""{extra}
+read_data {data}
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+pair_style cohesive/disk
+pair_coeff * * {coeffs}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+"""
+
+
+def final_state(run, name="final.dump"):
+    _, box, cols = read_dump(run.path(name))[-1]
+    order = np.argsort(cols["id"])
+    return box, {k: v[order] for k, v in cols.items()}
+
+
+DUMP_FINAL = "write_dump all custom final.dump id x y vx vy omegaz modify sort id format float %.16g\n"
+
+
+def assert_same_state(a, b, rtol):
+    (box, sa), (_, sb) = a, b
+    side = box[0, 1] - box[0, 0]
+    for k in ("x", "y"):
+        d = sa[k] - sb[k]
+        d -= side * np.round(d / side)
+        assert np.max(np.abs(d)) < rtol * side, k
+    for k in ("vx", "vy", "omegaz"):
+        scale = np.max(np.abs(sa[k])) + 1e-30
+        assert np.max(np.abs(sa[k] - sb[k])) < rtol * 1e3 * scale, k
+
+
+def test_energy_is_conserved_without_dissipation(tmp_path):
+    """zeta = 0 and mu = 0: elastic contacts and the attraction potential conserve energy over
+    thousands of collisions; the relative drift stays below 1e-5."""
+    data = gas(tmp_path / "gas.data", v0=0.1)
+    script = scene(data, f"kn {KN} kt {KN} zeta 0 mu 0 f0 {F0} d0 {D0}") + """
+timestep 5e-5
+thermo_style custom step ke pe etotal
+thermo_modify norm no format float %.15g
+thermo 1000
+run 40000
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    drift = np.max(np.abs(th["TotEng"] - th["TotEng"][0])) / th["KinEng"][0]
+    assert drift < 1e-5
+    assert np.ptp(th["PotEng"]) > 1e-3 * th["KinEng"][0]  # contacts did happen
+
+
+def test_linear_momentum_is_conserved_with_every_feature(tmp_path):
+    data = gas(tmp_path / "gas.data")
+    script = scene(data, FULL) + """
+variable px atom mass*vx
+variable py atom mass*vy
+compute p all reduce sum v_px v_py
+thermo_style custom step c_p[1] c_p[2] pe
+thermo_modify norm no format float %.17g
+thermo 500
+run 5000
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    assert np.max(np.abs(th["c_p[1]"])) < 1e-12 and np.max(np.abs(th["c_p[2]"])) < 1e-12
+
+
+def numpy_law(atoms, pairs, side, coeffs):
+    """The interaction law written again from the paper, in numpy, for the pairs LAMMPS lists."""
+    index = {int(t): k for k, t in enumerate(atoms["id"])}
+    i = np.array([index[int(t)] for t in pairs["id1"]])
+    j = np.array([index[int(t)] for t in pairs["id2"]])
+    d = np.stack([atoms["x"][j] - atoms["x"][i], atoms["y"][j] - atoms["y"][i]], axis=1)
+    d -= side * np.round(d / side)
+    r = np.linalg.norm(d, axis=1)
+    n = d / r[:, None]
+    t = np.stack([-n[:, 1], n[:, 0]], axis=1)
+    h = r - atoms["radius"][i] - atoms["radius"][j]
+    mi, mj = atoms["mass"][i], atoms["mass"][j]
+    dv = np.stack([atoms["vx"][j] - atoms["vx"][i], atoms["vy"][j] - atoms["vy"][i]], axis=1)
+    contact = h < 0
+    ne = np.where(contact, -coeffs["kn"] * h, 0.0)
+    eta = coeffs["zeta"] * np.sqrt(4 * coeffs["kn"] * mi * mj / (mi + mj))
+    nv = np.where(contact, -eta * np.einsum("ij,ij->i", n, dv), 0.0)
+    attraction = -coeffs["f0"] * (1 - h / coeffs["d0"])
+    normal = np.where(contact, ne + nv - coeffs["f0"], np.where(h <= coeffs["d0"], attraction, 0))
+    return i, j, n, t, h, ne, nv, normal
+
+
+def test_forces_and_torques_agree_with_an_independent_numpy_evaluation(tmp_path):
+    """After an aggregating run (history built up), LAMMPS's per-pair values and per-disk forces
+    and torques are recomputed in numpy from positions, velocities and the dumped elastic
+    tangential force and rolling moment; every pair within reach must be listed."""
+    data = gas(tmp_path / "gas.data")
+    script = scene(data, FULL) + """
+run 4000
+compute ids all property/local patom1 patom2
+compute pf all pair/local p1 p2 p3 p4 p5 p6 p7
+compute tq all property/atom tqz
+dump a all custom 1 atoms.dump id x y vx vy radius mass fx fy c_tq
+dump_modify a format float %.17g
+dump c all local 1 pairs.dump c_ids[1] c_ids[2] c_pf[*]
+dump_modify c colname 1 id1 colname 2 id2 colname 3 N colname 4 Ne colname 5 Nv &
+            colname 6 T colname 7 Gr colname 8 h colname 9 kind format float %.17g
+run 0
+"""
+    run = run_lammps(script, tmp_path)
+    _, box, atoms = read_dump(run.path("atoms.dump"))[0]
+    _, _, pairs = read_dump(run.path("pairs.dump"))[0]
+    side = box[0, 1] - box[0, 0]
+    coeffs = dict(kn=KN, zeta=0.8, f0=F0, d0=D0)
+    i, j, n, t, h, ne, nv, normal = numpy_law(atoms, pairs, side, coeffs)
+
+    live = pairs["kind"] >= 0
+    assert np.sum(pairs["kind"] == 1) > 50 and np.sum(pairs["kind"] == 0) > 0
+    assert np.allclose(pairs["h"], h, rtol=0, atol=1e-12)
+    assert np.array_equal(pairs["kind"][live], np.where(h[live] < 0, 1.0, 0.0))
+    assert np.allclose(pairs["Ne"], ne, rtol=1e-9, atol=1e-12)
+    assert np.allclose(pairs["Nv"], nv, rtol=1e-9, atol=1e-12)
+    assert np.allclose(pairs["N"][live], normal[live], rtol=1e-9, atol=1e-12)
+    # the Coulomb and rolling conditions on the elastic repulsion alone
+    assert np.all(np.abs(pairs["T"]) <= 0.5 * pairs["Ne"] * (1 + 1e-12))
+    assert np.all(np.abs(pairs["Gr"]) <= 0.05 * pairs["Ne"] * (1 + 1e-12))
+    assert np.any(np.abs(pairs["T"]) > 1e-3)
+
+    # every pair within reach is listed (independent all-pairs search)
+    x = np.stack([atoms["x"], atoms["y"]], axis=1)
+    within = 0
+    for a in range(len(x)):
+        d = x[a + 1:] - x[a]
+        d -= side * np.round(d / side)
+        gap = np.linalg.norm(d, axis=1) - atoms["radius"][a] - atoms["radius"][a + 1:]
+        within += np.sum(gap <= D0 * (1 - 1e-9))
+    assert np.sum(live) == within
+
+    # per-disk sums: F_ij = N n + T t on j, its opposite on i; moments -T R + Gr on j,
+    # -T R_i - Gr on i (eq. gamma)
+    force = np.zeros((len(x), 2))
+    torque = np.zeros(len(x))
+    fij = (pairs["N"] * live)[:, None] * n + pairs["T"][:, None] * t
+    np.add.at(force, j, fij)
+    np.add.at(force, i, -fij)
+    np.add.at(torque, j, -pairs["T"] * atoms["radius"][j] + pairs["Gr"])
+    np.add.at(torque, i, -pairs["T"] * atoms["radius"][i] - pairs["Gr"])
+    assert np.allclose(force[:, 0], atoms["fx"], rtol=1e-9, atol=1e-10)
+    assert np.allclose(force[:, 1], atoms["fy"], rtol=1e-9, atol=1e-10)
+    assert np.allclose(torque, atoms["c_tq"], rtol=1e-9, atol=1e-10)
+
+
+def run_final(tmp_path, data, extra_head="", nprocs=1, steps=2000, coeffs=FULL):
+    script = scene(data, coeffs, extra_head) + f"run {steps}\n" + DUMP_FINAL
+    return final_state(run_lammps(script, tmp_path, nprocs=nprocs))
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    path = tmp_path_factory.mktemp("reference")
+    data = gas(path / "gas.data")
+    return data, run_final(path, data)
+
+
+def test_two_ranks_give_the_same_trajectory(tmp_path, reference):
+    data, ref = reference
+    assert_same_state(run_final(tmp_path, data, nprocs=2), ref, rtol=1e-10)
+
+
+def test_newton_off_gives_the_same_trajectory(tmp_path, reference):
+    data, ref = reference
+    assert_same_state(run_final(tmp_path, data, "newton off", nprocs=2), ref, rtol=1e-10)
+
+
+def test_atom_order_does_not_matter(tmp_path, reference):
+    """The same gas with its atoms listed in reverse order: every pair is stored the other way
+    round, so the law must be symmetric under the exchange i <-> j."""
+    _, ref = reference
+    data = gas(tmp_path / "reversed.data", reverse=True)
+    box, state = run_final(tmp_path, data)
+    n = len(state["id"])
+    # reversed file: atom k of the reference is atom n+1-k here
+    order = np.argsort(n + 1 - state["id"])
+    flipped = {k: v[order] for k, v in state.items()}
+    assert_same_state((box, flipped), ref, rtol=1e-10)
+
+
+def test_atom_sorting_does_not_change_the_trajectory(tmp_path, reference):
+    """Sorting atoms every step renumbers them and rebuilds the lists with the history carried
+    over (the flip of a stored pair itself is tested in test_pair_friction.py)."""
+    data, ref = reference
+    box, state = run_final(tmp_path, data, "atom_modify sort 1 0.7")
+    assert_same_state((box, state), ref, rtol=1e-10)
+
+
+UNDAMPED = FULL.replace("zeta 0.8", "zeta 0")
+
+
+@pytest.mark.parametrize("coeffs, rtol", [(UNDAMPED, 1e-10), (FULL, 1e-5)])
+def test_restart_continues_the_trajectory(tmp_path, coeffs, rtol):
+    """Friction and rolling history come back from the restart file.  Without damping the
+    continuation is exact; with damping it is not quite: the restarted run evaluates its first
+    forces with full-step velocities where the uninterrupted run used half-step ones."""
+    data = gas(tmp_path / "gas.data")
+    ref = run_final(tmp_path / "ref", data, coeffs=coeffs)
+    first = scene(data, coeffs) + "run 1000\nwrite_restart half.restart\n"
+    run_lammps(first, tmp_path / "a")
+    second = HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {tmp_path / 'a' / 'half.restart'}
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+run 1000
+""" + DUMP_FINAL
+    assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=rtol)
