@@ -1,0 +1,140 @@
+"""compute cohesive/equilibrium: the paper's equilibrium criterion (section II.D), and packings
+under fix pr/baro that reach it, stopped by LAMMPS's own fix halt.
+
+With F1 = max(F0, P a): every |F_i| < 1e-4 F1, |Gamma_i| < 1e-4 F1 a, |P_I - P_M| < 1e-4 F1/a,
+kinetic energy per disk < 5e-8 F1 a (rotational part with the disk inertia m d^2/8).
+"""
+import math
+
+import numpy as np
+import pytest
+
+from lammps_runner import read_dump, requires_lammps, run_lammps
+from test_baro import COHESIONLESS, COHESIVE, KN, LATTICE, packing_data, packing_scene  # noqa: F401
+
+pytestmark = requires_lammps
+
+TOLERANCES = np.array([1e-4, 1e-4, 1e-4, 5e-8])
+MAX_STEPS = 2000000
+
+EQUILIBRIUM = """compute eq all cohesive/equilibrium baro baro
+variable eq equal c_eq
+compute diameter all property/atom diameter
+variable disk_area atom PI*c_diameter^2/4
+compute solid all reduce sum v_disk_area
+variable phi equal c_solid/vol
+thermo_style custom step v_phi f_baro[1] c_eq[1] c_eq[2] c_eq[3] c_eq[4] pxx pyy
+thermo 50000
+"""
+
+
+def run_to_equilibrium(tag):
+    """Run until fix halt sees c_eq == 1, print the state and dump the disks."""
+    return f"""fix stop all halt 100 v_eq == 1 error continue
+run {MAX_STEPS}
+print "{tag} $(step) ${{eq}} $(c_eq[1]:%.17g) $(c_eq[2]:%.17g) $(c_eq[3]:%.17g) $(c_eq[4]:%.17g) \
+$(pxx:%.17g) $(pyy:%.17g) $(v_phi:%.17g)"
+write_dump all custom {tag}.dump id radius mass vx vy omegaz fx fy tqz &
+  modify format float %.17g
+unfix stop
+"""
+
+
+def independent_criteria(run, tag, imposed, f0):
+    """The four criteria from the dumped disks, with numpy; the measured pressure from LAMMPS's
+    own pressure tensor."""
+    step, eq, *vector, pxx, pyy, phi = run.printed(tag)[0]
+    d = read_dump(run.path(f"{tag}.dump"))[-1][2]
+    a = 2.0 * d["radius"].max()
+    f1 = max(f0, imposed * a)
+    inertia = 0.5 * d["mass"] * d["radius"] ** 2
+    kinetic = 0.5 * d["mass"] * (d["vx"] ** 2 + d["vy"] ** 2) + 0.5 * inertia * d["omegaz"] ** 2
+    expected = np.array([np.hypot(d["fx"], d["fy"]).max() / f1, np.abs(d["tqz"]).max() / (f1 * a),
+                         abs(imposed - 0.5 * (pxx + pyy)) * a / f1, kinetic.mean() / (f1 * a)])
+    return step, eq, np.array(vector), expected, (pxx, pyy), phi, f1 / a
+
+
+def assert_equilibrated(run, tag, imposed, f0):
+    step, eq, vector, expected, stresses, phi, stress_unit = independent_criteria(run, tag,
+                                                                                  imposed, f0)
+    assert step < MAX_STEPS and eq == 1.0, "fix halt stopped the run on the criterion"
+    assert f"Fix halt condition for fix-id stop met on step {int(step)}" in run.output
+    np.testing.assert_allclose(vector[[0, 1, 3]], expected[[0, 1, 3]], rtol=1e-9)
+    assert vector[2] == pytest.approx(expected[2], abs=1e-12)
+    assert np.all(expected < TOLERANCES), expected
+    # each stress-controlled axis individually, by LAMMPS's own pressure tensor
+    for sigma in stresses:
+        assert abs(sigma - imposed) < 2e-4 * stress_unit, (sigma, imposed)
+    return phi
+
+
+def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data):
+    """Method 1 without cohesion: 150 disks at Phi_I = 0.27, P/K_N = 1e-5 applied at once,
+    F1 = P a."""
+    script = packing_scene(packing_data, COHESIONLESS, "iso 0.1") + EQUILIBRIUM + (
+        run_to_equilibrium("EQ"))
+    run = run_lammps(script, tmp_path)
+    phi = assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0)
+    assert 0.75 < phi < 0.85    # a dense frictional packing (mu = 0.5)
+
+
+def test_cohesive_packing_equilibrates_at_P_star_0_01_then_at_zero_stress(tmp_path, packing_data):
+    """Method 1 with cohesion (F0 = 1, kappa = 1e4, F1 = F0): P* = 0.01 applied at once, then
+    the stress is released: the cohesive aggregate relaxes at sigma = 0, expanding slightly."""
+    script = packing_scene(packing_data, COHESIVE, "iso 0.01") + EQUILIBRIUM + (
+        run_to_equilibrium("LOADED") + "unfix baro\nfix baro all pr/baro iso 0.0\n"
+        + run_to_equilibrium("RELEASED"))
+    run = run_lammps(script, tmp_path)
+    loaded = assert_equilibrated(run, "LOADED", imposed=0.01, f0=1.0)
+    released = assert_equilibrated(run, "RELEASED", imposed=0.0, f0=1.0)
+    assert 0.99 * loaded < released < loaded
+
+
+def test_criteria_on_a_lattice_with_one_disk_displaced_and_spinning(tmp_path):
+    """Unit disks (m = 1) at spacing 0.999, frictionless, f0 = 0. Disk 1 moved by 5e-4 towards
+    its right neighbour has overlaps 1.5e-3 and 5e-4, a net force K_N * 1e-3 = 10 along x,
+    less what its two tilted contacts along y push back (2 K_N (d - r) delta / r); spinning
+    at omega = 2 (no torque without friction) its kinetic energy is (m r^2/2) omega^2/2 = 0.25,
+    2.5e-3 per disk (a sphere's inertia 2/5 m r^2 would give 2e-3). No baro: no pressure term."""
+    script = LATTICE + """set atom 1 x 0.0005
+set atom 1 omega 0 0 2.0
+compute unit all cohesive/equilibrium f1 1.0
+compute scaled all cohesive/equilibrium f1 2.0 length 0.25
+thermo_style custom step c_unit c_scaled
+run 0
+print "UNIT $(c_unit[1]:%.17g) $(c_unit[2]:%.17g) $(c_unit[3]:%.17g) $(c_unit[4]:%.17g) $(c_unit)"
+print "SCALED $(c_scaled[1]:%.17g) $(c_scaled[2]:%.17g) $(c_scaled[3]:%.17g) $(c_scaled[4]:%.17g)"
+"""
+    run = run_lammps(script, tmp_path)
+    kinetic = 0.5 * 0.125 * 2.0 ** 2 / 100
+    spacing, delta = 0.999, 5e-4
+    r = math.hypot(spacing, delta)
+    force = KN * ((1.0 - spacing + delta) - (1.0 - spacing - delta)) - 2 * KN * (1 - r) * delta / r
+    np.testing.assert_allclose(run.printed("UNIT")[0], [force, 0.0, 0.0, kinetic, 0.0],
+                               rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(run.printed("SCALED")[0], [force / 2, 0.0, 0.0, kinetic / 0.5],
+                               rtol=1e-9, atol=1e-12)
+
+
+COMPUTE_BAD_INPUT = {
+    "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
+                        "unknown keyword 'tolerance'"),
+    "negative f1": ("compute eq all cohesive/equilibrium f1 -1", "f1 must be > 0, got -1"),
+    "zero length": ("compute eq all cohesive/equilibrium length 0", "length must be > 0, got 0"),
+    "missing value": ("compute eq all cohesive/equilibrium baro", "keyword 'baro' needs a value"),
+    "baro is not pr/baro": ("compute eq all cohesive/equilibrium baro int",
+                            "baro 'int' is not a fix pr/baro"),
+    "no f0 and no f1": ("pair_style zero 1.0\npair_coeff * *\n"
+                        "compute eq all cohesive/equilibrium",
+                        "no f1 given and the pair style has no f0"),
+    "F1 is zero": ("compute eq all cohesive/equilibrium", "must be > 0: give f1"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(COMPUTE_BAD_INPUT))
+def test_bad_input_is_a_clear_error(tmp_path, case):
+    command, message = COMPUTE_BAD_INPUT[case]
+    script = LATTICE + command + "\nthermo_style custom step c_eq\nrun 0\n"
+    run = run_lammps(script, tmp_path, check=False)
+    assert run.returncode != 0
+    assert run.error() is not None and message in run.error(), run.error()
