@@ -104,11 +104,17 @@ inline double adhesion_velocity(double f0, double d0)
   return std::sqrt(f0 * d0);
 }
 
-// Period of the undamped normal oscillation of a contact, tau_c = 2 pi sqrt(m_eff/K_N):
-// the time scale the time step must resolve.
-inline double contact_period(double kn, double mi, double mj)
+// Shortest time scale of a pair, tau = 2 pi sqrt(m_eff / k) with k the largest stiffness of the
+// law, K_N in contact or F0/D0 across the gap (which exceeds K_N when D0 < F0/K_N): the time
+// step must resolve it (docs: dt <= tau/50).
+inline double contact_period(double stiffness, double mi, double mj)
 {
-  return 2.0 * M_PI * std::sqrt(mi * mj / (mi + mj) / kn);
+  return 2.0 * M_PI * std::sqrt(mi * mj / (mi + mj) / stiffness);
+}
+
+inline double largest_stiffness(double kn, double f0, double d0)
+{
+  return (f0 > 0.0 && d0 > 0.0 && f0 / d0 > kn) ? f0 / d0 : kn;
 }
 
 }    // namespace CohesiveDisk

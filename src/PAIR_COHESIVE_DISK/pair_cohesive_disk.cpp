@@ -306,6 +306,11 @@ void PairCohesiveDisk::init_style()
       if (input[F0][i][j] > 0.0) range = MAX(range, input[D0][i][j]);
     }
 
+  if (fix_history && ((need_friction && tangential_slot < 0) || (need_rolling && rolling_slot < 0)))
+    error->all(FLERR,
+               "Pair cohesive/disk: {} was switched on after the contact history was set up "
+               "without it; give it a non-zero value before the first run",
+               need_friction && tangential_slot < 0 ? "mu" : "mur");
   if (!fix_history && (need_friction || need_rolling)) {
     tangential_slot = need_friction ? 0 : -1;
     rolling_slot = need_rolling ? (need_friction ? 1 : 0) : -1;
@@ -335,14 +340,16 @@ void PairCohesiveDisk::init_style()
   MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
   // the time step must resolve the stiffest, lightest contact
-  double min_mass = std::numeric_limits<double>::max(), max_kn = 0.0;
+  double min_mass = std::numeric_limits<double>::max(), stiffness = 0.0;
   for (int i = 0; i < atom->nlocal; i++) min_mass = MIN(min_mass, atom->rmass[i]);
   double global_min_mass;
   MPI_Allreduce(&min_mass, &global_min_mass, 1, MPI_DOUBLE, MPI_MIN, world);
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) max_kn = MAX(max_kn, input[KN][i][j]);
+    for (int j = i; j <= atom->ntypes; j++)
+      stiffness =
+          MAX(stiffness, largest_stiffness(input[KN][i][j], input[F0][i][j], input[D0][i][j]));
   if (global_min_mass < std::numeric_limits<double>::max()) {
-    const double period = contact_period(max_kn, global_min_mass, global_min_mass);
+    const double period = contact_period(stiffness, global_min_mass, global_min_mass);
     if (update->dt > period / 10.0 && comm->me == 0)
       error->warning(FLERR,
                      "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest contact "

@@ -1,0 +1,97 @@
+"""Numerical soundness at the extremes of the parameters, with the documented time step rule:
+dt = tau/50, tau = 2 pi sqrt(m_eff / k), m_eff = m_min/2 and k = max(K_N, F0/D0)."""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from lammps_runner import HEAD_2D, ROOT, requires_lammps, run_lammps
+
+sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
+from make_istate import make_istate, write_data  # noqa: E402
+
+pytestmark = requires_lammps
+
+M_MIN = 0.25  # smallest disk, d = a/2
+
+
+def period(kn, f0, d0):
+    k = max(kn, f0 / d0) if f0 > 0 else kn
+    return 2 * math.pi * math.sqrt(M_MIN / 2 / k)
+
+
+def run_gas(tmp_path, kappa=1e4, zeta=0.8, mu=0.5, mur=0.005, d0=1e-3, f0=1.0, steps=3000,
+            dt_fraction=50):
+    tau = period(kappa, f0, d0)
+    dt = tau / dt_fraction
+    v0 = 0.3 / (steps * dt)  # each disk travels ~0.3 a: collisions at every kappa
+    pos, diam, side = make_istate(150, 0.4, 7)
+    rng = np.random.default_rng(8)
+    vel = rng.normal(0, v0 / math.sqrt(2), (len(diam), 2))
+    write_data(tmp_path / "gas.data", pos, diam, side, velocities=vel)
+    rolling = f"kr {1e-4 * kappa} mur {mur}" if mur > 0 else ""
+    script = HEAD_2D + f"""
+read_data {tmp_path / 'gas.data'}
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+pair_style cohesive/disk
+pair_coeff * * kn {kappa} kt {kappa} zeta {zeta} mu {mu} f0 {f0} d0 {d0} {rolling}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+compute rot all erotate/sphere
+variable erot equal c_rot*1.25  # disk inertia m r^2/2, not the sphere's 2/5
+variable etot equal ke+v_erot+pe
+compute pf all pair/local p6
+compute hmin all reduce min c_pf inputs local
+timestep {dt}
+thermo_style custom step ke v_erot pe v_etot c_hmin
+thermo_modify norm no format float %.15g
+thermo {steps // 20}
+run {steps}
+"""
+    return run_lammps(script, tmp_path).thermo()
+
+
+@pytest.mark.parametrize("kappa", [1e2, 1e4, 1e6])
+@pytest.mark.parametrize("zeta", [0.0, 0.8, 0.99, 2.0])
+def test_no_blow_up_at_the_time_step_rule(tmp_path, kappa, zeta):
+    th = run_gas(tmp_path, kappa=kappa, zeta=zeta)
+    for column in th.values():
+        assert np.all(np.isfinite(column))
+    # dissipative (friction and/or damping): the total energy never grows beyond the
+    # integration error
+    e = th["v_etot"]
+    assert np.all(e - e[0] < 1e-3 * th["KinEng"][0])
+    # overlaps stay small: the time step resolves the contacts
+    assert np.min(th["c_hmin"]) > -0.05
+
+
+@pytest.mark.parametrize("case", [dict(mu=0.0, mur=0.0), dict(mur=0.5), dict(d0=1e-5),
+                                  dict(f0=0.0)])
+def test_extreme_laws_stay_sound(tmp_path, case):
+    """Frictionless, very large rolling resistance (mu_r = a/2), a very short attraction range
+    (F0/D0 = 10 K_N sets the time step) and no cohesion."""
+    th = run_gas(tmp_path, **case)
+    for column in th.values():
+        assert np.all(np.isfinite(column))
+    e = th["v_etot"]
+    assert np.all(e - e[0] < 1e-3 * th["KinEng"][0])
+
+
+def test_time_step_beyond_the_rule_is_warned_about(tmp_path):
+    tau = period(1e4, 1.0, 1e-3)
+    script = HEAD_2D + f"""
+region box block 0 5 0 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 1 1 0
+set atom * diameter 0.5
+set atom * density/disc {4 / math.pi}
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0.5 f0 1 d0 1e-3
+timestep {tau / 5}
+run 0
+"""
+    run = run_lammps(script, tmp_path)
+    assert "exceeds 1/10 of the shortest contact period" in run.output
