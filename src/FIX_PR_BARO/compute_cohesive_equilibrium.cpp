@@ -68,8 +68,9 @@ ComputeCohesiveEquilibrium::~ComputeCohesiveEquilibrium()
 void ComputeCohesiveEquilibrium::init()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "compute cohesive/equilibrium requires atom_style sphere (radius, rmass, "
-                      "omega, torque)");
+    error->all(FLERR,
+               "compute cohesive/equilibrium requires atom_style sphere (radius, rmass, "
+               "omega, torque)");
   baro = nullptr;
   if (!baro_id.empty()) {
     baro = modify->get_fix_by_id(baro_id);
@@ -132,8 +133,8 @@ void ComputeCohesiveEquilibrium::compute_vector()
   int dim;
   const double nktv2p = force->nktv2p;    // 2D stress in pressure units -> force per length
   const double imposed = baro ? *static_cast<double *>(baro->extract("pressure", dim)) : 0.0;
-  const double measured =
-      baro ? *static_cast<double *>(baro->extract("measured_pressure", dim)) : 0.0;
+  const double measured = baro ? *static_cast<double *>(baro->extract("measured_pressure", dim))
+                               : 0.0;
   const double a = length_unit > 0.0 ? length_unit : largest[2];
   const double F1 = force_unit > 0.0 ? force_unit
                                      : std::max(pair_force_unit(), std::fabs(imposed) * a / nktv2p);

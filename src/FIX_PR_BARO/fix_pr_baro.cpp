@@ -39,18 +39,19 @@ using CohesiveDisk::length_rate;
 using CohesiveDisk::strain_acceleration;
 
 static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i / L (paper II.A)
-static constexpr int RESTART_SIZE = 5;    // eps_dot_x, eps_dot_y, L0_x, L0_y, M
+static constexpr int RESTART_SIZE = 5;                  // eps_dot_x, eps_dot_y, L0_x, L0_y, M
 static const char *const AXIS_NAME[2] = {"x", "y"};
 
 /* ---------------------------------------------------------------------- */
 
 FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false),
-    imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
+    Fix(lmp, narg, arg), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false), imposed_mean(0.0),
+    measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix pr/baro requires 'dimension 2' (it controls the stress of a 2D cell)");
-  if (domain->triclinic) error->all(FLERR, "Fix pr/baro requires an orthogonal (not triclinic) box");
+  if (domain->triclinic)
+    error->all(FLERR, "Fix pr/baro requires an orthogonal (not triclinic) box");
   if (igroup != 0)
     error->all(FLERR,
                "Fix pr/baro: group must be 'all', got '{}' (the cell stress and the homogeneous "
@@ -69,8 +70,8 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation has not");
     if (keyword != "x" && keyword != "y" && keyword != "iso" && keyword != "mass" &&
         keyword != "erate")
-      error->all(FLERR,
-                 "Fix pr/baro: unknown keyword '{}' (expected x, y, iso, mass or erate)", keyword);
+      error->all(FLERR, "Fix pr/baro: unknown keyword '{}' (expected x, y, iso, mass or erate)",
+                 keyword);
     if (iarg + 1 >= narg) error->all(FLERR, "Fix pr/baro: keyword '{}' needs a value", keyword);
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (keyword == "x" || keyword == "y") {
@@ -95,7 +96,8 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (!controlled[0] && !controlled[1])
-    error->all(FLERR, "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY' or 'iso P'");
+    error->all(FLERR,
+               "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY' or 'iso P'");
   for (int a = 0; a < NAXES; a++)
     if (controlled[a] && !domain->periodicity[a])
       error->all(FLERR, "Fix pr/baro: the {} axis is stress controlled but not periodic",
@@ -244,8 +246,8 @@ void FixPRBaro::half_kick()
   const double half_dt = 0.5 * update->dt;
   for (int a = 0; a < NAXES; a++) {
     if (!controlled[a]) continue;
-    strain_rate[a] += half_dt * to_strain_acceleration *
-        strain_acceleration(imposed[a], measured[a], cell_mass);
+    strain_rate[a] +=
+        half_dt * to_strain_acceleration * strain_acceleration(imposed[a], measured[a], cell_mass);
     strain_rate[a] = capped_strain_rate(strain_rate[a], strain_rate_cap);
   }
 }
