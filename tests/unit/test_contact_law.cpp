@@ -1,0 +1,185 @@
+// The interaction law's pieces against the paper's equations and against each other.
+#include "contact_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace CohesiveDisk;
+
+namespace {
+
+ContactCoefficients paper_coefficients()
+{
+  ContactCoefficients c;
+  c.kn = 1e4;
+  c.kt = 1e4;
+  c.kr = 1.0;
+  c.f0 = 1.0;
+  c.d0 = 1e-3;
+  c.mu = 0.5;
+  c.mur = 0.005;
+  c.zeta = 0.8;
+  c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
+  c.interaction_range = c.d0;
+  return c;
+}
+
+PairState at_rest(double gap, double ri = 0.5, double rj = 0.5)
+{
+  const double r = ri + rj + gap;
+  return PairState{r, 0.0, r * r, ri, rj, 4 * ri * ri, 4 * rj * rj, 0.0, 0.0, 0.0, 0.0};
+}
+
+using All = Features<true, true, true, true>;
+
+}    // namespace
+
+TEST(ContactLaw, pull_off_force_is_F0_at_contact_and_vanishes_at_D0)
+{
+  EXPECT_DOUBLE_EQ(attraction_force(0.0, 2.0, 1e-3), -2.0);
+  EXPECT_DOUBLE_EQ(attraction_force(1e-3, 2.0, 1e-3), 0.0);
+  EXPECT_DOUBLE_EQ(attraction_force(0.25e-3, 2.0, 1e-3), -1.5);
+}
+
+TEST(ContactLaw, normal_force_is_minus_derivative_of_energy)
+{
+  const auto c = paper_coefficients();
+  const double step = 1e-9;
+  for (double h : {-3e-4, -1e-4, -1e-5, 1e-5, 3e-4, 9e-4}) {
+    auto energy = [&](double g) {
+      return g < 0 ? contact_normal_energy(g, c.kn, c.f0, c.d0) : attraction_energy(g, c.f0, c.d0);
+    };
+    const double force = h < 0 ? elastic_normal(h, c.kn) - c.f0 : attraction_force(h, c.f0, c.d0);
+    EXPECT_NEAR(-(energy(h + step) - energy(h - step)) / (2 * step), force, 1e-6) << "h=" << h;
+  }
+}
+
+TEST(ContactLaw, force_and_energy_are_continuous_where_the_contact_opens)
+{
+  const auto c = paper_coefficients();
+  double t = 0, r = 0;
+  const Interaction closed = interact<All>(c, at_rest(-1e-14), 1e-4, false, &t, &r);
+  const Interaction open = interact<All>(c, at_rest(1e-14), 1e-4, false, &t, &r);
+  EXPECT_NEAR(closed.normal, open.normal, 1e-9);
+  EXPECT_NEAR(closed.energy, open.energy, 1e-12);
+  EXPECT_EQ(closed.kind, 1);
+  EXPECT_EQ(open.kind, 0);
+}
+
+TEST(ContactLaw, equilibrium_deflection_is_F0_over_KN)
+{
+  const auto c = paper_coefficients();
+  const double h0 = -equilibrium_deflection(c.f0, c.kn);
+  double t = 0, r = 0;
+  EXPECT_NEAR(interact<All>(c, at_rest(h0), 1e-4, false, &t, &r).normal, 0.0, 1e-12);
+}
+
+TEST(ContactLaw, damping_uses_reduced_mass)
+{
+  const double zeta = 0.8, kn = 1e4, mi = 1.0, mj = 0.25;
+  EXPECT_DOUBLE_EQ(damping_coefficient(2 * zeta * std::sqrt(kn), mi, mj),
+                   zeta * std::sqrt(4 * kn * mi * mj / (mi + mj)));
+  auto c = paper_coefficients();
+  PairState p = at_rest(-1e-4, 0.5, 0.25);
+  p.dvx = 0.01;    // receding along n
+  double t = 0, r = 0;
+  const Interaction it = interact<All>(c, p, 1e-4, false, &t, &r);
+  EXPECT_NEAR(it.viscous_normal, -zeta * std::sqrt(4 * kn * mi * mj / (mi + mj)) * 0.01, 1e-12);
+}
+
+TEST(ContactLaw, restitution_coefficient_of_the_paper)
+{
+  EXPECT_NEAR(restitution_coefficient(0.8), std::exp(-M_PI * 0.8 / 0.6), 1e-15);
+  EXPECT_DOUBLE_EQ(restitution_coefficient(0.0), 1.0);
+}
+
+TEST(ElasticPlasticSpring, follows_the_motion_below_the_limit_and_saturates_above)
+{
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.0, 1.0, 0.1, 10.0, 5.0), 0.1);
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.45, 1.0, 0.1, 10.0, 5.0), 0.5);
+  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.45, -1.0, 0.1, 10.0, 5.0), -0.5);
+  // the limit falls: the elastic part shrinks to it, keeping its sign
+  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.5, 0.0, 0.1, 10.0, 2.0), -0.2);
+  // no load, no spring force; no stiffness, no NaN
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.3, 1.0, 0.1, 10.0, 0.0), 0.0);
+  EXPECT_TRUE(std::isfinite(advance_elastic_part(0.3, 1.0, 0.1, 0.0, 0.0)));
+  EXPECT_DOUBLE_EQ(spring_force(10.0, 0.2), -2.0);
+}
+
+TEST(ContactKernel, coulomb_cone_tip_at_minus_F0)
+{
+  // a contact at rest under no load: N = 0 but N^e = F0, so |T| saturates at mu F0
+  const auto c = paper_coefficients();
+  PairState p = at_rest(-c.f0 / c.kn);
+  p.dvy = 1.0;    // slides along t
+  double tangential = 0.0, rolling = 0.0;
+  Interaction it;
+  for (int step = 0; step < 100; step++)
+    it = interact<All>(c, p, 1e-4, true, &tangential, &rolling);
+  EXPECT_NEAR(it.normal, 0.0, 1e-12);
+  EXPECT_NEAR(it.tangential, -c.mu * c.f0, 1e-12);
+}
+
+TEST(ContactKernel, moments_follow_eq_gamma)
+{
+  const auto c = paper_coefficients();
+  PairState p = at_rest(-1e-4, 0.5, 0.3);
+  p.dvy = 0.01;
+  p.omega_j = 0.3;
+  double tangential = 0.0, rolling = 0.0;
+  const Interaction it = interact<All>(c, p, 1e-3, true, &tangential, &rolling);
+  EXPECT_NE(it.tangential, 0.0);
+  EXPECT_NE(it.rolling_moment, 0.0);
+  EXPECT_DOUBLE_EQ(it.torque_j, -it.tangential * 0.3 + it.rolling_moment);
+  EXPECT_DOUBLE_EQ(it.torque_i, -it.tangential * 0.5 - it.rolling_moment);
+}
+
+TEST(ContactKernel, features_switched_off_cost_nothing_and_change_nothing_when_zero)
+{
+  auto c = paper_coefficients();
+  c.mu = 0.0;
+  c.mur = 0.0;
+  PairState p = at_rest(-2e-4);
+  p.dvx = -0.01;
+  double t = 0, r = 0;
+  const Interaction full = interact<All>(c, p, 1e-4, true, &t, &r);
+  const Interaction lean = interact<Features<true, true, false, false>>(c, p, 1e-4, true, nullptr,
+                                                                       nullptr);
+  EXPECT_DOUBLE_EQ(full.fx, lean.fx);
+  EXPECT_DOUBLE_EQ(full.fy, lean.fy);
+  EXPECT_DOUBLE_EQ(full.energy, lean.energy);
+  EXPECT_EQ(lean.tangential, 0.0);
+}
+
+TEST(ContactKernel, head_on_elastic_collision_conserves_energy)
+{
+  // two unit disks, zeta = 0, F0 = 0, integrated here with velocity Verlet along x
+  auto c = paper_coefficients();
+  c.f0 = 0.0;
+  c.zeta = 0.0;
+  c.interaction_range = 0.0;
+  c.damping_prefactor = 0.0;
+  const double dt = 2 * M_PI * std::sqrt(0.5 / c.kn) / 1000;
+  double x = 1.0 + 1e-3, v = -0.1;    // relative coordinate and velocity, reduced mass 1/2
+  auto force = [&](double gap) {
+    double t = 0, r = 0;
+    PairState p = at_rest(gap);
+    return interact<Features<false, false, false, false>>(c, p, dt, false, &t, &r).normal;
+  };
+  const double e0 = 0.25 * v * v;
+  double f = force(x - 1.0);
+  double emax_error = 0.0;
+  for (int step = 0; step < 20000; step++) {
+    v += dt * f / 0.5 * 0.5;
+    x += dt * v;
+    f = force(x - 1.0);
+    v += dt * f / 0.5 * 0.5;
+    const double gap = x - 1.0;
+    const double e = 0.25 * v * v + (gap < 0 ? 0.5 * c.kn * gap * gap : 0.0);
+    emax_error = std::max(emax_error, std::fabs(e - e0) / e0);
+  }
+  EXPECT_GT(v, 0.0);    // bounced
+  EXPECT_NEAR(v, 0.1, 1e-6);
+  EXPECT_LT(emax_error, 1e-4);
+}
