@@ -54,7 +54,8 @@ def independent_criteria(run, tag, imposed, f0):
     return step, eq, np.array(vector), expected, (pxx, pyy), phi, f1 / a
 
 
-def assert_equilibrated(run, tag, imposed, f0):
+def assert_equilibrated(run, tag, imposed, f0, components=None):
+    """`components`: the imposed (xx, yy) when they differ; `imposed` is then their mean."""
     step, eq, vector, expected, stresses, phi, stress_unit = independent_criteria(run, tag,
                                                                                   imposed, f0)
     assert step < MAX_STEPS and eq == 1.0, "fix halt stopped the run on the criterion"
@@ -63,8 +64,8 @@ def assert_equilibrated(run, tag, imposed, f0):
     assert vector[2] == pytest.approx(expected[2], abs=1e-12)
     assert np.all(expected < TOLERANCES), expected
     # each stress-controlled axis individually, by LAMMPS's own pressure tensor
-    for sigma in stresses:
-        assert abs(sigma - imposed) < 2e-4 * stress_unit, (sigma, imposed)
+    for sigma, target in zip(stresses, components or (imposed, imposed)):
+        assert abs(sigma - target) < 2e-4 * stress_unit, (sigma, target)
     return phi
 
 
@@ -76,6 +77,14 @@ def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data)
     run = run_lammps(script, tmp_path)
     phi = assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0)
     assert 0.75 < phi < 0.85    # a dense frictional packing (mu = 0.5)
+
+
+def test_anisotropic_stresses_are_reached_axis_by_axis(tmp_path, packing_data):
+    """x 0.12 y 0.08: each axis has its own equation; F1 = P a with P the mean, 0.1."""
+    script = packing_scene(packing_data, COHESIONLESS, "x 0.12 y 0.08") + EQUILIBRIUM + (
+        run_to_equilibrium("EQ"))
+    run = run_lammps(script, tmp_path)
+    assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0, components=(0.12, 0.08))
 
 
 def test_cohesive_packing_equilibrates_at_P_star_0_01_then_at_zero_stress(tmp_path, packing_data):
