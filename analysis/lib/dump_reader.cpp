@@ -218,6 +218,8 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
   s.pairs.reserve(pairs.rows());
   for (std::size_t r = 0; r < pairs.rows(); ++r) {
     const long line = pairs.row_lines[r];
+    // compute pair/local lists every pair within the cutoff; -1 marks those that do not interact
+    if (pairs.at(r, c[8]) == -1.0) continue;
     Pair p;
     int ends[2];
     for (int e = 0; e < 2; ++e) {
@@ -243,7 +245,7 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
     p.h = pairs.at(r, c[7]);
     const double flag = pairs.at(r, c[8]);
     if (flag != 0.0 && flag != 1.0)
-      throw InputError(contacts_path, line, "contact flag must be 0 or 1");
+      throw InputError(contacts_path, line, "contact flag must be 1, 0 or -1");
     p.contact = flag == 1.0;
     s.pairs.push_back(p);
   }
