@@ -80,7 +80,7 @@ print "SXX ${sxx}"
 fix baro all pr/baro x ${sxx} mass 0.0125
 variable kinetic_xx equal c_kinetic[1]/vol
 compute stress all pressure kinetic
-fix series all ave/time 1 1 1 v_kinetic_xx c_stress[1] f_baro[5] file series.txt
+fix series all ave/time 1 1 1 v_kinetic_xx c_stress[1] f_baro[5] file series.txt format " %.17g"
 timestep 1e-3
 thermo 1000
 run 40000
@@ -120,7 +120,8 @@ fix 2d all enforce2d
 def lattice_stress_series(tmp_path, baro, steps):
     script = LATTICE + f"""fix baro all pr/baro {baro}
 compute stress all pressure thermo_temp
-fix series all ave/time 1 1 1 f_baro[1] f_baro[3] f_baro[5] c_stress[1] file series.txt
+fix series all ave/time 1 1 1 f_baro[1] f_baro[3] f_baro[5] c_stress[1] &
+  file series.txt format " %.17g"
 timestep 1e-3
 run {steps}
 """
@@ -178,7 +179,7 @@ def test_strain_rate_never_exceeds_the_cap(tmp_path, packing_data, cap):
     the cell reaches |eps_dot| ~ 0.15 before jamming, with erate 0.05 it is held at the cap."""
     baro = "iso 0.1" + (f" erate {cap}" if cap else "")
     script = packing_scene(packing_data, COHESIONLESS, baro) + """
-fix series all ave/time 1 1 1 f_baro[1] f_baro[2] file series.txt
+fix series all ave/time 1 1 1 f_baro[1] f_baro[2] file series.txt format " %.17g"
 run 15000
 """
     run_lammps(script, tmp_path)
