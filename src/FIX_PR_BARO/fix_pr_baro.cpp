@@ -67,7 +67,8 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const std::string keyword = arg[iarg];
     if (keyword == "z")
-      error->all(FLERR, "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation has not");
+      error->all(FLERR,
+                 "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation does not have");
     if (keyword != "x" && keyword != "y" && keyword != "iso" && keyword != "mass" &&
         keyword != "erate")
       error->all(FLERR, "Fix pr/baro: unknown keyword '{}' (expected x, y, iso, mass or erate)",
@@ -76,7 +77,9 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (keyword == "x" || keyword == "y") {
       const int a = keyword == "x" ? 0 : 1;
-      if (controlled[a]) error->all(FLERR, "Fix pr/baro: the {} stress is given twice", keyword);
+      if (controlled[a])
+        error->all(FLERR, "Fix pr/baro: the {} stress is given twice (by 'iso' or '{}')", keyword,
+                   keyword);
       controlled[a] = 1;
       imposed[a] = value;
     } else if (keyword == "iso") {

@@ -269,3 +269,19 @@ def test_bad_input_is_a_clear_error(tmp_path, case):
     run = run_lammps(LATTICE + command + "\nrun 10\n", tmp_path, check=False)
     assert run.returncode != 0
     assert run.error() is not None and message in run.error(), run.error()
+
+
+@pytest.mark.parametrize("dimension, atoms, message", [
+    (3, "create_atoms 1 single 1 1 0", "Fix pr/baro requires 'dimension 2'"),
+    (2, "", "the default mass 0.3 sum(m)/L needs the disks"),
+])
+def test_bad_scene_is_a_clear_error(tmp_path, dimension, atoms, message):
+    script = HEAD_2D.replace("dimension 2", f"dimension {dimension}") + f"""
+region box block 0 4 0 4 -0.5 0.5
+create_box 1 box
+{atoms}
+fix baro all pr/baro iso 1.0
+"""
+    run = run_lammps(script, tmp_path, check=False)
+    assert run.returncode != 0
+    assert run.error() is not None and message in run.error(), run.error()
