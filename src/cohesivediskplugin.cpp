@@ -49,18 +49,18 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.style = "pair";
   plugin.name = "cohesive/disk";
   plugin.info = "2D adhesive elastic-frictional disks with rolling resistance";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_cohesive_disk_creator;
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&pair_cohesive_disk_creator;
   register_style(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "pr/baro";
   plugin.info = "Parrinello-Rahman-like diagonal stress control of a periodic 2D cell";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_pr_baro_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_pr_baro_creator;
   register_style(&plugin, lmp);
 
   plugin.style = "compute";
   plugin.name = "cohesive/equilibrium";
   plugin.info = "equilibrium criterion of cohesive disk packings (forces, moments, stress, KE)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_cohesive_equilibrium_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&compute_cohesive_equilibrium_creator;
   register_style(&plugin, lmp);
 }

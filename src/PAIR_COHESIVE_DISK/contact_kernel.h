@@ -25,33 +25,33 @@ template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Featu
   static constexpr bool damping = DAMPING;
   static constexpr bool friction = FRICTION;
   static constexpr bool rolling = ROLLING;
-  static constexpr int index = (COHESION ? 1 : 0) | (DAMPING ? 2 : 0) | (FRICTION ? 4 : 0) |
-      (ROLLING ? 8 : 0);
+  static constexpr int index =
+      (COHESION ? 1 : 0) | (DAMPING ? 2 : 0) | (FRICTION ? 4 : 0) | (ROLLING ? 8 : 0);
 };
 
 // Geometry and kinematics of a pair, in the plane.
 struct PairState {
-  double dx, dy;            // r_ij = r_j - r_i (minimum image)
-  double rsq;               // |r_ij|^2
+  double dx, dy;    // r_ij = r_j - r_i (minimum image)
+  double rsq;       // |r_ij|^2
   double radius_i, radius_j;
   double mass_i, mass_j;
-  double dvx, dvy;          // v_j - v_i
-  double omega_i, omega_j;  // angular velocities about z
+  double dvx, dvy;            // v_j - v_i
+  double omega_i, omega_j;    // angular velocities about z
 };
 
 // What one interaction produces.  Only the fields of the features switched on are set.
 struct Interaction {
-  double normal = 0.0;          // N, total normal force of i on j (repulsive > 0)
-  double elastic_normal = 0.0;  // N^e
-  double viscous_normal = 0.0;  // N^v
-  double tangential = 0.0;      // T
-  double rolling_moment = 0.0;  // Gamma^r, on j
-  double gap = 0.0;             // h
-  double fx = 0.0, fy = 0.0;    // F_ij, the force of i on j
-  double torque_i = 0.0;        // moment on i
-  double torque_j = 0.0;        // moment on j
-  double energy = 0.0;          // potential energy of the pair
-  int kind = 0;                 // 1 contact, 0 distant attraction, -1 no interaction
+  double normal = 0.0;            // N, total normal force of i on j (repulsive > 0)
+  double elastic_normal = 0.0;    // N^e
+  double viscous_normal = 0.0;    // N^v
+  double tangential = 0.0;        // T
+  double rolling_moment = 0.0;    // Gamma^r, on j
+  double gap = 0.0;               // h
+  double fx = 0.0, fy = 0.0;      // F_ij, the force of i on j
+  double torque_i = 0.0;          // moment on i
+  double torque_j = 0.0;          // moment on j
+  double energy = 0.0;            // potential energy of the pair
+  int kind = 0;                   // 1 contact, 0 distant attraction, -1 no interaction
 };
 
 // Largest centre distance at which a pair interacts.
@@ -118,8 +118,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
     const double slip_rate =
         tx * p.dvx + ty * p.dvy - (p.omega_i * p.radius_i + p.omega_j * p.radius_j);
     if (advance)
-      *tangential_spring = advance_elastic_part(*tangential_spring, slip_rate, dt, c.kt,
-                                                coulomb_limit(c.mu, ne));
+      *tangential_spring =
+          advance_elastic_part(*tangential_spring, slip_rate, dt, c.kt, coulomb_limit(c.mu, ne));
     tangential = spring_force(c.kt, *tangential_spring);
     out.tangential = tangential;
     out.energy += spring_energy(c.kt, *tangential_spring);

@@ -25,7 +25,7 @@
 using namespace LAMMPS_NS;
 using namespace CohesiveDisk;
 
-const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt",  "zeta", "mu",
+const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "zeta", "mu",
                                                                  "f0", "d0", "kr",   "mur"};
 
 // every combination of features, indexed by Features<...>::index
@@ -61,7 +61,8 @@ PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
   single_extra = 7;
   svector = new double[single_extra];
   nondefault_history_transfer = 1;
-  for (auto &array : input) array = nullptr;
+  for (auto &array : input)
+    array = nullptr;
 
   // placeholder for the history fix, so that the fix keeps its place in the input order
   history_id = "NEIGH_HISTORY_CD" + std::to_string(instance_me);
@@ -77,7 +78,8 @@ PairCohesiveDisk::~PairCohesiveDisk()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    for (auto &array : input) memory->destroy(array);
+    for (auto &array : input)
+      memory->destroy(array);
   }
 }
 
@@ -87,7 +89,7 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
 {
   select_features();
   const int index = Features<false, false, false, false>::index | (cohesion ? 1 : 0) |
-      (damping ? 2 : 0) | (friction ? 4 : 0) | (rolling ? 8 : 0);
+                    (damping ? 2 : 0) | (friction ? 4 : 0) | (rolling ? 8 : 0);
   (this->*kernels[index])(eflag, vflag);
 }
 
@@ -140,14 +142,23 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
       if (rsq >= cut * cut) {
         if constexpr (with_history) {
           touch[jj] = 0;
-          for (int m = 0; m < history_size; m++) spring[m] = 0.0;
+          for (int m = 0; m < history_size; m++)
+            spring[m] = 0.0;
         }
         continue;
       }
 
-      const PairState p{dx,        dy,           rsq,          radius_i,     radius[j],
-                        rmass[i],  rmass[j],     v[j][0] - v[i][0], v[j][1] - v[i][1],
-                        omega[i][2], omega[j][2]};
+      const PairState p{dx,
+                        dy,
+                        rsq,
+                        radius_i,
+                        radius[j],
+                        rmass[i],
+                        rmass[j],
+                        v[j][0] - v[i][0],
+                        v[j][1] - v[i][1],
+                        omega[i][2],
+                        omega[j][2]};
       const Interaction it =
           interact<F>(c, p, dt, advance, F::friction ? spring + tangential_slot : nullptr,
                       F::rolling ? spring + rolling_slot : nullptr);
@@ -162,8 +173,7 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
         torque[j][2] += it.torque_j;
       }
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy,
-                     0.0);
+        ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy, 0.0);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
@@ -202,11 +212,13 @@ void PairCohesiveDisk::allocate()
   const int n = atom->ntypes;
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
-  for (auto &array : input) memory->create(array, n + 1, n + 1, "pair:coefficient");
+  for (auto &array : input)
+    memory->create(array, n + 1, n + 1, "pair:coefficient");
   for (int i = 0; i <= n; i++)
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
-      for (auto &array : input) array[i][j] = 0.0;
+      for (auto &array : input)
+        array[i][j] = 0.0;
     }
   law_stride = n + 1;
   law.assign((n + 1) * (n + 1), ContactCoefficients());
@@ -258,8 +270,7 @@ void PairCohesiveDisk::coeff(int narg, char **arg)
   if (given[KR] != given[MUR])
     error->all(FLERR, "Pair cohesive/disk: kr and mur go together: '{}' is missing",
                given[KR] ? "mur" : "kr");
-  if (value[KN] <= 0.0)
-    error->all(FLERR, "Pair cohesive/disk: kn must be > 0, got {}", value[KN]);
+  if (value[KN] <= 0.0) error->all(FLERR, "Pair cohesive/disk: kn must be > 0, got {}", value[KN]);
   if (value[MU] > 0.0 && value[KT] <= 0.0)
     error->all(FLERR, "Pair cohesive/disk: mu {} > 0 needs kt > 0, got kt {}", value[MU],
                value[KT]);
@@ -273,7 +284,8 @@ void PairCohesiveDisk::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      for (int m = 0; m < NCOEFF; m++) input[m][i][j] = value[m];
+      for (int m = 0; m < NCOEFF; m++)
+        input[m][i][j] = value[m];
       setflag[i][j] = 1;
       count++;
     }
@@ -287,9 +299,8 @@ void PairCohesiveDisk::init_style()
   if (domain->dimension != 2)
     error->all(FLERR, "Pair cohesive/disk requires 'dimension 2' (it models disks in the plane)");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
-               "Pair cohesive/disk requires atom attributes radius, rmass, omega and torque "
-               "(atom_style sphere)");
+    error->all(FLERR, "Pair cohesive/disk requires atom attributes radius, rmass, omega and torque "
+                      "(atom_style sphere)");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair cohesive/disk requires ghost atoms to store velocity: use "
                       "'comm_modify vel yes'");
@@ -315,9 +326,9 @@ void PairCohesiveDisk::init_style()
     tangential_slot = need_friction ? 0 : -1;
     rolling_slot = need_rolling ? (need_friction ? 1 : 0) : -1;
     history_size = (need_friction ? 1 : 0) + (need_rolling ? 1 : 0);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, history_size),
-        1));
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(history_id + "_DUMMY",
+                            fmt::format("{} all NEIGH_HISTORY {}", history_id, history_size), 1));
     fix_history->pair = this;
   }
   if (fix_history)
@@ -341,7 +352,8 @@ void PairCohesiveDisk::init_style()
 
   // the time step must resolve the stiffest, lightest contact
   double min_mass = std::numeric_limits<double>::max(), stiffness = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) min_mass = MIN(min_mass, atom->rmass[i]);
+  for (int i = 0; i < atom->nlocal; i++)
+    min_mass = MIN(min_mass, atom->rmass[i]);
   double global_min_mass;
   MPI_Allreduce(&min_mass, &global_min_mass, 1, MPI_DOUBLE, MPI_MIN, world);
   for (int i = 1; i <= atom->ntypes; i++)
@@ -378,7 +390,8 @@ double PairCohesiveDisk::init_one(int i, int j)
   c.interaction_range = c.f0 > 0.0 ? c.d0 : 0.0;
   const int n = atom->ntypes + 1;
   law[i * n + j] = law[j * n + i] = c;
-  for (auto &array : input) array[j][i] = array[i][j];
+  for (auto &array : input)
+    array[j][i] = array[i][j];
 
   return maxrad[i] + maxrad[j] + c.interaction_range;
 }
@@ -391,7 +404,8 @@ void PairCohesiveDisk::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j])
-        for (auto &array : input) fwrite(&array[i][j], sizeof(double), 1, fp);
+        for (auto &array : input)
+          fwrite(&array[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -439,8 +453,8 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   }
 
   const ContactCoefficients &c = coefficients(itype, jtype);
-  const Interaction it = interact<Features<true, true, true, true>>(
-      c, p, update->dt, false, &tangential, &rolling_part);
+  const Interaction it = interact<Features<true, true, true, true>>(c, p, update->dt, false,
+                                                                    &tangential, &rolling_part);
   // the kernel with every feature evaluates what the coefficients switch on: a feature that is
   // off has a zero coefficient (f0, zeta, mu or mur) and so contributes nothing
 
@@ -464,7 +478,8 @@ double *PairCohesiveDisk::find_history(int i, int j, bool &swapped)
     const int jnum = list->numneigh[owner];
     const int *jlist = list->firstneigh[owner];
     for (int jj = 0; jj < jnum; jj++)
-      if ((jlist[jj] & NEIGHMASK) == partner) return &fix_history->firstvalue[owner][history_size * jj];
+      if ((jlist[jj] & NEIGHMASK) == partner)
+        return &fix_history->firstvalue[owner][history_size * jj];
     return nullptr;
   };
   swapped = false;
@@ -493,7 +508,7 @@ void *PairCohesiveDisk::extract(const char *str, int &dim)
 {
   dim = 2;
   for (int m = 0; m < NCOEFF; m++)
-    if (strcmp(str, coefficient_names[m]) == 0) return (void *) input[m];
+    if (strcmp(str, coefficient_names[m]) == 0) return (void *)input[m];
   return nullptr;
 }
 

@@ -43,10 +43,10 @@ class PairCohesiveDisk : public Pair {
   static const char *const coefficient_names[NCOEFF];
 
  protected:
-  double **input[NCOEFF];                              // [NCOEFF][ntypes+1][ntypes+1]
-  std::vector<CohesiveDisk::ContactCoefficients> law;  // [(ntypes+1)^2], derived in init_one
-  std::vector<double> maxrad;                          // largest radius of each type
-  int law_stride;                                      // ntypes + 1
+  double **input[NCOEFF];                                // [NCOEFF][ntypes+1][ntypes+1]
+  std::vector<CohesiveDisk::ContactCoefficients> law;    // [(ntypes+1)^2], derived in init_one
+  std::vector<double> maxrad;                            // largest radius of each type
+  int law_stride;                                        // ntypes + 1
 
   // features a scene switches on (any type pair), chosen anew before every compute()
   bool cohesion, damping, friction, rolling;

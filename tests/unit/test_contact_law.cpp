@@ -144,8 +144,8 @@ TEST(ContactKernel, features_switched_off_cost_nothing_and_change_nothing_when_z
   p.dvx = -0.01;
   double t = 0, r = 0;
   const Interaction full = interact<All>(c, p, 1e-4, true, &t, &r);
-  const Interaction lean = interact<Features<true, true, false, false>>(c, p, 1e-4, true, nullptr,
-                                                                       nullptr);
+  const Interaction lean =
+      interact<Features<true, true, false, false>>(c, p, 1e-4, true, nullptr, nullptr);
   EXPECT_DOUBLE_EQ(full.fx, lean.fx);
   EXPECT_DOUBLE_EQ(full.fy, lean.fy);
   EXPECT_DOUBLE_EQ(full.energy, lean.energy);
