@@ -173,3 +173,32 @@ run 4000
     assert np.allclose(rolling, rolling[0], rtol=1e-9)
     drift = KN * (2 * math.pi / period) * abs(gap) * dt
     assert np.max(np.abs(np.diff(th["c_T"]))) < 1.01 * drift
+
+
+def test_fix_adapt_ramps_kn_and_keeps_the_history(tmp_path):
+    """Series B ramps the stiffness of a built aggregate: with fix adapt on kn the pair settles
+    at the new h0 = -F0/K_N while the tangential history of the contact is kept."""
+    script = base_and_disk(f"kn {KN} kt {KN} zeta 0.8 mu 10 f0 {F0} d0 {D0}") + f"""
+timestep 1e-4
+fix shear free move linear 0.0 1e-3 0.0
+run 50
+unfix shear
+print "BEFORE $(c_T)"
+variable kn equal ramp({KN},{4 * KN})
+fix stiffen all adapt 1 pair cohesive/disk kn * * v_kn reset no
+fix move free nve
+fix 2d all enforce2d
+fix hold free setforce NULL 0 NULL
+velocity free set 0 0 0
+run 20000
+unfix stiffen
+run 20000
+variable gap equal sqrt((x[2]-x[1])^2+(y[2]-y[1])^2)-1
+print "AFTER $(c_T) ${{gap}}"
+"""
+    run = run_lammps(script, tmp_path)
+    before, (after, gap) = run.printed("BEFORE")[0, 0], run.printed("AFTER")[0]
+    assert gap == pytest.approx(-F0 / (4 * KN), rel=1e-4)
+    # kept up to the slip of the normal approach projected on t: n is tilted by the shear,
+    # |dT| = K_T |dh| n_y ~ 1e4 * 7.5e-5 * 5e-6
+    assert before < -1e-3 and after == pytest.approx(before, abs=2 * KN * 7.5e-5 * 5e-6)
