@@ -9,6 +9,13 @@ file for atom_style sphere; the density column makes LAMMPS's sphere mass 4/3 pi
 to d^2 (read_data), and the diameters column is exact.
 
     make_istate.py --n 1400 --phi 0.26 --seed 1 --out istate.data
+    make_istate.py --n 1400 --phi 0.36 --seed 1 --v0 9.48 --out istate_v0.data   # method 2
+
+With --v0 V0 (in units of V* = sqrt(F0 D0), give --vstar if D0 != 1e-3 a) the disks get
+2D Maxwell velocities of quadratic mean V0: each component normal with variance V0^2/2, the
+total momentum removed and the set rescaled so that <v^2> = V0^2 exactly (no spins).
+Positions and diameters depend on --seed only, so the same seed gives the same I-state with
+or without velocities.
 """
 import argparse
 import math
@@ -103,6 +110,21 @@ def make_istate(n, phi, seed):
     return pos, diameters, side
 
 
+def maxwell_velocities(diameters, v0, rng):
+    """2D Maxwell velocities of quadratic mean v0 (<|v|^2> = v0^2, each component of variance
+    v0^2/2), zero total momentum with the masses d^2."""
+    n = len(diameters)
+    vel = rng.normal(0.0, v0 / math.sqrt(2.0), (n, 2))
+    mass = diameters ** 2
+    vel -= (mass[:, None] * vel).sum(axis=0) / mass.sum()
+    rms = math.sqrt(np.mean(np.einsum("ij,ij->i", vel, vel)))
+    return vel * (v0 / rms) if rms > 0 else vel
+
+
+def solid_fraction(diameters, side):
+    return float(np.sum(math.pi * diameters ** 2 / 4.0) / side ** 2)
+
+
 def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk I-state"):
     n = len(diameters)
     mass = diameters ** 2
@@ -124,12 +146,21 @@ def main():
     ap.add_argument("--phi", type=float, required=True, help="solid fraction Phi_I")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", required=True, help="LAMMPS data file to write")
+    ap.add_argument("--v0", type=float, default=None,
+                    help="Maxwell velocities of quadratic mean V0, in units of V* (method 2)")
+    ap.add_argument("--vstar", type=float, default=math.sqrt(1e-3),
+                    help="V* = sqrt(F0 D0) in simulation units (default sqrt(1e-3))")
     a = ap.parse_args()
     if not 0.0 < a.phi < 0.7:
         ap.error(f"--phi {a.phi}: must be in (0, 0.7)")
     pos, diameters, side = make_istate(a.n, a.phi, a.seed)
-    write_data(a.out, pos, diameters, side)
-    print(f"wrote {a.out}: N={a.n} phi={np.sum(math.pi * diameters**2 / 4) / side**2:.4f} L={side:.4f}")
+    velocities = None
+    if a.v0 is not None:
+        # a separate stream, so positions do not depend on whether velocities are drawn
+        velocities = maxwell_velocities(diameters, a.v0 * a.vstar, np.random.default_rng([a.seed, 2]))
+    write_data(a.out, pos, diameters, side, velocities=velocities)
+    extra = f" V0={a.v0:g} V*" if a.v0 is not None else ""
+    print(f"wrote {a.out}: N={a.n} phi={solid_fraction(diameters, side):.4f} L={side:.4f}{extra}")
 
 
 if __name__ == "__main__":

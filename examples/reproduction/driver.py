@@ -1,0 +1,368 @@
+#!/usr/bin/python3
+"""Reproduction driver: run a named set of the paper's cases, analyse each equilibrium state
+with cd-forces, cd-rigidity and cd-structure, and append one record per sample (and per
+pressure stage of method 2) to docs/reproduction/results.json.
+
+    source build/env.sh
+    /usr/bin/python3 examples/reproduction/driver.py list
+    /usr/bin/python3 examples/reproduction/driver.py run method1 seriesB --jobs 2 --budget-min 55
+    /usr/bin/python3 examples/reproduction/driver.py report          # docs/reproduction/README.md
+
+Resumable: a sample whose records are already in results.json is skipped, so an interrupted
+driver is simply started again.  Records are written atomically (temporary file + rename,
+under a lock), one sample at a time, as soon as the sample is done.  A run that fails or that
+reaches its step cap before the equilibrium criterion holds is recorded with
+"equilibrated": false (and "error" when it failed); the report never counts it as a result.
+Runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/.
+"""
+import argparse
+import itertools
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
+import make_istate  # noqa: E402
+from aggregates import count_aggregates  # noqa: E402
+
+RESULTS = os.path.join(ROOT, "docs", "reproduction", "results.json")
+RUNS = os.path.join(HERE, "out")
+VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
+KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
+        "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
+        "wall_s", "steps", "equilibrated"]
+
+
+# --------------------------------------------------------------------------------------------
+# the cases: paper section III (table I parameters; kappa = 1e4 throughout, see report)
+
+def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
+         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0):
+    """rolling: mu_r / a (0 = no rolling resistance)."""
+    return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
+                cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
+                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time)
+
+
+def rr(mu):
+    return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
+
+
+def method1_set(n=1400, seeds=(1, 2), max_steps=300000):
+    out = []
+    for cohesive, phi, mu, with_rr in itertools.product((False, True), (0.13, 0.36, 0.52),
+                                                      (0.15, 0.5), (False, True)):
+        name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
+                f"_N{n}")
+        out.append(case(name, 1, phi, mu, rr(mu) if with_rr else 0.0, cohesive, n=n, seeds=seeds,
+                        max_steps=max_steps))
+    return out
+
+
+def series_b_set(n=1400, seeds=(1, 2), max_steps=400000):
+    return [case(f"m2B_phi0.26_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.26, 0.5,
+                 rr(0.5) if r else 0.0, series="B", kappa_agg=1e2, n=n, seeds=seeds,
+                 max_steps=max_steps) for r in (False, True)]
+
+
+def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
+    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.36, 0.5,
+                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps)
+            for r in (False, True)]
+
+
+def v0_scan_set(n=1400, seeds=(1,), max_steps=400000):
+    return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
+                 n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
+
+
+def extremes_set(n=1400, seeds=(1,), max_steps=400000):
+    return [case(f"m2B_frictionless_N{n}", 2, 0.26, 0.0, 0.0, series="B-frictionless",
+                 kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps),
+            case(f"m2B_largeRR_N{n}", 2, 0.26, 0.5, 0.5, series="B-largeRR", kappa_agg=1e2,
+                 n=n, seeds=seeds, max_steps=max_steps)]
+
+
+CASE_SETS = {
+    "smoke": lambda: method1_set(n=100, seeds=(1,), max_steps=20000)[:2]
+    + series_b_set(n=100, seeds=(1,), max_steps=20000)[:1],
+    "method1": method1_set,
+    "seriesB": series_b_set,
+    "seriesA": series_a_set,
+    "v0scan": v0_scan_set,
+    "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
+    "extremes": extremes_set,
+    "extremes_small": lambda: extremes_set(n=400, max_steps=300000),
+}
+
+
+# --------------------------------------------------------------------------------------------
+# one sample
+
+def lammps_command(c, data, out, nprocs=1):
+    lmp = os.environ["LMP"]
+    script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
+    var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
+           "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
+           "thermo_every": 20000}
+    if c["method"] == 2:
+        var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
+    cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
+    for k, v in var.items():
+        cmd += ["-var", k, str(v)]
+    return (["mpirun", "-np", str(nprocs)] + cmd) if nprocs > 1 else cmd
+
+
+EQ_LINE = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
+
+
+def equilibrium_lines(log_text):
+    """{stage: dict(step, time, phi, z, criteria, eq, aggregates)} from the EQUILIBRIUM prints."""
+    out = {}
+    for stage, rest in EQ_LINE.findall(log_text):
+        v = [float(x) for x in rest.split()]
+        out[stage] = dict(step=int(v[0]), time=v[1], phi=v[2], z=v[3], criteria=v[4:8],
+                          eq=bool(v[8]), aggregates=int(v[9]) if len(v) > 9 else None)
+    return out
+
+
+def run_json(cmd):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{os.path.basename(cmd[0])} failed: {p.stderr.strip()[-300:]}")
+    with open(cmd[cmd.index("--json") + 1]) as fh:
+        return json.load(fh)
+
+
+def analyse(c, prefix):
+    """Forces, rigidity and structure of the state ${prefix}.atoms/.contacts: three dicts (empty
+    when that program failed) and the list of failures."""
+    a, k = prefix + ".atoms", prefix + ".contacts"
+    f0 = "1" if c["cohesive"] else "0"
+    model = "rolling" if c["rolling"] > 0 else ("frictionless" if c["mu"] == 0 else "friction")
+    commands = {
+        "forces": ["cd-forces", "--atoms", a, "--contacts", k, "--f0", f0],
+        # d0 only sets the stiffness of distant pairs (none without cohesion)
+        "rigidity": ["cd-rigidity", "--atoms", a, "--contacts", k, "--model", model,
+                     "--kn", str(c["kappa"]), "--f0", f0, "--d0", "1e-3"],
+        "structure": ["cd-structure", "--atoms", a, "--contacts", k],
+    }
+    results, failures = {}, []
+    for name, cmd in commands.items():
+        try:
+            results[name] = run_json(cmd + ["--json", f"{prefix}_{name}.json"])
+        except Exception as e:  # noqa: BLE001 (recorded, not fatal)
+            results[name] = {}
+            failures.append(f"{name}: {e}")
+    return results["forces"], results["rigidity"], results["structure"], failures
+
+
+def sample_records(c, seed, nprocs=1):
+    """Run one sample and return its records (one per equilibrium stage reported)."""
+    folder = os.path.join(RUNS, c["case"], f"s{seed}")
+    os.makedirs(folder, exist_ok=True)
+    data = os.path.join(folder, "istate.data")
+    pos, diam, side = make_istate.make_istate(c["N"], c["phi_I"], seed)
+    vel = None
+    if c["method"] == 2:
+        vel = make_istate.maxwell_velocities(diam, c["v0"] * VSTAR,
+                                             make_istate.np.random.default_rng([seed, 2]))
+    make_istate.write_data(data, pos, diam, side, velocities=vel)
+    out = os.path.join(folder, "state")
+    start = time.time()
+    proc = subprocess.run(lammps_command(c, data, out, nprocs), cwd=folder, capture_output=True,
+                          text=True)
+    wall = time.time() - start
+    log = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
+        os.path.join(folder, "log.lammps")) else ""
+    stages = equilibrium_lines(log)
+    base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
+                                  "rolling", "kappa", "N")}
+    base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
+                kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
+                max_steps_per_stage=c["max_steps"], nprocs=nprocs)
+    if c["method"] == 1:
+        wanted = [("METHOD1", out, 0.01 if c["cohesive"] else None)]
+    else:
+        wanted = [("P0", out + "_p0", 0.0), ("P001", out + "_p001", 0.01)]
+    error = None
+    if proc.returncode != 0:
+        m = re.search(r"^ERROR.*$", log + proc.stdout + proc.stderr, re.M)
+        error = m.group(0) if m else f"LAMMPS exit {proc.returncode}"
+    aggregation = stages.get("AGGREGATE")
+    agg_exact = None
+    if c["method"] == 2 and os.path.exists(out + "_agg.contacts"):
+        try:
+            agg_exact = count_aggregates(out + "_agg.atoms", out + "_agg.contacts")
+        except Exception as e:  # noqa: BLE001 (recorded, not fatal)
+            agg_exact = f"error: {e}"
+    records = []
+    for stage, prefix, pstar in wanted:
+        r = dict(base, stage=stage, pstar=pstar,
+                 p_over_kn=None if c["cohesive"] else 1e-5, error=error)
+        for k in ("phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
+                  "steps"):
+            r.setdefault(k, None)
+        s = stages.get(stage)
+        r["equilibrated"] = bool(s and s["eq"] and error is None)
+        if c["method"] == 2:
+            # the paper's procedure: the cell is freed once all disks form one aggregate
+            r["aggregation"] = aggregation
+            r["aggregates_exact"] = agg_exact
+            # (the aggregation-stage criterion itself is recorded in "aggregation")
+            r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
+        if s:
+            r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"])
+        if s and os.path.exists(prefix + ".contacts"):
+            forces, rigidity, structure, failures = analyse(c, prefix)
+            if failures:
+                r["analysis_errors"] = failures
+            r.update({k: forces.get(k) for k in ("phi", "z", "z_plus", "z_minus", "z_zero",
+                                                 "x_k", "rumpf_ratio", "z_star",
+                                                 "rattler_fraction", "N_plus_mean",
+                                                 "N_minus_mean", "N_plus_rms",
+                                                 "N_minus_rms")})
+            r.update(h=rigidity.get("h"), k=rigidity.get("k"),
+                     rigidity_identity_holds=rigidity.get("identity_holds"))
+            fit = structure.get("fit") or {}
+            holes = structure.get("holes") or {}
+            r.update(dF=fit.get("dF"), xi=fit.get("xi"), fit_converged=fit.get("converged"),
+                     Rw=None if holes.get("percolating", True) else holes.get("Rw"))
+            if failures and not forces:
+                r["equilibrated"] = False  # not measured
+        elif error is None:
+            r["error"] = f"stage {stage} not reached"
+        records.append(r)
+    return records
+
+
+# --------------------------------------------------------------------------------------------
+# results.json: a list of records, rewritten atomically under a lock
+
+_lock = threading.Lock()
+
+
+def load_results(path=RESULTS):
+    if not os.path.exists(path):
+        return []
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def append_records(records, path=RESULTS):
+    with _lock:
+        allr = load_results(path) + records
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        tmp = f"{path}.tmp{os.getpid()}"
+        with open(tmp, "w") as fh:
+            json.dump(allr, fh, indent=1)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+
+
+def done_keys(path=RESULTS):
+    return {(r["case"], r["seed"]) for r in load_results(path)}
+
+
+def run_sets(names, jobs, budget_min, nprocs):
+    todo = []
+    for name in names:
+        for c in CASE_SETS[name]():
+            for seed in c["seeds"]:
+                todo.append((c, seed))
+    have = done_keys()
+    skipped = [t for t in todo if (t[0]["case"], t[1]) in have]
+    todo = [t for t in todo if (t[0]["case"], t[1]) not in have]
+    print(f"{len(todo)} samples to run, {len(skipped)} already in {os.path.relpath(RESULTS, ROOT)}",
+          flush=True)
+    start = time.time()
+    state = {"done": 0, "running": set(), "walls": [], "unstarted": 0}
+    stop = threading.Event()
+
+    def progress():
+        while not stop.wait(30):
+            report_progress()
+
+    def report_progress():
+        el = time.time() - start
+        left = len(todo) - state["done"] - state["unstarted"]
+        mean = sum(state["walls"]) / len(state["walls"]) if state["walls"] else None
+        eta = f"{mean * (left - len(state['running']) / 2) / jobs / 60:.1f} min" if mean else "?"
+        print(f"[{el / 60:6.1f} min] done {state['done']}/{len(todo)}, running "
+              f"{len(state['running'])} ({', '.join(sorted(state['running']))}), ETA {eta}",
+              flush=True)
+
+    def work(item):
+        c, seed = item
+        if budget_min and time.time() - start > budget_min * 60:
+            state["unstarted"] += 1
+            return
+        tag = f"{c['case']}/s{seed}"
+        state["running"].add(tag)
+        try:
+            recs = sample_records(c, seed, nprocs)
+        except Exception as e:  # noqa: BLE001 (recorded as a failed sample)
+            recs = [dict({k: None for k in KEYS}, case=c["case"], method=c["method"],
+                         series=c["series"], phi_I=c["phi_I"], cohesive=c["cohesive"], mu=c["mu"],
+                         rolling=c["rolling"], kappa=c["kappa"], N=c["N"], seed=seed,
+                         equilibrated=False, error=f"driver: {e}")]
+        append_records(recs)
+        state["running"].discard(tag)
+        state["done"] += 1
+        state["walls"].append(max(r["wall_s"] or 0 for r in recs))
+        eq = ", ".join(f"{r.get('stage')}: phi={r['phi'] if r['phi'] is None else round(r['phi'], 4)}"
+                       f" z={r['z'] if r['z'] is None else round(r['z'], 3)} eq={r['equilibrated']}"
+                       for r in recs)
+        print(f"  finished {tag} in {recs[0]['wall_s']} s: {eq}", flush=True)
+        report_progress()
+
+    t = threading.Thread(target=progress, daemon=True)
+    t.start()
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(work, todo))
+    stop.set()
+    if state["unstarted"]:
+        print(f"budget of {budget_min} min reached: {state['unstarted']} samples not started "
+              "(run again to resume)")
+    print(f"total {(time.time() - start) / 60:.1f} min")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    sub.add_parser("list", help="the case sets and their samples")
+    r = sub.add_parser("run", help="run case sets")
+    r.add_argument("sets", nargs="+", choices=sorted(CASE_SETS))
+    r.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
+                   help="samples run at once (single-rank LAMMPS each; default: cores)")
+    r.add_argument("--nprocs", type=int, default=1, help="MPI ranks per sample")
+    r.add_argument("--budget-min", type=float, default=None,
+                   help="start no new sample after this many minutes")
+    sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
+    a = ap.parse_args()
+    if a.cmd == "list":
+        for name, make in CASE_SETS.items():
+            cs = make()
+            print(f"{name}: {sum(len(c['seeds']) for c in cs)} samples")
+            for c in cs:
+                print(f"   {c['case']} seeds {c['seeds']} max_steps/stage {c['max_steps']}")
+    elif a.cmd == "run":
+        if "LMP" not in os.environ:
+            sys.exit("source build/env.sh first (LMP is not set)")
+        run_sets(a.sets, a.jobs, a.budget_min, a.nprocs)
+    else:
+        import report
+        report.write_report(load_results())
+
+
+if __name__ == "__main__":
+    main()
