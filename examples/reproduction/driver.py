@@ -35,6 +35,9 @@ from aggregates import count_aggregates  # noqa: E402
 
 RESULTS = os.path.join(ROOT, "docs", "reproduction", "results.json")
 RUNS = os.path.join(HERE, "out")
+# numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): not the
+# paper's model; every record says whether it was used ("settled")
+SETTLE_DAMPING, SETTLE_STEPS = 1.0, 100000
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
@@ -56,7 +59,7 @@ def rr(mu):
     return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
 
 
-def method1_set(n=1400, seeds=(1, 2), max_steps=300000):
+def method1_set(n=1400, seeds=(1, 2), max_steps=200000):
     out = []
     for cohesive, phi, mu, with_rr in itertools.product((False, True), (0.13, 0.36, 0.52),
                                                       (0.15, 0.5), (False, True)):
@@ -112,7 +115,7 @@ def lammps_command(c, data, out, nprocs=1):
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
            "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
-           "thermo_every": 20000}
+           "thermo_every": 20000, "settle_damping": SETTLE_DAMPING, "settle_steps": SETTLE_STEPS}
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
@@ -130,7 +133,8 @@ def equilibrium_lines(log_text):
     for stage, rest in EQ_LINE.findall(log_text):
         v = [float(x) for x in rest.split()]
         out[stage] = dict(step=int(v[0]), time=v[1], phi=v[2], z=v[3], criteria=v[4:8],
-                          eq=bool(v[8]), aggregates=int(v[9]) if len(v) > 9 else None)
+                          eq=bool(v[8]), settled=bool(v[9]) if len(v) > 9 else None,
+                          aggregates=int(v[10]) if len(v) > 10 else None)
     return out
 
 
@@ -220,7 +224,8 @@ def sample_records(c, seed, nprocs=1):
             # (the aggregation-stage criterion itself is recorded in "aggregation")
             r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
         if s:
-            r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"])
+            r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
+                     settled=s["settled"])
         if s and os.path.exists(prefix + ".contacts"):
             forces, rigidity, structure, failures = analyse(c, prefix)
             if failures:

@@ -1,0 +1,352 @@
+#!/usr/bin/python3
+"""Write docs/reproduction/README.md and its figures from docs/reproduction/results.json alone.
+
+    /usr/bin/python3 examples/reproduction/driver.py report
+
+Every number in the report comes from the records.  Means and standard deviations are taken
+over the samples that reached the equilibrium criterion ("equilibrated": true); samples that
+did not (step cap reached, failure) are counted in the tables' n columns and listed, never
+averaged in.  A second set of columns gives the same statistics over all samples at the end of
+their run, labelled as such, because a packing whose structure is set but whose residual
+vibrations exceed the tolerance still tells something (see "Equilibration" in the report).
+"""
+import math
+import os
+from collections import defaultdict
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+DOCS = os.path.join(ROOT, "docs", "reproduction")
+FIGURES = os.path.join(DOCS, "figures")
+
+
+def mean_std(values, digits=3):
+    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    if not v:
+        return "—"
+    if len(v) == 1:
+        return f"{v[0]:.{digits}f} (1)"
+    return f"{np.mean(v):.{digits}f} ± {np.std(v, ddof=1):.{digits}f}"
+
+
+def rr_label(r):
+    if not r["rolling"]:
+        return "no RR"
+    return f"RR μr={r['rolling']:g}a"
+
+
+def table(rows, header):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def group(records, key):
+    g = defaultdict(list)
+    for r in records:
+        g[key(r)].append(r)
+    return dict(sorted(g.items(), key=lambda kv: tuple(str(x) for x in kv[0])))
+
+
+def stat_columns(rs, fields, digits=3):
+    eq = [r for r in rs if r.get("equilibrated")]
+    cols = [f"{len(eq)}/{len(rs)}"]
+    cols += [mean_std([r.get(f) for r in eq], digits) for f in fields]
+    cols += [mean_std([r.get(f) for r in rs], digits) for f in fields[:2]]
+    return cols
+
+
+def settled_count(rs):
+    return sum(1 for r in rs if r.get("equilibrated") and r.get("settled"))
+
+
+def method1_tables(records):
+    parts = []
+    for cohesive in (False, True):
+        rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive]
+        if not rs:
+            continue
+        rows = []
+        for (phi_i, mu, rr, n), g in group(rs, lambda r: (r["phi_I"], r["mu"], rr_label(r),
+                                                          r["N"])).items():
+            rows.append([phi_i, mu, rr, n] + stat_columns(g, ["phi", "z", "z_star"])
+                        + [settled_count(g)])
+        title = ("Method 1 without cohesion, P/K_N = 1e-5" if not cohesive else
+                 "Method 1 with cohesion, P* = 0.01")
+        parts.append(f"### {title}\n\n" + table(rows, [
+            "Φ_I", "μ", "RR", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)", "z (all, at end)",
+            "eq. after settling"]))
+    return "\n\n".join(parts)
+
+
+def method2_tables(records):
+    rs = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B", "A0")]
+    if not rs:
+        return "No method-2 series A/B records."
+    rows = []
+    for (series, phi_i, mu, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r["phi_I"], r["mu"], rr_label(r), r["pstar"], r["N"])).items():
+        rows.append([series, phi_i, mu, rr, pstar, n]
+                    + stat_columns(g, ["phi", "z", "z_plus", "z_minus", "z_zero"])
+                    + [settled_count(g)])
+    return table(rows, ["series", "Φ_I", "μ", "RR", "P*", "N", "n eq/n", "Φ", "z", "z+", "z−",
+                        "z0", "Φ (all, at end)", "z (all, at end)", "eq. after settling"])
+
+
+def special_tables(records):
+    rs = [r for r in records if r["method"] == 2 and r.get("series") not in ("A", "B", "A0")]
+    if not rs:
+        return "No V0-scan or extreme-parameter records."
+    rows = []
+    for (series, v0, mu, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r.get("v0"), r["mu"], rr_label(r), r["pstar"],
+                           r["N"])).items():
+        rows.append([series, v0, mu, rr, pstar, n]
+                    + stat_columns(g, ["phi", "z", "z_plus", "z_minus", "z_zero", "N_plus_mean",
+                                       "N_minus_mean"]) + [settled_count(g)])
+    return table(rows, ["series", "V0/V*", "μ", "RR", "P*", "N", "n eq/n", "Φ", "z", "z+", "z−",
+                        "z0", "⟨N+⟩/F0", "⟨N−⟩/F0", "Φ (all, at end)", "z (all, at end)",
+                        "eq. after settling"])
+
+
+def fractal_table(records):
+    rs = [r for r in records if r["method"] == 2]
+    if not rs:
+        return "No method-2 records."
+    rows = []
+    for (series, v0, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r.get("v0"), rr_label(r), r["pstar"], r["N"])).items():
+        eq = [r for r in g if r.get("equilibrated")]
+        rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}",
+                     mean_std([r.get("dF") for r in eq], 2), mean_std([r.get("xi") for r in eq], 1),
+                     mean_std([r.get("Rw") for r in eq], 2),
+                     mean_std([r.get("dF") for r in g], 2), mean_std([r.get("xi") for r in g], 1)])
+    return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "d_F", "ξ/a", "⟨R⟩_w/a",
+                        "d_F (all)", "ξ/a (all)"])
+
+
+def rigidity_table(records):
+    rows = []
+    for (method, series, rr, pstar, n), g in group(
+            records, lambda r: (r["method"], r.get("series"), rr_label(r), r["pstar"],
+                                r["N"])).items():
+        eq = [r for r in g if r.get("equilibrated")]
+        rows.append([method, series, rr, pstar, n, f"{len(eq)}/{len(g)}",
+                     mean_std([r["h"] / r["N"] if r.get("h") is not None else None for r in eq], 3),
+                     mean_std([r["k"] / r["N"] if r.get("k") is not None else None for r in eq], 3),
+                     mean_std([r.get("rumpf_ratio") for r in eq], 3),
+                     sum(1 for r in g if r.get("rigidity_identity_holds") is False)])
+    return table(rows, ["method", "series", "RR", "P*", "N", "n eq/n", "h/N", "k/N",
+                        "Rumpf ratio", "identity N_f+h=M+k fails"])
+
+
+def cost_table(records):
+    rows = []
+    per_disk_step = []
+    for (method, series, n), g in group(records, lambda r: (r["method"], r.get("series"),
+                                                            r["N"])).items():
+        # a method-2 sample has two records with the same wall time: count it once
+        samples = {(r["case"], r["seed"]): r for r in g}.values()
+        walls = [r["wall_s"] for r in samples if r.get("wall_s")]
+        steps = [max(x.get("steps") or 0 for x in g if (x["case"], x["seed"]) == (r["case"], r["seed"]))
+                 for r in samples]
+        for w, s in zip(walls, steps):
+            if s:
+                per_disk_step.append(w / (s * n))
+        rows.append([method, series, n, len(samples), mean_std(walls, 0), mean_std(steps, 0),
+                     f"{sum(walls) / 3600:.2f}"])
+    return table(rows, ["method", "series", "N", "samples", "wall s / sample", "steps / sample",
+                        "core-hours"]), per_disk_step
+
+
+def status_lines(records):
+    samples = {(r["case"], r["seed"]) for r in records}
+    failed = [r for r in records if r.get("error")]
+    eq = [r for r in records if r.get("equilibrated")]
+    settled = [r for r in eq if r.get("settled")]
+    lines = [f"- {len(records)} records from {len(samples)} samples "
+             f"({len({r['case'] for r in records})} cases).",
+             f"- {len(eq)} records reached the equilibrium criterion, {len(settled)} of them only "
+             "after the damped settling stage; "
+             f"{len(records) - len(eq)} did not (step caps), {len(failed)} carry an error."]
+    for r in failed[:20]:
+        lines.append(f"  - {r['case']} seed {r['seed']} {r.get('stage')}: {r['error']}")
+    return "\n".join(lines)
+
+
+def figures(records):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(FIGURES, exist_ok=True)
+    made = []
+    m1 = [r for r in records if r["method"] == 1 and r.get("phi") is not None]
+    if m1:
+        fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+        for (coh, mu, rr), g in group(m1, lambda r: (r["cohesive"], r["mu"], rr_label(r))).items():
+            by = group(g, lambda r: (r["phi_I"],))
+            x = [k[0] for k in by]
+            for ax, f in zip(axes, ("phi", "z")):
+                y = [np.mean([r[f] for r in v]) for v in by.values()]
+                e = [np.std([r[f] for r in v]) for v in by.values()]
+                ax.errorbar(x, y, e, marker="o" if coh else "s", ls="-" if coh else "--",
+                            capsize=2, label=f"{'coh' if coh else 'no coh'} μ={mu} {rr}")
+        axes[0].set_ylabel("Φ")
+        axes[1].set_ylabel("z")
+        for ax in axes:
+            ax.set_xlabel("Φ_I")
+        axes[1].legend(fontsize=6)
+        fig.suptitle("Method 1 (all samples at the end of their run; hollow = see tables)",
+                     fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(FIGURES, "method1_phi_z.png"), dpi=90)
+        plt.close(fig)
+        made.append(("method1_phi_z.png", "Method 1: Φ and z versus Φ_I (mean and std over all "
+                     "samples at the end of their run)"))
+    v0 = [r for r in records if r.get("series") == "V0" and r.get("z") is not None]
+    if v0:
+        fig, ax = plt.subplots(figsize=(4, 3))
+        for pstar, g in group(v0, lambda r: (r["pstar"],)).items():
+            g = sorted(g, key=lambda r: r["v0"])
+            ax.semilogx([r["v0"] for r in g], [r["z"] for r in g], "o-", label=f"P*={pstar[0]}")
+            ax.semilogx([r["v0"] for r in g if r.get("equilibrated")],
+                        [r["z"] for r in g if r.get("equilibrated")], "k*", ms=10)
+        ax.set_xlabel("V0/V*")
+        ax.set_ylabel("z")
+        ax.legend(fontsize=7)
+        ax.set_title("V0 scan with RR (★ = equilibrated)", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(FIGURES, "v0_scan_z.png"), dpi=90)
+        plt.close(fig)
+        made.append(("v0_scan_z.png", "Coordination number versus V0/V* (paper's fig. z-v0)"))
+    xk = [r for r in records if r.get("x_k") and r.get("cohesive")]
+    if xk:
+        fig, ax = plt.subplots(figsize=(4, 3))
+        for (method, pstar), g in group(xk, lambda r: (r["method"], r["pstar"])).items():
+            width = max(len(r["x_k"]) for r in g)
+            m = np.mean([np.pad(r["x_k"], (0, width - len(r["x_k"]))) for r in g], axis=0)
+            ax.plot(range(width), 100 * m, "o-", label=f"method {method}, P*={pstar}")
+        ax.set_xlabel("k (interacting neighbours)")
+        ax.set_ylabel("x_k (%)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(FIGURES, "local_coordination.png"), dpi=90)
+        plt.close(fig)
+        made.append(("local_coordination.png", "Local coordination x_k, cohesive samples"))
+    return made
+
+
+def estimates(per_disk_step):
+    """Core-hours of the paper's full program at the measured cost per disk-step."""
+    if not per_disk_step:
+        return "No measured cost yet."
+    c = float(np.median(per_disk_step))
+    dt_ratio = math.sqrt(10.0)  # kappa = 1e5: time step sqrt(10) smaller than at 1e4
+    rows = []
+    # (what, N, samples, steps at kappa = 1e4, kappa 1e5?)  steps: the time the runs here needed
+    # (method 1: ~100 T0, ~2.3e5 steps) and the aggregation/compaction durations of the paper's
+    # fig. prep (method 2: ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
+    plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion, N=1400", 1400, 24 * 4, 2.3e5, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, 2.3e7, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, 4.6e7, True),
+            ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, 5e7, True),
+            ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, 5e6, False),
+            ("V0 scan, 4 V0, N=1400", 1400, 4, 2.3e7, True)]
+    for what, n, samples, steps, stiff in plan:
+        s = steps * (dt_ratio if stiff else 1.0)
+        rows.append([what, samples, f"{s:.2g}", f"{c * n * s * samples / 3600:.0f}"])
+    return (f"Measured cost: median {c * 1e6:.3f} µs per disk-step (single rank, this machine, "
+            "shared with other jobs).  Estimates for the paper's program (step counts are "
+            "assumptions stated in the generator, not measurements):\n\n"
+            + table(rows, ["what", "samples", "steps / sample", "core-hours"]))
+
+
+def write_report(records):
+    os.makedirs(DOCS, exist_ok=True)
+    made = figures(records) if records else []
+    cost, per_disk_step = cost_table(records) if records else ("No records.", [])
+    text = f"""# Reproduction of the paper's assembling results
+
+Generated by `examples/reproduction/report.py` from `results.json` ({len(records)} records);
+do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
+`examples/reproduction/driver.py report`.  Case definitions: `driver.py list`.
+
+## Status
+
+{status_lines(records) if records else "No records."}
+
+## Protocol and deviations from the paper
+
+- Units a = 1 (largest diameter), F0 = 1, m(d = a) = 1; ζ = 0.8, K_T = K_N, D0 = 1e-3 a,
+  K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
+  k = max(K_N, F0/D0).
+- **κ = 1e4 everywhere** (the paper uses 1e5 for method 1 and series A): the time step at
+  1e5 is √10 smaller, which did not fit this session.  Cohesionless packings use K_N = 1e4,
+  P = 0.1 (P/K_N = 1e-5, as in the paper).
+- **Step caps**: every stage runs at most `max_steps_per_stage` steps (in the records).
+- **Damped settling**: a stage that has not met the criterion at its cap is continued with a
+  global viscous force −γv (γ = 1, fix viscous, translations only) for at most 1e5 steps
+  (`examples/common/settle.lmp`).  This is *not* the paper's model: the contact law damps only
+  normal relative motion, and tangential/rolling vibrations with max net force 1e-3–1e-2 F0
+  survive for 1e6+ steps.  Records say `settled: true` when it was used; tables give the count.
+- Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
+  diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
+  criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
+  aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
+  recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
+  criterion.  V0 scan and extreme cases use the series-B protocol (κ = 1e2 while aggregating,
+  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N = 400.
+- Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
+  they are not results in the paper's sense.
+
+## Method 1 (paper tables method1-nocoh and method1-coh)
+
+{method1_tables(records) or "No method-1 records."}
+
+## Method 2, series A and B (paper tables p0 and p001)
+
+{method2_tables(records)}
+
+## V0 scan with RR, frictionless and large-RR cases (paper table momfv, fig. z-v0)
+
+{special_tables(records)}
+
+## Fractal fits of I(k) (paper table fractal)
+
+cd-structure fit of eq. (sk-exp) over k ≤ 2π/a; ⟨R⟩_w only where holes do not percolate.
+Dense method-1 packings are not fractal (the fit degenerates, ξ → 0); small N makes the
+method-2 fits rough.
+
+{fractal_table(records)}
+
+## Rigidity and the Rumpf relation
+
+h/N, k/N from cd-rigidity (friction / rolling / frictionless model as in the case), the
+Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
+
+{rigidity_table(records)}
+
+## Figures
+
+""" + "\n\n".join(f"![{cap}](figures/{name})\n\n{cap}" for name, cap in made) + f"""
+
+## Cost
+
+{cost}
+
+## What was too costly, and what it would take
+
+{estimates(per_disk_step)}
+"""
+    with open(os.path.join(DOCS, "README.md"), "w") as fh:
+        fh.write(text)
+    print(f"wrote {os.path.relpath(os.path.join(DOCS, 'README.md'), ROOT)} "
+          f"({len(records)} records, {len(made)} figures)")
+
+
+if __name__ == "__main__":
+    import json
+    with open(os.path.join(DOCS, "results.json")) as fh:
+        write_report(json.load(fh))
