@@ -118,8 +118,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
     const double slip_rate =
         tx * p.dvx + ty * p.dvy - (p.omega_i * p.radius_i + p.omega_j * p.radius_j);
     if (advance)
-      *tangential_spring =
-          advance_elastic_part(*tangential_spring, slip_rate, dt, c.kt, coulomb_limit(c.mu, ne));
+      *tangential_spring = advance_elastic_part(*tangential_spring, slip_rate, dt,
+                                                c.tangential_compliance, coulomb_limit(c.mu, ne));
     tangential = spring_force(c.kt, *tangential_spring);
     out.tangential = tangential;
     out.energy += spring_energy(c.kt, *tangential_spring);
@@ -128,8 +128,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   double rolling = 0.0;
   if constexpr (F::rolling) {
     if (advance)
-      *rolling_spring = advance_elastic_part(*rolling_spring, p.omega_j - p.omega_i, dt, c.kr,
-                                             rolling_limit(c.mur, ne));
+      *rolling_spring = advance_elastic_part(*rolling_spring, p.omega_j - p.omega_i, dt,
+                                             c.rolling_compliance, rolling_limit(c.mur, ne));
     rolling = spring_force(c.kr, *rolling_spring);
     out.rolling_moment = rolling;
     out.energy += spring_energy(c.kr, *rolling_spring);

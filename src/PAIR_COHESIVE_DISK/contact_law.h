@@ -31,8 +31,10 @@ struct ContactCoefficients {
   double mur = 0.0;     // rolling friction length mu_r
   double zeta = 0.0;    // damping, fraction of the critical value
   // derived in PairCohesiveDisk::init_one()
-  double damping_prefactor = 0.0;    // 2 zeta sqrt(K_N): eta = prefactor * sqrt(m_eff)
-  double interaction_range = 0.0;    // largest gap with a force: D0 if F0 > 0, else 0
+  double damping_prefactor = 0.0;        // 2 zeta sqrt(K_N): eta = prefactor * sqrt(m_eff)
+  double tangential_compliance = 0.0;    // 1/K_T, 0 when K_T = 0
+  double rolling_compliance = 0.0;       // 1/K_r, 0 when K_r = 0
+  double interaction_range = 0.0;        // largest gap with a force: D0 if F0 > 0, else 0
 };
 
 // Distant attraction, 0 <= h <= D0: N^a = -F0 (1 - h/D0).                       eq. (attrac)
@@ -102,6 +104,12 @@ inline double restitution_coefficient(double zeta)
 inline double adhesion_velocity(double f0, double d0)
 {
   return std::sqrt(f0 * d0);
+}
+
+// Inverse of a spring stiffness, 0 for no spring.
+inline double compliance(double stiffness)
+{
+  return stiffness > 0.0 ? 1.0 / stiffness : 0.0;
 }
 
 // Shortest time scale of a pair, tau = 2 pi sqrt(m_eff / k) with k the largest stiffness of the

@@ -11,17 +11,19 @@
 #ifndef COHESIVE_DISK_ELASTIC_PLASTIC_SPRING_H
 #define COHESIVE_DISK_ELASTIC_PLASTIC_SPRING_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace CohesiveDisk {
 
-// Advance the elastic part by rate*dt and keep |K s| <= limit.  Returns the new elastic part.
-inline double advance_elastic_part(double elastic_part, double rate, double dt, double stiffness,
+// Advance the elastic part by rate*dt and keep |K s| <= limit, i.e. |s| <= limit * compliance
+// with compliance = 1/K (0 for K = 0: no spring).  Branch-free, no division: this runs for
+// every contact on every step.  Returns the new elastic part.
+inline double advance_elastic_part(double elastic_part, double rate, double dt, double compliance,
                                    double limit)
 {
-  const double trial = elastic_part + rate * dt;
-  if (stiffness * std::fabs(trial) <= limit) return trial;
-  return std::copysign(limit / stiffness, trial);
+  const double bound = limit * compliance;
+  return std::min(std::max(elastic_part + rate * dt, -bound), bound);
 }
 
 // The restoring force (or moment) of the spring on disk j: opposes j's relative motion.

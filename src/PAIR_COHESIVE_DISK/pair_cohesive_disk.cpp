@@ -387,6 +387,8 @@ double PairCohesiveDisk::init_one(int i, int j)
   c.kr = input[KR][i][j];
   c.mur = input[MUR][i][j];
   c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
+  c.tangential_compliance = compliance(c.kt);
+  c.rolling_compliance = compliance(c.kr);
   c.interaction_range = c.f0 > 0.0 ? c.d0 : 0.0;
   const int n = atom->ntypes + 1;
   law[i * n + j] = law[j * n + i] = c;

@@ -21,6 +21,8 @@ ContactCoefficients paper_coefficients()
   c.mur = 0.005;
   c.zeta = 0.8;
   c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
+  c.tangential_compliance = compliance(c.kt);
+  c.rolling_compliance = compliance(c.kr);
   c.interaction_range = c.d0;
   return c;
 }
@@ -96,14 +98,15 @@ TEST(ContactLaw, restitution_coefficient_of_the_paper)
 
 TEST(ElasticPlasticSpring, follows_the_motion_below_the_limit_and_saturates_above)
 {
-  EXPECT_DOUBLE_EQ(advance_elastic_part(0.0, 1.0, 0.1, 10.0, 5.0), 0.1);
-  EXPECT_DOUBLE_EQ(advance_elastic_part(0.45, 1.0, 0.1, 10.0, 5.0), 0.5);
-  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.45, -1.0, 0.1, 10.0, 5.0), -0.5);
+  // stiffness 10: compliance 0.1
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.0, 1.0, 0.1, 0.1, 5.0), 0.1);
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.45, 1.0, 0.1, 0.1, 5.0), 0.5);
+  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.45, -1.0, 0.1, 0.1, 5.0), -0.5);
   // the limit falls: the elastic part shrinks to it, keeping its sign
-  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.5, 0.0, 0.1, 10.0, 2.0), -0.2);
-  // no load, no spring force; no stiffness, no NaN
-  EXPECT_DOUBLE_EQ(advance_elastic_part(0.3, 1.0, 0.1, 10.0, 0.0), 0.0);
-  EXPECT_TRUE(std::isfinite(advance_elastic_part(0.3, 1.0, 0.1, 0.0, 0.0)));
+  EXPECT_DOUBLE_EQ(advance_elastic_part(-0.5, 0.0, 0.1, 0.1, 2.0), -0.2);
+  // no load, no spring force; no stiffness, no NaN and no spring
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.3, 1.0, 0.1, 0.1, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(advance_elastic_part(0.3, 1.0, 0.1, compliance(0.0), 5.0), 0.0);
   EXPECT_DOUBLE_EQ(spring_force(10.0, 0.2), -2.0);
 }
 
