@@ -16,6 +16,7 @@ reaches its step cap before the equilibrium criterion holds is recorded with
 Runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/.
 """
 import argparse
+import fcntl
 import itertools
 import json
 import math
@@ -61,7 +62,7 @@ def rr(mu):
 
 def method1_set(n=1400, seeds=(1, 2), max_steps=200000):
     out = []
-    for cohesive, phi, mu, with_rr in itertools.product((False, True), (0.13, 0.36, 0.52),
+    for cohesive, phi, mu, with_rr in itertools.product((True, False), (0.13, 0.36, 0.52),
                                                       (0.15, 0.5), (False, True)):
         name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
                 f"_N{n}")
@@ -263,7 +264,11 @@ def load_results(path=RESULTS):
 
 
 def append_records(records, path=RESULTS):
-    with _lock:
+    """Append under a thread lock and an exclusive file lock (several drivers may share the
+    file), then replace the file by rename: a reader never sees a partial file."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with _lock, open(path + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
         allr = load_results(path) + records
         os.makedirs(os.path.dirname(path), exist_ok=True)
         tmp = f"{path}.tmp{os.getpid()}"
@@ -278,12 +283,19 @@ def done_keys(path=RESULTS):
     return {(r["case"], r["seed"]) for r in load_results(path)}
 
 
+def interleave(names):
+    """Samples in an order that covers every set early: the first seed of every case of every
+    set (sets taken in turn), then the second seeds, and so on."""
+    per_set = [[(c, seed) for seed_rank in range(8) for c in CASE_SETS[name]()
+                for seed in c["seeds"][seed_rank:seed_rank + 1]] for name in names]
+    order = []
+    for batch in itertools.zip_longest(*per_set):
+        order += [item for item in batch if item is not None]
+    return order
+
+
 def run_sets(names, jobs, budget_min, nprocs):
-    todo = []
-    for name in names:
-        for c in CASE_SETS[name]():
-            for seed in c["seeds"]:
-                todo.append((c, seed))
+    todo = interleave(names)
     have = done_keys()
     skipped = [t for t in todo if (t[0]["case"], t[1]) in have]
     todo = [t for t in todo if (t[0]["case"], t[1]) not in have]

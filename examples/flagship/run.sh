@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Flagship example: a small method-2 packing (series-B protocol) from the I-state to P* = 0.01,
+# with its analysis and pictures.  Works from any directory; takes a few minutes on 2 cores.
+#
+#   bash examples/flagship/run.sh [OUT_DIR]       (default: examples/flagship/out)
+#   N=300 PHI_I=0.26 SEED=1 NP=1 MAX_STEPS=300000 bash examples/flagship/run.sh
+#
+# Stages (examples/method2/in.method2): Maxwell velocities V0 = 9.48 V*, aggregation in the
+# fixed cell with kappa = 1e2 until one aggregate, K_N ramped to kappa = 1e4 in 20 T0, the cell
+# freed at P* = 0, then P* = 0.01 with the strain-rate cap 0.05/T0; each stage until the
+# equilibrium criterion (or its step cap, then a damped settling stage: settle.lmp).
+# Exit status: 0 when every stage ran and was analysed (a stage that did not meet the
+# criterion is reported as such in the summary), non-zero on any failure.
+set -euo pipefail
+
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "${HERE}/../.." && pwd)"
+if [ -z "${LMP:-}" ]; then source "${ROOT}/build/env.sh"; fi
+PY="${COHESIVE_DISK_PYTHON:-/usr/bin/python3}"
+OUT="$(mkdir -p "${1:-${HERE}/out}" && cd "${1:-${HERE}/out}" && pwd)"
+N="${N:-300}" PHI_I="${PHI_I:-0.26}" SEED="${SEED:-1}" NP="${NP:-1}"
+MAX_STEPS="${MAX_STEPS:-300000}"
+echo "flagship: N=${N} Phi_I=${PHI_I} seed=${SEED}, ${NP} rank(s); output in ${OUT}"
+start=$(date +%s)
+
+"${PY}" "${ROOT}/examples/common/make_istate.py" --n "${N}" --phi "${PHI_I}" --seed "${SEED}" \
+  --v0 9.48 --out "${OUT}/istate.data"
+
+LAUNCH=("${LMP}")
+if [ "${NP}" -gt 1 ]; then LAUNCH=(mpirun -np "${NP}" "${LMP}"); fi
+echo "LAMMPS: thermo columns = step time Phi z max|F|/F1 max|G|/(F1 a) |P-PI|/(F1/a) Ekin/(F1 a) eq [aggregates] Lx Ly"
+cd "${OUT}"
+"${LAUNCH[@]}" -in "${ROOT}/examples/method2/in.method2" -log "${OUT}/log.lammps" \
+  -var data "${OUT}/istate.data" -var out "${OUT}/state" -var kappa 1e4 -var kappa_agg 1e2 \
+  -var ramp_time 20 -var mu 0.5 -var mur 0 -var max_steps "${MAX_STEPS}" \
+  -var agg_max_steps "${MAX_STEPS}" -var settle_damping 1.0 -var settle_steps 100000 \
+  -var thermo_every 10000 \
+  | { grep --line-buffered -E '^ +[0-9]+ +[0-9.e+-]+ |^EQUILIBRIUM|^RAMP|^ERROR' || true; }
+status=${PIPESTATUS[0]}
+if [ "${status}" -ne 0 ] || grep -q '^ERROR' "${OUT}/log.lammps" \
+   || ! grep -q '^EQUILIBRIUM P001' "${OUT}/log.lammps"; then
+  echo "flagship: LAMMPS failed, see ${OUT}/log.lammps" >&2
+  exit 1
+fi
+
+echo "analysis: cd-forces, cd-rigidity, cd-structure on the states at P* = 0 and 0.01"
+for s in p0 p001; do
+  cd-forces --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" \
+    --json "forces_${s}.json" --csv-prefix "forces_${s}" > /dev/null
+  cd-rigidity --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" --model friction \
+    --kn 1e4 --json "rigidity_${s}.json" > /dev/null
+  cd-structure --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" \
+    --json "structure_${s}.json" --csv-prefix "structure_${s}" > /dev/null
+done
+"${PY}" "${HERE}/summary.py" "${OUT}" --seconds $(( $(date +%s) - start ))
