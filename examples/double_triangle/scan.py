@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Final contact forces of the double triangle versus impact speed and impact parameter.
+
+    source build/env.sh
+    /usr/bin/python3 examples/double_triangle/scan.py [--out DIR] [--speeds 0 0.3 1 3 10]
+        [--deltas 0 0.1 0.2 0.3 0.4] [--jobs 2]
+
+Runs in.double_triangle for every (speed, delta), reads the final pair forces of the written
+state and writes DIR/forces.csv (one row per run: speed/V*, delta/a, balanced (forces and moments < 1e-4 F0 with
+5 contacts), settled (always false here),
+number of contacts, N of pairs 1-2 (common base), 1-3, 2-3, 1-4, 2-4 in units of F0) and
+DIR/forces.png (N versus speed, one panel per pair, a line per delta).
+"""
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "common"))
+from aggregates import last_frame  # noqa: E402
+
+PAIRS = [(1, 2), (1, 3), (2, 3), (1, 4), (2, 4)]
+
+
+def run_one(out, speed, delta, extra):
+    tag = f"v{speed:g}_d{delta:g}"
+    folder = os.path.join(out, tag)
+    os.makedirs(folder, exist_ok=True)
+    cmd = [os.environ["LMP"], "-in", os.path.join(HERE, "in.double_triangle"), "-log", "log.lammps",
+           "-screen", "none", "-var", "speed", str(speed), "-var", "delta", str(delta),
+           "-var", "out", "state"] + extra
+    p = subprocess.run(cmd, cwd=folder, capture_output=True, text=True)
+    log = open(os.path.join(folder, "log.lammps")).read()
+    m = re.search(r"^EQUILIBRIUM DOUBLE_TRIANGLE (.*)$", log, re.M)
+    if p.returncode != 0 or not m:
+        return dict(speed=speed, delta=delta, error=f"LAMMPS exit {p.returncode}")
+    v = m.group(1).split()
+    names, rows = last_frame(os.path.join(folder, "state.contacts"))
+    col = {n: k for k, n in enumerate(names)}
+    forces = {}
+    for row in rows:
+        if row[col["contact"]] < 0:
+            continue
+        pair = tuple(sorted((int(row[col["id1"]]), int(row[col["id2"]]))))
+        forces[pair] = row[col["N"]]
+    rec = dict(speed=speed, delta=delta, equilibrated=v[8] == "1", settled=v[9] == "1",
+               contacts=len(forces), steps=int(v[0]), error="")
+    for pair in PAIRS:
+        rec[f"N{pair[0]}{pair[1]}"] = forces.get(pair, float("nan"))
+    return rec
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(HERE, "out"))
+    ap.add_argument("--speeds", type=float, nargs="+", default=[0.0, 0.3, 1.0, 3.0, 10.0])
+    ap.add_argument("--deltas", type=float, nargs="+", default=[0.0, 0.1, 0.2, 0.3, 0.4])
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    extra = []
+    grid = [(s, d) for d in a.deltas for s in a.speeds]
+    with ThreadPoolExecutor(a.jobs) as pool:
+        recs = list(pool.map(lambda sd: run_one(a.out, sd[0], sd[1], extra), grid))
+    keys = ["speed", "delta", "equilibrated", "settled", "contacts", "steps"] + [
+        f"N{i}{j}" for i, j in PAIRS] + ["error"]
+    with open(os.path.join(a.out, "forces.csv"), "w", newline="") as fh:
+        w = csv.DictWriter(fh, keys, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(recs)
+    for r in recs:
+        print(" ".join(f"{k}={r.get(k)}" if not isinstance(r.get(k), float) else f"{k}={r[k]:.4g}"
+                       for k in keys if k in r))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(PAIRS), figsize=(3 * len(PAIRS), 3), sharey=True)
+    for ax, (i, j) in zip(axes, PAIRS):
+        for d in a.deltas:
+            rs = [r for r in recs if r["delta"] == d and not r.get("error")]
+            ax.plot([max(r["speed"], 0.03) for r in rs], [r[f"N{i}{j}"] for r in rs], "o-",
+                    label=f"δ={d:g}a")
+        ax.set_xscale("log")
+        ax.set_title(f"pair {i}-{j}", fontsize=9)
+        ax.set_xlabel("V/V* (0 plotted at 0.03)")
+    axes[0].set_ylabel("final N / F0")
+    axes[-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "forces.png"), dpi=90)
+    print(f"wrote {os.path.join(a.out, 'forces.csv')} and forces.png")
+
+
+if __name__ == "__main__":
+    main()
