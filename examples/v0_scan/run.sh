@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Method 2 with rolling resistance for V0/V* = 0.095, 0.95, 9.5, 95 (paper fig. z-v0, table
+# momfv), and the two extreme variants: frictionless cohesive (mu = mu_r = 0) and large RR
+# (mu_r = 0.5 a).  Series-B protocol (kappa = 1e2 while aggregating, then ramped to 1e4).
+#
+#   bash examples/v0_scan/run.sh [OUT_DIR]      N=400 PHI_I=0.36 SEED=1 MAX_STEPS=300000 JOBS=2
+#
+# Writes OUT_DIR/<case>_{agg,p0,p001}.{atoms,contacts}, <case>.log and a table of
+# cd-forces numbers (z, z+, z-, z0, <N+>, <N->) per case and stage in OUT_DIR/summary.txt.
+set -euo pipefail
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "${HERE}/../.." && pwd)"
+if [ -z "${LMP:-}" ]; then source "${ROOT}/build/env.sh"; fi
+PY="${COHESIVE_DISK_PYTHON:-/usr/bin/python3}"
+OUT="$(mkdir -p "${1:-${HERE}/out}" && cd "${1:-${HERE}/out}" && pwd)"
+N="${N:-400}" PHI_I="${PHI_I:-0.36}" SEED="${SEED:-1}" MAX_STEPS="${MAX_STEPS:-300000}" JOBS="${JOBS:-2}"
+echo "V0 scan: N=${N} Phi_I=${PHI_I} seed=${SEED}; output in ${OUT}"
+
+run_case() {  # name v0 mu mur phi
+  local name=$1 v0=$2 mu=$3 mur=$4 phi=$5
+  "${PY}" "${ROOT}/examples/common/make_istate.py" --n "${N}" --phi "${phi}" --seed "${SEED}" \
+    --v0 "${v0}" --out "${OUT}/${name}.data" > /dev/null
+  (cd "${OUT}" && "${LMP}" -in "${ROOT}/examples/method2/in.method2" -log "${name}.log" -screen none \
+    -var data "${name}.data" -var out "${name}" -var kappa 1e4 -var kappa_agg 1e2 \
+    -var ramp_time 50 -var mu "${mu}" -var mur "${mur}" -var max_steps "${MAX_STEPS}" \
+    -var agg_max_steps "${MAX_STEPS}" -var settle_damping 1.0 -var settle_steps 100000)
+  grep '^EQUILIBRIUM' "${OUT}/${name}.log" | sed "s/^/${name}: /"
+}
+cases=("v0_0.095 0.095 0.5 0.005 ${PHI_I}" "v0_0.95 0.95 0.5 0.005 ${PHI_I}"
+       "v0_9.5 9.5 0.5 0.005 ${PHI_I}" "v0_95 95 0.5 0.005 ${PHI_I}"
+       "frictionless 9.48 0 0 0.26" "large_rr 9.48 0.5 0.5 0.26")
+running=0
+for c in "${cases[@]}"; do
+  run_case ${c} &
+  running=$((running + 1))
+  if [ "${running}" -ge "${JOBS}" ]; then wait -n; running=$((running - 1)); fi
+done
+wait
+
+{
+  printf "%-14s %-5s %7s %6s %6s %6s %6s %8s %8s\n" case stage phi z z+ z- z0 "<N+>" "<N->"
+  for c in "${cases[@]}"; do
+    name=${c%% *}
+    for s in p0 p001; do
+      [ -f "${OUT}/${name}_${s}.contacts" ] || continue
+      cd-forces --atoms "${OUT}/${name}_${s}.atoms" --contacts "${OUT}/${name}_${s}.contacts" \
+        --json "${OUT}/${name}_${s}_forces.json" > /dev/null
+      "${PY}" -c "import json,sys; f=json.load(open(sys.argv[1])); print('%-14s %-5s %7.4f %6.3f %6.3f %6.3f %6.3f %8.4f %8.4f' % (sys.argv[2], sys.argv[3], f['phi'], f['z'], f['z_plus'], f['z_minus'], f['z_zero'], f['N_plus_mean'], f['N_minus_mean']))" \
+        "${OUT}/${name}_${s}_forces.json" "${name}" "${s}"
+    done
+  done
+} | tee "${OUT}/summary.txt"
