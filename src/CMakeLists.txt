@@ -9,7 +9,8 @@ function(add_cohesive_disk_plugin target expected_version output_dir)
   target_link_libraries(${target} PRIVATE lammps_headers)
   target_compile_definitions(${target} PRIVATE
     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION="${expected_version}")
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  # no errno from sqrt: lets the compiler keep the square roots of the pair kernel inline
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
   set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so"
     LIBRARY_OUTPUT_DIRECTORY ${output_dir} LINK_FLAGS "-rdynamic")
 endfunction()

@@ -39,19 +39,20 @@ struct PairState {
   double omega_i, omega_j;    // angular velocities about z
 };
 
-// What one interaction produces.  Only the fields of the features switched on are set.
+// What one interaction produces.  interact() sets every field on every path (no default
+// initialisers: zeroing the whole struct for each pair costs more than the law itself).
 struct Interaction {
-  double normal = 0.0;            // N, total normal force of i on j (repulsive > 0)
-  double elastic_normal = 0.0;    // N^e
-  double viscous_normal = 0.0;    // N^v
-  double tangential = 0.0;        // T
-  double rolling_moment = 0.0;    // Gamma^r, on j
-  double gap = 0.0;               // h
-  double fx = 0.0, fy = 0.0;      // F_ij, the force of i on j
-  double torque_i = 0.0;          // moment on i
-  double torque_j = 0.0;          // moment on j
-  double energy = 0.0;            // potential energy of the pair
-  int kind = 0;                   // 1 contact, 0 distant attraction, -1 no interaction
+  double normal;            // N, total normal force of i on j (repulsive > 0)
+  double elastic_normal;    // N^e
+  double viscous_normal;    // N^v
+  double tangential;        // T
+  double rolling_moment;    // Gamma^r, on j
+  double gap;               // h
+  double fx, fy;            // F_ij, the force of i on j
+  double torque_i;          // moment on i
+  double torque_j;          // moment on j
+  double energy;            // potential energy of the pair
+  int kind;                 // 1 contact, 0 distant attraction, -1 no interaction
 };
 
 // Largest centre distance at which a pair interacts.
@@ -76,6 +77,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   if (h >= 0.0) {
     if constexpr (F::friction) *tangential_spring = 0.0;
     if constexpr (F::rolling) *rolling_spring = 0.0;
+    out.elastic_normal = out.viscous_normal = out.tangential = out.rolling_moment = 0.0;
+    out.torque_i = out.torque_j = 0.0;
     if constexpr (F::cohesion) {
       if (h <= c.interaction_range && c.interaction_range > 0.0) {
         out.kind = 0;
@@ -88,6 +91,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
       }
     }
     out.kind = -1;
+    out.normal = out.energy = out.fx = out.fy = 0.0;
     return out;
   }
 
@@ -105,6 +109,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   } else {
     out.energy = 0.5 * c.kn * h * h;
   }
+  out.viscous_normal = 0.0;
   if constexpr (F::damping) {
     const double eta = damping_coefficient(c.damping_prefactor, p.mass_i, p.mass_j);
     out.viscous_normal = viscous_normal(eta, nx * p.dvx + ny * p.dvy);
@@ -113,6 +118,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   out.normal = normal;
 
   double tangential = 0.0;
+  out.tangential = 0.0;
   if constexpr (F::friction) {
     // velocity of j's contact point relative to i's, along t
     const double slip_rate =
@@ -126,6 +132,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   }
 
   double rolling = 0.0;
+  out.rolling_moment = 0.0;
   if constexpr (F::rolling) {
     if (advance)
       *rolling_spring = advance_elastic_part(*rolling_spring, p.omega_j - p.omega_i, dt,

@@ -110,9 +110,16 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
   const double dt = update->dt;
   const bool advance = !update->setupflag;
 
+  // the kernel's features are exactly the history kept (select_features()), so the layout
+  // of a contact's history is known at compile time
   constexpr bool with_history = F::friction || F::rolling;
+  constexpr int stride = (F::friction ? 1 : 0) + (F::rolling ? 1 : 0);
+  constexpr int tangential = 0;
+  constexpr int rolling_part = F::friction ? 1 : 0;
   int **firsttouch = with_history ? fix_history->firstflag : nullptr;
   double **firstvalue = with_history ? fix_history->firstvalue : nullptr;
+  const ContactCoefficients *const table = law.data();
+  const int ntypes1 = law_stride;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -121,7 +128,7 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
+    const ContactCoefficients *const row = table + type[i] * ntypes1;
     const double xi = x[i][0], yi = x[i][1];
     const double radius_i = radius[i];
     const int *jlist = firstneigh[i];
@@ -132,18 +139,18 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const ContactCoefficients &c = coefficients(itype, type[j]);
+      const ContactCoefficients &c = row[type[j]];
       const double dx = x[j][0] - xi;
       const double dy = x[j][1] - yi;
       const double rsq = dx * dx + dy * dy;
       const double cut = interaction_cutoff(c, radius_i + radius[j]);
-      double *spring = with_history ? &values[history_size * jj] : nullptr;
+      double *spring = with_history ? &values[stride * jj] : nullptr;
 
       if (rsq >= cut * cut) {
         if constexpr (with_history) {
           touch[jj] = 0;
-          for (int m = 0; m < history_size; m++)
-            spring[m] = 0.0;
+          if constexpr (F::friction) spring[tangential] = 0.0;
+          if constexpr (F::rolling) spring[rolling_part] = 0.0;
         }
         continue;
       }
@@ -160,24 +167,24 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
                         omega[i][2],
                         omega[j][2]};
       const Interaction it =
-          interact<F>(c, p, dt, advance, F::friction ? spring + tangential_slot : nullptr,
-                      F::rolling ? spring + rolling_slot : nullptr);
+          interact<F>(c, p, dt, advance, F::friction ? spring + tangential : nullptr,
+                      F::rolling ? spring + rolling_part : nullptr);
       if constexpr (with_history) touch[jj] = (it.kind == 1);
 
       fxi -= it.fx;
       fyi -= it.fy;
-      torque_i += it.torque_i;
+      if constexpr (with_history) torque_i += it.torque_i;
       if (newton_pair || j < nlocal) {
         f[j][0] += it.fx;
         f[j][1] += it.fy;
-        torque[j][2] += it.torque_j;
+        if constexpr (with_history) torque[j][2] += it.torque_j;
       }
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy, 0.0);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
-    torque[i][2] += torque_i;
+    if constexpr (with_history) torque[i][2] += torque_i;
   }
 }
 
@@ -197,6 +204,10 @@ void PairCohesiveDisk::select_features()
       friction |= c.mu > 0.0;
       rolling |= c.mur > 0.0;
     }
+  // history that is kept must be kept up to date (touch flags, resets), even while a
+  // coefficient is zero (fix adapt may ramp it through zero)
+  friction |= tangential_slot >= 0;
+  rolling |= rolling_slot >= 0;
   if ((friction && tangential_slot < 0) || (rolling && rolling_slot < 0))
     error->all(FLERR,
                "Pair cohesive/disk: {} was switched on after the contact history was set up "
