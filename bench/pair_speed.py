@@ -114,8 +114,9 @@ write_data loose_{n}.data
 
 
 def pair_time(log):
-    m = re.search(r"^Pair\s*\|\s*([0-9.e+-]+)\s*\|\s*([0-9.e+-]+)\s*\|\s*([0-9.e+-]+)", log, re.M)
-    return float(m.group(2))
+    """Average over ranks of the pair time of the last run in the log."""
+    rows = re.findall(r"^Pair\s*\|\s*([0-9.e+-]+)\s*\|\s*([0-9.e+-]+)\s*\|", log, re.M)
+    return float(rows[-1][1])
 
 
 FROZEN = """plugin load {plugin}

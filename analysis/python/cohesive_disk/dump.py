@@ -115,6 +115,9 @@ def read_states(prefix_or_paths):
         state.pairs = {c: _column(pcols, prows, c, contacts_path, pheader) for c in PAIR_COLUMNS}
         for c in ("id1", "id2", "contact"):
             state.pairs[c] = state.pairs[c].astype(np.int64)
+        # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
+        interacting = state.pairs["contact"] != -1
+        state.pairs = {c: v[interacting] for c, v in state.pairs.items()}
         known = set(state.ids.tolist())
         for k, (i, j) in enumerate(zip(state.pairs["id1"], state.pairs["id2"])):
             if i not in known or j not in known:
