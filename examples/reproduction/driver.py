@@ -294,8 +294,36 @@ def interleave(names):
     return order
 
 
-def run_sets(names, jobs, budget_min, nprocs):
+def claim(c, seed):
+    """Claim a sample for this process (another driver may run the same sets): a claim file
+    with our pid, created exclusively; a claim of a dead process, or a run folder whose log
+    has not changed for 10 minutes, is taken over."""
+    folder = os.path.join(RUNS, c["case"], f"s{seed}")
+    os.makedirs(folder, exist_ok=True)
+    path = os.path.join(folder, "claim")
+    log = os.path.join(folder, "log.lammps")
+    if not os.path.exists(path) and os.path.exists(log) and time.time() - os.path.getmtime(log) < 60:
+        return False  # a driver without claims is running it
+    try:
+        fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+    except FileExistsError:
+        try:
+            pid = int(open(path).read() or 0)
+            os.kill(pid, 0)
+            if pid != os.getpid() and time.time() - os.path.getmtime(log if os.path.exists(log) else path) < 600:
+                return False
+        except (ValueError, ProcessLookupError, PermissionError):
+            pass
+        fd = os.open(path, os.O_WRONLY | os.O_TRUNC)
+    os.write(fd, str(os.getpid()).encode())
+    os.close(fd)
+    return True
+
+
+def run_sets(names, jobs, budget_min, nprocs, reverse=False):
     todo = interleave(names)
+    if reverse:
+        todo.reverse()
     have = done_keys()
     skipped = [t for t in todo if (t[0]["case"], t[1]) in have]
     todo = [t for t in todo if (t[0]["case"], t[1]) not in have]
@@ -324,6 +352,9 @@ def run_sets(names, jobs, budget_min, nprocs):
             state["unstarted"] += 1
             return
         tag = f"{c['case']}/s{seed}"
+        if (c["case"], seed) in done_keys() or not claim(c, seed):
+            state["unstarted"] += 1  # done or being run by another driver
+            return
         state["running"].add(tag)
         try:
             recs = sample_records(c, seed, nprocs)
@@ -348,8 +379,8 @@ def run_sets(names, jobs, budget_min, nprocs):
         list(pool.map(work, todo))
     stop.set()
     if state["unstarted"]:
-        print(f"budget of {budget_min} min reached: {state['unstarted']} samples not started "
-              "(run again to resume)")
+        print(f"{state['unstarted']} samples not started here (budget of {budget_min} min "
+              "reached, or done/claimed by another driver): run again to resume")
     print(f"total {(time.time() - start) / 60:.1f} min")
 
 
@@ -364,6 +395,8 @@ def main():
     r.add_argument("--nprocs", type=int, default=1, help="MPI ranks per sample")
     r.add_argument("--budget-min", type=float, default=None,
                    help="start no new sample after this many minutes")
+    r.add_argument("--reverse", action="store_true",
+                   help="take the samples in reverse order (a second driver on the same sets)")
     sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
     a = ap.parse_args()
     if a.cmd == "list":
@@ -375,7 +408,7 @@ def main():
     elif a.cmd == "run":
         if "LMP" not in os.environ:
             sys.exit("source build/env.sh first (LMP is not set)")
-        run_sets(a.sets, a.jobs, a.budget_min, a.nprocs)
+        run_sets(a.sets, a.jobs, a.budget_min, a.nprocs, a.reverse)
     else:
         import report
         report.write_report(load_results())
