@@ -26,9 +26,11 @@ def mean_std(values, digits=3):
     v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
     if not v:
         return "—"
+    def fmt(x):
+        return f"{x:.{digits}f}" if abs(x) < 1e4 else f"{x:.2e}"
     if len(v) == 1:
-        return f"{v[0]:.{digits}f} (1)"
-    return f"{np.mean(v):.{digits}f} ± {np.std(v, ddof=1):.{digits}f}"
+        return f"{fmt(v[0])} (1)"
+    return f"{fmt(np.mean(v))} ± {fmt(np.std(v, ddof=1))}"
 
 
 def rr_label(r):
@@ -129,23 +131,26 @@ def fractal_table(records):
 
 def rigidity_table(records):
     rows = []
-    for (method, series, rr, pstar, n), g in group(
-            records, lambda r: (r["method"], r.get("series"), rr_label(r), r["pstar"],
-                                r["N"])).items():
+    for (method, series, coh, mu, rr, pstar, n), g in group(
+            records, lambda r: (r["method"], r.get("series") or "—",
+                                "coh" if r["cohesive"] else "no coh", r["mu"], rr_label(r),
+                                r["pstar"], r["N"])).items():
         eq = [r for r in g if r.get("equilibrated")]
-        rows.append([method, series, rr, pstar, n, f"{len(eq)}/{len(g)}",
+        # at P* = 0 the Rumpf force vanishes: the ratio is meaningless there
+        rumpf = [r.get("rumpf_ratio") if r["pstar"] != 0 else None for r in eq]
+        rows.append([method, series, coh, mu, rr, pstar, n, f"{len(eq)}/{len(g)}",
                      mean_std([r["h"] / r["N"] if r.get("h") is not None else None for r in eq], 3),
                      mean_std([r["k"] / r["N"] if r.get("k") is not None else None for r in eq], 3),
-                     mean_std([r.get("rumpf_ratio") for r in eq], 3),
+                     mean_std(rumpf, 3),
                      sum(1 for r in g if r.get("rigidity_identity_holds") is False)])
-    return table(rows, ["method", "series", "RR", "P*", "N", "n eq/n", "h/N", "k/N",
+    return table(rows, ["method", "series", "cohesion", "μ", "RR", "P*", "N", "n eq/n", "h/N", "k/N",
                         "Rumpf ratio", "identity N_f+h=M+k fails"])
 
 
 def cost_table(records):
     rows = []
     per_disk_step = []
-    for (method, series, n), g in group(records, lambda r: (r["method"], r.get("series"),
+    for (method, series, n), g in group(records, lambda r: (r["method"], r.get("series") or "—",
                                                             r["N"])).items():
         # a method-2 sample has two records with the same wall time: count it once
         samples = {(r["case"], r["seed"]): r for r in g}.values()
@@ -248,7 +253,8 @@ def estimates(per_disk_step):
     # (what, N, samples, steps at kappa = 1e4, kappa 1e5?)  steps: the time the runs here needed
     # (method 1: ~100 T0, ~2.3e5 steps) and the aggregation/compaction durations of the paper's
     # fig. prep (method 2: ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
-    plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion, N=1400", 1400, 24 * 4, 2.3e5, True),
+    plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion × 4 samples, N=1400", 1400, 24 * 4,
+             2.3e5, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, 2.3e7, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, 4.6e7, True),
             ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, 5e7, True),
