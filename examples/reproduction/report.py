@@ -203,7 +203,7 @@ def figures(records):
         for ax in axes:
             ax.set_xlabel("Φ_I")
         axes[1].legend(fontsize=6)
-        fig.suptitle("Method 1 (all samples at the end of their run; hollow = see tables)",
+        fig.suptitle("Method 1, cohesive (circles) and not (squares): mean ± std over all samples",
                      fontsize=8)
         fig.tight_layout()
         fig.savefig(os.path.join(FIGURES, "method1_phi_z.png"), dpi=90)
