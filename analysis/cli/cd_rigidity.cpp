@@ -8,6 +8,7 @@ using namespace cohesive_disk;
 static const char* kUsage = R"(usage: cd-rigidity --atoms FILE --contacts FILE [--json OUT] [options]
   --model M        friction (2 rows per contact, default), rolling (3), frictionless (1; no rotations)
   --fixed-cell     no cell-strain degrees of freedom (default: 2 strains, eps_x and eps_y)
+  --check-transpose  also factorise G^T (independent h; default only when N_f M <= 4e6)
   --timestep T     analyse this timestep only (default: every state; top-level keys = last state)
   --a A            length unit (default: largest diameter)
   --kn K --kt K --kr K --f0 F --d0 D   contact stiffness for K = G^T Kc G
@@ -23,16 +24,19 @@ static nlohmann::json to_json(const RigidityResult& r, std::int64_t timestep) {
           {"k_rigid_body", r.k_rigid_body}, {"k_internal", r.k_internal},
           {"positive_definite", r.positive_definite},
           {"cholesky_small_pivots", r.cholesky_small_pivots},
-          {"cholesky_min_pivot_ratio", r.cholesky_min_pivot_ratio}};
+          {"cholesky_min_pivot_ratio", r.cholesky_min_pivot_ratio},
+          {"seconds", {{"rank", r.seconds_rank}, {"rank_transpose", r.seconds_rank_transpose},
+                       {"cholesky", r.seconds_cholesky}}}};
 }
 
 int main(int argc, char** argv) {
   return run_program("cd-rigidity", kUsage, argc, argv, {"model", "kn", "kt", "kr", "f0", "d0"},
-                     {"fixed-cell"}, [](const Arguments& args) {
+                     {"fixed-cell", "check-transpose"}, [](const Arguments& args) {
     const std::vector<State> states = read_states(args);
     RigidityOptions opt;
     opt.model = parse_rigidity_model(args.text("model", "friction"));
     opt.fixed_cell = args.has("fixed-cell");
+    if (args.has("check-transpose")) opt.check_transpose = RigidityOptions::TransposeCheck::always;
     opt.length_unit = length_unit(args, states);
     ContactStiffness& k = opt.stiffness;
     k.kn = args.number("kn", 1e5);

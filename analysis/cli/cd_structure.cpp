@@ -55,17 +55,25 @@ int main(int argc, char** argv) {
       std::vector<BinnedIntensity> spectra;
       std::vector<nlohmann::json> holes;
       std::vector<HoleStatistics> all_holes;
+      double fft_seconds = 0, binning_seconds = 0;
+      long grid_shape[2] = {0, 0};
       for (const State& s : states) {
         const SolidIndicator grid = solid_indicator(s, spacing);
+        grid_shape[0] = grid.nx;
+        grid_shape[1] = grid.ny;
         all_holes.push_back(find_holes(grid, args.integer("min-hole-nodes", 1)));
         holes.push_back(to_json(all_holes.back()));
         spectra.push_back(scattering_function(grid, edges));
+        fft_seconds += spectra.back().fft_seconds;
+        binning_seconds += spectra.back().binning_seconds;
       }
       curve = average_intensity(spectra);
       out = {{"n_states", states.size()}, {"phi", phi}, {"phi_grid", spectra.back().phi_grid},
              {"parseval_sum_I_over_A", spectra.back().sum_I_over_A}, {"I_zero", spectra.back().I_zero},
              {"spacing", spacing}, {"a", a}, {"k_lo", curve.k_lo}, {"k_hi", curve.k_hi},
-             {"n_modes", curve.n_modes}, {"holes", average_json(holes)}};
+             {"n_modes", curve.n_modes}, {"holes", average_json(holes)},
+             {"grid", {{"nx", grid_shape[0]}, {"ny", grid_shape[1]}}},
+             {"seconds", {{"fft", fft_seconds}, {"binning", binning_seconds}}}};
       int percolating_states = 0;
       for (const HoleStatistics& h : all_holes) percolating_states += h.percolating ? 1 : 0;
       out["holes"]["percolating_states"] = percolating_states;
@@ -78,8 +86,12 @@ int main(int argc, char** argv) {
     if (args.has("csv-prefix")) write_spectrum_csv(args.text("csv-prefix") + "_Ik.csv", curve);
     if (!args.has("no-fit")) {
       const double k_lo = args.number("fit-kmin", 0.0), k_hi = args.number("fit-kmax", 2 * M_PI / a);
-      out["fit"] = to_json(fit_fractal_blob(curve.k, curve.I, curve.I_err, phi, k_lo, k_hi));
+      const FractalFit fit = fit_fractal_blob(curve.k, curve.I, curve.I_err, phi, k_lo, k_hi);
+      out["fit"] = to_json(fit);
       out["fit"]["phi"] = phi;
+      std::vector<double> model;  // eq. (sk-exp) at every k, for the pictures
+      for (double k : curve.k) model.push_back(fractal_blob_intensity(k, fit.value, phi));
+      out["fit"]["I_model"] = model;
     }
     write_json(args, out);
   });

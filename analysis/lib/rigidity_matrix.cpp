@@ -1,6 +1,7 @@
 #include "rigidity_matrix.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -138,10 +139,22 @@ RigidityResult compute_rigidity(const State& state, const RigidityOptions& opt) 
   for (const Pair& p : state.pairs) (p.contact ? out.n_contacts : out.n_distant)++;
   out.N_f = g.matrix().cols;
   out.M = g.matrix().rows;
+  using clock = std::chrono::steady_clock;
+  const auto seconds_since = [](clock::time_point t) {
+    return std::chrono::duration<double>(clock::now() - t).count();
+  };
+  auto start = clock::now();
   out.rank = sparse_rank(g.matrix());
-  out.rank_transpose = sparse_rank(transpose(g.matrix()));
-  out.k = out.N_f - out.rank;            // dim ker G
-  out.h = out.M - out.rank_transpose;    // dim ker G^T
+  out.seconds_rank = seconds_since(start);
+  using Check = RigidityOptions::TransposeCheck;
+  if (opt.check_transpose == Check::always ||
+      (opt.check_transpose == Check::automatic && double(out.N_f) * out.M <= 4e6)) {
+    start = clock::now();
+    out.rank_transpose = sparse_rank(transpose(g.matrix()));
+    out.seconds_rank_transpose = seconds_since(start);
+  }
+  out.k = out.N_f - out.rank;  // dim ker G
+  out.h = out.M - (out.rank_transpose >= 0 ? out.rank_transpose : out.rank);  // dim ker G^T
   out.identity_holds = out.N_f + out.h == out.M + out.k;
   out.k_rigid_body = rigid_body_modes(state, opt.model, &out.clusters);
   out.k_internal = opt.fixed_cell ? out.k - out.k_rigid_body : -1;
@@ -151,7 +164,9 @@ RigidityResult compute_rigidity(const State& state, const RigidityOptions& opt) 
   for (const Pair& p : state.pairs) ++pairs_of[p.i], ++pairs_of[p.j];
   const long pinned = std::max_element(pairs_of.begin(), pairs_of.end()) - pairs_of.begin();
   const long d0 = g.dofs_per_disk() * pinned;
+  start = clock::now();
   const CholeskyCheck chol = cholesky_check(g.stiffness_matrix({d0, d0 + 1}));
+  out.seconds_cholesky = seconds_since(start);
   out.positive_definite = chol.positive_definite;
   out.cholesky_small_pivots = chol.small_pivots;
   out.cholesky_min_pivot_ratio = chol.min_pivot_ratio;

@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -59,8 +60,11 @@ double fft_power_sum(const SolidIndicator& g) {
 
 BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<double>& edges) {
   const long half = g.nx / 2 + 1;
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
   FftwBuffer buf(static_cast<std::size_t>(g.ny) * 2 * half);
   forward_fft(g, buf);
+  const auto transformed = clock::now();
   const std::size_t nb = edges.size() - 1;
   BinnedIntensity out;
   out.edges = edges;
@@ -106,6 +110,8 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
     }
   }
   out.sum_I_over_A = total / area;
+  out.fft_seconds = std::chrono::duration<double>(transformed - start).count();
+  out.binning_seconds = std::chrono::duration<double>(clock::now() - transformed).count();
   return out;
 }
 

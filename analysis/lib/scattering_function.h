@@ -21,6 +21,7 @@ struct BinnedIntensity {
   double I_zero = 0;             // I(k = 0) = (phi A)^2 / A
   double sum_I_over_A = 0;       // Parseval: sum over all modes of I / A equals phi_grid
   double phi_grid = 0;
+  double fft_seconds = 0, binning_seconds = 0;  // wall-clock time of the two steps
 };
 
 // I(k) of one grid, binned with the given edges. Modes outside the edges are counted in

@@ -20,8 +20,18 @@ long node_index(long i, long n, bool periodic) {
 }
 }  // namespace
 
+namespace {
+bool seven_smooth(long n) {
+  for (long p : {2L, 3L, 5L, 7L})
+    while (n % p == 0) n /= p;
+  return n == 1;
+}
+}  // namespace
+
 long grid_nodes(double length, double spacing) {
-  return std::max(1L, static_cast<long>(std::ceil(length / spacing - 1e-9)));
+  long n = std::max(1L, static_cast<long>(std::ceil(length / spacing - 1e-9)));
+  while (!seven_smooth(n)) ++n;
+  return n;
 }
 
 SolidIndicator solid_indicator(const State& state, double spacing) {

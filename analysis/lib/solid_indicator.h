@@ -20,11 +20,12 @@ struct SolidIndicator {
   double solid_fraction() const;  // fraction of solid nodes
 };
 
-// Number of nodes along an edge of length `length`: ceil(length / spacing).
+// Number of nodes along an edge of length `length`: the smallest n >= ceil(length / spacing)
+// whose prime factors are 2, 3, 5, 7 (FFT sizes with a large prime factor are several times
+// slower), so the spacing actually used is at most `spacing` and within a few % of it.
 long grid_nodes(double length, double spacing);
 
-// Grid with nx = ceil(Lx / spacing) nodes along x (same along y); the spacing actually used is
-// Lx / nx <= spacing.
+// Grid with nx = grid_nodes(Lx, spacing) nodes along x (same along y).
 SolidIndicator solid_indicator(const State& state, double spacing);
 
 }  // namespace cohesive_disk

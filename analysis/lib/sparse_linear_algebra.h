@@ -16,7 +16,8 @@ struct SparseMatrix {
   std::vector<Triplet> entries;  // duplicates are summed
 };
 
-// Numerical rank, SuiteSparseQR's default tolerance 20 (m + n) eps max_j |A_j|.
+// Numerical rank, SuiteSparseQR's default tolerance 20 (m + n) eps max_j |A_j|. A dense row
+// makes R dense (QR fill), so factorise the orientation whose dense lines are columns.
 long sparse_rank(const SparseMatrix& a);
 
 // Transposed copy.
