@@ -30,26 +30,26 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
 from make_istate import make_istate, write_data  # noqa: E402
 
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from lammps_runner import HEAD_2D  # noqa: E402  (the project's 2D head; plugin via -var plugin)
+
 LMP = os.environ.get("LMP")
 PLUGIN = os.environ.get("COHESIVE_DISK_PLUGIN")
 KN = 1.0e4
 TAU = 2 * math.pi * math.sqrt(0.125 / KN)  # shortest contact period, m_eff = m_min / 2
 DT = TAU / 50
 
-HEAD = """plugin load {plugin}
-units lj
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-read_data {data}
-neighbor 0.2 bin
-neigh_modify every 1 delay 0 check yes
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
-timestep {dt}
-"""
+
+
+def frozen(data):
+    """A scene read from `data` whose disks do not move: the pair loop alone is timed."""
+    return HEAD_2D + f"read_data {data}\nneighbor 0.2 bin\ntimestep {DT}\n"
+
+
+def moving(data):
+    return frozen(data) + ("neigh_modify every 1 delay 0 check yes\n"
+                           "fix 1 all nve/sphere disc\nfix 2 all enforce2d\n")
+
 
 FULL = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 1.0 d0 1e-3 kr {1e-4 * KN} mur 0.005"
 STYLES = {
@@ -69,7 +69,8 @@ def lammps(script, cwd, nprocs=1, wrapper=()):
     os.makedirs(cwd, exist_ok=True)
     with open(os.path.join(cwd, "in.bench"), "w") as fh:
         fh.write(script)
-    cmd = list(wrapper) + [LMP, "-in", "in.bench", "-log", "log.lammps", "-screen", "none"]
+    cmd = list(wrapper) + [LMP, "-in", "in.bench", "-log", "log.lammps", "-screen", "none",
+                           "-var", "plugin", PLUGIN]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
     env = dict(os.environ)
@@ -87,7 +88,7 @@ def build_packings(n, out):
         pos, diam, side = make_istate(n, 0.5, 11)
         write_data(os.path.join(out, "istate_jam.data"), pos, diam, side)
         final = side * math.sqrt(0.5 / 0.86)
-        lammps(HEAD.format(plugin=PLUGIN, data="istate_jam.data", dt=DT) + f"""
+        lammps(moving("istate_jam.data") + f"""
 pair_style cohesive/disk
 pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0 f0 0 d0 0
 fix squeeze all deform 10 x final 0 {final} y final 0 {final} remap x
@@ -104,7 +105,7 @@ write_data jammed_{n}.data
         v0 = 9.48 * math.sqrt(1e-3)
         vel = rng.normal(0, v0 / math.sqrt(2), (n, 2))
         write_data(os.path.join(out, "istate_loose.data"), pos, diam, side, velocities=vel)
-        lammps(HEAD.format(plugin=PLUGIN, data="istate_loose.data", dt=DT) + f"""
+        lammps(moving("istate_loose.data") + f"""
 pair_style cohesive/disk
 pair_coeff * * {FULL}
 run 40000
@@ -119,21 +120,8 @@ def pair_time(log):
     return float(rows[-1][1])
 
 
-FROZEN = """plugin load {plugin}
-units lj
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-read_data {data}
-neighbor 0.2 bin
-timestep {dt}
-"""
-
-
 def measure(data, style, steps, nprocs, cwd, wrapper=()):
-    log = lammps(FROZEN.format(plugin=PLUGIN, data=data, dt=DT) + style + f"""
+    log = lammps(frozen(data) + style + f"""
 compute z all contact/atom
 compute zsum all reduce sum c_z
 thermo_style custom step c_zsum

@@ -25,8 +25,6 @@ template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Featu
   static constexpr bool damping = DAMPING;
   static constexpr bool friction = FRICTION;
   static constexpr bool rolling = ROLLING;
-  static constexpr int index =
-      (COHESION ? 1 : 0) | (DAMPING ? 2 : 0) | (FRICTION ? 4 : 0) | (ROLLING ? 8 : 0);
 };
 
 // Geometry and kinematics of a pair, in the plane.
@@ -64,7 +62,8 @@ inline double interaction_cutoff(const ContactCoefficients &c, double radius_sum
 // Evaluate the law for one pair.  History (the elastic parts of the tangential displacement and
 // of the rolling rotation) is advanced by dt when `advance` is set; it is reset when the pair is
 // not in contact.  `tangential_spring` and `rolling_spring` may be null when the feature is off.
-template <class F>
+// The potential energy is evaluated only when ENERGY is set (when LAMMPS tallies it).
+template <class F, bool ENERGY = true>
 inline Interaction interact(const ContactCoefficients &c, const PairState &p, double dt,
                             bool advance, double *tangential_spring, double *rolling_spring)
 {
@@ -83,7 +82,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
       if (h <= c.interaction_range && c.interaction_range > 0.0) {
         out.kind = 0;
         out.normal = attraction_force(h, c.f0, c.d0);
-        out.energy = attraction_energy(h, c.f0, c.d0);
+        out.energy = ENERGY ? attraction_energy(h, c.f0, c.d0) : 0.0;
         const double scale = out.normal / r;
         out.fx = scale * p.dx;
         out.fy = scale * p.dy;
@@ -103,11 +102,12 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   const double ne = elastic_normal(h, c.kn);
   out.elastic_normal = ne;
   double normal = ne;
+  out.energy = 0.0;
   if constexpr (F::cohesion) {
     normal -= c.f0;
-    out.energy = contact_normal_energy(h, c.kn, c.f0, c.d0);
+    if constexpr (ENERGY) out.energy = contact_normal_energy(h, c.kn, c.f0, c.d0);
   } else {
-    out.energy = 0.5 * c.kn * h * h;
+    if constexpr (ENERGY) out.energy = 0.5 * c.kn * h * h;
   }
   out.viscous_normal = 0.0;
   if constexpr (F::damping) {
@@ -128,7 +128,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
                                                 c.tangential_compliance, coulomb_limit(c.mu, ne));
     tangential = spring_force(c.kt, *tangential_spring);
     out.tangential = tangential;
-    out.energy += spring_energy(c.kt, *tangential_spring);
+    if constexpr (ENERGY) out.energy += spring_energy(c.kt, *tangential_spring);
   }
 
   double rolling = 0.0;
@@ -139,7 +139,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
                                              c.rolling_compliance, rolling_limit(c.mur, ne));
     rolling = spring_force(c.kr, *rolling_spring);
     out.rolling_moment = rolling;
-    out.energy += spring_energy(c.kr, *rolling_spring);
+    if constexpr (ENERGY) out.energy += spring_energy(c.kr, *rolling_spring);
   }
 
   out.fx = normal * nx + tangential * tx;

@@ -28,25 +28,17 @@ using namespace CohesiveDisk;
 const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "zeta", "mu",
                                                                  "f0", "d0", "kr",   "mur"};
 
-// every combination of features, indexed by Features<...>::index
-const PairCohesiveDisk::Kernel PairCohesiveDisk::kernels[16] = {
-    &PairCohesiveDisk::eval<Features<false, false, false, false>>,
-    &PairCohesiveDisk::eval<Features<true, false, false, false>>,
-    &PairCohesiveDisk::eval<Features<false, true, false, false>>,
-    &PairCohesiveDisk::eval<Features<true, true, false, false>>,
-    &PairCohesiveDisk::eval<Features<false, false, true, false>>,
-    &PairCohesiveDisk::eval<Features<true, false, true, false>>,
-    &PairCohesiveDisk::eval<Features<false, true, true, false>>,
-    &PairCohesiveDisk::eval<Features<true, true, true, false>>,
-    &PairCohesiveDisk::eval<Features<false, false, false, true>>,
-    &PairCohesiveDisk::eval<Features<true, false, false, true>>,
-    &PairCohesiveDisk::eval<Features<false, true, false, true>>,
-    &PairCohesiveDisk::eval<Features<true, true, false, true>>,
-    &PairCohesiveDisk::eval<Features<false, false, true, true>>,
-    &PairCohesiveDisk::eval<Features<true, false, true, true>>,
-    &PairCohesiveDisk::eval<Features<false, true, true, true>>,
-    &PairCohesiveDisk::eval<Features<true, true, true, true>>,
-};
+// kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
+// rolling 8) and tallies energy and virial when I >= 16
+template <int I>
+using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
+
+template <std::size_t... I>
+std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
+PairCohesiveDisk::kernels(std::index_sequence<I...>)
+{
+  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, (I >= 16)>...};
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -87,16 +79,16 @@ PairCohesiveDisk::~PairCohesiveDisk()
 
 void PairCohesiveDisk::compute(int eflag, int vflag)
 {
+  static const auto table = kernels(std::make_index_sequence<32>());
+  ev_init(eflag, vflag);
   select_features();
-  const int index = Features<false, false, false, false>::index | (cohesion ? 1 : 0) |
-                    (damping ? 2 : 0) | (friction ? 4 : 0) | (rolling ? 8 : 0);
-  (this->*kernels[index])(eflag, vflag);
+  const int index = (cohesion ? 1 : 0) | (damping ? 2 : 0) | (friction ? 4 : 0) |
+                    (rolling ? 8 : 0) | (evflag ? 16 : 0);
+  (this->*table[index])();
 }
 
-template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
+template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
 {
-  ev_init(eflag, vflag);
-
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -167,8 +159,8 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
                         omega[i][2],
                         omega[j][2]};
       const Interaction it =
-          interact<F>(c, p, dt, advance, F::friction ? spring + tangential : nullptr,
-                      F::rolling ? spring + rolling_part : nullptr);
+          interact<F, EVFLAG>(c, p, dt, advance, F::friction ? spring + tangential : nullptr,
+                              F::rolling ? spring + rolling_part : nullptr);
       if constexpr (with_history) touch[jj] = (it.kind == 1);
 
       fxi -= it.fx;
@@ -179,7 +171,7 @@ template <class F> void PairCohesiveDisk::eval(int eflag, int vflag)
         f[j][1] += it.fy;
         if constexpr (with_history) torque[j][2] += it.torque_j;
       }
-      if (evflag)
+      if constexpr (EVFLAG)
         ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy, 0.0);
     }
     f[i][0] += fxi;

@@ -11,7 +11,9 @@
 #include "contact_kernel.h"
 #include "pair.h"
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -62,9 +64,11 @@ class PairCohesiveDisk : public Pair {
   {
     return law[itype * law_stride + jtype];
   }
-  template <class F> void eval(int eflag, int vflag);
-  using Kernel = void (PairCohesiveDisk::*)(int, int);
-  static const Kernel kernels[16];
+  // the force loop, specialised for the features on and for whether energy/virial is tallied
+  template <class F, bool EVFLAG> void eval();
+  using Kernel = void (PairCohesiveDisk::*)();
+  template <std::size_t... I>
+  static std::array<Kernel, sizeof...(I)> kernels(std::index_sequence<I...>);
   double *find_history(int i, int j, bool &swapped);
 };
 
