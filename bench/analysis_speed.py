@@ -7,7 +7,7 @@ usage: bench/analysis_speed.py [--build BUILD] [--phi 0.26] [--n 5600] [--out be
 The state is synthetic: random sequential addition of disks with diameters uniform in
 [a/2, a] (a = 1) at solid fraction phi; pairs with a gap below 0.1 a are contacts (overlap set
 to 1e-5; only the directions matter for G) and those with a gap in [g, g + 0.001] distant
-pairs; g (--contact-gap, default 0.45 a) gives a network with z about 3.5, like the paper's.
+pairs; g (--contact-gap, default 0.8 a) gives z of about 3, like the paper's networks.
 """
 
 import argparse
@@ -115,7 +115,7 @@ def main():
     ap.add_argument("--build", default=os.environ.get("COHESIVE_DISK_BUILD", str(REPO / "build")))
     ap.add_argument("--n", type=int, default=5600)
     ap.add_argument("--phi", type=float, default=0.26)
-    ap.add_argument("--contact-gap", type=float, default=0.45)
+    ap.add_argument("--contact-gap", type=float, default=0.8)
     ap.add_argument("--out", default=str(REPO / "bench" / "out"))
     args = ap.parse_args()
     binary = Path(args.build) / "bin"

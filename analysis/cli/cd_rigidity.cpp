@@ -8,7 +8,8 @@ using namespace cohesive_disk;
 static const char* kUsage = R"(usage: cd-rigidity --atoms FILE --contacts FILE [--json OUT] [options]
   --model M        friction (2 rows per contact, default), rolling (3), frictionless (1; no rotations)
   --fixed-cell     no cell-strain degrees of freedom (default: 2 strains, eps_x and eps_y)
-  --check-transpose  also factorise G^T (independent h; default only when N_f M <= 4e6)
+  --svd-limit L      rank by dense SVD when min(M, N_f) <= L (default 1500), else by SuiteSparseQR;
+                   -1: both (they must agree for identity_holds)
   --timestep T     analyse this timestep only (default: every state; top-level keys = last state)
   --a A            length unit (default: largest diameter)
   --kn K --kt K --kr K --f0 F --d0 D   contact stiffness for K = G^T Kc G
@@ -19,24 +20,26 @@ JSON: N_f, M, rank, h, k, positive_definite, model, identity_holds, ... (see doc
 static nlohmann::json to_json(const RigidityResult& r, std::int64_t timestep) {
   return {{"timestep", timestep}, {"model", r.model}, {"fixed_cell", r.fixed_cell}, {"N", r.N},
           {"n_contacts", r.n_contacts}, {"n_distant", r.n_distant}, {"N_f", r.N_f}, {"M", r.M},
-          {"rank", r.rank}, {"rank_transpose", r.rank_transpose}, {"h", r.h}, {"k", r.k},
+          {"rank", r.rank}, {"rank_method", r.rank_method}, {"rank_spqr", r.rank_spqr},
+          {"rank_svd", r.rank_svd}, {"h", r.h}, {"k", r.k},
           {"identity_holds", r.identity_holds}, {"floppy_modes", r.k - 2}, {"clusters", r.clusters},
           {"k_rigid_body", r.k_rigid_body}, {"k_internal", r.k_internal},
           {"positive_definite", r.positive_definite},
           {"cholesky_small_pivots", r.cholesky_small_pivots},
           {"cholesky_min_pivot_ratio", r.cholesky_min_pivot_ratio},
-          {"seconds", {{"rank", r.seconds_rank}, {"rank_transpose", r.seconds_rank_transpose},
+          {"seconds", {{"rank_spqr", r.seconds_rank_spqr}, {"rank_svd", r.seconds_rank_svd},
                        {"cholesky", r.seconds_cholesky}}}};
 }
 
 int main(int argc, char** argv) {
-  return run_program("cd-rigidity", kUsage, argc, argv, {"model", "kn", "kt", "kr", "f0", "d0"},
-                     {"fixed-cell", "check-transpose"}, [](const Arguments& args) {
+  return run_program("cd-rigidity", kUsage, argc, argv,
+                     {"model", "kn", "kt", "kr", "f0", "d0", "svd-limit"},
+                     {"fixed-cell"}, [](const Arguments& args) {
     const std::vector<State> states = read_states(args);
     RigidityOptions opt;
     opt.model = parse_rigidity_model(args.text("model", "friction"));
     opt.fixed_cell = args.has("fixed-cell");
-    if (args.has("check-transpose")) opt.check_transpose = RigidityOptions::TransposeCheck::always;
+    opt.svd_limit = args.integer("svd-limit", 1500);
     opt.length_unit = length_unit(args, states);
     ContactStiffness& k = opt.stiffness;
     k.kn = args.number("kn", 1e5);

@@ -144,18 +144,22 @@ RigidityResult compute_rigidity(const State& state, const RigidityOptions& opt) 
     return std::chrono::duration<double>(clock::now() - t).count();
   };
   auto start = clock::now();
-  out.rank = sparse_rank(g.matrix());
-  out.seconds_rank = seconds_since(start);
-  using Check = RigidityOptions::TransposeCheck;
-  if (opt.check_transpose == Check::always ||
-      (opt.check_transpose == Check::automatic && double(out.N_f) * out.M <= 4e6)) {
-    start = clock::now();
-    out.rank_transpose = sparse_rank(transpose(g.matrix()));
-    out.seconds_rank_transpose = seconds_since(start);
+  const bool use_svd = opt.svd_limit < 0 || std::min(out.M, out.N_f) <= opt.svd_limit;
+  if (!use_svd || opt.svd_limit < 0) {
+    out.rank_spqr = sparse_rank(g.matrix());
+    out.seconds_rank_spqr = seconds_since(start);
   }
+  if (use_svd) {
+    start = clock::now();
+    out.rank_svd = dense_rank(g.matrix());
+    out.seconds_rank_svd = seconds_since(start);
+  }
+  out.rank = out.rank_svd >= 0 ? out.rank_svd : out.rank_spqr;
+  out.rank_method = out.rank_svd >= 0 ? "svd" : "spqr";
   out.k = out.N_f - out.rank;  // dim ker G
-  out.h = out.M - (out.rank_transpose >= 0 ? out.rank_transpose : out.rank);  // dim ker G^T
-  out.identity_holds = out.N_f + out.h == out.M + out.k;
+  out.h = out.M - out.rank;    // dim ker G^T: rank G^T = rank G
+  out.identity_holds = out.N_f + out.h == out.M + out.k &&
+                       (out.rank_spqr < 0 || out.rank_svd < 0 || out.rank_spqr == out.rank_svd);
   out.k_rigid_body = rigid_body_modes(state, opt.model, &out.clusters);
   out.k_internal = opt.fixed_cell ? out.k - out.k_rigid_body : -1;
   if (!opt.fixed_cell) out.k_rigid_body = -1;

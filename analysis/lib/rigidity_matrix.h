@@ -28,9 +28,10 @@ struct RigidityOptions {
   bool fixed_cell = false;
   double length_unit = 1.0;  // a
   ContactStiffness stiffness;
-  // Also factorise G^T, an independent check of N_f + h = M + k. With the cell strains, G^T has
-  // two dense rows and its QR is dense, so by default only when N_f M <= 4e6.
-  enum class TransposeCheck { automatic, always, never } check_transpose = TransposeCheck::automatic;
+  // Rank by dense SVD (reliable) when min(M, N_f) <= svd_limit, else by SuiteSparseQR on G
+  // (rank-revealing in practice, not guaranteed; the strain columns stay columns there: a QR of
+  // G^T, where they are dense rows, would fill in completely).
+  long svd_limit = 1500;
 };
 
 struct RigidityResult {
@@ -38,16 +39,19 @@ struct RigidityResult {
   bool fixed_cell = false;
   long N = 0, n_contacts = 0, n_distant = 0;
   long N_f = 0, M = 0;
-  long rank = 0, rank_transpose = -1;  // -1: G^T not factorised
+  long rank = 0;        // the rank used for h and k
+  long rank_spqr = -1;  // SuiteSparseQR's estimate (-1: not computed)
+  long rank_svd = -1;   // dense SVD (-1: not computed)
+  std::string rank_method;
   long h = 0, k = 0;
-  bool identity_holds = false;  // N_f + h == M + k, h from rank(G^T) when it was factorised
+  bool identity_holds = false;  // N_f + h == M + k and the two ranks agree when both computed
   long clusters = 0;            // connected clusters of the pair network
   long k_rigid_body = 0;        // rigid-body modes of the clusters (fixed cell only)
   long k_internal = 0;          // k - k_rigid_body (fixed cell only)
   bool positive_definite = false;  // K, the global translations removed
   long cholesky_small_pivots = 0;
   double cholesky_min_pivot_ratio = 0.0;
-  double seconds_rank = 0, seconds_rank_transpose = 0, seconds_cholesky = 0;
+  double seconds_rank_spqr = 0, seconds_rank_svd = 0, seconds_cholesky = 0;
 };
 
 class RigidityMatrix {

@@ -1,5 +1,6 @@
 #include "sparse_linear_algebra.h"
 
+#include <Eigen/Dense>
 #include <SuiteSparseQR.hpp>
 #include <cholmod.h>
 
@@ -61,6 +62,16 @@ long sparse_rank(const SparseMatrix& a) {
   if (rank < 0) throw std::runtime_error("SuiteSparseQR failed (status " +
                                          std::to_string(cm.common.status) + ")");
   return rank;
+}
+
+long dense_rank(const SparseMatrix& a) {
+  if (a.rows == 0 || a.cols == 0) return 0;
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(a.rows, a.cols);
+  for (const Triplet& t : a.entries) dense(t.row, t.col) += t.value;
+  const Eigen::VectorXd sigma = Eigen::BDCSVD<Eigen::MatrixXd>(dense).singularValues();
+  const double tol = sigma.size() ? sigma[0] * std::max(a.rows, a.cols) *
+                                        std::numeric_limits<double>::epsilon() : 0.0;
+  return (sigma.array() > tol).count();
 }
 
 CholeskyCheck cholesky_check(const SparseMatrix& upper, double pivot_tolerance) {

@@ -20,6 +20,10 @@ struct SparseMatrix {
 // makes R dense (QR fill), so factorise the orientation whose dense lines are columns.
 long sparse_rank(const SparseMatrix& a);
 
+// Numerical rank from the singular values (dense SVD): the number above
+// max(m, n) eps sigma_max. Reliable; O(m n min(m, n)) time, for small matrices.
+long dense_rank(const SparseMatrix& a);
+
 // Transposed copy.
 SparseMatrix transpose(const SparseMatrix& a);
 

@@ -70,6 +70,14 @@ def test_periodic_triangular_lattice_is_rigid(tmp_path, model):
     assert free["N_f"] == out["N_f"] + 2 and free["k"] == 2 and free["positive_definite"] is True
 
 
+def test_sparse_qr_path_on_a_larger_lattice(tmp_path):
+    x, box = triangular_lattice(24, 24)
+    state = make_state(x, 0.5 - 1e-7, neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6), box)
+    out = rigidity(tmp_path, state, "friction", "--svd-limit", 100)
+    assert out["rank_method"] == "spqr" and out["rank_svd"] == -1
+    assert (out["N_f"], out["M"], out["k"], out["h"]) == (3 * 576 + 2, 6 * 576, 2, 6 * 576 - 3 * 576)
+
+
 def test_rattler_makes_stiffness_singular(tmp_path):
     x, box = triangular_lattice(4, 4)
     pairs = [p for p in neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6) if 5 not in p[:2]]
@@ -134,7 +142,8 @@ def test_random_packing_rank_matches_dense_svd(tmp_path, seed, model, fixed):
     state = random_packing(seed)
     g = numpy_rigidity_matrix(state, model, fixed)
     rank = np.linalg.matrix_rank(g) if g.size else 0
-    out = rigidity(tmp_path, state, model, *(["--fixed-cell"] if fixed else []))
+    out = rigidity(tmp_path, state, model, "--svd-limit", -1, *(["--fixed-cell"] if fixed else []))
     assert (out["N_f"], out["M"]) == g.shape[::-1]
-    assert out["rank"] == rank and out["rank_transpose"] == rank
+    assert out["rank"] == rank and out["rank_svd"] == rank and out["rank_spqr"] == rank
+    assert out["identity_holds"]
     assert out["k"] == g.shape[1] - rank and out["h"] == g.shape[0] - rank
