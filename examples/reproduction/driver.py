@@ -39,6 +39,9 @@ RUNS = os.path.join(HERE, "out")
 # numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): not the
 # paper's model; every record says whether it was used ("settled")
 SETTLE_DAMPING, SETTLE_STEPS = 1.0, 100000
+# and, in that stage, stop the free rotation of disks without contacts (settle_free_spins.lmp;
+# added during the first driver session: records without the key did not use it)
+SETTLE_FREE_SPINS = 1
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
@@ -116,7 +119,8 @@ def lammps_command(c, data, out, nprocs=1):
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
            "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
-           "thermo_every": 20000, "settle_damping": SETTLE_DAMPING, "settle_steps": SETTLE_STEPS}
+           "thermo_every": 20000, "settle_damping": SETTLE_DAMPING, "settle_steps": SETTLE_STEPS,
+           "settle_free_spins": SETTLE_FREE_SPINS}
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
@@ -193,7 +197,8 @@ def sample_records(c, seed, nprocs=1):
                                   "rolling", "kappa", "N")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
-                max_steps_per_stage=c["max_steps"], nprocs=nprocs)
+                max_steps_per_stage=c["max_steps"], nprocs=nprocs,
+                settle_free_spins=bool(SETTLE_FREE_SPINS))
     if c["method"] == 1:
         wanted = [("METHOD1", out, 0.01 if c["cohesive"] else None)]
     else:

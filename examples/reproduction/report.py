@@ -175,7 +175,10 @@ def status_lines(records):
              f"({len({r['case'] for r in records})} cases).",
              f"- {len(eq)} records reached the equilibrium criterion, {len(settled)} of them only "
              "after the damped settling stage; "
-             f"{len(records) - len(eq)} did not (step caps), {len(failed)} carry an error."]
+             f"{len(records) - len(eq)} did not (step caps), {len(failed)} carry an error.",
+             f"- {sum(1 for r in records if r.get('settle_free_spins'))} records ran with the "
+             "spins of contact-free disks stopped in the settling stage (`settle_free_spins`), "
+             f"{sum(1 for r in records if not r.get('settle_free_spins'))} without it."]
     for r in failed[:20]:
         lines.append(f"  - {r['case']} seed {r['seed']} {r.get('stage')}: {r['error']}")
     return "\n".join(lines)

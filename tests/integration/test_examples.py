@@ -165,6 +165,19 @@ def test_method1_reaches_equilibrium_without_damping(method1):
     assert_criterion_holds(prefix, 0.01)
 
 
+@requires_lammps
+def test_cohesionless_method1_equilibrates_once_free_spins_are_stopped(istate):
+    """Without cohesion (P = 1e-5 K_N, F1 = P a) the rattlers keep spinning (no contact, no
+    torque) and their kinetic energy alone fails the criterion; settle_free_spins stops them.
+    (With RR: without it this packing, mu = 0.15, still creeps slowly after 2.6e5 steps.)"""
+    stages = run_example(str(istate / "m1_nocoh"), "method1/in.method1", dict(
+        data=istate / "istate.data", out="m1", cohesion=0, mu=0.15, mur=0.005, max_steps=60000,
+        settle_damping=1.0, settle_free_spins=1, settle_steps=200000))
+    assert stages["METHOD1"]["eq"], stages["METHOD1"]
+    d = read_dump(str(istate / "m1_nocoh" / "m1.atoms"))[-1][2]
+    assert np.hypot(d["fx"], d["fy"]).max() < 1e-4 * 0.1 * 2 * d["radius"].max()
+
+
 @pytest.fixture(scope="module")
 def method1_large(tmp_path_factory):
     """N = 1400, Phi_I = 0.36: the paper's sample size, where the Rumpf relation is tested."""
