@@ -28,9 +28,24 @@ thermo 50000
 """
 
 
-def run_to_equilibrium(tag):
+# Without cohesion a rattler (a disk with no contact) that leaves the compaction spinning keeps
+# its spin for ever: nothing acts on it.  Its kinetic energy alone can hold the mean above
+# 5e-8 F1 a, depending on the (chaotic) compaction.  Once the packing has formed, the spin of
+# disks without contacts is stopped, as one removes rattlers before judging equilibrium.
+STOP_FREE_SPINS = """run 300000
+compute contacts all contact/atom
+compute spin all property/atom omegaz
+variable kept_spin atom c_spin*(c_contacts>0)
+run 0 post no
+set group all omega 0 0 v_kept_spin
+uncompute contacts
+"""
+
+
+def run_to_equilibrium(tag, stop_free_spins=False):
     """Run until fix halt sees c_eq == 1, print the state and dump the disks."""
-    return f"""fix stop all halt 100 v_eq == 1 error continue
+    prelude = STOP_FREE_SPINS if stop_free_spins else ""
+    return prelude + f"""fix stop all halt 100 v_eq == 1 error continue
 run {MAX_STEPS}
 print "{tag} $(step) ${{eq}} $(c_eq[1]:%.17g) $(c_eq[2]:%.17g) $(c_eq[3]:%.17g) $(c_eq[4]:%.17g) \
 $(pxx:%.17g) $(pyy:%.17g) $(v_phi:%.17g)"
@@ -73,7 +88,7 @@ def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data)
     """Method 1 without cohesion: 150 disks at Phi_I = 0.27, P/K_N = 1e-5 applied at once,
     F1 = P a."""
     script = packing_scene(packing_data, COHESIONLESS, "iso 0.1") + EQUILIBRIUM + (
-        run_to_equilibrium("EQ"))
+        run_to_equilibrium("EQ", stop_free_spins=True))
     run = run_lammps(script, tmp_path)
     phi = assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0)
     assert 0.75 < phi < 0.85    # a dense frictional packing (mu = 0.5)
@@ -82,7 +97,7 @@ def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data)
 def test_anisotropic_stresses_are_reached_axis_by_axis(tmp_path, packing_data):
     """x 0.12 y 0.08: each axis has its own equation; F1 = P a with P the mean, 0.1."""
     script = packing_scene(packing_data, COHESIONLESS, "x 0.12 y 0.08") + EQUILIBRIUM + (
-        run_to_equilibrium("EQ"))
+        run_to_equilibrium("EQ", stop_free_spins=True))
     run = run_lammps(script, tmp_path)
     assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0, components=(0.12, 0.08))
 
