@@ -30,7 +30,7 @@ def synthetic_state(n, phi, contact_gap, seed=1):
     d = rng.uniform(0.5, 1.0, n)
     d = d[np.argsort(-d)]  # large disks first: sequential addition succeeds faster
     side = np.sqrt(np.sum(np.pi * d ** 2 / 4) / phi)
-    cells = int(side // 1.5)  # cell side >= largest diameter + contact gap
+    cells = int(side // (1.0 + contact_gap))  # cell side >= largest diameter + contact gap
     grid = [[[] for _ in range(cells)] for _ in range(cells)]
     x = np.zeros((n, 2))
     for k in range(n):

@@ -26,7 +26,11 @@ struct Problem {
   FractalParameters unpack(const Vector4& q) const {
     return {q[0], std::exp(q[1]), std::exp(q[2]), q[3]};
   }
-  bool admissible(const Vector4& q) const { return q[0] > 0.05 && q[0] < 2.0 - 1e-6; }
+  // 0 < dF < 2, and l within a factor e^12 of xi: at dF -> 2 the amplitude no longer depends
+  // on l, which must not drift away.
+  bool admissible(const Vector4& q) const {
+    return q[0] > 0.05 && q[0] < 2.0 - 1e-3 && std::fabs(q[2] - q[1]) < 12.0;
+  }
   Eigen::VectorXd residuals(const Vector4& q) const {
     const FractalParameters p = unpack(q);
     Eigen::VectorXd r(k.size());
@@ -109,7 +113,7 @@ FractalFit fit_fractal_blob(const std::vector<double>& k, const std::vector<doub
     if (k[i] < k_min || k[i] > k_max || !(I[i] > 0.0)) continue;
     pb.k.push_back(k[i]);
     pb.I.push_back(I[i]);
-    pb.sigma.push_back(std::max(I_err.empty() ? 0.0 : I_err[i], 1e-3 * I[i]));
+    pb.sigma.push_back(std::max(I_err.empty() ? 0.0 : I_err[i], 1e-2 * I[i]));
   }
   if (pb.k.size() < 5) throw std::runtime_error("fractal fit: fewer than 5 points in the k range");
   FractalFit best;

@@ -23,7 +23,7 @@ struct FractalFit {
 };
 
 // Weighted least squares over the points with k_min <= k <= k_max, sigma_i = max(I_err_i,
-// 1e-3 I_i). Parameters dF, ln xi, ln l, Cst; a few starting points, best chi^2 kept.
+// 1e-2 I_i). Parameters dF, ln xi, ln l, Cst; a few starting points, best chi^2 kept.
 // Uncertainties from the covariance (J^T J)^-1 scaled by chi^2 / (n - 4).
 FractalFit fit_fractal_blob(const std::vector<double>& k, const std::vector<double>& I,
                             const std::vector<double>& I_err, double phi, double k_min,

@@ -75,16 +75,13 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
   out.phi_grid = g.solid_fraction();
   const double area = g.area(), cell = g.dx * g.dy;
   const double lx = g.nx * g.dx, ly = g.ny * g.dy;
-  const double log_k0 = std::log(edges.front());
-  const bool log_bins = nb > 1 && std::fabs((edges[2] - edges[1]) - (edges[1] - edges[0])) >
-                                      1e-9 * (edges[1] - edges[0]);
-  const double log_step = nb ? std::log(edges.back() / edges.front()) / nb : 1.0;
-  const double lin_step = nb ? (edges.back() - edges.front()) / nb : 1.0;
   const auto* x = reinterpret_cast<const fftw_complex*>(buf.data);
   double total = 0.0;
   for (long iy = 0; iy < g.ny; ++iy) {
     const long my = iy <= g.ny / 2 ? iy : iy - g.ny;
     const double ky = 2.0 * M_PI * my / ly;
+    // |k| grows along the row: walk the bins with it instead of searching for each mode.
+    long b = std::upper_bound(edges.begin(), edges.end(), std::fabs(ky)) - edges.begin() - 1;
     for (long ix = 0; ix < half; ++ix) {
       // Half plane of the r2c output: every column but kx = 0 (and the Nyquist column of an
       // even grid) stands for itself and its conjugate mirror.
@@ -96,13 +93,9 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
         out.I_zero = intensity;
         continue;
       }
-      const double kx = 2.0 * M_PI * ix / lx, k = std::hypot(kx, ky);
-      if (k < edges.front() || k >= edges.back()) continue;
-      long b = static_cast<long>(log_bins ? (std::log(k) - log_k0) / log_step
-                                          : (k - edges.front()) / lin_step);
-      b = std::clamp(b, 0L, static_cast<long>(nb) - 1);
-      while (b > 0 && k < edges[b]) --b;
-      while (b + 1 < static_cast<long>(nb) && k >= edges[b + 1]) ++b;
+      const double kx = 2.0 * M_PI * ix / lx, k = std::sqrt(kx * kx + ky * ky);
+      while (b + 1 < static_cast<long>(edges.size()) && k >= edges[b + 1]) ++b;
+      if (b < 0 || b >= static_cast<long>(nb)) continue;
       out.k_sum[b] += w * k;
       out.I_sum[b] += w * intensity;
       out.I2_sum[b] += w * intensity * intensity;
@@ -122,7 +115,6 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states) {
   for (std::size_t b = 0; b < nb; ++b) {
     double k_sum = 0, modes = 0, mean_sum = 0, mean2_sum = 0;
     int n = 0;
-    double within_var = 0;
     for (const BinnedIntensity& s : states) {
       if (s.n_modes[b] <= 0.0) continue;
       const double mean = s.I_sum[b] / s.n_modes[b];
@@ -130,7 +122,6 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states) {
       modes += s.n_modes[b];
       mean_sum += mean;
       mean2_sum += mean * mean;
-      within_var = std::max(0.0, s.I2_sum[b] / s.n_modes[b] - mean * mean) / s.n_modes[b];
       ++n;
     }
     if (n == 0) continue;
@@ -140,7 +131,10 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states) {
       const double var = std::max(0.0, (mean2_sum - n * mean * mean) / (n - 1));
       err = std::sqrt(var / n);
     } else {
-      err = std::sqrt(within_var);
+      // |chi_hat(k)|^2 of one sample fluctuates like an exponential variable (speckle): the
+      // mean of m independent modes (a mode and its mirror -k are one) has relative error
+      // 1/sqrt(m).
+      err = mean / std::sqrt(std::max(1.0, 0.5 * modes));
     }
     c.k.push_back(k_sum / modes);
     c.I.push_back(mean);

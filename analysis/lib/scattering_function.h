@@ -34,7 +34,7 @@ struct ScatteringCurve {
 };
 
 // Average over states (standard error across states when there are several; with one state,
-// the standard error of the mean of the modes in the bin). Empty bins are dropped.
+// the speckle estimate I / sqrt(independent modes in the bin)). Empty bins are dropped.
 ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states);
 
 // The FFT step alone (for the benchmark): forward r2c transform of the grid, in place; returns

@@ -89,6 +89,7 @@ def force_distributions(prefix, unit="F0"):
     lim = np.max(np.abs(nt["N"]), initial=1.0)
     for slope in (np.sqrt(3), -np.sqrt(3)):  # the paper's |T/N| = sqrt(3) cross
         axes[1].plot([-lim, lim], [-slope * lim, slope * lim], "--", lw=0.6, color="0.5")
+    axes[1].set_xlim(-1.1 * lim, 1.1 * lim)
     axes[1].set_ylim(np.array([-1, 1]) * np.max(np.abs(nt["T"]), initial=1.0) * 1.1)
     axes[2].bar(theta["theta_deg"], theta["pdf"], width=theta["theta_deg_hi"] - theta["theta_deg_lo"],
                 color="0.7", edgecolor="k")
@@ -111,9 +112,11 @@ def scattering(results, labels=None):
         fit = res.get("fit")
         if fit and "I_model" in fit:
             sel = (k >= fit["k_min"]) & (k <= fit["k_max"])
-            ax.plot(k[sel], np.asarray(fit["I_model"])[sel], "-", color=lines[0].get_color(),
-                    label=f"fit: $d_F$ = {fit['dF']:.2f} ± {fit['dF_err']:.2f}, "
-                          f"$\\xi$ = {fit['xi']:.1f} ± {fit['xi_err']:.1f}")
+            err = lambda key: "?" if fit.get(key) is None else f"{fit[key]:.2g}"  # noqa: E731
+            ax.plot(k[sel], np.asarray(fit["I_model"], dtype=float)[sel], "-",
+                    color=lines[0].get_color(),
+                    label=f"eq. (sk-exp): $d_F$ = {fit['dF']:.2f} ± {err('dF_err')}, "
+                          f"$\\xi$ = {fit['xi']:.2g} ± {err('xi_err')}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("k")
