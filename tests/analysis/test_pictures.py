@@ -1,0 +1,45 @@
+"""The picture scripts run on a small state and write PNG files."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from analysis_builders import make_state, save
+from analysis_programs import REPO, run_json
+
+pytest.importorskip("matplotlib")
+SCRIPTS = REPO / "analysis" / "scripts"
+
+
+def script(name, *args):
+    env = {"PYTHONPATH": str(REPO / "analysis" / "python"), "PATH": "/usr/bin:/bin"}
+    proc = subprocess.run([sys.executable, str(SCRIPTS / name), *map(str, args)],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+
+
+def is_png(path):
+    return path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_network_forces_and_structure_pictures(tmp_path):
+    x = np.array([[0.3, 2.0], [1.3, 2.0], [0.8, 2.0 + np.sqrt(0.75)], [3.6, 2.0]])
+    pairs = [(0, 1, 1), (1, 2, 1), (0, 2, 1), (3, 0, 1)]  # the last one through the boundary
+    forces = {"N": [0.5, -0.3, 0.0, 1e-6], "T": [0.1, 0.0, 0.0, 0.0], "Ne": [1.5, 0.7, 1.0, 1.0]}
+    prefix = save(tmp_path, "s", make_state(x, 0.5, pairs, (4.0, 4.0), forces=forces))
+    script("cd-plot-network", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+           "--out", tmp_path / "net.png")
+    assert is_png(tmp_path / "net.png")
+    run_json("cd-forces", prefix, "--csv-prefix", tmp_path / "f")
+    script("cd-plot-forces", "--csv-prefix", tmp_path / "f", "--out", tmp_path / "forces.png")
+    assert is_png(tmp_path / "forces.png")
+    k = np.geomspace(0.1, 5, 30)
+    result = {"k": k.tolist(), "I": (1 / (1 + k ** 2)).tolist(), "I_err": (0.01 / (1 + k ** 2)).tolist(),
+              "fit": {"k_min": 0, "k_max": 10, "dF": 1.5, "dF_err": None, "xi": 1.0, "xi_err": 0.1,
+                      "I_model": (1 / (1 + k ** 2)).tolist()}}
+    (tmp_path / "s.json").write_text(json.dumps(result))
+    script("cd-plot-structure", tmp_path / "s.json", "--out", tmp_path / "sk.png")
+    assert is_png(tmp_path / "sk.png")
