@@ -1,10 +1,12 @@
 #include "scattering_function.h"
 
 #include <fftw3.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
@@ -23,14 +25,22 @@ std::vector<double> k_bin_edges(double k_min, double k_max, int count, bool loga
 
 namespace {
 
+// The FFT grid (up to a few GB): 2 MB aligned and advised to use transparent huge pages, since
+// faulting in 4 kB pages costs more than the transform itself on a 10^8-node grid.
 struct FftwBuffer {
-  explicit FftwBuffer(std::size_t n) : data(static_cast<double*>(fftw_malloc(n * sizeof(double)))) {
-    if (!data) throw std::runtime_error("FFTW: cannot allocate the FFT grid");
+  explicit FftwBuffer(std::size_t n) {
+    constexpr std::size_t huge_page = std::size_t(1) << 21;
+    bytes = (n * sizeof(double) + huge_page - 1) / huge_page * huge_page;
+    data = static_cast<double*>(std::aligned_alloc(huge_page, bytes));
+    if (!data)
+      throw std::runtime_error("cannot allocate the FFT grid (" + std::to_string(bytes) + " bytes)");
+    madvise(data, bytes, MADV_HUGEPAGE);  // a hint: ignored where unsupported
   }
-  ~FftwBuffer() { fftw_free(data); }
+  ~FftwBuffer() { std::free(data); }
   FftwBuffer(const FftwBuffer&) = delete;
   FftwBuffer& operator=(const FftwBuffer&) = delete;
-  double* data;
+  double* data = nullptr;
+  std::size_t bytes = 0;
 };
 
 // Copies the indicator into an in-place r2c buffer (rows padded to 2 (nx/2 + 1)) and transforms.
