@@ -104,6 +104,7 @@ CASE_SETS = {
     "method1": method1_set,
     "seriesB": series_b_set,
     "seriesA": series_a_set,
+    "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
     "v0scan": v0_scan_set,
     "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
     "extremes": extremes_set,
@@ -307,7 +308,7 @@ def claim(c, seed):
     os.makedirs(folder, exist_ok=True)
     path = os.path.join(folder, "claim")
     log = os.path.join(folder, "log.lammps")
-    if not os.path.exists(path) and os.path.exists(log) and time.time() - os.path.getmtime(log) < 60:
+    if not os.path.exists(path) and os.path.exists(log) and time.time() - os.path.getmtime(log) < 600:
         return False  # a driver without claims is running it
     try:
         fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)

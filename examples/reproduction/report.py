@@ -272,7 +272,21 @@ def estimates(per_disk_step):
             + table(rows, ["what", "samples", "steps / sample", "core-hours"]))
 
 
+def unique(records):
+    """The first record of each (case, seed, stage); later ones (a sample run twice by two
+    drivers at once) are counted in the status, not averaged twice."""
+    seen, out = set(), []
+    for r in records:
+        key = (r["case"], r["seed"], r.get("stage"))
+        if key not in seen:
+            seen.add(key)
+            out.append(r)
+    return out
+
+
 def write_report(records):
+    duplicates = len(records) - len(unique(records))
+    records = unique(records)
     os.makedirs(DOCS, exist_ok=True)
     made = figures(records) if records else []
     cost, per_disk_step = cost_table(records) if records else ("No records.", [])
@@ -285,6 +299,7 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 ## Status
 
 {status_lines(records) if records else "No records."}
+- {duplicates} duplicate records (the same sample run by two drivers at once) are left out.
 
 ## Protocol and deviations from the paper
 
