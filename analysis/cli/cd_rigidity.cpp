@@ -5,7 +5,8 @@
 
 using namespace cohesive_disk;
 
-static const char* kUsage = R"(usage: cd-rigidity --atoms FILE --contacts FILE [--json OUT] [options]
+static const char *kUsage =
+    R"(usage: cd-rigidity --atoms FILE --contacts FILE [--json OUT] [options]
   --model M        friction (2 rows per contact, default), rolling (3), frictionless (1; no rotations)
   --fixed-cell     no cell-strain degrees of freedom (default: 2 strains, eps_x and eps_y)
   --svd-limit L      rank by dense SVD when min(M, N_f) <= L (default 1500), else by SuiteSparseQR;
@@ -17,46 +18,64 @@ static const char* kUsage = R"(usage: cd-rigidity --atoms FILE --contacts FILE [
 JSON: N_f, M, rank, h, k, positive_definite, model, identity_holds, ... (see docs/analysis.rst)
 )";
 
-static nlohmann::json to_json(const RigidityResult& r, std::int64_t timestep) {
-  return {{"timestep", timestep}, {"model", r.model}, {"fixed_cell", r.fixed_cell}, {"N", r.N},
-          {"n_contacts", r.n_contacts}, {"n_distant", r.n_distant}, {"N_f", r.N_f}, {"M", r.M},
-          {"rank", r.rank}, {"rank_method", r.rank_method}, {"rank_spqr", r.rank_spqr},
-          {"rank_svd", r.rank_svd}, {"h", r.h}, {"k", r.k},
-          {"identity_holds", r.identity_holds}, {"floppy_modes", r.k - 2}, {"clusters", r.clusters},
-          {"k_rigid_body", r.k_rigid_body}, {"k_internal", r.k_internal},
+static nlohmann::json to_json(const RigidityResult &r, std::int64_t timestep)
+{
+  return {{"timestep", timestep},
+          {"model", r.model},
+          {"fixed_cell", r.fixed_cell},
+          {"N", r.N},
+          {"n_contacts", r.n_contacts},
+          {"n_distant", r.n_distant},
+          {"N_f", r.N_f},
+          {"M", r.M},
+          {"rank", r.rank},
+          {"rank_method", r.rank_method},
+          {"rank_spqr", r.rank_spqr},
+          {"rank_svd", r.rank_svd},
+          {"h", r.h},
+          {"k", r.k},
+          {"identity_holds", r.identity_holds},
+          {"floppy_modes", r.k - 2},
+          {"clusters", r.clusters},
+          {"k_rigid_body", r.k_rigid_body},
+          {"k_internal", r.k_internal},
           {"positive_definite", r.positive_definite},
           {"cholesky_small_pivots", r.cholesky_small_pivots},
           {"cholesky_min_pivot_ratio", r.cholesky_min_pivot_ratio},
-          {"seconds", {{"rank_spqr", r.seconds_rank_spqr}, {"rank_svd", r.seconds_rank_svd},
-                       {"cholesky", r.seconds_cholesky}}}};
+          {"seconds",
+           {{"rank_spqr", r.seconds_rank_spqr},
+            {"rank_svd", r.seconds_rank_svd},
+            {"cholesky", r.seconds_cholesky}}}};
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv)
+{
   return run_program("cd-rigidity", kUsage, argc, argv,
-                     {"model", "kn", "kt", "kr", "f0", "d0", "svd-limit"},
-                     {"fixed-cell"}, [](const Arguments& args) {
-    const std::vector<State> states = read_states(args);
-    RigidityOptions opt;
-    opt.model = parse_rigidity_model(args.text("model", "friction"));
-    opt.fixed_cell = args.has("fixed-cell");
-    opt.svd_limit = args.integer("svd-limit", 1500);
-    opt.length_unit = length_unit(args, states);
-    ContactStiffness& k = opt.stiffness;
-    k.kn = args.number("kn", 1e5);
-    k.kt = args.number("kt", k.kn);
-    k.kr = args.number("kr", 1e-4 * k.kn * opt.length_unit * opt.length_unit);
-    k.f0 = args.number("f0", 1.0);
-    k.d0 = args.number("d0", 1e-3);
-    if (!(k.kn > 0 && k.kt > 0 && k.kr > 0 && k.f0 >= 0 && k.d0 > 0))
-      throw std::invalid_argument("need kn, kt, kr, d0 > 0 and f0 >= 0");
-    nlohmann::json per_state = nlohmann::json::array();
-    for (const State& s : states) per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));
-    nlohmann::json out = per_state.back();
-    out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr}, {"f0", k.f0}, {"d0", k.d0},
-                         {"a", opt.length_unit}};
-    out["atoms"] = args.text("atoms");
-    out["contacts"] = args.text("contacts");
-    if (states.size() > 1) out["states"] = per_state;
-    write_json(args, out);
-  });
+                     {"model", "kn", "kt", "kr", "f0", "d0", "svd-limit"}, {"fixed-cell"},
+                     [](const Arguments &args) {
+                       const std::vector<State> states = read_states(args);
+                       RigidityOptions opt;
+                       opt.model = parse_rigidity_model(args.text("model", "friction"));
+                       opt.fixed_cell = args.has("fixed-cell");
+                       opt.svd_limit = args.integer("svd-limit", 1500);
+                       opt.length_unit = length_unit(args, states);
+                       ContactStiffness &k = opt.stiffness;
+                       k.kn = args.number("kn", 1e5);
+                       k.kt = args.number("kt", k.kn);
+                       k.kr = args.number("kr", 1e-4 * k.kn * opt.length_unit * opt.length_unit);
+                       k.f0 = args.number("f0", 1.0);
+                       k.d0 = args.number("d0", 1e-3);
+                       if (!(k.kn > 0 && k.kt > 0 && k.kr > 0 && k.f0 >= 0 && k.d0 > 0))
+                         throw std::invalid_argument("need kn, kt, kr, d0 > 0 and f0 >= 0");
+                       nlohmann::json per_state = nlohmann::json::array();
+                       for (const State &s : states)
+                         per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));
+                       nlohmann::json out = per_state.back();
+                       out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr},
+                                            {"f0", k.f0}, {"d0", k.d0}, {"a", opt.length_unit}};
+                       out["atoms"] = args.text("atoms");
+                       out["contacts"] = args.text("contacts");
+                       if (states.size() > 1) out["states"] = per_state;
+                       write_json(args, out);
+                     });
 }

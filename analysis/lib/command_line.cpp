@@ -13,8 +13,9 @@ namespace cohesive_disk {
 
 const std::set<std::string> kStateOptions = {"atoms", "contacts", "json", "timestep", "a"};
 
-Arguments::Arguments(int argc, char** argv, const std::set<std::string>& options,
-                     const std::set<std::string>& flags) {
+Arguments::Arguments(int argc, char **argv, const std::set<std::string> &options,
+                     const std::set<std::string> &flags)
+{
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word == "--help" || word == "-h") {
@@ -42,48 +43,56 @@ Arguments::Arguments(int argc, char** argv, const std::set<std::string>& options
   }
 }
 
-std::string Arguments::text(const std::string& name, const std::string& fallback) const {
+std::string Arguments::text(const std::string &name, const std::string &fallback) const
+{
   const auto it = values_.find(name);
   return it == values_.end() ? fallback : it->second;
 }
 
-std::string Arguments::required(const std::string& name) const {
+std::string Arguments::required(const std::string &name) const
+{
   if (!has(name)) throw std::invalid_argument("option --" + name + " is required (see --help)");
   return text(name);
 }
 
-double Arguments::number(const std::string& name, double fallback) const {
+double Arguments::number(const std::string &name, double fallback) const
+{
   if (!has(name)) return fallback;
   const std::string v = text(name);
-  char* end = nullptr;
+  char *end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   if (end == v.c_str() || *end != '\0' || !std::isfinite(x))
     throw std::invalid_argument("option --" + name + ": '" + v + "' is not a number");
   return x;
 }
 
-long Arguments::integer(const std::string& name, long fallback) const {
+long Arguments::integer(const std::string &name, long fallback) const
+{
   const double x = number(name, static_cast<double>(fallback));
   if (x != static_cast<double>(static_cast<long>(x)))
     throw std::invalid_argument("option --" + name + " must be an integer");
   return static_cast<long>(x);
 }
 
-std::vector<State> read_states(const Arguments& args) {
+std::vector<State> read_states(const Arguments &args)
+{
   std::optional<std::int64_t> timestep;
   if (args.has("timestep")) timestep = args.integer("timestep", 0);
   return read_states(args.required("atoms"), args.required("contacts"), timestep);
 }
 
-double length_unit(const Arguments& args, const std::vector<State>& states) {
+double length_unit(const Arguments &args, const std::vector<State> &states)
+{
   double a = 0.0;
-  for (const State& s : states) a = std::max(a, s.largest_diameter());
+  for (const State &s : states)
+    a = std::max(a, s.largest_diameter());
   a = args.number("a", a);
   if (!(a > 0.0)) throw std::invalid_argument("length unit --a must be > 0");
   return a;
 }
 
-void write_json(const Arguments& args, const nlohmann::json& out) {
+void write_json(const Arguments &args, const nlohmann::json &out)
+{
   if (!args.has("json")) {
     std::cout << out.dump(2) << "\n";
     return;
@@ -94,9 +103,10 @@ void write_json(const Arguments& args, const nlohmann::json& out) {
   if (!file) throw std::runtime_error("error writing " + args.text("json"));
 }
 
-int run_program(const char* program, const char* usage, int argc, char** argv,
-                const std::set<std::string>& options, const std::set<std::string>& flags,
-                const std::function<void(const Arguments&)>& body) {
+int run_program(const char *program, const char *usage, int argc, char **argv,
+                const std::set<std::string> &options, const std::set<std::string> &flags,
+                const std::function<void(const Arguments &)> &body)
+{
   try {
     std::set<std::string> all = options;
     all.insert(kStateOptions.begin(), kStateOptions.end());
@@ -107,10 +117,10 @@ int run_program(const char* program, const char* usage, int argc, char** argv,
     }
     body(args);
     return 0;
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
   }
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -17,13 +17,13 @@ namespace cohesive_disk {
 class Arguments {
  public:
   // `flags` take no value; every other known option takes one.
-  Arguments(int argc, char** argv, const std::set<std::string>& options,
-            const std::set<std::string>& flags);
-  bool has(const std::string& name) const { return values_.count(name) > 0; }
-  std::string text(const std::string& name, const std::string& fallback = "") const;
-  std::string required(const std::string& name) const;
-  double number(const std::string& name, double fallback) const;
-  long integer(const std::string& name, long fallback) const;
+  Arguments(int argc, char **argv, const std::set<std::string> &options,
+            const std::set<std::string> &flags);
+  bool has(const std::string &name) const { return values_.count(name) > 0; }
+  std::string text(const std::string &name, const std::string &fallback = "") const;
+  std::string required(const std::string &name) const;
+  double number(const std::string &name, double fallback) const;
+  long integer(const std::string &name, long fallback) const;
   bool help() const { return help_; }
 
  private:
@@ -35,18 +35,18 @@ class Arguments {
 extern const std::set<std::string> kStateOptions;
 
 // Reads the states named by --atoms/--contacts (and --timestep if given).
-std::vector<State> read_states(const Arguments& args);
+std::vector<State> read_states(const Arguments &args);
 
 // Length unit a: --a, or the largest diameter found in the states.
-double length_unit(const Arguments& args, const std::vector<State>& states);
+double length_unit(const Arguments &args, const std::vector<State> &states);
 
 // Writes the JSON to --json (or standard output when absent).
-void write_json(const Arguments& args, const nlohmann::json& out);
+void write_json(const Arguments &args, const nlohmann::json &out);
 
 // Runs `body`, printing `usage` for --help; any exception becomes "program: error: ..." on
 // standard error and exit code 2.
-int run_program(const char* program, const char* usage, int argc, char** argv,
-                const std::set<std::string>& options, const std::set<std::string>& flags,
-                const std::function<void(const Arguments&)>& body);
+int run_program(const char *program, const char *usage, int argc, char **argv,
+                const std::set<std::string> &options, const std::set<std::string> &flags,
+                const std::function<void(const Arguments &)> &body);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -12,42 +12,50 @@
 
 namespace cohesive_disk {
 
-InputError::InputError(const std::string& file, long line, const std::string& problem)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + problem) {}
+InputError::InputError(const std::string &file, long line, const std::string &problem) :
+    std::runtime_error(file + ":" + std::to_string(line) + ": " + problem)
+{
+}
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split(const std::string &line)
+{
   std::istringstream in(line);
   std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
+  for (std::string w; in >> w;)
+    words.push_back(w);
   return words;
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) {
+bool starts_with(const std::string &s, const std::string &prefix)
+{
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
 class LineSource {
  public:
-  explicit LineSource(const std::string& path) : path_(path), in_(path) {
+  explicit LineSource(const std::string &path) : path_(path), in_(path)
+  {
     if (!in_) throw InputError(path + ": cannot open file");
   }
   // Next line; false at end of file.
-  bool next(std::string& line) {
+  bool next(std::string &line)
+  {
     if (!std::getline(in_, line)) return false;
     ++line_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
   }
-  std::string require(const std::string& what) {
+  std::string require(const std::string &what)
+  {
     std::string line;
     if (!next(line)) throw error("file ends early (truncated?): expected " + what);
     return line;
   }
-  InputError error(const std::string& problem) const { return InputError(path_, line_, problem); }
+  InputError error(const std::string &problem) const { return InputError(path_, line_, problem); }
   long line() const { return line_; }
-  const std::string& path() const { return path_; }
+  const std::string &path() const { return path_; }
 
  private:
   std::string path_;
@@ -55,9 +63,10 @@ class LineSource {
   long line_ = 0;
 };
 
-double parse_number(const std::string& word, const LineSource& src, const std::string& what) {
+double parse_number(const std::string &word, const LineSource &src, const std::string &what)
+{
   errno = 0;
-  char* end = nullptr;
+  char *end = nullptr;
   const double v = std::strtod(word.c_str(), &end);
   if (end == word.c_str() || *end != '\0')
     throw src.error("cannot read " + what + " from '" + word + "'");
@@ -66,20 +75,23 @@ double parse_number(const std::string& word, const LineSource& src, const std::s
   return v;
 }
 
-std::int64_t parse_integer(const std::string& word, const LineSource& src, const std::string& what) {
+std::int64_t parse_integer(const std::string &word, const LineSource &src, const std::string &what)
+{
   const double v = parse_number(word, src, what);
   if (v != std::floor(v) || std::fabs(v) > 9.0e15)
     throw src.error(what + " must be an integer, got '" + word + "'");
   return static_cast<std::int64_t>(v);
 }
 
-std::string expect_item(LineSource& src, const std::string& line, const std::string& item) {
+std::string expect_item(LineSource &src, const std::string &line, const std::string &item)
+{
   if (!starts_with(line, "ITEM: " + item))
     throw src.error("expected 'ITEM: " + item + "', found '" + line.substr(0, 60) + "'");
   return line.substr(6 + item.size());
 }
 
-Box read_box(LineSource& src, const std::string& flags_text) {
+Box read_box(LineSource &src, const std::string &flags_text)
+{
   const std::vector<std::string> flags = split(flags_text);
   if (flags.size() == 6 || (!flags.empty() && flags[0] == "xy"))
     throw src.error("triclinic boxes are not supported");
@@ -101,9 +113,10 @@ Box read_box(LineSource& src, const std::string& flags_text) {
   return box;
 }
 
-}  // namespace
+}    // namespace
 
-std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::string& table_item) {
+std::vector<DumpFrame> read_dump_frames(const std::string &path, const std::string &table_item)
+{
   LineSource src(path);
   std::vector<DumpFrame> frames;
   std::string line;
@@ -138,13 +151,14 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::stri
     if (frame.columns.empty()) throw src.error("no column names after 'ITEM: " + table_item + "'");
     {
       std::set<std::string> seen;
-      for (const std::string& c : frame.columns)
+      for (const std::string &c : frame.columns)
         if (!seen.insert(c).second) throw src.error("column '" + c + "' appears twice");
     }
     const std::size_t ncol = frame.columns.size();
     frame.values.reserve(static_cast<std::size_t>(count) * ncol);
     for (std::int64_t r = 0; r < count; ++r) {
-      const std::string row = src.require(std::to_string(count) + " rows, got " + std::to_string(r));
+      const std::string row =
+          src.require(std::to_string(count) + " rows, got " + std::to_string(r));
       const std::vector<std::string> w = split(row);
       if (w.size() != ncol) {
         if (starts_with(row, "ITEM:"))
@@ -166,17 +180,19 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::stri
 
 namespace {
 
-std::size_t column(const DumpFrame& f, const std::string& path, const std::string& name) {
+std::size_t column(const DumpFrame &f, const std::string &path, const std::string &name)
+{
   for (std::size_t c = 0; c < f.columns.size(); ++c)
     if (f.columns[c] == name) return c;
-  throw InputError(path, f.header_line, "missing column '" + name + "' (timestep " +
-                                           std::to_string(f.timestep) + ")");
+  throw InputError(path, f.header_line,
+                   "missing column '" + name + "' (timestep " + std::to_string(f.timestep) + ")");
 }
 
-}  // namespace
+}    // namespace
 
-State make_state(const DumpFrame& atoms, const std::string& atoms_path, const DumpFrame& pairs,
-                 const std::string& contacts_path) {
+State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
+                 const std::string &contacts_path)
+{
   State s;
   s.timestep = atoms.timestep;
   s.box = atoms.box;
@@ -186,8 +202,7 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
     throw InputError(atoms_path, atoms.first_line,
                      "empty state: no atoms at timestep " + std::to_string(atoms.timestep));
   const std::size_t c_id = column(atoms, atoms_path, "id"), c_x = column(atoms, atoms_path, "x"),
-                    c_y = column(atoms, atoms_path, "y"),
-                    c_r = column(atoms, atoms_path, "radius");
+                    c_y = column(atoms, atoms_path, "y"), c_r = column(atoms, atoms_path, "radius");
   std::size_t c_type = atoms.columns.size(), c_mass = atoms.columns.size();
   for (std::size_t c = 0; c < atoms.columns.size(); ++c) {
     if (atoms.columns[c] == "type") c_type = c;
@@ -199,21 +214,23 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
   for (std::size_t r = 0; r < atoms.rows(); ++r) {
     Disk d;
     const double id = atoms.at(r, c_id);
-    if (id != std::floor(id)) throw InputError(atoms_path, atoms.row_lines[r], "id is not an integer");
+    if (id != std::floor(id))
+      throw InputError(atoms_path, atoms.row_lines[r], "id is not an integer");
     d.id = static_cast<std::int64_t>(id);
     d.type = c_type < atoms.columns.size() ? static_cast<int>(atoms.at(r, c_type)) : 1;
     d.r = {atoms.at(r, c_x), atoms.at(r, c_y)};
     d.radius = atoms.at(r, c_r);
-    if (!(d.radius > 0.0))
-      throw InputError(atoms_path, atoms.row_lines[r], "radius must be > 0");
+    if (!(d.radius > 0.0)) throw InputError(atoms_path, atoms.row_lines[r], "radius must be > 0");
     if (s.has_mass) d.mass = atoms.at(r, c_mass);
     if (!index.emplace(d.id, static_cast<int>(s.disks.size())).second)
-      throw InputError(atoms_path, atoms.row_lines[r], "atom id " + std::to_string(d.id) + " appears twice");
+      throw InputError(atoms_path, atoms.row_lines[r],
+                       "atom id " + std::to_string(d.id) + " appears twice");
     s.disks.push_back(d);
   }
-  const char* names[] = {"id1", "id2", "N", "Ne", "Nv", "T", "Gr", "h", "contact"};
+  const char *names[] = {"id1", "id2", "N", "Ne", "Nv", "T", "Gr", "h", "contact"};
   std::size_t c[9];
-  for (int k = 0; k < 9; ++k) c[k] = column(pairs, contacts_path, names[k]);
+  for (int k = 0; k < 9; ++k)
+    c[k] = column(pairs, contacts_path, names[k]);
   std::set<std::pair<int, int>> seen;
   s.pairs.reserve(pairs.rows());
   for (std::size_t r = 0; r < pairs.rows(); ++r) {
@@ -227,9 +244,9 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
       const auto it = index.find(static_cast<std::int64_t>(id));
       if (id != std::floor(id) || it == index.end())
         throw InputError(contacts_path, line,
-                         std::string(names[e]) + " = " + std::to_string(static_cast<long long>(id)) +
-                             " is not an atom id of " + atoms_path + " at timestep " +
-                             std::to_string(atoms.timestep));
+                         std::string(names[e]) + " = " +
+                             std::to_string(static_cast<long long>(id)) + " is not an atom id of " +
+                             atoms_path + " at timestep " + std::to_string(atoms.timestep));
       ends[e] = it->second;
     }
     if (ends[0] == ends[1]) throw InputError(contacts_path, line, "pair of an atom with itself");
@@ -252,18 +269,19 @@ State make_state(const DumpFrame& atoms, const std::string& atoms_path, const Du
   return s;
 }
 
-std::vector<State> read_states(const std::string& atoms_path, const std::string& contacts_path,
-                               std::optional<std::int64_t> timestep) {
+std::vector<State> read_states(const std::string &atoms_path, const std::string &contacts_path,
+                               std::optional<std::int64_t> timestep)
+{
   const std::vector<DumpFrame> atoms = read_dump_frames(atoms_path, "ATOMS");
   const std::vector<DumpFrame> pairs = read_dump_frames(contacts_path, "ENTRIES");
-  std::map<std::int64_t, const DumpFrame*> pair_by_step;
-  for (const DumpFrame& f : pairs)
+  std::map<std::int64_t, const DumpFrame *> pair_by_step;
+  for (const DumpFrame &f : pairs)
     if (!pair_by_step.emplace(f.timestep, &f).second)
       throw InputError(contacts_path, f.first_line,
                        "timestep " + std::to_string(f.timestep) + " appears twice");
   std::set<std::int64_t> atom_steps;
   std::vector<State> states;
-  for (const DumpFrame& f : atoms) {
+  for (const DumpFrame &f : atoms) {
     if (!atom_steps.insert(f.timestep).second)
       throw InputError(atoms_path, f.first_line,
                        "timestep " + std::to_string(f.timestep) + " appears twice");
@@ -275,14 +293,14 @@ std::vector<State> read_states(const std::string& atoms_path, const std::string&
     if (timestep && *timestep != f.timestep) continue;
     states.push_back(make_state(f, atoms_path, *it->second, contacts_path));
   }
-  for (const DumpFrame& f : pairs)
+  for (const DumpFrame &f : pairs)
     if (!atom_steps.count(f.timestep))
       throw InputError(contacts_path, f.first_line,
-                       "timestep " + std::to_string(f.timestep) + " has no frame in " +
-                           atoms_path + " (mismatched timesteps)");
+                       "timestep " + std::to_string(f.timestep) + " has no frame in " + atoms_path +
+                           " (mismatched timesteps)");
   if (states.empty())
     throw InputError(atoms_path + ": no frame at timestep " + std::to_string(*timestep));
   return states;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

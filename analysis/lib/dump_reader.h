@@ -15,8 +15,8 @@ namespace cohesive_disk {
 
 class InputError : public std::runtime_error {
  public:
-  InputError(const std::string& file, long line, const std::string& problem);
-  explicit InputError(const std::string& problem) : std::runtime_error(problem) {}
+  InputError(const std::string &file, long line, const std::string &problem);
+  explicit InputError(const std::string &problem) : std::runtime_error(problem) {}
 };
 
 // One frame of a dump: the header values and the numeric table, columns found by name.
@@ -24,23 +24,23 @@ struct DumpFrame {
   std::int64_t timestep = 0;
   Box box;
   std::vector<std::string> columns;
-  std::vector<double> values;  // row-major, rows x columns.size()
-  std::vector<long> row_lines;  // line number of each row, for messages
-  long first_line = 0;   // line of ITEM: TIMESTEP
-  long header_line = 0;  // line of ITEM: ATOMS / ITEM: ENTRIES
+  std::vector<double> values;     // row-major, rows x columns.size()
+  std::vector<long> row_lines;    // line number of each row, for messages
+  long first_line = 0;            // line of ITEM: TIMESTEP
+  long header_line = 0;           // line of ITEM: ATOMS / ITEM: ENTRIES
   std::size_t rows() const { return row_lines.size(); }
   double at(std::size_t row, std::size_t col) const { return values[row * columns.size() + col]; }
 };
 
 // All frames of a dump file; `table_item` is "ATOMS" or "ENTRIES".
-std::vector<DumpFrame> read_dump_frames(const std::string& path, const std::string& table_item);
+std::vector<DumpFrame> read_dump_frames(const std::string &path, const std::string &table_item);
 
 // The states present in both files (all of them, or the one at `timestep`).
-std::vector<State> read_states(const std::string& atoms_path, const std::string& contacts_path,
+std::vector<State> read_states(const std::string &atoms_path, const std::string &contacts_path,
                                std::optional<std::int64_t> timestep = std::nullopt);
 
 // Assemble one state from matching frames (exposed for tests).
-State make_state(const DumpFrame& atoms, const std::string& atoms_path, const DumpFrame& pairs,
-                 const std::string& contacts_path);
+State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
+                 const std::string &contacts_path);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

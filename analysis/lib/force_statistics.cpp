@@ -8,9 +8,10 @@
 
 namespace cohesive_disk {
 
-std::array<double, 3> contact_stress(const State& state) {
+std::array<double, 3> contact_stress(const State &state)
+{
   std::array<double, 3> s{0.0, 0.0, 0.0};
-  for (const Pair& p : state.pairs) {
+  for (const Pair &p : state.pairs) {
     const Vec2 r = state.branch_vector(p);
     const double len = std::hypot(r.x, r.y);
     const Vec2 n{r.x / len, r.y / len}, t{-n.y, n.x};
@@ -20,15 +21,18 @@ std::array<double, 3> contact_stress(const State& state) {
     s[2] += 0.5 * (f.x * r.y + f.y * r.x);
   }
   const double area = state.box.area();
-  for (double& v : s) v /= area;
+  for (double &v : s)
+    v /= area;
   return s;
 }
 
-double force_angle_degrees(double N, double T) {
+double force_angle_degrees(double N, double T)
+{
   return std::atan2(std::fabs(T), N) * 180.0 / M_PI;
 }
 
-bool percolation_threshold(const State& state, double* f_perc) {
+bool percolation_threshold(const State &state, double *f_perc)
+{
   std::vector<std::size_t> order(state.pairs.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -36,7 +40,7 @@ bool percolation_threshold(const State& state, double* f_perc) {
   });
   PeriodicUnionFind uf(state.disks.size());
   for (std::size_t k : order) {
-    const Pair& p = state.pairs[k];
+    const Pair &p = state.pairs[k];
     int sx, sy;
     state.box.minimum_image(state.disks[p.i].r, state.disks[p.j].r, &sx, &sy);
     if (uf.unite(p.i, p.j, sx, sy)) {
@@ -48,7 +52,8 @@ bool percolation_threshold(const State& state, double* f_perc) {
   return false;
 }
 
-ForceStatistics compute_force_statistics(const State& state, const ForceOptions& opt) {
+ForceStatistics compute_force_statistics(const State &state, const ForceOptions &opt)
+{
   ForceStatistics out;
   const double a = opt.length_unit;
   out.N = static_cast<long>(state.disks.size());
@@ -64,7 +69,7 @@ ForceStatistics compute_force_statistics(const State& state, const ForceOptions&
   std::vector<int> active_pairs(state.disks.size(), 0);
   long n_plus = 0, n_minus = 0, n_zero = 0, n_active = 0, n_zero_force = 0;
   double sum_n = 0, sum_plus = 0, sum_plus2 = 0, sum_minus = 0, sum_minus2 = 0, sum_ne = 0;
-  for (const Pair& p : state.pairs) {
+  for (const Pair &p : state.pairs) {
     (p.contact ? out.n_contacts : out.n_distant)++;
     const double f = p.force_magnitude();
     sum_n += p.N;
@@ -101,9 +106,10 @@ ForceStatistics compute_force_statistics(const State& state, const ForceOptions&
   out.z_minus = 2.0 * n_minus / n;
   out.z_zero = 2.0 * n_zero / n;
   out.z_active = 2.0 * n_active / n;
-  for (int c : active_pairs) out.x_k[std::min(c, 7)] += 1.0 / n;
+  for (int c : active_pairs)
+    out.x_k[std::min(c, 7)] += 1.0 / n;
   out.rattler_fraction = out.x_k[0];
-  out.z_star = out.x_k[0] < 1.0 ? out.z_active / (1.0 - out.x_k[0]) : 0.0;  // eq. defzs
+  out.z_star = out.x_k[0] < 1.0 ? out.z_active / (1.0 - out.x_k[0]) : 0.0;    // eq. defzs
   out.zero_force_fraction = out.n_pairs ? static_cast<double>(n_zero_force) / out.n_pairs : 0.0;
   out.N_mean = out.n_pairs ? sum_n / out.n_pairs : 0.0;
   out.Ne_mean = out.n_pairs ? sum_ne / out.n_pairs : 0.0;
@@ -115,7 +121,7 @@ ForceStatistics compute_force_statistics(const State& state, const ForceOptions&
 
   // Rumpf relation (eqs. rumpf_D, rumpf2D).
   double mean_d = 0.0, mean_d2 = 0.0;
-  for (const Disk& d : state.disks) {
+  for (const Disk &d : state.disks) {
     mean_d += 2.0 * d.radius / n;
     mean_d2 += 4.0 * d.radius * d.radius / n;
   }
@@ -128,4 +134,4 @@ ForceStatistics compute_force_statistics(const State& state, const ForceOptions&
   return out;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -9,7 +9,8 @@
 
 namespace cohesive_disk {
 
-double fractal_blob_intensity(double k, const FractalParameters& p, double phi) {
+double fractal_blob_intensity(double k, const FractalParameters &p, double phi)
+{
   const double x = p.xi * p.xi * k * k;
   return p.cst + phi * 2.0 * M_PI * p.ell * p.ell * std::tgamma(p.dF) *
                      std::pow(p.xi / p.ell, p.dF) *
@@ -23,22 +24,26 @@ using Vector4 = Eigen::Vector4d;
 struct Problem {
   std::vector<double> k, I, sigma;
   double phi;
-  FractalParameters unpack(const Vector4& q) const {
+  FractalParameters unpack(const Vector4 &q) const
+  {
     return {q[0], std::exp(q[1]), std::exp(q[2]), q[3]};
   }
   // 0 < dF < 2, and l within a factor e^12 of xi: at dF -> 2 the amplitude no longer depends
   // on l, which must not drift away.
-  bool admissible(const Vector4& q) const {
+  bool admissible(const Vector4 &q) const
+  {
     return q[0] > 0.05 && q[0] < 2.0 - 1e-3 && std::fabs(q[2] - q[1]) < 12.0;
   }
-  Eigen::VectorXd residuals(const Vector4& q) const {
+  Eigen::VectorXd residuals(const Vector4 &q) const
+  {
     const FractalParameters p = unpack(q);
     Eigen::VectorXd r(k.size());
     for (std::size_t i = 0; i < k.size(); ++i)
       r[i] = (fractal_blob_intensity(k[i], p, phi) - I[i]) / sigma[i];
     return r;
   }
-  Eigen::MatrixXd jacobian(const Vector4& q) const {
+  Eigen::MatrixXd jacobian(const Vector4 &q) const
+  {
     Eigen::MatrixXd j(k.size(), 4);
     for (int c = 0; c < 4; ++c) {
       const double step = c == 3 ? 1e-6 * (std::fabs(q[3]) + 1e-3 * std::fabs(I.back()) + 1e-30)
@@ -53,7 +58,8 @@ struct Problem {
 };
 
 // Levenberg-Marquardt with Marquardt's diagonal scaling.
-FractalFit levenberg_marquardt(const Problem& pb, Vector4 q) {
+FractalFit levenberg_marquardt(const Problem &pb, Vector4 q)
+{
   FractalFit fit;
   double lambda = 1e-3;
   Eigen::VectorXd r = pb.residuals(q);
@@ -85,7 +91,7 @@ FractalFit levenberg_marquardt(const Problem& pb, Vector4 q) {
       lambda *= 10.0;
     }
     if (!improved) {
-      fit.converged = true;  // no downhill step left: at a minimum
+      fit.converged = true;    // no downhill step left: at a minimum
       break;
     }
     if (fit.converged) break;
@@ -102,11 +108,12 @@ FractalFit levenberg_marquardt(const Problem& pb, Vector4 q) {
   return fit;
 }
 
-}  // namespace
+}    // namespace
 
-FractalFit fit_fractal_blob(const std::vector<double>& k, const std::vector<double>& I,
-                            const std::vector<double>& I_err, double phi, double k_min,
-                            double k_max) {
+FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<double> &I,
+                            const std::vector<double> &I_err, double phi, double k_min,
+                            double k_max)
+{
   Problem pb;
   pb.phi = phi;
   for (std::size_t i = 0; i < k.size(); ++i) {
@@ -137,4 +144,4 @@ FractalFit fit_fractal_blob(const std::vector<double>& k, const std::vector<doub
   return best;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -12,11 +12,11 @@ struct FractalParameters {
 };
 
 // eq. (sk-exp)
-double fractal_blob_intensity(double k, const FractalParameters& p, double phi);
+double fractal_blob_intensity(double k, const FractalParameters &p, double phi);
 
 struct FractalFit {
-  FractalParameters value, error;  // error: one standard deviation
-  double chi2 = 0;                 // sum of squared weighted residuals
+  FractalParameters value, error;    // error: one standard deviation
+  double chi2 = 0;                   // sum of squared weighted residuals
   int n_points = 0, iterations = 0;
   bool converged = false;
   double k_min = 0, k_max = 0;
@@ -25,8 +25,8 @@ struct FractalFit {
 // Weighted least squares over the points with k_min <= k <= k_max, sigma_i = max(I_err_i,
 // 1e-2 I_i). Parameters dF, ln xi, ln l, Cst; a few starting points, best chi^2 kept.
 // Uncertainties from the covariance (J^T J)^-1 scaled by chi^2 / (n - 4).
-FractalFit fit_fractal_blob(const std::vector<double>& k, const std::vector<double>& I,
-                            const std::vector<double>& I_err, double phi, double k_min,
+FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<double> &I,
+                            const std::vector<double> &I_err, double phi, double k_min,
                             double k_max);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -11,16 +11,16 @@ namespace cohesive_disk {
 struct Histogram {
   std::vector<double> edges;
   std::vector<long> counts;
-  long total = 0;                   // samples, including those outside the edges
-  double density(std::size_t b) const;  // count / (total * width)
+  long total = 0;                         // samples, including those outside the edges
+  double density(std::size_t b) const;    // count / (total * width)
 };
 
-Histogram make_histogram(const std::vector<double>& samples, double lo, double hi, int bins);
+Histogram make_histogram(const std::vector<double> &samples, double lo, double hi, int bins);
 
 // Writes PREFIX_pdf_N.csv (N / unit), PREFIX_theta.csv (theta in degrees, pairs with |F| > tol)
 // and PREFIX_NT.csv (one line per pair) pooled over the states.
-void write_force_histograms(const std::string& prefix, const std::vector<ForceStatistics>& stats,
-                            const std::vector<long>& timesteps, double force_unit,
-                            const std::string& unit_name, int bins);
+void write_force_histograms(const std::string &prefix, const std::vector<ForceStatistics> &stats,
+                            const std::vector<long> &timesteps, double force_unit,
+                            const std::string &unit_name, int bins);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -8,7 +8,8 @@
 
 namespace cohesive_disk {
 
-double equivalent_radius(double n, double sx, double sy, double sxx, double syy) {
+double equivalent_radius(double n, double sx, double sy, double sxx, double syy)
+{
   const double mx = sx / n, my = sy / n;
   return std::sqrt(std::max(0.0, 2.0 * (sxx / n - mx * mx + syy / n - my * my)));
 }
@@ -16,22 +17,27 @@ double equivalent_radius(double n, double sx, double sy, double sxx, double syy)
 namespace {
 
 struct Run {
-  long row, x0, x1;  // empty nodes x0..x1 (inclusive) of one row
+  long row, x0, x1;    // empty nodes x0..x1 (inclusive) of one row
 };
 
 // Joins the runs of two rows whose x ranges overlap (vertical 4-neighbours).
-void join_rows(PeriodicUnionFind& uf, const std::vector<Run>& runs, std::size_t a0, std::size_t a1,
-               std::size_t b0, std::size_t b1, int shift_y) {
+void join_rows(PeriodicUnionFind &uf, const std::vector<Run> &runs, std::size_t a0, std::size_t a1,
+               std::size_t b0, std::size_t b1, int shift_y)
+{
   std::size_t a = a0, b = b0;
   while (a < a1 && b < b1) {
     if (runs[a].x1 >= runs[b].x0 && runs[b].x1 >= runs[a].x0) uf.unite(a, b, 0, shift_y);
-    if (runs[a].x1 < runs[b].x1) ++a; else ++b;
+    if (runs[a].x1 < runs[b].x1)
+      ++a;
+    else
+      ++b;
   }
 }
 
-}  // namespace
+}    // namespace
 
-HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
+HoleStatistics find_holes(const SolidIndicator &g, long min_nodes)
+{
   std::vector<Run> runs;
   std::vector<std::size_t> row_start(g.ny + 1, 0);
   long empty = 0;
@@ -43,7 +49,8 @@ HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
         continue;
       }
       const long x0 = ix;
-      while (ix < g.nx && !g.at(ix, iy)) ++ix;
+      while (ix < g.nx && !g.at(ix, iy))
+        ++ix;
       runs.push_back({iy, x0, ix - 1});
       empty += ix - x0;
     }
@@ -63,7 +70,8 @@ HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
   if (g.periodic_y && g.ny > 1)
     join_rows(uf, runs, row_start[g.ny - 1], row_start[g.ny], row_start[0], row_start[1], 1);
   if (g.periodic_y && g.ny == 1)
-    for (std::size_t r = 0; r < runs.size(); ++r) uf.unite(r, r, 0, 1);
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      uf.unite(r, r, 0, 1);
 
   // Moments of every hole in unwrapped node coordinates, relative to the root run's origin.
   struct Moments {
@@ -80,7 +88,7 @@ HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
     // sums over x = x0..x1 of x and x^2
     const double sum_x = 0.5 * len * (x0 + x1);
     const double sum_x2 = (x1 * (x1 + 1) * (2 * x1 + 1) - (x0 - 1) * x0 * (2 * x0 - 1)) / 6.0;
-    Moments& m = moments[root];
+    Moments &m = moments[root];
     m.n += len;
     m.sx += sum_x * g.dx;
     m.sxx += sum_x2 * g.dx * g.dx;
@@ -90,7 +98,7 @@ HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
   HoleStatistics out;
   double weighted = 0, weight = 0, plain = 0, wrapping_nodes = 0;
   long plain_count = 0;
-  for (const auto& [root, m] : moments) {
+  for (const auto &[root, m] : moments) {
     if (m.n < min_nodes) continue;
     Hole hole;
     hole.nodes = static_cast<long>(m.n);
@@ -108,15 +116,16 @@ HoleStatistics find_holes(const SolidIndicator& g, long min_nodes) {
     }
     out.holes.push_back(hole);
   }
-  std::sort(out.holes.begin(), out.holes.end(),
-            [](const Hole& a, const Hole& b) { return a.nodes > b.nodes; });
+  std::sort(out.holes.begin(), out.holes.end(), [](const Hole &a, const Hole &b) {
+    return a.nodes > b.nodes;
+  });
   out.count = static_cast<long>(out.holes.size());
   out.percolating = out.wrapping > 0;
-  out.Rw = weight > 0 ? weighted / weight : 0.0;  // eq. RHave
+  out.Rw = weight > 0 ? weighted / weight : 0.0;    // eq. RHave
   out.R_mean = plain_count ? plain / plain_count : 0.0;
   out.empty_fraction = g.solid.empty() ? 0.0 : static_cast<double>(empty) / g.solid.size();
   out.wrapping_fraction = empty ? wrapping_nodes / empty : 0.0;
   return out;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -11,8 +11,8 @@ namespace cohesive_disk {
 
 struct Hole {
   long nodes = 0;
-  double radius = 0;      // R_H; 0 for a hole that wraps the cell
-  bool wraps = false;     // the hole percolates (winds around the periodic cell)
+  double radius = 0;     // R_H; 0 for a hole that wraps the cell
+  bool wraps = false;    // the hole percolates (winds around the periodic cell)
 };
 
 struct HoleStatistics {
@@ -23,13 +23,13 @@ struct HoleStatistics {
   double R_mean = 0;           // number average over the non-wrapping holes
   double R_max = 0;
   double empty_fraction = 0;
-  double wrapping_fraction = 0;  // fraction of the empty nodes in wrapping holes
+  double wrapping_fraction = 0;    // fraction of the empty nodes in wrapping holes
 };
 
 // Holes of at least `min_nodes` nodes.
-HoleStatistics find_holes(const SolidIndicator& grid, long min_nodes = 1);
+HoleStatistics find_holes(const SolidIndicator &grid, long min_nodes = 1);
 
 // eq. RH from moments: R_H = sqrt(2 (<x^2> - <x>^2 + <y^2> - <y>^2))
 double equivalent_radius(double n, double sx, double sy, double sxx, double syy);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

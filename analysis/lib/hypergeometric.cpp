@@ -5,13 +5,15 @@
 
 namespace cohesive_disk {
 
-double reciprocal_gamma(double x) {
+double reciprocal_gamma(double x)
+{
   if (x <= 0.0 && x == std::floor(x)) return 0.0;
   // Gamma(x) = exp(lgamma(x)) * sign, computed without overflow for the moderate x used here.
   return 1.0 / std::tgamma(x);
 }
 
-double hyp2f1_series(double a, double b, double c, double z) {
+double hyp2f1_series(double a, double b, double c, double z)
+{
   if (std::fabs(z) >= 1.0) throw std::domain_error("hyp2f1_series needs |z| < 1");
   double term = 1.0, sum = 1.0;
   for (int n = 0; n < 2000; ++n) {
@@ -22,7 +24,8 @@ double hyp2f1_series(double a, double b, double c, double z) {
   return sum;
 }
 
-double hyp2f1_negative_argument(double a, double b, double c, double x) {
+double hyp2f1_negative_argument(double a, double b, double c, double x)
+{
   if (x < 0.0) throw std::domain_error("hyp2f1_negative_argument needs x >= 0");
   if (x <= 3.0) {
     // Pfaff: 2F1(a,b;c;z) = (1-z)^-a 2F1(a, c-b; c; z/(z-1)), z = -x
@@ -40,4 +43,4 @@ double hyp2f1_negative_argument(double a, double b, double c, double x) {
   return first + second;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -14,4 +14,4 @@ double hyp2f1_series(double a, double b, double c, double z);
 // accurate however large xi k becomes.
 double hyp2f1_negative_argument(double a, double b, double c, double x);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

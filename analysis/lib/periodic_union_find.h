@@ -13,13 +13,15 @@ namespace cohesive_disk {
 
 class PeriodicUnionFind {
  public:
-  explicit PeriodicUnionFind(std::size_t n)
-      : parent_(n), size_(n, 1), sx_(n, 0), sy_(n, 0), wrap_x_(n, false), wrap_y_(n, false) {
+  explicit PeriodicUnionFind(std::size_t n) :
+      parent_(n), size_(n, 1), sx_(n, 0), sy_(n, 0), wrap_x_(n, false), wrap_y_(n, false)
+  {
     std::iota(parent_.begin(), parent_.end(), 0);
   }
 
   // Root of `a`; (*shift_x, *shift_y) = image of a in the root's frame.
-  std::size_t find(std::size_t a, int* shift_x = nullptr, int* shift_y = nullptr) {
+  std::size_t find(std::size_t a, int *shift_x = nullptr, int *shift_y = nullptr)
+  {
     std::size_t root = a;
     int tx = 0, ty = 0;
     while (parent_[root] != root) {
@@ -46,7 +48,8 @@ class PeriodicUnionFind {
 
   // Bond from a to the image of b shifted by (shift_x, shift_y) cell lengths.
   // Returns true if the bond makes (or finds) a cluster wrapping the cell.
-  bool unite(std::size_t a, std::size_t b, int shift_x, int shift_y) {
+  bool unite(std::size_t a, std::size_t b, int shift_x, int shift_y)
+  {
     int ax, ay, bx, by;
     std::size_t ra = find(a, &ax, &ay), rb = find(b, &bx, &by);
     // Image of rb in ra's frame: a + bond - b.
@@ -77,8 +80,8 @@ class PeriodicUnionFind {
 
  private:
   std::vector<std::size_t> parent_, size_;
-  std::vector<int> sx_, sy_;  // shift of a site relative to its parent
+  std::vector<int> sx_, sy_;    // shift of a site relative to its parent
   std::vector<bool> wrap_x_, wrap_y_;
 };
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

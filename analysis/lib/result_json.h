@@ -10,12 +10,12 @@
 
 namespace cohesive_disk {
 
-nlohmann::json to_json(const ForceStatistics& s);
-nlohmann::json to_json(const FractalFit& f);
-nlohmann::json to_json(const HoleStatistics& h);
+nlohmann::json to_json(const ForceStatistics &s);
+nlohmann::json to_json(const FractalFit &f);
+nlohmann::json to_json(const HoleStatistics &h);
 
 // Mean over the objects of every number (and element-wise of every array of numbers), with
 // KEY_err the standard error when there are several; a boolean is true if it is in all.
-nlohmann::json average_json(const std::vector<nlohmann::json>& objects);
+nlohmann::json average_json(const std::vector<nlohmann::json> &objects);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

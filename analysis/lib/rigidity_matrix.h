@@ -16,7 +16,7 @@
 namespace cohesive_disk {
 
 enum class RigidityModel { friction, rolling, frictionless };
-RigidityModel parse_rigidity_model(const std::string& name);
+RigidityModel parse_rigidity_model(const std::string &name);
 std::string to_string(RigidityModel model);
 
 struct ContactStiffness {
@@ -26,7 +26,7 @@ struct ContactStiffness {
 struct RigidityOptions {
   RigidityModel model = RigidityModel::friction;
   bool fixed_cell = false;
-  double length_unit = 1.0;  // a
+  double length_unit = 1.0;    // a
   ContactStiffness stiffness;
   // Rank by dense SVD (reliable) when min(M, N_f) <= svd_limit, else by SuiteSparseQR on G
   // (rank-revealing in practice, not guaranteed; the strain columns stay columns there: a QR of
@@ -39,16 +39,16 @@ struct RigidityResult {
   bool fixed_cell = false;
   long N = 0, n_contacts = 0, n_distant = 0;
   long N_f = 0, M = 0;
-  long rank = 0;        // the rank used for h and k
-  long rank_spqr = -1;  // SuiteSparseQR's estimate (-1: not computed)
-  long rank_svd = -1;   // dense SVD (-1: not computed)
+  long rank = 0;          // the rank used for h and k
+  long rank_spqr = -1;    // SuiteSparseQR's estimate (-1: not computed)
+  long rank_svd = -1;     // dense SVD (-1: not computed)
   std::string rank_method;
   long h = 0, k = 0;
-  bool identity_holds = false;  // N_f + h == M + k and the two ranks agree when both computed
-  long clusters = 0;            // connected clusters of the pair network
-  long k_rigid_body = 0;        // rigid-body modes of the clusters (fixed cell only)
-  long k_internal = 0;          // k - k_rigid_body (fixed cell only)
-  bool positive_definite = false;  // K, the global translations removed
+  bool identity_holds = false;       // N_f + h == M + k and the two ranks agree when both computed
+  long clusters = 0;                 // connected clusters of the pair network
+  long k_rigid_body = 0;             // rigid-body modes of the clusters (fixed cell only)
+  long k_internal = 0;               // k - k_rigid_body (fixed cell only)
+  bool positive_definite = false;    // K, the global translations removed
   long cholesky_small_pivots = 0;
   double cholesky_min_pivot_ratio = 0.0;
   double seconds_rank_spqr = 0, seconds_rank_svd = 0, seconds_cholesky = 0;
@@ -56,12 +56,12 @@ struct RigidityResult {
 
 class RigidityMatrix {
  public:
-  RigidityMatrix(const State& state, const RigidityOptions& options);
-  const SparseMatrix& matrix() const { return g_; }
-  const std::vector<double>& row_stiffness() const { return kc_; }  // diagonal of Kc
+  RigidityMatrix(const State &state, const RigidityOptions &options);
+  const SparseMatrix &matrix() const { return g_; }
+  const std::vector<double> &row_stiffness() const { return kc_; }    // diagonal of Kc
   long dofs_per_disk() const { return dofs_per_disk_; }
   // K = G^T Kc G, upper triangle, without the columns listed in `removed` (sorted).
-  SparseMatrix stiffness_matrix(const std::vector<long>& removed = {}) const;
+  SparseMatrix stiffness_matrix(const std::vector<long> &removed = {}) const;
 
  private:
   SparseMatrix g_;
@@ -69,6 +69,6 @@ class RigidityMatrix {
   long dofs_per_disk_ = 3;
 };
 
-RigidityResult compute_rigidity(const State& state, const RigidityOptions& options);
+RigidityResult compute_rigidity(const State &state, const RigidityOptions &options);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

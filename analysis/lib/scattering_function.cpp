@@ -12,7 +12,8 @@
 
 namespace cohesive_disk {
 
-std::vector<double> k_bin_edges(double k_min, double k_max, int count, bool logarithmic) {
+std::vector<double> k_bin_edges(double k_min, double k_max, int count, bool logarithmic)
+{
   if (!(k_max > k_min) || !(k_min > 0.0) || count < 1)
     throw std::invalid_argument("k bins need 0 < k_min < k_max and at least one bin");
   std::vector<double> e(count + 1);
@@ -28,47 +29,54 @@ namespace {
 // The FFT grid (up to a few GB): 2 MB aligned and advised to use transparent huge pages, since
 // faulting in 4 kB pages costs more than the transform itself on a 10^8-node grid.
 struct FftwBuffer {
-  explicit FftwBuffer(std::size_t n) {
+  explicit FftwBuffer(std::size_t n)
+  {
     constexpr std::size_t huge_page = std::size_t(1) << 21;
     bytes = (n * sizeof(double) + huge_page - 1) / huge_page * huge_page;
-    data = static_cast<double*>(std::aligned_alloc(huge_page, bytes));
+    data = static_cast<double *>(std::aligned_alloc(huge_page, bytes));
     if (!data)
-      throw std::runtime_error("cannot allocate the FFT grid (" + std::to_string(bytes) + " bytes)");
-    madvise(data, bytes, MADV_HUGEPAGE);  // a hint: ignored where unsupported
+      throw std::runtime_error("cannot allocate the FFT grid (" + std::to_string(bytes) +
+                               " bytes)");
+    madvise(data, bytes, MADV_HUGEPAGE);    // a hint: ignored where unsupported
   }
   ~FftwBuffer() { std::free(data); }
-  FftwBuffer(const FftwBuffer&) = delete;
-  FftwBuffer& operator=(const FftwBuffer&) = delete;
-  double* data = nullptr;
+  FftwBuffer(const FftwBuffer &) = delete;
+  FftwBuffer &operator=(const FftwBuffer &) = delete;
+  double *data = nullptr;
   std::size_t bytes = 0;
 };
 
 // Copies the indicator into an in-place r2c buffer (rows padded to 2 (nx/2 + 1)) and transforms.
-void forward_fft(const SolidIndicator& g, FftwBuffer& buf) {
+void forward_fft(const SolidIndicator &g, FftwBuffer &buf)
+{
   const long padded = 2 * (g.nx / 2 + 1);
   for (long iy = 0; iy < g.ny; ++iy) {
-    double* row = buf.data + iy * padded;
-    for (long ix = 0; ix < g.nx; ++ix) row[ix] = g.at(ix, iy);
+    double *row = buf.data + iy * padded;
+    for (long ix = 0; ix < g.nx; ++ix)
+      row[ix] = g.at(ix, iy);
   }
   fftw_plan plan = fftw_plan_dft_r2c_2d(static_cast<int>(g.ny), static_cast<int>(g.nx), buf.data,
-                                        reinterpret_cast<fftw_complex*>(buf.data), FFTW_ESTIMATE);
+                                        reinterpret_cast<fftw_complex *>(buf.data), FFTW_ESTIMATE);
   if (!plan) throw std::runtime_error("FFTW: cannot plan the transform");
   fftw_execute(plan);
   fftw_destroy_plan(plan);
 }
 
-}  // namespace
+}    // namespace
 
-double fft_power_sum(const SolidIndicator& g) {
+double fft_power_sum(const SolidIndicator &g)
+{
   const long half = g.nx / 2 + 1;
   FftwBuffer buf(static_cast<std::size_t>(g.ny) * 2 * half);
   forward_fft(g, buf);
   double s = 0.0;
-  for (std::size_t q = 0; q < static_cast<std::size_t>(g.ny) * 2 * half; ++q) s += buf.data[q] * buf.data[q];
+  for (std::size_t q = 0; q < static_cast<std::size_t>(g.ny) * 2 * half; ++q)
+    s += buf.data[q] * buf.data[q];
   return s;
 }
 
-BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<double>& edges) {
+BinnedIntensity scattering_function(const SolidIndicator &g, const std::vector<double> &edges)
+{
   const long half = g.nx / 2 + 1;
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -85,7 +93,7 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
   out.phi_grid = g.solid_fraction();
   const double area = g.area(), cell = g.dx * g.dy;
   const double lx = g.nx * g.dx, ly = g.ny * g.dy;
-  const auto* x = reinterpret_cast<const fftw_complex*>(buf.data);
+  const auto *x = reinterpret_cast<const fftw_complex *>(buf.data);
   double total = 0.0;
   for (long iy = 0; iy < g.ny; ++iy) {
     const long my = iy <= g.ny / 2 ? iy : iy - g.ny;
@@ -96,7 +104,7 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
       // Half plane of the r2c output: every column but kx = 0 (and the Nyquist column of an
       // even grid) stands for itself and its conjugate mirror.
       const double w = (ix == 0 || (g.nx % 2 == 0 && ix == g.nx / 2)) ? 1.0 : 2.0;
-      const fftw_complex& v = x[iy * half + ix];
+      const fftw_complex &v = x[iy * half + ix];
       const double intensity = (v[0] * v[0] + v[1] * v[1]) * cell * cell / area;
       total += w * intensity;
       if (ix == 0 && iy == 0) {
@@ -104,7 +112,8 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
         continue;
       }
       const double kx = 2.0 * M_PI * ix / lx, k = std::sqrt(kx * kx + ky * ky);
-      while (b + 1 < static_cast<long>(edges.size()) && k >= edges[b + 1]) ++b;
+      while (b + 1 < static_cast<long>(edges.size()) && k >= edges[b + 1])
+        ++b;
       if (b < 0 || b >= static_cast<long>(nb)) continue;
       out.k_sum[b] += w * k;
       out.I_sum[b] += w * intensity;
@@ -118,14 +127,15 @@ BinnedIntensity scattering_function(const SolidIndicator& g, const std::vector<d
   return out;
 }
 
-ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states) {
+ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states)
+{
   ScatteringCurve c;
   if (states.empty()) return c;
   const std::size_t nb = states.front().edges.size() - 1;
   for (std::size_t b = 0; b < nb; ++b) {
     double k_sum = 0, modes = 0, mean_sum = 0, mean2_sum = 0;
     int n = 0;
-    for (const BinnedIntensity& s : states) {
+    for (const BinnedIntensity &s : states) {
       if (s.n_modes[b] <= 0.0) continue;
       const double mean = s.I_sum[b] / s.n_modes[b];
       k_sum += s.k_sum[b];
@@ -157,4 +167,4 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states) {
   return c;
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -13,20 +13,20 @@ namespace cohesive_disk {
 std::vector<double> k_bin_edges(double k_min, double k_max, int count, bool logarithmic);
 
 struct BinnedIntensity {
-  std::vector<double> edges;     // bin b covers [edges[b], edges[b+1])
-  std::vector<double> k_sum;     // sum over the modes of the bin of |k| (full plane, weights)
-  std::vector<double> I_sum;     // sum of I
-  std::vector<double> I2_sum;    // sum of I^2
-  std::vector<double> n_modes;   // number of modes (full k plane)
-  double I_zero = 0;             // I(k = 0) = (phi A)^2 / A
-  double sum_I_over_A = 0;       // Parseval: sum over all modes of I / A equals phi_grid
+  std::vector<double> edges;      // bin b covers [edges[b], edges[b+1])
+  std::vector<double> k_sum;      // sum over the modes of the bin of |k| (full plane, weights)
+  std::vector<double> I_sum;      // sum of I
+  std::vector<double> I2_sum;     // sum of I^2
+  std::vector<double> n_modes;    // number of modes (full k plane)
+  double I_zero = 0;              // I(k = 0) = (phi A)^2 / A
+  double sum_I_over_A = 0;        // Parseval: sum over all modes of I / A equals phi_grid
   double phi_grid = 0;
-  double fft_seconds = 0, binning_seconds = 0;  // wall-clock time of the two steps
+  double fft_seconds = 0, binning_seconds = 0;    // wall-clock time of the two steps
 };
 
 // I(k) of one grid, binned with the given edges. Modes outside the edges are counted in
 // sum_I_over_A only. The grid's FFT buffer is allocated and freed inside.
-BinnedIntensity scattering_function(const SolidIndicator& grid, const std::vector<double>& edges);
+BinnedIntensity scattering_function(const SolidIndicator &grid, const std::vector<double> &edges);
 
 struct ScatteringCurve {
   std::vector<double> k, I, I_err, k_lo, k_hi, n_modes;
@@ -35,10 +35,10 @@ struct ScatteringCurve {
 
 // Average over states (standard error across states when there are several; with one state,
 // the speckle estimate I / sqrt(independent modes in the bin)). Empty bins are dropped.
-ScatteringCurve average_intensity(const std::vector<BinnedIntensity>& states);
+ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states);
 
 // The FFT step alone (for the benchmark): forward r2c transform of the grid, in place; returns
 // sum |X|^2 so that the work cannot be optimised away.
-double fft_power_sum(const SolidIndicator& grid);
+double fft_power_sum(const SolidIndicator &grid);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -14,10 +14,10 @@ struct SolidIndicator {
   long nx = 0, ny = 0;
   double dx = 0, dy = 0;
   bool periodic_x = true, periodic_y = true;
-  std::vector<std::uint8_t> solid;  // row-major: solid[iy * nx + ix]
+  std::vector<std::uint8_t> solid;    // row-major: solid[iy * nx + ix]
   std::uint8_t at(long ix, long iy) const { return solid[iy * nx + ix]; }
   double area() const { return nx * dx * ny * dy; }
-  double solid_fraction() const;  // fraction of solid nodes
+  double solid_fraction() const;    // fraction of solid nodes
 };
 
 // Number of nodes along an edge of length `length`: the smallest n >= ceil(length / spacing)
@@ -26,6 +26,6 @@ struct SolidIndicator {
 long grid_nodes(double length, double spacing);
 
 // Grid with nx = grid_nodes(Lx, spacing) nodes along x (same along y).
-SolidIndicator solid_indicator(const State& state, double spacing);
+SolidIndicator solid_indicator(const State &state, double spacing);
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -10,7 +10,8 @@
 namespace cohesive_disk {
 
 namespace {
-std::vector<std::string> split_csv(const std::string& line) {
+std::vector<std::string> split_csv(const std::string &line)
+{
   std::vector<std::string> cells;
   std::stringstream in(line);
   for (std::string cell; std::getline(in, cell, ',');) {
@@ -19,9 +20,10 @@ std::vector<std::string> split_csv(const std::string& line) {
   }
   return cells;
 }
-}  // namespace
+}    // namespace
 
-ScatteringCurve read_spectrum_csv(const std::string& path) {
+ScatteringCurve read_spectrum_csv(const std::string &path)
+{
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   std::string line;
@@ -42,7 +44,7 @@ ScatteringCurve read_spectrum_csv(const std::string& path) {
     const std::vector<std::string> cells = split_csv(line);
     auto value = [&](int c) {
       if (c >= static_cast<int>(cells.size())) throw InputError(path, number, "missing value");
-      char* end = nullptr;
+      char *end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
       if (end == cells[c].c_str() || *end != '\0' || !std::isfinite(v))
         throw InputError(path, number, "bad number '" + cells[c] + "'");
@@ -56,7 +58,8 @@ ScatteringCurve read_spectrum_csv(const std::string& path) {
   return curve;
 }
 
-void write_spectrum_csv(const std::string& path, const ScatteringCurve& c) {
+void write_spectrum_csv(const std::string &path, const ScatteringCurve &c)
+{
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out.precision(12);
@@ -67,14 +70,15 @@ void write_spectrum_csv(const std::string& path, const ScatteringCurve& c) {
         << "," << (b < c.n_modes.size() ? c.n_modes[b] : 0.0) << "\n";
 }
 
-void write_holes_csv(const std::string& path, const std::vector<HoleStatistics>& states) {
+void write_holes_csv(const std::string &path, const std::vector<HoleStatistics> &states)
+{
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out.precision(10);
   out << "state,nodes,R_H,wraps\n";
   for (std::size_t s = 0; s < states.size(); ++s)
-    for (const Hole& h : states[s].holes)
+    for (const Hole &h : states[s].holes)
       out << s << "," << h.nodes << "," << h.radius << "," << (h.wraps ? 1 : 0) << "\n";
 }
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -25,8 +25,8 @@ struct Box {
   double area() const { return lx() * ly(); }
   // Minimum-image separation r_j - r_i, and the integer image shift (in cell lengths) that was
   // added to r_j to obtain it.
-  Vec2 minimum_image(const Vec2& ri, const Vec2& rj, int* shift_x = nullptr,
-                     int* shift_y = nullptr) const;
+  Vec2 minimum_image(const Vec2 &ri, const Vec2 &rj, int *shift_x = nullptr,
+                     int *shift_y = nullptr) const;
 };
 
 struct Disk {
@@ -34,14 +34,14 @@ struct Disk {
   int type = 1;
   Vec2 r;
   double radius = 0.0;
-  double mass = 0.0;  // 0 when the dump has no mass column
+  double mass = 0.0;    // 0 when the dump has no mass column
 };
 
 struct Pair {
-  int i = 0, j = 0;  // indices into State::disks (not LAMMPS ids)
+  int i = 0, j = 0;    // indices into State::disks (not LAMMPS ids)
   double N = 0.0, Ne = 0.0, Nv = 0.0, T = 0.0, Gr = 0.0, h = 0.0;
   bool contact = true;
-  double force_magnitude() const;  // |F| = |N n + T t|
+  double force_magnitude() const;    // |F| = |N n + T t|
 };
 
 struct State {
@@ -53,8 +53,8 @@ struct State {
   std::string atoms_file, contacts_file;
 
   double largest_diameter() const;
-  double solid_fraction() const;  // sum pi R^2 / A
-  Vec2 branch_vector(const Pair& p) const;  // r_ij = r_j - r_i, minimum image
+  double solid_fraction() const;              // sum pi R^2 / A
+  Vec2 branch_vector(const Pair &p) const;    // r_ij = r_j - r_i, minimum image
 };
 
-}  // namespace cohesive_disk
+}    // namespace cohesive_disk

@@ -10,61 +10,68 @@
 using namespace cohesive_disk;
 
 namespace {
-std::string write_file(const std::string& name, const std::string& text) {
+std::string write_file(const std::string &name, const std::string &text)
+{
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
 }
-std::string frame(int step, const std::string& item, const std::string& columns,
-                  const std::string& rows, int count) {
+std::string frame(int step, const std::string &item, const std::string &columns,
+                  const std::string &rows, int count)
+{
   const std::string counter = item == "ATOMS" ? "NUMBER OF ATOMS" : "NUMBER OF ENTRIES";
   return "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: " + counter + "\n" +
-         std::to_string(count) + "\nITEM: BOX BOUNDS pp pp ff\n0 10\n-1 9\n-0.5 0.5\nITEM: " +
-         item + " " + columns + "\n" + rows;
+         std::to_string(count) +
+         "\nITEM: BOX BOUNDS pp pp ff\n0 10\n-1 9\n-0.5 0.5\nITEM: " + item + " " + columns + "\n" +
+         rows;
 }
-}  // namespace
+}    // namespace
 
-TEST(DumpReader, ReadsSeveralTimestepsWithColumnsInAnyOrder) {
+TEST(DumpReader, ReadsSeveralTimestepsWithColumnsInAnyOrder)
+{
   const std::string atoms = write_file(
       "a.atoms", frame(5, "ATOMS", "x radius id y vx", "1 0.5 10 2 0\n2.1 0.5 20 2 0\n", 2) +
                      frame(6, "ATOMS", "id x y radius", "10 1 2 0.5\n20 2 2 0.5\n", 2));
-  const std::string pairs = write_file(
-      "a.contacts",
-      frame(6, "ENTRIES", "contact h Gr T Nv Ne N id2 id1", "1 -0.1 0 0.2 0 1 0.5 10 20\n", 1) +
-          frame(5, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact", "", 0));
+  const std::string pairs =
+      write_file("a.contacts", frame(6, "ENTRIES", "contact h Gr T Nv Ne N id2 id1",
+                                     "1 -0.1 0 0.2 0 1 0.5 10 20\n", 1) +
+                                   frame(5, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact", "", 0));
   const std::vector<State> states = read_states(atoms, pairs);
   ASSERT_EQ(states.size(), 2u);
   EXPECT_EQ(states[0].timestep, 5);
   EXPECT_DOUBLE_EQ(states[0].disks[1].r.x, 2.1);
   EXPECT_TRUE(states[0].pairs.empty());
-  const State& s = states[1];
+  const State &s = states[1];
   EXPECT_EQ(s.box.ylo, -1);
   EXPECT_TRUE(s.box.periodic_x && s.box.periodic_y);
   ASSERT_EQ(s.pairs.size(), 1u);
-  EXPECT_EQ(s.pairs[0].i, 1);  // id1 = 20 is the second disk
+  EXPECT_EQ(s.pairs[0].i, 1);    // id1 = 20 is the second disk
   EXPECT_EQ(s.pairs[0].j, 0);
   EXPECT_DOUBLE_EQ(s.pairs[0].T, 0.2);
   EXPECT_FALSE(s.has_mass);
   EXPECT_EQ(read_states(atoms, pairs, 5).size(), 1u);
 }
 
-TEST(DumpReader, ErrorsNameFileLineAndProblem) {
-  const std::string atoms = write_file("b.atoms", frame(1, "ATOMS", "id x y radius",
-                                                        "1 1 2 0.5\n1 2 2 0.5\n", 2));
-  const std::string pairs = write_file("b.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact", "", 0));
+TEST(DumpReader, ErrorsNameFileLineAndProblem)
+{
+  const std::string atoms =
+      write_file("b.atoms", frame(1, "ATOMS", "id x y radius", "1 1 2 0.5\n1 2 2 0.5\n", 2));
+  const std::string pairs =
+      write_file("b.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact", "", 0));
   try {
     read_states(atoms, pairs);
     FAIL() << "duplicate id accepted";
-  } catch (const InputError& e) {
+  } catch (const InputError &e) {
     EXPECT_EQ(std::string(e.what()), atoms + ":11: atom id 1 appears twice");
   }
 }
 
-TEST(DumpReader, PairListedTwiceIsAnError) {
-  const std::string atoms = write_file("c.atoms", frame(1, "ATOMS", "id x y radius",
-                                                        "1 1 2 0.5\n2 2 2 0.5\n", 2));
-  const std::string pairs = write_file(
-      "c.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
-                          "1 2 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 0 1\n", 2));
+TEST(DumpReader, PairListedTwiceIsAnError)
+{
+  const std::string atoms =
+      write_file("c.atoms", frame(1, "ATOMS", "id x y radius", "1 1 2 0.5\n2 2 2 0.5\n", 2));
+  const std::string pairs =
+      write_file("c.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
+                                     "1 2 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 0 1\n", 2));
   EXPECT_THROW(read_states(atoms, pairs), InputError);
 }

@@ -9,7 +9,8 @@
 using namespace cohesive_disk;
 
 namespace {
-SolidIndicator solid_grid(long nx, long ny, double spacing = 0.5) {
+SolidIndicator solid_grid(long nx, long ny, double spacing = 0.5)
+{
   SolidIndicator g;
   g.nx = nx;
   g.ny = ny;
@@ -17,16 +18,20 @@ SolidIndicator solid_grid(long nx, long ny, double spacing = 0.5) {
   g.solid.assign(nx * ny, 1);
   return g;
 }
-void carve(SolidIndicator& g, long x0, long y0, long w, long h) {
+void carve(SolidIndicator &g, long x0, long y0, long w, long h)
+{
   for (long y = y0; y < y0 + h; ++y)
-    for (long x = x0; x < x0 + w; ++x) g.solid[((y + g.ny) % g.ny) * g.nx + (x + g.nx) % g.nx] = 0;
+    for (long x = x0; x < x0 + w; ++x)
+      g.solid[((y + g.ny) % g.ny) * g.nx + (x + g.nx) % g.nx] = 0;
 }
-double rectangle_radius(long w, long h, double spacing) {
+double rectangle_radius(long w, long h, double spacing)
+{
   return spacing * std::sqrt(2.0 * ((w * w - 1.0) + (h * h - 1.0)) / 12.0);
 }
-}  // namespace
+}    // namespace
 
-TEST(Holes, RectangleHasTheRadiusOfGyrationOfARectangle) {
+TEST(Holes, RectangleHasTheRadiusOfGyrationOfARectangle)
+{
   SolidIndicator g = solid_grid(64, 48);
   carve(g, 10, 5, 12, 7);
   const HoleStatistics h = find_holes(g);
@@ -36,49 +41,55 @@ TEST(Holes, RectangleHasTheRadiusOfGyrationOfARectangle) {
   EXPECT_NEAR(h.holes[0].radius, rectangle_radius(12, 7, 0.5), 1e-12);
 }
 
-TEST(Holes, HoleAcrossTheCornerOfThePeriodicCellIsOneHole) {
+TEST(Holes, HoleAcrossTheCornerOfThePeriodicCellIsOneHole)
+{
   SolidIndicator g = solid_grid(40, 30);
-  carve(g, -5, -3, 11, 8);  // wraps through both boundaries
+  carve(g, -5, -3, 11, 8);    // wraps through both boundaries
   const HoleStatistics h = find_holes(g);
   ASSERT_EQ(h.count, 1);
   EXPECT_FALSE(h.holes[0].wraps);
   EXPECT_NEAR(h.holes[0].radius, rectangle_radius(11, 8, 0.5), 1e-12);
 }
 
-TEST(Holes, MassWeightedMeanOfTwoHoles) {
+TEST(Holes, MassWeightedMeanOfTwoHoles)
+{
   SolidIndicator g = solid_grid(80, 80, 1.0);
   carve(g, 5, 5, 10, 10);
   carve(g, 40, 40, 2, 3);
   const HoleStatistics h = find_holes(g);
   ASSERT_EQ(h.count, 2);
   const double r1 = rectangle_radius(10, 10, 1.0), r2 = rectangle_radius(2, 3, 1.0);
-  EXPECT_NEAR(h.Rw, (100 * r1 + 6 * r2) / 106.0, 1e-12);  // eq. (RHave)
+  EXPECT_NEAR(h.Rw, (100 * r1 + 6 * r2) / 106.0, 1e-12);    // eq. (RHave)
   EXPECT_NEAR(h.R_mean, 0.5 * (r1 + r2), 1e-12);
-  EXPECT_EQ(find_holes(g, 7).count, 1);  // min_nodes
+  EXPECT_EQ(find_holes(g, 7).count, 1);    // min_nodes
 }
 
-TEST(Holes, StripeThroughThePeriodicCellPercolates) {
+TEST(Holes, StripeThroughThePeriodicCellPercolates)
+{
   SolidIndicator g = solid_grid(30, 20);
-  carve(g, 0, 4, 30, 2);  // horizontal stripe: wraps in x
+  carve(g, 0, 4, 30, 2);    // horizontal stripe: wraps in x
   carve(g, 10, 12, 3, 3);
   const HoleStatistics h = find_holes(g);
   EXPECT_EQ(h.count, 2);
   EXPECT_EQ(h.wrapping, 1);
   EXPECT_TRUE(h.percolating);
-  EXPECT_NEAR(h.Rw, rectangle_radius(3, 3, 0.5), 1e-12);  // the wrapping hole is left out
+  EXPECT_NEAR(h.Rw, rectangle_radius(3, 3, 0.5), 1e-12);    // the wrapping hole is left out
   EXPECT_NEAR(h.wrapping_fraction, 60.0 / 69.0, 1e-12);
 }
 
-TEST(Holes, DiagonalNeighboursAreNotConnected) {
+TEST(Holes, DiagonalNeighboursAreNotConnected)
+{
   SolidIndicator g = solid_grid(10, 10);
   carve(g, 2, 2, 1, 1);
   carve(g, 3, 3, 1, 1);
   EXPECT_EQ(find_holes(g).count, 2);
 }
 
-TEST(Holes, WindingStripeMadeOfShiftedPiecesPercolates) {
+TEST(Holes, WindingStripeMadeOfShiftedPiecesPercolates)
+{
   SolidIndicator g = solid_grid(12, 12);
-  for (long y = 0; y < 12; ++y) carve(g, y, y, 2, 1);  // staircase winding around in x and y
+  for (long y = 0; y < 12; ++y)
+    carve(g, y, y, 2, 1);    // staircase winding around in x and y
   const HoleStatistics h = find_holes(g);
   EXPECT_EQ(h.count, 1);
   EXPECT_TRUE(h.percolating);

@@ -8,36 +8,41 @@
 using namespace cohesive_disk;
 
 namespace {
-State dimer() {
+State dimer()
+{
   State s;
   s.box = {0, 10, 0, 10, true, true};
   Disk a, b;
   a.id = 1, a.r = {9.6, 5.0}, a.radius = 0.5;
-  b.id = 2, b.r = {0.4, 5.0}, b.radius = 0.3;  // across the x boundary: r_ij = (0.8, 0)
+  b.id = 2, b.r = {0.4, 5.0}, b.radius = 0.3;    // across the x boundary: r_ij = (0.8, 0)
   s.disks = {a, b};
   Pair p;
   p.i = 0, p.j = 1, p.contact = true;
   s.pairs = {p};
   return s;
 }
-double entry(const std::map<std::pair<long, long>, double>& d, long row, long col) {
+double entry(const std::map<std::pair<long, long>, double> &d, long row, long col)
+{
   const auto it = d.find({row, col});
   return it == d.end() ? 0.0 : it->second;
 }
-std::map<std::pair<long, long>, double> dense(const SparseMatrix& m) {
+std::map<std::pair<long, long>, double> dense(const SparseMatrix &m)
+{
   std::map<std::pair<long, long>, double> d;
-  for (const Triplet& t : m.entries) d[{t.row, t.col}] += t.value;
+  for (const Triplet &t : m.entries)
+    d[{t.row, t.col}] += t.value;
   return d;
 }
-}  // namespace
+}    // namespace
 
-TEST(RigidityMatrix, DimerRowsAreNormalAndTangentialRelativeDisplacements) {
+TEST(RigidityMatrix, DimerRowsAreNormalAndTangentialRelativeDisplacements)
+{
   RigidityOptions opt;
   opt.model = RigidityModel::rolling;
   opt.length_unit = 1.0;
   const RigidityMatrix g(dimer(), opt);
   ASSERT_EQ(g.matrix().rows, 3);
-  ASSERT_EQ(g.matrix().cols, 8);  // 2 x 3 + 2 strains
+  ASSERT_EQ(g.matrix().cols, 8);    // 2 x 3 + 2 strains
   const auto d = dense(g.matrix());
   // normal row, n = (1, 0): u_jx - u_ix - eps_x r_x
   EXPECT_DOUBLE_EQ(entry(d, 0, 3), 1.0);
@@ -54,7 +59,8 @@ TEST(RigidityMatrix, DimerRowsAreNormalAndTangentialRelativeDisplacements) {
   EXPECT_EQ(g.row_stiffness(), (std::vector<double>{1e5, 1e5, 10.0}));
 }
 
-TEST(RigidityMatrix, DistantPairIsNormalOnlyWithNegativeStiffness) {
+TEST(RigidityMatrix, DistantPairIsNormalOnlyWithNegativeStiffness)
+{
   State s = dimer();
   s.pairs[0].contact = false;
   RigidityOptions opt;
