@@ -285,8 +285,18 @@ def append_records(records, path=RESULTS):
         os.replace(tmp, path)
 
 
+RETRY_FAILED = False
+
+
 def done_keys(path=RESULTS):
-    return {(r["case"], r["seed"]) for r in load_results(path)}
+    """Samples with records; with --retry-failed, those whose every record carries an error
+    (a crash, not a missed criterion) count as not done: the retry appends new records and the
+    old ones stay."""
+    records = load_results(path)
+    if not RETRY_FAILED:
+        return {(r["case"], r["seed"]) for r in records}
+    ok = {(r["case"], r["seed"]) for r in records if not r.get("error")}
+    return ok
 
 
 def interleave(names):
@@ -401,6 +411,8 @@ def main():
     r.add_argument("--nprocs", type=int, default=1, help="MPI ranks per sample")
     r.add_argument("--budget-min", type=float, default=None,
                    help="start no new sample after this many minutes")
+    r.add_argument("--retry-failed", action="store_true",
+                   help="run again samples whose records all carry an error")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
     sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
@@ -414,6 +426,8 @@ def main():
     elif a.cmd == "run":
         if "LMP" not in os.environ:
             sys.exit("source build/env.sh first (LMP is not set)")
+        global RETRY_FAILED
+        RETRY_FAILED = a.retry_failed
         run_sets(a.sets, a.jobs, a.budget_min, a.nprocs, a.reverse)
     else:
         import report

@@ -273,15 +273,15 @@ def estimates(per_disk_step):
 
 
 def unique(records):
-    """The first record of each (case, seed, stage); later ones (a sample run twice by two
-    drivers at once) are counted in the status, not averaged twice."""
-    seen, out = set(), []
+    """One record per (case, seed, stage): the first without an error (a retried crash), else
+    the first; the others (a crash later retried, a sample run twice by two drivers at once)
+    are counted in the status, not averaged."""
+    chosen = {}
     for r in records:
         key = (r["case"], r["seed"], r.get("stage"))
-        if key not in seen:
-            seen.add(key)
-            out.append(r)
-    return out
+        if key not in chosen or (chosen[key].get("error") and not r.get("error")):
+            chosen[key] = r
+    return list(chosen.values())
 
 
 def write_report(records):
@@ -299,7 +299,8 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 ## Status
 
 {status_lines(records) if records else "No records."}
-- {duplicates} duplicate records (the same sample run by two drivers at once) are left out.
+- {duplicates} records left out: superseded by a retry of a crashed run, or a sample run twice
+  by two drivers at once; the crashes are listed above only if not retried.
 
 ## Protocol and deviations from the paper
 
