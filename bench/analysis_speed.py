@@ -7,7 +7,8 @@ usage: bench/analysis_speed.py [--build BUILD] [--phi 0.26] [--n 5600] [--out be
 The state is synthetic: random sequential addition of disks with diameters uniform in
 [a/2, a] (a = 1) at solid fraction phi; pairs with a gap below 0.1 a are contacts (overlap set
 to 1e-5; only the directions matter for G) and those with a gap in [g, g + 0.001] distant
-pairs; g (--contact-gap, default 0.8 a) gives z of about 3, like the paper's networks.
+pairs; g (--contact-gap, default 0.8 a) gives z of about 3.7. Rigidity is also timed on a
+jittered periodic triangular lattice of 5600 disks (z = 6, the largest M).
 """
 
 import argparse
@@ -79,6 +80,27 @@ def synthetic_state(n, phi, contact_gap, seed=1):
     return s
 
 
+def dense_lattice(nx=70, ny=80, seed=3):
+    """Jittered triangular lattice of unit disks, 6 contacts per disk: a hard rigidity case."""
+    rng = np.random.default_rng(seed)
+    x = np.array([[i + 0.5 * (j % 2), j * np.sqrt(3) / 2] for j in range(ny) for i in range(nx)])
+    x += rng.normal(0, 0.01, x.shape)
+    idx = lambda i, j: (j % ny) * nx + (i % nx)  # noqa: E731
+    pairs = []
+    for j in range(ny):
+        for i in range(nx):
+            up = i if j % 2 == 0 else i + 1
+            pairs += [(idx(i, j), idx(i + 1, j)), (idx(i, j), idx(up - 1, j + 1)),
+                      (idx(i, j), idx(up, j + 1))]
+    n, m = nx * ny, len(pairs)
+    box = Box(np.zeros(2), np.array([nx, ny * np.sqrt(3) / 2]))
+    s = State(0, box, np.arange(1, n + 1), np.ones(n, int), x, np.full(n, 0.5), mass=np.ones(n))
+    s.pairs = {"id1": np.array([p[0] for p in pairs]) + 1, "id2": np.array([p[1] for p in pairs]) + 1,
+               "N": np.zeros(m), "Ne": np.ones(m), "Nv": np.zeros(m), "T": np.zeros(m),
+               "Gr": np.zeros(m), "h": np.full(m, -1e-5), "contact": np.ones(m, int)}
+    return s
+
+
 def timed_run(args):
     """Wall time (s) and peak resident memory (MB) of one program run (rusage of that child)."""
     start = time.perf_counter()
@@ -142,6 +164,16 @@ def main():
         r = json.load(open(rj))
         rows.append((f"cd-rigidity --model {model} (N_f {r['N_f']}, M {r['M']}, k {r['k']})",
                      wall, rss, 30.0))
+    lattice = out / "lattice_5600"
+    write_state(lattice, dense_lattice())
+    lattice_files = ["--atoms", f"{lattice}.atoms", "--contacts", f"{lattice}.contacts"]
+    for model in ("friction", "rolling", "frictionless"):
+        rj = out / f"rigidity_lattice_{model}.json"
+        wall, rss = timed_run([str(binary / "cd-rigidity"), *lattice_files, "--model", model,
+                               "--json", str(rj)])
+        r = json.load(open(rj))
+        rows.append((f"cd-rigidity --model {model}, lattice z = 6 (M {r['M']}, k {r['k']})",
+                     wall, rss, 30.0))
     wall, rss = timed_run([str(binary / "cd-forces"), *files, "--json", str(out / "forces.json")])
     rows.append(("cd-forces", wall, rss, None))
     print(f"\n{'program':64s} {'wall s':>8s} {'peak MB':>9s} {'target':>8s}")
@@ -151,13 +183,14 @@ def main():
 
     nx, ny = s["grid"]["nx"], s["grid"]["ny"]
     print(f"\nFFT of the {nx} x {ny} grid ({nx * ny / 1e6:.0f} M nodes):")
-    print(f"  FFTW r2c in place (cd-structure, FFTW_ESTIMATE): {s['seconds']['fft']:.2f} s "
+    print(f"  FFTW r2c in place (cd-structure: allocation, copy, plan FFTW_ESTIMATE, transform): "
+          f"{s['seconds']['fft']:.2f} s "
           f"(+ binning {s['seconds']['binning']:.2f} s)")
     chi = numpy_grid(state, nx, ny)
     t0 = time.perf_counter()
     spectrum = np.fft.rfft2(chi)
     t_np = time.perf_counter() - t0
-    print(f"  numpy.fft.rfft2:                                 {t_np:.2f} s")
+    print(f"  numpy.fft.rfft2 of the same grid (numpy {np.__version__}): {t_np:.2f} s")
     cell = (state.box.lengths[0] / nx) * (state.box.lengths[1] / ny)
     i0 = abs(spectrum[0, 0]) ** 2 * cell ** 2 / state.box.area
     print(f"  check: I(0) numpy {i0:.6g} vs cd-structure {s['I_zero']:.6g}")
