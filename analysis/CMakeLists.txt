@@ -14,7 +14,7 @@ add_library(cohesive_disk_analysis STATIC
   lib/state.cpp lib/dump_reader.cpp lib/sparse_linear_algebra.cpp lib/rigidity_matrix.cpp
   lib/force_statistics.cpp lib/histogram.cpp lib/solid_indicator.cpp lib/scattering_function.cpp
   lib/hypergeometric.cpp lib/fractal_fit.cpp lib/holes.cpp lib/result_json.cpp
-  lib/spectrum_csv.cpp lib/command_line.cpp)
+  lib/spectrum_csv.cpp lib/structure_analysis.cpp lib/command_line.cpp)
 target_include_directories(cohesive_disk_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 target_include_directories(cohesive_disk_analysis SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(cohesive_disk_analysis

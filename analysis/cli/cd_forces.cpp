@@ -19,44 +19,45 @@ JSON: z, z_plus, z_minus, z_zero, z_star, x_k, rattler_fraction, phi, N_plus_mea
       N_plus_rms, N_minus_rms, F_perc, rumpf_ratio, pressure, ... (see docs/analysis.rst)
 )";
 
+// Reads the states, computes, writes the JSON.
+static void analyse(const Arguments &args)
+{
+  const std::vector<State> states = read_states(args);
+  ForceOptions opt;
+  opt.length_unit = length_unit(args, states);
+  opt.f0 = args.number("f0", 1.0);
+  opt.tolerance = args.number("tol", -1.0);
+  std::vector<ForceStatistics> stats;
+  std::vector<nlohmann::json> per_state;
+  std::vector<long> timesteps;
+  double mean_n = 0.0;
+  for (const State &s : states) {
+    stats.push_back(compute_force_statistics(s, opt));
+    per_state.push_back(to_json(stats.back()));
+    per_state.back()["timestep"] = s.timestep;
+    timesteps.push_back(static_cast<long>(s.timestep));
+    mean_n += stats.back().N_mean / states.size();
+  }
+  nlohmann::json out = average_json(per_state);
+  out.erase("timestep");
+  out["timesteps"] = timesteps;
+  out["a"] = opt.length_unit;
+  out["F0"] = opt.f0;
+  out["n_states"] = states.size();
+  if (states.size() > 1) out["states"] = per_state;
+  if (args.has("csv-prefix")) {
+    const std::string unit = args.text("force-unit", "F0");
+    if (unit != "F0" && unit != "mean") throw std::invalid_argument("--force-unit is F0 or mean");
+    const double value = unit == "F0" ? opt.f0 : mean_n;
+    if (!(value > 0.0)) throw std::invalid_argument("force unit " + unit + " is not > 0");
+    write_force_histograms(args.text("csv-prefix"), stats, timesteps, value, unit,
+                           static_cast<int>(args.integer("bins", 50)));
+  }
+  write_json(args, out);
+}
+
 int main(int argc, char **argv)
 {
   return run_program("cd-forces", kUsage, argc, argv,
-                     {"f0", "tol", "csv-prefix", "force-unit", "bins"}, {},
-                     [](const Arguments &args) {
-                       const std::vector<State> states = read_states(args);
-                       ForceOptions opt;
-                       opt.length_unit = length_unit(args, states);
-                       opt.f0 = args.number("f0", 1.0);
-                       opt.tolerance = args.number("tol", -1.0);
-                       std::vector<ForceStatistics> stats;
-                       std::vector<nlohmann::json> per_state;
-                       std::vector<long> timesteps;
-                       double mean_n = 0.0;
-                       for (const State &s : states) {
-                         stats.push_back(compute_force_statistics(s, opt));
-                         per_state.push_back(to_json(stats.back()));
-                         per_state.back()["timestep"] = s.timestep;
-                         timesteps.push_back(static_cast<long>(s.timestep));
-                         mean_n += stats.back().N_mean / states.size();
-                       }
-                       nlohmann::json out = average_json(per_state);
-                       out.erase("timestep");
-                       out["timesteps"] = timesteps;
-                       out["a"] = opt.length_unit;
-                       out["F0"] = opt.f0;
-                       out["n_states"] = states.size();
-                       if (states.size() > 1) out["states"] = per_state;
-                       if (args.has("csv-prefix")) {
-                         const std::string unit = args.text("force-unit", "F0");
-                         if (unit != "F0" && unit != "mean")
-                           throw std::invalid_argument("--force-unit is F0 or mean");
-                         const double value = unit == "F0" ? opt.f0 : mean_n;
-                         if (!(value > 0.0))
-                           throw std::invalid_argument("force unit " + unit + " is not > 0");
-                         write_force_histograms(args.text("csv-prefix"), stats, timesteps, value,
-                                                unit, static_cast<int>(args.integer("bins", 50)));
-                       }
-                       write_json(args, out);
-                     });
+                     {"f0", "tol", "csv-prefix", "force-unit", "bins"}, {}, analyse);
 }

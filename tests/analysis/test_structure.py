@@ -114,3 +114,10 @@ def test_states_are_averaged_with_standard_errors(tmp_path):
     i1, i2 = np.array(one["I"]), np.array(two["I"])
     assert np.allclose(both["I"], (i1 + i2) / 2)
     assert np.allclose(both["I_err"], np.abs(i1 - i2) / 2)
+
+
+def test_too_few_points_for_the_fit_is_reported_not_fatal(tmp_path):
+    prefix = save(tmp_path, "tiny", make_state([[1.0, 1.0]], 0.5, [], (3.0, 3.0)))
+    out = run_json("cd-structure", prefix)
+    assert out["fit"]["converged"] is False and "fewer than 5 points" in out["fit"]["error"]
+    assert len(out["k"]) > 0
