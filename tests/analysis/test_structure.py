@@ -118,6 +118,6 @@ def test_states_are_averaged_with_standard_errors(tmp_path):
 
 def test_too_few_points_for_the_fit_is_reported_not_fatal(tmp_path):
     prefix = save(tmp_path, "tiny", make_state([[1.0, 1.0]], 0.5, [], (3.0, 3.0)))
-    out = run_json("cd-structure", prefix)
+    out = run_json("cd-structure", prefix, "--fit-kmax", 2.5)
     assert out["fit"]["converged"] is False and "fewer than 5 points" in out["fit"]["error"]
     assert len(out["k"]) > 0
