@@ -157,29 +157,23 @@ def main():
     wall, rss = timed_run([str(binary / "cd-structure"), *files, "--json", str(struct_json)])
     s = json.load(open(struct_json))
     rows.append(("cd-structure (a/100, grid + FFT + bins + holes + fit)", wall, rss, 10.0))
-    for model in ("friction", "rolling", "frictionless"):
-        rj = out / f"rigidity_{model}.json"
-        wall, rss = timed_run([str(binary / "cd-rigidity"), *files, "--model", model,
-                                    "--json", str(rj)])
-        r = json.load(open(rj))
-        rows.append((f"cd-rigidity --model {model} (N_f {r['N_f']}, M {r['M']}, k {r['k']})",
-                     wall, rss, 30.0))
     lattice = out / "lattice_5600"
     write_state(lattice, dense_lattice())
-    lattice_files = ["--atoms", f"{lattice}.atoms", "--contacts", f"{lattice}.contacts"]
-    for model in ("friction", "rolling", "frictionless"):
-        rj = out / f"rigidity_lattice_{model}.json"
-        wall, rss = timed_run([str(binary / "cd-rigidity"), *lattice_files, "--model", model,
-                               "--json", str(rj)])
-        r = json.load(open(rj))
-        rows.append((f"cd-rigidity --model {model}, lattice z = 6 (M {r['M']}, k {r['k']})",
-                     wall, rss, 30.0))
+    for label, name in (("synthetic state", prefix), ("triangular lattice, z = 6", lattice)):
+        for model in ("friction", "rolling", "frictionless"):
+            rj = out / f"rigidity_{Path(name).name}_{model}.json"
+            wall, rss = timed_run([str(binary / "cd-rigidity"), "--atoms", f"{name}.atoms",
+                                   "--contacts", f"{name}.contacts", "--model", model,
+                                   "--json", str(rj)])
+            r = json.load(open(rj))
+            rows.append((f"cd-rigidity --model {model}, {label} (M {r['M']}, k {r['k']})",
+                         wall, rss, 30.0))
     wall, rss = timed_run([str(binary / "cd-forces"), *files, "--json", str(out / "forces.json")])
     rows.append(("cd-forces", wall, rss, None))
-    print(f"\n{'program':64s} {'wall s':>8s} {'peak MB':>9s} {'target':>8s}")
+    print(f"\n{'program':76s} {'wall s':>8s} {'peak MB':>9s} {'target':>8s}")
     for name, wall, rss, target in rows:
         verdict = "" if target is None else (f"< {target:g} s ok" if wall < target else f"> {target:g} s SLOW")
-        print(f"{name:64s} {wall:8.2f} {rss:9.0f} {verdict:>8s}")
+        print(f"{name:76s} {wall:8.2f} {rss:9.0f} {verdict:>8s}")
 
     nx, ny = s["grid"]["nx"], s["grid"]["ny"]
     print(f"\nFFT of the {nx} x {ny} grid ({nx * ny / 1e6:.0f} M nodes):")
