@@ -121,12 +121,16 @@ def fractal_table(records):
     for (series, v0, rr, pstar, n), g in group(
             rs, lambda r: (r["series"], r.get("v0"), rr_label(r), r["pstar"], r["N"])).items():
         eq = [r for r in g if r.get("equilibrated")]
-        rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}",
-                     mean_std([r.get("dF") for r in eq], 2), mean_std([r.get("xi") for r in eq], 1),
-                     mean_std([r.get("Rw") for r in eq], 2),
-                     mean_std([r.get("dF") for r in g], 2), mean_std([r.get("xi") for r in g], 1)])
-    return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "d_F", "ξ/a", "⟨R⟩_w/a",
-                        "d_F (all)", "ξ/a (all)"])
+        # a fit that did not converge (LM) gives no d_F, xi
+        fit = [r for r in eq if r.get("fit_converged")]
+        fit_all = [r for r in g if r.get("fit_converged")]
+        rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}", len(fit),
+                     mean_std([r.get("dF") for r in fit], 2), mean_std([r.get("xi") for r in fit], 1),
+                     mean_std([r.get("Rw") for r in eq], 2), len(fit_all),
+                     mean_std([r.get("dF") for r in fit_all], 2),
+                     mean_std([r.get("xi") for r in fit_all], 1)])
+    return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "fits converged (eq)",
+                        "d_F", "ξ/a", "⟨R⟩_w/a", "fits converged (all)", "d_F (all)", "ξ/a (all)"])
 
 
 def rigidity_table(records):
