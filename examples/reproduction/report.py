@@ -320,6 +320,11 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   (`examples/common/settle.lmp`).  This is *not* the paper's model: the contact law damps only
   normal relative motion, and tangential/rolling vibrations with max net force 1e-3–1e-2 F0
   survive for 1e6+ steps.  Records say `settled: true` when it was used; tables give the count.
+- **Free spins**: in cohesionless packings the rattlers (no contact, no torque) keep spinning
+  and their rotational energy alone fails the kinetic-energy criterion.  Records with
+  `settle_free_spins: true` stopped those spins in the settling stage
+  (`examples/common/settle_free_spins.lmp`); it was added while the first driver was running,
+  so earlier records (most seed-1 cohesionless samples) did not, and are not equilibrated.
 - Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
   diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
   criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
