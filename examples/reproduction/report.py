@@ -324,7 +324,7 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   and their rotational energy alone fails the kinetic-energy criterion.  Records with
   `settle_free_spins: true` stopped those spins in the settling stage
   (`examples/common/settle_free_spins.lmp`); it was added while the first driver was running,
-  so earlier records (most seed-1 cohesionless samples) did not, and are not equilibrated.
+  so earlier records did not (counts in the status above).
 - Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
   diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
   criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
