@@ -59,6 +59,17 @@ def test_good_input_is_read():
     assert '"z": 2.0' in proc.stdout
 
 
+def test_rows_of_non_interacting_pairs_are_skipped(tmp_path):
+    # compute pair/local lists every pair within the cutoff; contact = -1 marks the others
+    text = GOOD_CONTACTS.read_text().replace("NUMBER OF ENTRIES\n3", "NUMBER OF ENTRIES\n4")
+    text += "3 1 0 0 0 0 0 0.5 -1\n"
+    (tmp_path / "s.contacts").write_text(text)
+    (state,) = read_states((GOOD_ATOMS, tmp_path / "s.contacts"))
+    assert state.n_pairs == 3
+    proc = run("cd-forces", "--atoms", GOOD_ATOMS, "--contacts", tmp_path / "s.contacts")
+    assert '"n_pairs": 3' in proc.stdout
+
+
 @pytest.mark.parametrize("args,problem", [
     (["--model", "sticky"], "unknown --model"),
     (["--bogus", "1"], "unknown option --bogus"),

@@ -117,11 +117,12 @@ def read_states(prefix_or_paths):
             state.pairs[c] = state.pairs[c].astype(np.int64)
         # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
         interacting = state.pairs["contact"] != -1
+        rows_kept = np.nonzero(interacting)[0]
         state.pairs = {c: v[interacting] for c, v in state.pairs.items()}
         known = set(state.ids.tolist())
         for k, (i, j) in enumerate(zip(state.pairs["id1"], state.pairs["id2"])):
             if i not in known or j not in known:
-                raise DumpError(contacts_path, pheader + 1 + k,
+                raise DumpError(contacts_path, pheader + 1 + rows_kept[k],
                                 f"pair ({i}, {j}) names an atom id not in {atoms_path}")
         states.append(state)
     extra = set(pair_frames) - {f[0] for f in atom_frames}
