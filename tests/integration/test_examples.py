@@ -4,7 +4,7 @@ before compaction (method 2) gives a looser packing than method 1 from the same 
 
 The LAMMPS inputs are the examples' own (examples/method1/in.method1, examples/method2/in.method2)
 run as users run them; the checks use numpy, scipy and the post-processors, never the inputs'
-own printed verdicts alone.  Runtime ~2–3 min on 2 shared cores (one N = 1400 method-1 run for
+own printed verdicts alone.  Runtime 42 s on 2 idle cores, 3.5 min on loaded ones (one N = 1400 method-1 run for
 the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example (minutes).
 """
 import json
