@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "periodic_union_find.h"
@@ -125,7 +126,11 @@ ForceStatistics compute_force_statistics(const State &state, const ForceOptions 
     mean_d += 2.0 * d.radius / n;
     mean_d2 += 4.0 * d.radius * d.radius / n;
   }
-  if (out.z > 0.0 && out.pressure != 0.0) {
+  // at P* ~ 0 the relation has no meaning: the ratios stay NaN (null in JSON) unless the
+  // pressure exceeds 1e-3 F1/a, ten times the equilibrium criterion's tolerance on it
+  out.rumpf_force = out.rumpf_ratio = out.rumpf_ratio_measured_d =
+      std::numeric_limits<double>::quiet_NaN();
+  if (out.z > 0.0 && std::fabs(out.pressure) * a > 1e-3 * out.F1) {
     out.rumpf_force = 7.0 * M_PI * a / 9.0 * out.pressure / (out.z * out.phi);
     out.rumpf_ratio = out.N_mean / out.rumpf_force;
     const double measured = M_PI * mean_d2 / mean_d * out.pressure / (out.z * out.phi);

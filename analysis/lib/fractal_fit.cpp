@@ -141,6 +141,11 @@ FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<doub
   }
   best.k_min = k_min;
   best.k_max = k_max;
+  // A correlation length beyond the largest length the fitted range probes (2 pi / k_lo), or a
+  // dimension outside (0, 2], is not determined by the data: the fit did not converge to a
+  // meaningful minimum, whatever the optimiser says.
+  if (!(best.value.xi < 2.0 * M_PI / k_lo) || !(best.value.dF > 0.0 && best.value.dF <= 2.0))
+    best.converged = false;
   return best;
 }
 
