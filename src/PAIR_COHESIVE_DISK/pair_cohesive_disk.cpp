@@ -9,7 +9,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -44,7 +43,7 @@ PairCohesiveDisk::kernels(std::index_sequence<I...>)
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    history_size(0), tangential_slot(-1), rolling_slot(-1), fix_history(nullptr), neighprev(0)
+    history_size(0), tangential_slot(-1), rolling_slot(-1), fix_history(nullptr)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;

@@ -18,7 +18,6 @@
 
 namespace LAMMPS_NS {
 
-class FixDummy;
 class FixNeighHistory;
 
 class PairCohesiveDisk : public Pair {
@@ -56,7 +55,6 @@ class PairCohesiveDisk : public Pair {
   int history_size, tangential_slot, rolling_slot;
   std::string history_id;
   FixNeighHistory *fix_history;
-  int neighprev;
 
   void allocate();
   void select_features();
