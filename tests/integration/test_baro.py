@@ -285,3 +285,33 @@ fix baro all pr/baro iso 1.0
     run = run_lammps(script, tmp_path, check=False)
     assert run.returncode != 0
     assert run.error() is not None and message in run.error(), run.error()
+
+
+# ---------------------------------------------------------------------------------------------
+# compaction dynamics: Phi(t) is smooth, with or without the cap
+
+
+@pytest.mark.parametrize("cap", ["", "erate 0.05"])
+def test_compaction_is_smooth_and_monotonic(tmp_path, packing_data, cap):
+    """Method 1 without cohesion (P/K_N = 1e-5 at once) from Phi_I = 0.27: the cell shrinks
+    without oscillating (Phi never decreases, sampled every 200 steps) and without jumps (the
+    change of the 200-step increment stays below 1/3 of the largest increment). The cap only
+    slows it down."""
+    script = packing_scene(packing_data, COHESIONLESS, f"iso 0.1 {cap}") + """
+compute diameter all property/atom diameter
+variable disk_area atom PI*c_diameter^2/4
+compute solid all reduce sum v_disk_area
+variable phi equal c_solid/vol
+thermo_style custom step v_phi f_baro[1]
+thermo_modify format float %.12g
+thermo 200
+run 40000
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    phi = th["v_phi"]
+    rise = np.diff(phi)
+    assert phi[-1] > 0.7
+    assert np.all(rise > -1e-6), rise.min()
+    assert np.max(np.abs(np.diff(rise))) < np.max(rise) / 3
+    if cap:
+        assert np.max(np.abs(th["f_baro[1]"])) <= 0.05 * (1 + 1e-12)
