@@ -286,17 +286,21 @@ def append_records(records, path=RESULTS):
 
 
 RETRY_FAILED = False
+RETRY_UNEQUILIBRATED = False
 
 
 def done_keys(path=RESULTS):
     """Samples with records; with --retry-failed, those whose every record carries an error
-    (a crash, not a missed criterion) count as not done: the retry appends new records and the
-    old ones stay."""
+    (a crash, not a missed criterion) count as not done; with --retry-unequilibrated, those
+    with no equilibrated record.  A retry appends new records; the old ones stay in the file and
+    the report uses the latest run of each sample, whatever its outcome."""
     records = load_results(path)
-    if not RETRY_FAILED:
-        return {(r["case"], r["seed"]) for r in records}
-    ok = {(r["case"], r["seed"]) for r in records if not r.get("error")}
-    return ok
+    done = {(r["case"], r["seed"]) for r in records}
+    if RETRY_FAILED:
+        done &= {(r["case"], r["seed"]) for r in records if not r.get("error")}
+    if RETRY_UNEQUILIBRATED:
+        done &= {(r["case"], r["seed"]) for r in records if r.get("equilibrated")}
+    return done
 
 
 def interleave(names):
@@ -413,6 +417,9 @@ def main():
                    help="start no new sample after this many minutes")
     r.add_argument("--retry-failed", action="store_true",
                    help="run again samples whose records all carry an error")
+    r.add_argument("--retry-unequilibrated", action="store_true",
+                   help="run again samples none of whose records met the criterion (e.g. after "
+                        "a change of the settling protocol)")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
     sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
@@ -426,8 +433,9 @@ def main():
     elif a.cmd == "run":
         if "LMP" not in os.environ:
             sys.exit("source build/env.sh first (LMP is not set)")
-        global RETRY_FAILED
+        global RETRY_FAILED, RETRY_UNEQUILIBRATED
         RETRY_FAILED = a.retry_failed
+        RETRY_UNEQUILIBRATED = a.retry_unequilibrated
         run_sets(a.sets, a.jobs, a.budget_min, a.nprocs, a.reverse)
     else:
         import report

@@ -277,13 +277,14 @@ def estimates(per_disk_step):
 
 
 def unique(records):
-    """One record per (case, seed, stage): the first without an error (a retried crash), else
-    the first; the others (a crash later retried, a sample run twice by two drivers at once)
-    are counted in the status, not averaged."""
+    """One record per (case, seed, stage): the latest run of the sample (records are appended in
+    time order), whatever its outcome, so that a retry (of a crash, or of a missed criterion
+    after a change of protocol) supersedes the earlier run without choosing by result; a run
+    that crashed is superseded only by a later one.  The others are counted in the status."""
     chosen = {}
     for r in records:
         key = (r["case"], r["seed"], r.get("stage"))
-        if key not in chosen or (chosen[key].get("error") and not r.get("error")):
+        if key not in chosen or not r.get("error") or chosen[key].get("error"):
             chosen[key] = r
     return list(chosen.values())
 
@@ -303,8 +304,9 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 ## Status
 
 {status_lines(records) if records else "No records."}
-- {duplicates} records left out: superseded by a retry of a crashed run, or a sample run twice
-  by two drivers at once; the crashes are listed above only if not retried.
+- {duplicates} records left out: superseded by a later run of the same sample (a retry of a
+  crash, a re-run with the free-spin stop, or a sample run twice by two drivers at once); the
+  report uses the latest run of each sample, whatever its outcome.
 
 ## Protocol and deviations from the paper
 
