@@ -158,8 +158,10 @@ def main():
         print(f"\n{label}: Phi = {f['phi']:.4f}, z = {f['z']:.3f} (z+ {f['z_plus']:.3f}, "
               f"z- {f['z_minus']:.3f}, z0 {f['z_zero']:.3f}), x_k = "
               + " ".join(f"{v:.3f}" for v in f["x_k"]))
+        rumpf = f.get("rumpf_ratio")  # null at P* ~ 0, where the relation has no meaning
+        rumpf = "n/a (P* ~ 0)" if rumpf is None else f"{rumpf:.4f}"
         print(f"  forces: <N+> = {f['N_plus_mean']:.4g} F0, <N-> = {f['N_minus_mean']:.4g} F0, "
-              f"Rumpf ratio = {f['rumpf_ratio']:.4f}, F_perc = {f.get('F_perc')}")
+              f"Rumpf ratio = {rumpf}, F_perc = {f.get('F_perc')}")
         print(f"  rigidity (friction model): h = {r['h']}, k = {r['k']}, "
               f"identity N_f + h = M + k holds: {r.get('identity_holds')}")
         print(f"  I(k) fit: d_F = {fit.get('dF')}, xi = {fit.get('xi')} a, converged "
