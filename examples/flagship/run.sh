@@ -13,11 +13,7 @@
 # criterion is reported as such in the summary), non-zero on any failure.
 set -euo pipefail
 
-HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-ROOT="$(cd "${HERE}/../.." && pwd)"
-if [ -z "${LMP:-}" ]; then source "${ROOT}/build/env.sh"; fi
-PY="${COHESIVE_DISK_PYTHON:-/usr/bin/python3}"
-OUT="$(mkdir -p "${1:-${HERE}/out}" && cd "${1:-${HERE}/out}" && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/../common/preamble.sh"   # HERE ROOT PY OUT, env.sh
 N="${N:-300}" PHI_I="${PHI_I:-0.26}" SEED="${SEED:-1}" NP="${NP:-1}"
 MAX_STEPS="${MAX_STEPS:-300000}"
 echo "flagship: N=${N} Phi_I=${PHI_I} seed=${SEED}, ${NP} rank(s); output in ${OUT}"

@@ -8,11 +8,7 @@
 # Writes OUT_DIR/<case>_{agg,p0,p001}.{atoms,contacts}, <case>.log and a table of
 # cd-forces numbers (z, z+, z-, z0, <N+>, <N->) per case and stage in OUT_DIR/summary.txt.
 set -euo pipefail
-HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-ROOT="$(cd "${HERE}/../.." && pwd)"
-if [ -z "${LMP:-}" ]; then source "${ROOT}/build/env.sh"; fi
-PY="${COHESIVE_DISK_PYTHON:-/usr/bin/python3}"
-OUT="$(mkdir -p "${1:-${HERE}/out}" && cd "${1:-${HERE}/out}" && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/../common/preamble.sh"   # HERE ROOT PY OUT, env.sh
 N="${N:-400}" PHI_I="${PHI_I:-0.36}" SEED="${SEED:-1}" MAX_STEPS="${MAX_STEPS:-300000}" JOBS="${JOBS:-2}"
 echo "V0 scan: N=${N} Phi_I=${PHI_I} seed=${SEED}; output in ${OUT}"
 
