@@ -31,17 +31,26 @@ from concurrent.futures import ThreadPoolExecutor
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
+sys.path.insert(0, os.path.join(ROOT, "analysis", "python"))
 import make_istate  # noqa: E402
+import numpy as np  # noqa: E402
 from aggregates import count_aggregates  # noqa: E402
+from cohesive_disk import read_state  # noqa: E402
 
-RESULTS = os.path.join(ROOT, "docs", "reproduction", "results.json")
-RUNS = os.path.join(HERE, "out")
-# numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): not the
+# CD_REPRO_RESULTS / CD_REPRO_RUNS move the records and the runs elsewhere (the tests do)
+RESULTS = os.environ.get("CD_REPRO_RESULTS",
+                         os.path.join(ROOT, "docs", "reproduction", "results.json"))
+RUNS = os.environ.get("CD_REPRO_RUNS", os.path.join(HERE, "out"))
+# numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
+# of a damping of translations and rotations, each followed by an undamped check; not the
 # paper's model; every record says whether it was used ("settled")
-SETTLE_DAMPING, SETTLE_STEPS = 1.0, 100000
-# and, in that stage, stop the free rotation of disks without contacts (settle_free_spins.lmp;
-# added during the first driver session: records without the key did not use it)
-SETTLE_FREE_SPINS = 1
+SETTLE = {"settle_damping": 1.0, "settle_steps": 100000, "settle_check_steps": 20000,
+          "settle_cycles": 4}
+# the settling protocol of the records (version 1, fix viscous ending on the damped dynamics,
+# flagged states whose contact forces were not balanced: those records were discarded)
+SETTLE_PROTOCOL = 2
+# the criterion's force tolerance, checked again on the written state from its pair forces
+FORCE_TOLERANCE = 1e-4
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
@@ -63,14 +72,15 @@ def rr(mu):
     return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
 
 
-def method1_set(n=1400, seeds=(1, 2), max_steps=200000):
+def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4):
+    """Every Phi_I x mu x RR x cohesion; kappa != 1e4 is named in the case ("_k1e+05")."""
     out = []
     for cohesive, phi, mu, with_rr in itertools.product((True, False), (0.13, 0.36, 0.52),
                                                       (0.15, 0.5), (False, True)):
         name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
-                f"_N{n}")
+                f"_N{n}" + ("" if kappa == 1e4 else f"_k{kappa:.0e}"))
         out.append(case(name, 1, phi, mu, rr(mu) if with_rr else 0.0, cohesive, n=n, seeds=seeds,
-                        max_steps=max_steps))
+                        max_steps=max_steps, kappa=kappa))
     return out
 
 
@@ -102,6 +112,9 @@ CASE_SETS = {
     "smoke": lambda: method1_set(n=100, seeds=(1,), max_steps=20000)[:2]
     + series_b_set(n=100, seeds=(1,), max_steps=20000)[:1],
     "method1": method1_set,
+    # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
+    # unless scaled: the caps (and the settling steps, see lammps_command) scale with 1/dt
+    "method1_k1e5": lambda: method1_set(seeds=(1,), max_steps=630000, kappa=1e5),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
@@ -120,8 +133,12 @@ def lammps_command(c, data, out, nprocs=1):
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
            "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
-           "thermo_every": 20000, "settle_damping": SETTLE_DAMPING, "settle_steps": SETTLE_STEPS,
-           "settle_free_spins": SETTLE_FREE_SPINS}
+           "thermo_every": 20000}
+    # the settling stage lasts as long in time units whatever the time step (dt ~ 1/sqrt(k),
+    # k = max(K_N, F0/D0) = K_N for kappa >= 1e3)
+    steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4)
+    var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
+                for k, v in SETTLE.items()})
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
@@ -199,7 +216,7 @@ def sample_records(c, seed, nprocs=1):
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,
-                settle_free_spins=bool(SETTLE_FREE_SPINS))
+                settle_protocol=SETTLE_PROTOCOL, **SETTLE)
     if c["method"] == 1:
         wanted = [("METHOD1", out, 0.01 if c["cohesive"] else None)]
     else:
@@ -234,6 +251,13 @@ def sample_records(c, seed, nprocs=1):
             r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
                      settled=s["settled"])
         if s and os.path.exists(prefix + ".contacts"):
+            # independent of the criterion's per-atom forces: the net force on every disk
+            # summed from the dumped pair forces, in units of F1 = max(F0, P a)
+            f1 = 1.0 if c["cohesive"] else 1e-5 * c["kappa"]
+            net = read_state(prefix).net_forces()
+            r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / f1)
+            r["equilibrated"] = bool(r["equilibrated"]
+                                     and r["max_pair_force_balance"] < FORCE_TOLERANCE)
             forces, rigidity, structure, failures = analyse(c, prefix)
             if failures:
                 r["analysis_errors"] = failures

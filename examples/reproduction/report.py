@@ -71,15 +71,15 @@ def method1_tables(records):
         if not rs:
             continue
         rows = []
-        for (phi_i, mu, rr, n), g in group(rs, lambda r: (r["phi_I"], r["mu"], rr_label(r),
-                                                          r["N"])).items():
-            rows.append([phi_i, mu, rr, n] + stat_columns(g, ["phi", "z", "z_star"])
-                        + [settled_count(g)])
+        for (phi_i, mu, rr, kappa, n), g in group(rs, lambda r: (
+                r["phi_I"], r["mu"], rr_label(r), r["kappa"], r["N"])).items():
+            rows.append([phi_i, mu, rr, f"{kappa:.0e}", n]
+                        + stat_columns(g, ["phi", "z", "z_star"]) + [settled_count(g)])
         title = ("Method 1 without cohesion, P/K_N = 1e-5" if not cohesive else
                  "Method 1 with cohesion, P* = 0.01")
         parts.append(f"### {title}\n\n" + table(rows, [
-            "Φ_I", "μ", "RR", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)", "z (all, at end)",
-            "eq. after settling"]))
+            "Φ_I", "μ", "RR", "κ", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)",
+            "z (all, at end)", "eq. after settling"]))
     return "\n\n".join(parts)
 
 
@@ -170,6 +170,15 @@ def cost_table(records):
                         "core-hours"]), per_disk_step
 
 
+def balance_summary(records):
+    def span(rs):
+        v = [r["max_pair_force_balance"] for r in rs if r.get("max_pair_force_balance") is not None]
+        return f"{min(v):.2g} to {max(v):.2g} ({len(v)} records)" if v else "not measured"
+    eq = [r for r in records if r.get("equilibrated")]
+    rest = [r for r in records if not r.get("equilibrated")]
+    return f"equilibrated {span(eq)}; the others {span(rest)}"
+
+
 def status_lines(records):
     samples = {(r["case"], r["seed"]) for r in records}
     failed = [r for r in records if r.get("error")]
@@ -180,9 +189,9 @@ def status_lines(records):
              f"- {len(eq)} records reached the equilibrium criterion, {len(settled)} of them only "
              "after the damped settling stage; "
              f"{len(records) - len(eq)} did not (step caps), {len(failed)} carry an error.",
-             f"- {sum(1 for r in records if r.get('settle_free_spins'))} records ran with the "
-             "spins of contact-free disks stopped in the settling stage (`settle_free_spins`), "
-             f"{sum(1 for r in records if not r.get('settle_free_spins'))} without it."]
+             "- Force balance of the written states, summed from their pair forces "
+             "(`max_pair_force_balance`, max over disks of |net force|/F1): "
+             + balance_summary(records) + "."]
     for r in failed[:20]:
         lines.append(f"  - {r['case']} seed {r['seed']} {r.get('stage')}: {r['error']}")
     return "\n".join(lines)
@@ -305,7 +314,7 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 
 {status_lines(records) if records else "No records."}
 - {duplicates} records left out: superseded by a later run of the same sample (a retry of a
-  crash, a re-run with the free-spin stop, or a sample run twice by two drivers at once); the
+  crash, a re-run, or a sample run twice by two drivers at once); the
   report uses the latest run of each sample, whatever its outcome.
 
 ## Protocol and deviations from the paper
@@ -317,23 +326,26 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   1e5 is √10 smaller, which did not fit this session.  Cohesionless packings use K_N = 1e4,
   P = 0.1 (P/K_N = 1e-5, as in the paper).
 - **Step caps**: every stage runs at most `max_steps_per_stage` steps (in the records).
-- **Damped settling**: a stage that has not met the criterion at its cap is continued with a
-  global viscous force −γv (γ = 1, fix viscous, translations only) for at most 1e5 steps
-  (`examples/common/settle.lmp`).  This is *not* the paper's model: the contact law damps only
-  normal relative motion, and tangential/rolling vibrations with max net force 1e-3–1e-2 F0
-  survive for 1e6+ steps.  Records say `settled: true` when it was used; tables give the count.
-- **Free spins**: in cohesionless packings the rattlers (no contact, no torque) keep spinning
-  and their rotational energy alone fails the kinetic-energy criterion.  Records with
-  `settle_free_spins: true` stopped those spins in the settling stage
-  (`examples/common/settle_free_spins.lmp`); it was added while the first driver was running,
-  so earlier records did not (counts in the status above).
+- **Damped settling**: a stage that has not met the criterion at its cap is continued with
+  cycles of (1) a damping of translations and rotations (`fix langevin` at zero temperature,
+  `omega yes`, rate 1/T0) until the criterion holds for the damped dynamics (at most
+  `settle_steps`), then (2) the paper's undamped dynamics until the criterion holds (at most
+  `settle_check_steps`); at most `settle_cycles` cycles (`examples/common/settle.lmp`).  Only
+  (2) may end a stage as equilibrated, and the driver checks the written state once more: the
+  net force on every disk summed from the dumped pair forces must be below 1e-4 F1.  The
+  damping is *not* the paper's model: the contact law damps only normal relative motion, and
+  tangential/rolling vibrations with max net force 1e-3–1e-2 F0 survive for 1e6+ steps.
+  Records say `settled: true` when it was used; tables give the count.  (A first set of
+  records, settled with `fix viscous` and judged on the damped dynamics, flagged states whose
+  contact forces were out of balance by up to 6e-3 F1; it was discarded and every case re-run
+  with this protocol, `settle_protocol: 2`.)
 - Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
   diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
   criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
   aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
   recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
   criterion.  V0 scan and extreme cases use the series-B protocol (κ = 1e2 while aggregating,
-  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N = 400.
+  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N as in the tables.
 - Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
   they are not results in the paper's sense.
 

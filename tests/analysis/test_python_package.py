@@ -61,3 +61,18 @@ def test_multi_state_files(tmp_path):
     assert read_state(tmp_path / "m", timestep=7).x[0, 0] == pytest.approx(0.2)
     with pytest.raises(KeyError):
         read_state(tmp_path / "m", timestep=9)
+
+
+def test_net_forces_sum_the_pair_forces_across_the_periodic_boundary():
+    """Three disks in a row, the last pair across the boundary: disk 1 (middle) is pushed by
+    both neighbours and balanced; the outer disks carry one normal and one tangential force."""
+    x = [[0.5, 5.0], [1.45, 5.0], [9.55, 5.0]]  # 3 touches 1 through the x boundary (L = 10)
+    state = make_state(x, 0.5, [(0, 1, 1), (2, 0, 1)], box=(10.0, 10.0),
+                       forces={"N": [2.0, 2.0], "T": [0.0, 0.5]})
+    net = state.net_forces()
+    # pair (0, 1): n = +x, repulsion 2 pushes 1 to +x and 0 to -x
+    # pair (2, 0): n = +x (minimum image), N = 2 pushes 0 to +x, T = 0.5 along t = +y on 0
+    np.testing.assert_allclose(net[0], [0.0, 0.5], atol=1e-12)
+    np.testing.assert_allclose(net[1], [2.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(net[2], [-2.0, -0.5], atol=1e-12)
+    np.testing.assert_allclose(net.sum(axis=0), [0.0, 0.0], atol=1e-12)

@@ -166,16 +166,21 @@ def test_method1_reaches_equilibrium_without_damping(method1):
 
 
 @requires_lammps
-def test_cohesionless_method1_equilibrates_once_free_spins_are_stopped(istate):
+def test_cohesionless_method1_equilibrates_after_damped_settling(istate):
     """Without cohesion (P = 1e-5 K_N, F1 = P a) the rattlers keep spinning (no contact, no
-    torque) and their kinetic energy alone fails the criterion; settle_free_spins stops them.
-    (With RR: without it this packing, mu = 0.15, still creeps slowly after 2.6e5 steps.)"""
+    torque) and their kinetic energy alone fails the criterion; the settling stage damps
+    rotations too, and only its undamped check may end it.  The written state's forces (no
+    damping defined when it is written) must balance within 1e-4 F1."""
     stages = run_example(str(istate / "m1_nocoh"), "method1/in.method1", dict(
         data=istate / "istate.data", out="m1", cohesion=0, mu=0.15, mur=0.005, max_steps=60000,
-        settle_damping=1.0, settle_free_spins=1, settle_steps=200000))
-    assert stages["METHOD1"]["eq"], stages["METHOD1"]
+        settle_damping=1.0, settle_steps=200000))
+    assert stages["METHOD1"]["eq"] and stages["METHOD1"]["settled"], stages["METHOD1"]
     d = read_dump(str(istate / "m1_nocoh" / "m1.atoms"))[-1][2]
-    assert np.hypot(d["fx"], d["fy"]).max() < 1e-4 * 0.1 * 2 * d["radius"].max()
+    f1 = 1e-5 * 1e4 * 2 * d["radius"].max()
+    assert np.hypot(d["fx"], d["fy"]).max() < 1e-4 * f1
+    inertia = 0.5 * d["mass"] * d["radius"] ** 2
+    kinetic = 0.5 * d["mass"] * (d["vx"] ** 2 + d["vy"] ** 2) + 0.5 * inertia * d["omegaz"] ** 2
+    assert kinetic.mean() < 5e-8 * f1
 
 
 @pytest.fixture(scope="module")
@@ -264,12 +269,25 @@ def test_method2_ends_looser_than_method1_from_the_same_istate(method1, method2)
     assert phi2 < phi1 - 0.02, (phi1, phi2)
 
 
+def run_flagship(out, **env):
+    proc = subprocess.run(["bash", os.path.join(EXAMPLES, "flagship", "run.sh"), str(out)],
+                          env=dict(ENV, **env), capture_output=True, text=True, timeout=1800)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "=== flagship summary ===" in proc.stdout
+    for name in ("phi_time.png", "network_p001.png", "structure.png"):
+        assert os.path.getsize(out / name) > 1000
+    return proc.stdout
+
+
+@requires_lammps
+def test_flagship_pipeline_runs_to_its_summary_on_a_tiny_packing(tmp_path):
+    """README's main job end to end in seconds (N = 60, stages capped at 2e4 steps, so they
+    need not equilibrate): every stage, the three post-processors, the summary and pictures.
+    (It once crashed in the summary on a quantity that is null at P* = 0.)"""
+    run_flagship(tmp_path, N="60", MAX_STEPS="20000")
+
+
 @requires_lammps
 @pytest.mark.skipif(not SLOW, reason="minutes: set CD_SLOW_TESTS=1")
 def test_flagship_runs_and_prints_its_summary(tmp_path):
-    proc = subprocess.run(["bash", os.path.join(EXAMPLES, "flagship", "run.sh"), str(tmp_path)],
-                          env=ENV, capture_output=True, text=True, timeout=1800)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "=== flagship summary ===" in proc.stdout
-    for name in ("phi_time.png", "network_p001.png", "structure.png"):
-        assert os.path.getsize(tmp_path / name) > 1000
+    run_flagship(tmp_path)

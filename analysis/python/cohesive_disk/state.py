@@ -76,6 +76,16 @@ class State:
         t = np.column_stack([-n[:, 1], n[:, 0]])
         return self.pairs["N"][:, None] * n + self.pairs["T"][:, None] * t
 
+    def net_forces(self):
+        """Net force on every disk from its pairs alone (sum over the dumped pair forces),
+        shape (N, 2): an equilibrium check independent of LAMMPS's per-atom forces."""
+        i, j = self.pair_indices()
+        f = self.pair_forces()
+        net = np.zeros((self.n_disks, 2))
+        np.add.at(net, j, f)
+        np.add.at(net, i, -f)
+        return net
+
     def solid_fraction(self):
         return float(np.sum(np.pi * self.radius ** 2) / self.box.area)
 
