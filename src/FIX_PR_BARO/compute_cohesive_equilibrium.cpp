@@ -12,6 +12,7 @@
 #include "compute_cohesive_equilibrium.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
@@ -80,6 +81,24 @@ void ComputeCohesiveEquilibrium::init()
   }
   if (force_unit <= 0.0 && pair_force_unit() < 0.0)
     error->all(FLERR, "compute cohesive/equilibrium: no f1 given and the pair style has no f0");
+  warn_about_damping_fixes();
+}
+
+/* ----------------------------------------------------------------------
+   the criterion reads the per-atom force and torque, which include what damping fixes add:
+   a disk creeping under a damping looks balanced while its contact forces are not
+------------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::warn_about_damping_fixes() const
+{
+  if (comm->me != 0) return;
+  for (const auto &fix : modify->get_fix_list())
+    if (utils::strmatch(fix->style, "^viscous") || utils::strmatch(fix->style, "^langevin") ||
+        utils::strmatch(fix->style, "^damping"))
+      error->warning(FLERR,
+                     "compute cohesive/equilibrium: fix {} (style {}) adds forces that the "
+                     "criterion counts; a state is equilibrated only when it holds without them",
+                     fix->id, fix->style);
 }
 
 /* ----------------------------------------------------------------------

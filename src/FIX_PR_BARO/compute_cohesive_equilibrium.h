@@ -38,6 +38,7 @@ class ComputeCohesiveEquilibrium : public Compute {
   class Fix *baro;
 
   double pair_force_unit() const;
+  void warn_about_damping_fixes() const;
 };
 
 }    // namespace LAMMPS_NS

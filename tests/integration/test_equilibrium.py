@@ -140,6 +140,20 @@ print "SCALED $(c_scaled[1]:%.17g) $(c_scaled[2]:%.17g) $(c_scaled[3]:%.17g) $(c
                                rtol=1e-9, atol=1e-12)
 
 
+@pytest.mark.parametrize("fix", ["viscous 1.0", "langevin 0.0 0.0 1.0 123 omega yes"])
+def test_a_damping_fix_is_named_in_a_warning(tmp_path, fix):
+    """The criterion counts every per-atom force: with a damping fix defined, a disk creeping
+    under it looks balanced.  LAMMPS warns, naming the fix."""
+    script = LATTICE + f"fix damp all {fix}\ncompute eq all cohesive/equilibrium f1 1.0\n" \
+        "thermo_style custom step c_eq\nrun 0\nunfix damp\nrun 0\n"
+    run = run_lammps(script, tmp_path)
+    style = fix.split()[0]
+    warnings = [line for line in run.output.splitlines() if "WARNING" in line
+                and "cohesive/equilibrium" in line]
+    assert len(warnings) == 1, warnings  # the second run, without the fix, is not warned about
+    assert f"fix damp (style {style}) adds forces that the criterion counts" in warnings[0]
+
+
 COMPUTE_BAD_INPUT = {
     "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
                         "unknown keyword 'tolerance'"),
