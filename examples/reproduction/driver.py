@@ -118,6 +118,7 @@ CASE_SETS = {
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
+    "seriesA_N5600": lambda: series_a_set(n=5600, seeds=(1,)),
     "v0scan": v0_scan_set,
     "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
     "extremes": extremes_set,
@@ -192,6 +193,40 @@ def analyse(c, prefix):
     return results["forces"], results["rigidity"], results["structure"], failures
 
 
+def measure_state(r, prefix):
+    """The measurements of record r from its written state ${prefix}.atoms/.contacts: the
+    force balance summed from the pair forces (r["equilibrated"] can only be withdrawn here),
+    then cd-forces, cd-rigidity and cd-structure.  r carries the case parameters (cohesive,
+    rolling, mu, kappa)."""
+    # independent of the criterion's per-atom forces: the net force on every disk
+    # summed from the dumped pair forces, in units of F1 = max(F0, P a)
+    f1 = 1.0 if r["cohesive"] else 1e-5 * r["kappa"]
+    net = read_state(prefix).net_forces()
+    r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / f1)
+    r["equilibrated"] = bool(r["equilibrated"]
+                             and r["max_pair_force_balance"] < FORCE_TOLERANCE)
+    forces, rigidity, structure, failures = analyse(r, prefix)
+    r.pop("analysis_errors", None)
+    if failures:
+        r["analysis_errors"] = failures
+    r.update({k: forces.get(k) for k in ("phi", "z", "z_plus", "z_minus", "z_zero",
+                                         "x_k", "rumpf_ratio", "z_star",
+                                         "rattler_fraction", "N_plus_mean",
+                                         "N_minus_mean", "N_plus_rms",
+                                         "N_minus_rms")})
+    r.update(h=rigidity.get("h"), k=rigidity.get("k"),
+             rigidity_identity_holds=rigidity.get("identity_holds"))
+    fit = structure.get("fit") or {}
+    holes = structure.get("holes") or {}
+    # a cut-off length is resolved only if the fitted k range reaches below 1/xi
+    ks = [k for k in structure.get("k") or [] if k >= (fit.get("k_min") or 0.0)]
+    r["xi_resolved"] = bool(fit.get("xi") and ks and fit["xi"] * min(ks) < 1.0)
+    r.update(dF=fit.get("dF"), xi=fit.get("xi"), fit_converged=fit.get("converged"),
+             Rw=None if holes.get("percolating", True) else holes.get("Rw"))
+    if failures and not forces:
+        r["equilibrated"] = False  # not measured
+
+
 def sample_records(c, seed, nprocs=1):
     """Run one sample and return its records (one per equilibrium stage reported)."""
     folder = os.path.join(RUNS, c["case"], f"s{seed}")
@@ -251,29 +286,7 @@ def sample_records(c, seed, nprocs=1):
             r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
                      settled=s["settled"])
         if s and os.path.exists(prefix + ".contacts"):
-            # independent of the criterion's per-atom forces: the net force on every disk
-            # summed from the dumped pair forces, in units of F1 = max(F0, P a)
-            f1 = 1.0 if c["cohesive"] else 1e-5 * c["kappa"]
-            net = read_state(prefix).net_forces()
-            r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / f1)
-            r["equilibrated"] = bool(r["equilibrated"]
-                                     and r["max_pair_force_balance"] < FORCE_TOLERANCE)
-            forces, rigidity, structure, failures = analyse(c, prefix)
-            if failures:
-                r["analysis_errors"] = failures
-            r.update({k: forces.get(k) for k in ("phi", "z", "z_plus", "z_minus", "z_zero",
-                                                 "x_k", "rumpf_ratio", "z_star",
-                                                 "rattler_fraction", "N_plus_mean",
-                                                 "N_minus_mean", "N_plus_rms",
-                                                 "N_minus_rms")})
-            r.update(h=rigidity.get("h"), k=rigidity.get("k"),
-                     rigidity_identity_holds=rigidity.get("identity_holds"))
-            fit = structure.get("fit") or {}
-            holes = structure.get("holes") or {}
-            r.update(dF=fit.get("dF"), xi=fit.get("xi"), fit_converged=fit.get("converged"),
-                     Rw=None if holes.get("percolating", True) else holes.get("Rw"))
-            if failures and not forces:
-                r["equilibrated"] = False  # not measured
+            measure_state(r, prefix)
         elif error is None:
             r["error"] = f"stage {stage} not reached"
         records.append(r)
@@ -307,6 +320,53 @@ def append_records(records, path=RESULTS):
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
+
+
+def record_key(r):
+    return (r["case"], r["seed"], r["stage"], r.get("steps"), r.get("wall_s"))
+
+
+def replace_records(updated, path=RESULTS):
+    """Replace, under the same locks as append_records, the records with the keys of
+    `updated` (a record is one run of one stage: case, seed, stage, steps, wall time)."""
+    by_key = {record_key(r): r for r in updated}
+    with _lock, open(path + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        allr = [by_key.get(record_key(r), r) for r in load_results(path)]
+        tmp = f"{path}.tmp{os.getpid()}"
+        with open(tmp, "w") as fh:
+            json.dump(allr, fh, indent=1)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+
+
+STATE_SUFFIX = {"METHOD1": "", "P0": "_p0", "P001": "_p001"}
+
+
+def reanalyse(only_missing):
+    """Measure again the written state of the latest record of every sample and stage (after a
+    change of the post-processors or of the measurements), without running LAMMPS.  A state
+    is used only if its timestep is the record's last step (a later run of the sample has not
+    overwritten it).  only_missing: only records without max_pair_force_balance/xi_resolved."""
+    latest = {}
+    for r in load_results():
+        latest[(r["case"], r["seed"], r["stage"])] = r
+    updated, skipped = [], 0
+    for (case_name, seed, stage), r in sorted(latest.items(), key=lambda kv: str(kv[0])):
+        if only_missing and "xi_resolved" in r and "max_pair_force_balance" in r:
+            continue
+        prefix = os.path.join(RUNS, case_name, f"s{seed}", "state" + STATE_SUFFIX[stage])
+        if not os.path.exists(prefix + ".contacts") or read_state(prefix).timestep != r.get("steps"):
+            skipped += 1
+            continue
+        r = dict(r)
+        measure_state(r, prefix)
+        updated.append(r)
+        print(f"  {case_name}/s{seed} {stage}: eq={r['equilibrated']} "
+              f"balance={r['max_pair_force_balance']:.3g}", flush=True)
+    replace_records(updated)
+    print(f"{len(updated)} records measured again, {skipped} without their state")
 
 
 RETRY_FAILED = False
@@ -446,6 +506,9 @@ def main():
                         "a change of the settling protocol)")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
+    ra = sub.add_parser("reanalyse", help="measure the written states again (no LAMMPS run)")
+    ra.add_argument("--only-missing", action="store_true",
+                    help="only records that lack measurements added since they were made")
     sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
     a = ap.parse_args()
     if a.cmd == "list":
@@ -461,6 +524,8 @@ def main():
         RETRY_FAILED = a.retry_failed
         RETRY_UNEQUILIBRATED = a.retry_unequilibrated
         run_sets(a.sets, a.jobs, a.budget_min, a.nprocs, a.reverse)
+    elif a.cmd == "reanalyse":
+        reanalyse(a.only_missing)
     else:
         import report
         report.write_report(load_results())

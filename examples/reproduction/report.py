@@ -125,12 +125,19 @@ def fractal_table(records):
         fit = [r for r in eq if r.get("fit_converged")]
         fit_all = [r for r in g if r.get("fit_converged")]
         rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}", len(fit),
-                     mean_std([r.get("dF") for r in fit], 2), mean_std([r.get("xi") for r in fit], 1),
+                     mean_std([r.get("dF") for r in fit], 2), resolved_xi(fit),
                      mean_std([r.get("Rw") for r in eq], 2), len(fit_all),
-                     mean_std([r.get("dF") for r in fit_all], 2),
-                     mean_std([r.get("xi") for r in fit_all], 1)])
+                     mean_std([r.get("dF") for r in fit_all], 2), resolved_xi(fit_all)])
     return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "fits converged (eq)",
-                        "d_F", "ξ/a", "⟨R⟩_w/a", "fits converged (all)", "d_F (all)", "ξ/a (all)"])
+                        "d_F", "ξ/a [resolved/fits]", "⟨R⟩_w/a", "fits converged (all)",
+                        "d_F (all)", "ξ/a (all) [resolved/fits]"])
+
+
+def resolved_xi(fits):
+    """xi over the fits whose k range reaches below 1/xi (xi_resolved); a larger xi is only a
+    bound the data cannot place.  Records without the key (older driver) count as resolved."""
+    ok = [r for r in fits if r.get("xi_resolved", True)]
+    return f"{mean_std([r.get('xi') for r in ok], 1)} [{len(ok)}/{len(fits)}]"
 
 
 def rigidity_table(records):
@@ -363,7 +370,8 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 
 ## Fractal fits of I(k) (paper table fractal)
 
-cd-structure fit of eq. (sk-exp) over k ≤ 2π/a; ⟨R⟩_w only where holes do not percolate.
+cd-structure fit of eq. (sk-exp) over k ≤ 2π/a; ξ averaged over the fits that resolve it
+(smallest fitted k below 1/ξ), their count in brackets; ⟨R⟩_w only where holes do not percolate.
 Dense method-1 packings are not fractal (the fit degenerates, ξ → 0); small N makes the
 method-2 fits rough.
 

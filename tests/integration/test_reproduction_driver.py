@@ -65,3 +65,20 @@ def test_second_call_resumes_with_nothing_to_run(smoke):
     again = drive(tmp, "run", "smoke", "--jobs", "2")
     assert "0 samples to run, 3 already" in again
     assert json.load(open(tmp / "results.json")) == records
+
+
+@requires_lammps
+def test_reanalyse_measures_the_written_states_again_without_running_lammps(smoke):
+    """Records lacking a measurement (as after a post-processor change) get it back from the
+    written states; nothing else changes and no LAMMPS run is started."""
+    tmp, _, records = smoke
+    stripped = [{k: v for k, v in r.items() if k not in ("xi_resolved", "dF", "h")}
+                for r in records]
+    with open(tmp / "results.json", "w") as fh:
+        json.dump(stripped, fh)
+    logs = sorted(tmp.glob("out/*/s*/log.lammps"))
+    before = [p.stat().st_mtime for p in logs]
+    out = drive(tmp, "reanalyse", "--only-missing")
+    assert "4 records measured again, 0 without their state" in out
+    assert json.load(open(tmp / "results.json")) == records
+    assert [p.stat().st_mtime for p in logs] == before
