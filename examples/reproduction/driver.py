@@ -61,11 +61,12 @@ KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa
 # the cases: paper section III (table I parameters; kappa = 1e4 throughout, see report)
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
-         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0):
-    """rolling: mu_r / a (0 = no rolling resistance)."""
+         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False):
+    """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
+    paper's dynamics only, up to max_steps)."""
     return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
-                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time)
+                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped)
 
 
 def rr(mu):
@@ -84,7 +85,18 @@ def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4):
     return out
 
 
-def series_b_set(n=1400, seeds=(1, 2), max_steps=400000):
+def undamped_set(max_steps=3000000):
+    """Method-1 samples of the main set again, on the paper's dynamics alone with a 15x longer
+    cap: does the criterion hold without the settling stage, and do the settled states differ?"""
+    picked = [("coh", 0.36, 0.5, False, (1, 2)), ("coh", 0.36, 0.5, True, (1, 2)),
+              ("nocoh", 0.36, 0.5, False, (1,))]
+    return [case(f"m1_{coh}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_undamped", 1,
+                 phi, mu, rr(mu) if with_rr else 0.0, coh == "coh", seeds=seeds,
+                 max_steps=max_steps, undamped=True)
+            for coh, phi, mu, with_rr, seeds in picked]
+
+
+def series_b_set(n=1400, seeds=(1, 2), max_steps=1000000):
     return [case(f"m2B_phi0.26_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.26, 0.5,
                  rr(0.5) if r else 0.0, series="B", kappa_agg=1e2, n=n, seeds=seeds,
                  max_steps=max_steps) for r in (False, True)]
@@ -112,6 +124,7 @@ CASE_SETS = {
     "smoke": lambda: method1_set(n=100, seeds=(1,), max_steps=20000)[:2]
     + series_b_set(n=100, seeds=(1,), max_steps=20000)[:1],
     "method1": method1_set,
+    "method1_undamped": undamped_set,
     # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
     # unless scaled: the caps (and the settling steps, see lammps_command) scale with 1/dt
     "method1_k1e5": lambda: method1_set(seeds=(1,), max_steps=630000, kappa=1e5),
@@ -140,6 +153,8 @@ def lammps_command(c, data, out, nprocs=1):
     steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4)
     var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
                 for k, v in SETTLE.items()})
+    if c.get("undamped"):
+        var["settle_damping"] = 0
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
@@ -247,7 +262,7 @@ def sample_records(c, seed, nprocs=1):
         os.path.join(folder, "log.lammps")) else ""
     stages = equilibrium_lines(log)
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
-                                  "rolling", "kappa", "N")}
+                                  "rolling", "kappa", "N", "undamped")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,

@@ -67,7 +67,8 @@ def settled_count(rs):
 def method1_tables(records):
     parts = []
     for cohesive in (False, True):
-        rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive]
+        rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive
+              and not r.get("undamped")]
         if not rs:
             continue
         rows = []
@@ -81,6 +82,31 @@ def method1_tables(records):
             "Φ_I", "μ", "RR", "κ", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)",
             "z (all, at end)", "eq. after settling"]))
     return "\n\n".join(parts)
+
+
+def undamped_table(records):
+    """Samples run twice from the same I-state: with the settling stage after a short cap (the
+    main tables) and on the paper's dynamics alone with a long cap (case suffix _undamped)."""
+    settled = {(r["case"], r["seed"]): r for r in records if not r.get("undamped")}
+    rows = []
+    for u in sorted((r for r in records if r.get("undamped")),
+                    key=lambda r: (r["case"], r["seed"])):
+        d = settled.get((u["case"].replace("_undamped", ""), u["seed"]))
+        def cols(r):
+            if r is None:
+                return ["—"] * 7
+            h = r.get("h")
+            return ["yes" if r.get("equilibrated") else "no",
+                    "yes" if r.get("settled") else "no", f"{r['steps']:.3g}",
+                    f"{r['phi']:.4f}" if r.get("phi") is not None else "—",
+                    f"{r['z']:.3f}" if r.get("z") is not None else "—",
+                    f"{r['z_zero']:.3f}" if r.get("z_zero") is not None else "—",
+                    f"{h / r['N']:.3f}" if h is not None else "—"]
+        rows.append([u["case"].replace("_undamped", ""), u["seed"]] + cols(u) + cols(d))
+    if not rows:
+        return "No undamped runs."
+    return table(rows, ["case", "seed", "eq (undamped)", "settled", "steps", "Φ", "z", "z0",
+                        "h/N", "eq (main)", "settled", "steps", "Φ", "z", "z0", "h/N"])
 
 
 def method2_tables(records):
@@ -359,6 +385,13 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 ## Method 1 (paper tables method1-nocoh and method1-coh)
 
 {method1_tables(records) or "No method-1 records."}
+
+### The settling stage against the paper's dynamics alone
+
+The same I-states run without any settling stage, with a cap of 3e6 steps instead of 2e5
+(`driver.py run method1_undamped`), beside their records in the tables above.
+
+{undamped_table(records)}
 
 ## Method 2, series A and B (paper tables p0 and p001)
 
