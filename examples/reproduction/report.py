@@ -12,11 +12,13 @@ vibrations exceed the tolerance still tells something (see "Equilibration" in th
 """
 import math
 import os
+import sys
 from collections import defaultdict
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 ROOT = os.path.dirname(os.path.dirname(HERE))
 DOCS = os.path.join(ROOT, "docs", "reproduction")
 FIGURES = os.path.join(DOCS, "figures")
@@ -331,11 +333,32 @@ def unique(records):
     return list(chosen.values())
 
 
+def averaged_fits(records):
+    """Table and figures from the written states (state_figures.py); needs the run folders."""
+    import tempfile
+    import state_figures
+    eq = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B")
+          and r.get("equilibrated")]
+    groups = {f"{series} {rr} P*={pstar} N={n}": g for (series, rr, pstar, n), g in group(
+        eq, lambda r: (r["series"], rr_label(r), r["pstar"], r["N"])).items()}
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            rows, made = state_figures.averaged_scattering(groups, FIGURES, scratch)
+        made += state_figures.force_networks(records, FIGURES)
+    except (OSError, RuntimeError) as e:
+        return f"Not made: {e}", []
+    if not rows:
+        return "Not made: no run folders with the states (examples/reproduction/out).", made
+    return table(rows, ["group", "samples", "Φ", "fit converged", "d_F", "ξ/a"]), made
+
+
 def write_report(records):
     duplicates = len(records) - len(unique(records))
     records = unique(records)
     os.makedirs(DOCS, exist_ok=True)
     made = figures(records) if records else []
+    averaged, more = averaged_fits(records)
+    made += more
     cost, per_disk_step = cost_table(records) if records else ("No records.", [])
     text = f"""# Reproduction of the paper's assembling results
 
@@ -409,6 +432,15 @@ Dense method-1 packings are not fractal (the fit degenerates, ξ → 0); small N
 method-2 fits rough.
 
 {fractal_table(records)}
+
+### Fits of the sample-averaged I(k)
+
+The paper fits I(k) averaged over the samples of a series; here the equilibrated samples of
+each series and pressure, I(k) on the k bins of the first sample (log-log interpolation),
+standard errors of the mean, fitted by `cd-structure --fit-input` over k ≤ 2π/a (ξ "not
+resolved" when the smallest k is above 1/ξ).
+
+{averaged}
 
 ## Rigidity and the Rumpf relation
 

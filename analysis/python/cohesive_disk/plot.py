@@ -100,14 +100,24 @@ def force_distributions(prefix, unit="F0"):
     return fig
 
 
-def scattering(results, labels=None):
-    """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s)."""
+def scattering(results, labels=None, ax=None, k_max=None):
+    """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s);
+    on `ax` (a new figure if None), data up to k_max (all if None).  Returns the figure."""
     plt = _pyplot()
     results = [results] if isinstance(results, dict) else list(results)
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+    else:
+        fig = ax.figure
     for n, res in enumerate(results):
         label = labels[n] if labels else None
         k, i, err = (np.asarray(res[key]) for key in ("k", "I", "I_err"))
+        if k_max is not None:
+            keep = k <= k_max
+            k, i, err = k[keep], i[keep], err[keep]
+            if res.get("fit") and "I_model" in res["fit"]:  # one model value per k
+                model = np.asarray(res["fit"]["I_model"], dtype=float)[keep]
+                res = dict(res, fit=dict(res["fit"], I_model=model))
         lines = ax.errorbar(k, i, yerr=err, fmt="o", ms=3, label=label)
         fit = res.get("fit")
         if fit and "I_model" in fit:
