@@ -4,7 +4,7 @@
    compute ID group cohesive/equilibrium [f1 F1] [length A] [baro FIXID]
 
    vector [1..4] = max_i |F_i|/F1, max_i |Gamma_i|/(F1 a), |P_I - P_M|/(F1/a),
-   kinetic energy per disk/(F1 a); scalar = 1 when all four are below the paper's tolerances
+   kinetic energy per disk/(F1 a); [5], [6] = the units F1 and a used; scalar = 1 when all four are below the paper's tolerances
    (section II.D), else 0. P_I and P_M are the imposed and measured mean stresses of the
    fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
 ------------------------------------------------------------------------- */
@@ -52,7 +52,7 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
   }
 
   scalar_flag = vector_flag = 1;
-  size_vector = 4;
+  size_vector = NCRITERIA + 2;
   extscalar = extvector = 0;
   vector = new double[size_vector];
 }
@@ -167,6 +167,8 @@ void ComputeCohesiveEquilibrium::compute_vector()
   vector[1] = largest[1] / (F1 * a);
   vector[2] = std::fabs(imposed - measured) / nktv2p / (F1 / a);
   vector[3] = sum[1] > 0.0 ? force->mvv2e * sum[0] / sum[1] / (F1 * a) : 0.0;
+  vector[4] = F1;
+  vector[5] = a;
 }
 
 /* ----------------------------------------------------------------------
@@ -178,7 +180,7 @@ double ComputeCohesiveEquilibrium::compute_scalar()
   invoked_scalar = update->ntimestep;
   if (invoked_vector != update->ntimestep) compute_vector();
   scalar = 1.0;
-  for (int k = 0; k < size_vector; k++)
+  for (int k = 0; k < NCRITERIA; k++)
     if (!(vector[k] < TOLERANCE[k])) scalar = 0.0;
   return scalar;
 }

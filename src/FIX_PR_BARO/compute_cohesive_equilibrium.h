@@ -29,7 +29,8 @@ class ComputeCohesiveEquilibrium : public Compute {
   void compute_vector() override;
 
   // the paper's tolerances on vector[1..4]
-  static constexpr double TOLERANCE[4] = {1e-4, 1e-4, 1e-4, 5e-8};
+  static constexpr int NCRITERIA = 4;
+  static constexpr double TOLERANCE[NCRITERIA] = {1e-4, 1e-4, 1e-4, 5e-8};
 
  private:
   double force_unit;     // F1 from the f1 keyword, <= 0: max(F0, P a)

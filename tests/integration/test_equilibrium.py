@@ -128,6 +128,7 @@ thermo_style custom step c_unit c_scaled
 run 0
 print "UNIT $(c_unit[1]:%.17g) $(c_unit[2]:%.17g) $(c_unit[3]:%.17g) $(c_unit[4]:%.17g) $(c_unit)"
 print "SCALED $(c_scaled[1]:%.17g) $(c_scaled[2]:%.17g) $(c_scaled[3]:%.17g) $(c_scaled[4]:%.17g)"
+print "UNITS $(c_unit[5]:%.17g) $(c_unit[6]:%.17g) $(c_scaled[5]:%.17g) $(c_scaled[6]:%.17g)"
 """
     run = run_lammps(script, tmp_path)
     kinetic = 0.5 * 0.125 * 2.0 ** 2 / 100
@@ -138,6 +139,8 @@ print "SCALED $(c_scaled[1]:%.17g) $(c_scaled[2]:%.17g) $(c_scaled[3]:%.17g) $(c
                                rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(run.printed("SCALED")[0], [force / 2, 0.0, 0.0, kinetic / 0.5],
                                rtol=1e-9, atol=1e-12)
+    # elements 5 and 6: the units used (a = the largest diameter, 1, unless given)
+    np.testing.assert_allclose(run.printed("UNITS")[0], [1.0, 1.0, 2.0, 0.25], rtol=1e-15)
 
 
 @pytest.mark.parametrize("fix", ["viscous 1.0", "langevin 0.0 0.0 1.0 123 omega yes"])
