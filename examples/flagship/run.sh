@@ -6,8 +6,8 @@
 #   N=300 PHI_I=0.26 SEED=1 NP=1 MAX_STEPS=300000 bash examples/flagship/run.sh
 #
 # Stages (examples/method2/in.method2): Maxwell velocities V0 = 9.48 V*, aggregation in the
-# fixed cell with kappa = 1e2 until one aggregate, K_N ramped to kappa = 1e4 in 20 T0, the cell
-# freed at P* = 0, then P* = 0.01 with the strain-rate cap 0.05/T0; each stage until the
+# fixed cell with kappa = 1e2 until one aggregate, the cell freed at P* = 0, K_N ramped to
+# kappa = 1e4 in 100 T0 at P* = 0, then P* = 0.01 with the strain-rate cap 0.05/T0; each stage until the
 # equilibrium criterion (or its step cap, then a damped settling stage: settle.lmp).
 # Exit status: 0 when every stage ran and was analysed (a stage that did not meet the
 # criterion is reported as such in the summary), non-zero on any failure.
@@ -28,7 +28,7 @@ echo "LAMMPS: thermo columns = step time Phi z max|F|/F1 max|G|/(F1 a) |P-PI|/(F
 cd "${OUT}"
 "${LAUNCH[@]}" -in "${ROOT}/examples/method2/in.method2" -log "${OUT}/log.lammps" \
   -var data "${OUT}/istate.data" -var out "${OUT}/state" -var kappa 1e4 -var kappa_agg 1e2 \
-  -var ramp_time 20 -var mu 0.5 -var mur 0 -var max_steps "${MAX_STEPS}" \
+  -var ramp_time 100 -var mu 0.5 -var mur 0 -var max_steps "${MAX_STEPS}" \
   -var agg_max_steps "${MAX_STEPS}" -var settle_damping 1.0 -var settle_steps 100000 \
   -var thermo_every 10000 \
   | { grep --line-buffered -E '^ +[0-9]+ +[0-9.e+-]+ |^EQUILIBRIUM|^RAMP|^ERROR' || true; }

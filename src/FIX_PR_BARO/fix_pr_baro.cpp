@@ -148,6 +148,10 @@ FixPRBaro::~FixPRBaro()
 {
   if (modify && id_virial) modify->delete_compute(id_virial);
   delete[] id_virial;
+  // the cell stops deforming with this fix (as fix deform does)
+  if (domain)
+    for (int a = 0; a < NAXES; a++)
+      if (controlled[a]) domain->h_rate[a] = domain->h_ratelo[a] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -161,6 +165,7 @@ int FixPRBaro::setmask()
 
 void FixPRBaro::init()
 {
+  publish_cell_rate();
   virial = modify->get_compute_by_id(id_virial);
   if (!virial) error->all(FLERR, "Fix pr/baro: its virial compute {} was deleted", id_virial);
 
@@ -276,6 +281,23 @@ void FixPRBaro::deform_cell()
   domain->set_global_box();
   domain->set_local_box();
   domain->lamda2x(atom->nlocal);
+  publish_cell_rate();
+}
+
+/* ----------------------------------------------------------------------
+   domain->h_rate = Ldot of the controlled axes (the box changes about its centre: the lower
+   bound moves at -Ldot/2), as fix deform does: pair cohesive/disk adds the affine relative
+   velocity Ldot/L (x_j - x_i) to the contact kinematics, so that the contact damping and the
+   tangential history see the homogeneous deformation, and the cell's motion is damped.
+------------------------------------------------------------------------- */
+
+void FixPRBaro::publish_cell_rate()
+{
+  for (int a = 0; a < NAXES; a++) {
+    if (!controlled[a]) continue;
+    domain->h_rate[a] = length_rate(strain_rate[a], initial_length[a]);
+    domain->h_ratelo[a] = -0.5 * domain->h_rate[a];
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -50,6 +50,7 @@ class FixPRBaro : public Fix {
   void measure_stress();
   void half_kick();
   void deform_cell();
+  void publish_cell_rate();
 };
 
 }    // namespace LAMMPS_NS

@@ -100,6 +100,7 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
   const bool advance = !update->setupflag;
+  const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
 
   // the kernel's features are exactly the history kept (select_features()), so the layout
   // of a contact's history is known at compile time
@@ -153,8 +154,8 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
                         radius[j],
                         rmass[i],
                         rmass[j],
-                        v[j][0] - v[i][0],
-                        v[j][1] - v[i][1],
+                        v[j][0] - v[i][0] + rate_x * dx,
+                        v[j][1] - v[i][1] + rate_y * dy,
                         omega[i][2],
                         omega[j][2]};
       const Interaction it =
@@ -177,6 +178,19 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
     f[i][1] += fyi;
     if constexpr (with_history) torque[i][2] += torque_i;
   }
+}
+
+/* ----------------------------------------------------------------------
+   Ldot/L along axis a while the cell deforms homogeneously with the positions remapped
+   (fix pr/baro, fix deform remap x: domain->h_rate): the affine relative velocity of a pair,
+   Ldot/L (x_j - x_i), that the peculiar velocities v_j - v_i lack.  0 when fix deform remaps
+   the velocities (remap v: they already carry it).
+------------------------------------------------------------------------- */
+
+double PairCohesiveDisk::affine_strain_rate(int a) const
+{
+  if (domain->deform_vremap) return 0.0;
+  return domain->h_rate[a] / domain->h[a];
 }
 
 /* ----------------------------------------------------------------------
@@ -440,10 +454,18 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   double **x = atom->x;
   double **v = atom->v;
   double **omega = atom->omega;
-  const PairState p{x[j][0] - x[i][0], x[j][1] - x[i][1], rsq,
-                    atom->radius[i],   atom->radius[j],   atom->rmass[i],
-                    atom->rmass[j],    v[j][0] - v[i][0], v[j][1] - v[i][1],
-                    omega[i][2],       omega[j][2]};
+  const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+  const PairState p{dx,
+                    dy,
+                    rsq,
+                    atom->radius[i],
+                    atom->radius[j],
+                    atom->rmass[i],
+                    atom->rmass[j],
+                    v[j][0] - v[i][0] + affine_strain_rate(0) * dx,
+                    v[j][1] - v[i][1] + affine_strain_rate(1) * dy,
+                    omega[i][2],
+                    omega[j][2]};
 
   // the stored history, seen from i to j
   double tangential = 0.0, rolling_part = 0.0;

@@ -58,6 +58,7 @@ class PairCohesiveDisk : public Pair {
 
   void allocate();
   void select_features();
+  double affine_strain_rate(int axis) const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {
     return law[itype * law_stride + jtype];

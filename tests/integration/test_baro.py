@@ -117,12 +117,12 @@ fix 2d all enforce2d
 """
 
 
-def lattice_stress_series(tmp_path, baro, steps):
-    script = LATTICE + f"""fix baro all pr/baro {baro}
+def lattice_stress_series(tmp_path, baro, steps, zeta=0.8, dt=1e-3):
+    script = LATTICE.replace("zeta 0.8", f"zeta {zeta}") + f"""fix baro all pr/baro {baro}
 compute stress all pressure thermo_temp
 fix series all ave/time 1 1 1 f_baro[1] f_baro[3] f_baro[5] c_stress[1] &
   file series.txt format " %.17g"
-timestep 1e-3
+timestep {dt}
 run {steps}
 """
     run_lammps(script, tmp_path)
@@ -139,9 +139,10 @@ def oscillation_period(t, signal):
 @pytest.mark.parametrize("mass", [3.0, 12.0])
 def test_lattice_cell_oscillates_with_the_analytic_period(tmp_path, mass):
     """Disks at spacing s0 = 0.999 (overlap 1e-3, sigma_xx = 10.01) under SXX = 20.04, whose
-    equilibrium is s = 0.998: the lattice stays perfect, peculiar velocities stay zero, so the
-    cell is an undamped harmonic oscillator of period 2 pi sqrt(M s_y / (K_N s0))."""
-    series = lattice_stress_series(tmp_path, f"x 20.04 mass {mass}", 2000)
+    equilibrium is s = 0.998: the lattice stays perfect, peculiar velocities stay zero, and
+    without contact damping the cell is an undamped harmonic oscillator of period
+    2 pi sqrt(M s_y / (K_N s0))."""
+    series = lattice_stress_series(tmp_path, f"x 20.04 mass {mass}", 2000, zeta=0.0)
     step, sigma_xx, pxx = series[:, 0], series[:, 2], series[:, 4]
     np.testing.assert_allclose(sigma_xx, pxx, rtol=1e-12, atol=1e-12)   # LAMMPS's own stress
     assert sigma_xx.min() == pytest.approx(10.01001, rel=1e-4)
@@ -150,17 +151,47 @@ def test_lattice_cell_oscillates_with_the_analytic_period(tmp_path, mass):
     assert period == pytest.approx(2 * math.pi * math.sqrt(mass / KN), rel=2e-3)
 
 
+@pytest.mark.parametrize("mass", [3.0, 12.0])
+def test_lattice_cell_motion_is_damped_by_the_contacts(tmp_path, mass):
+    """The same lattice with zeta = 0.8: the contacts see the affine approach s0 Ldot/L, so the
+    cell is a damped oscillator, M eps'' + (eta s0/s_y) eps' + (K_N s0/s_y) eps = const, with
+    eta = zeta sqrt(2 K_N m): damping ratio xi = zeta sqrt(s0 / (2 s_y M)); the period is
+    2 pi / (omega0 sqrt(1 - xi^2)) and successive maxima of sigma_xx - SXX shrink by
+    exp(-2 pi xi / sqrt(1 - xi^2)).  The damping force uses the half-kicked cell rate, so the
+    period converges at first order in dt (measured -0.85 % at dt = 1e-3 for M = 3, -0.42 % at
+    5e-4): the extrapolation 2 T(dt/2) - T(dt) is checked."""
+    zeta = 0.8
+    xi = zeta * math.sqrt(1.0 / (2 * mass))  # s0 = s_y
+    omega0 = math.sqrt(KN / mass)
+    periods = []
+    for dt in (1e-3, 5e-4):
+        # about five periods before the signal reaches round-off (then crossings are noise)
+        series = lattice_stress_series(tmp_path / f"dt{dt}", f"x 20.04 mass {mass}",
+                                       int(round(0.6 / dt)), zeta=zeta, dt=dt)
+        t, signal = series[:, 0] * dt, series[:, 2] - 20.04
+        periods.append(oscillation_period(t, signal))
+        peaks = [k for k in range(1, len(signal) - 1)
+                 if signal[k] > signal[k - 1] and signal[k] >= signal[k + 1] and signal[k] > 0]
+        ratios = [signal[b] / signal[a] for a, b in zip(peaks[:2], peaks[1:3])]
+        np.testing.assert_allclose(ratios, math.exp(-2 * math.pi * xi / math.sqrt(1 - xi ** 2)),
+                                   rtol=3e-2)
+    expected = 2 * math.pi / (omega0 * math.sqrt(1 - xi ** 2))
+    assert periods[0] == pytest.approx(expected, rel=1e-2)
+    assert 2 * periods[1] - periods[0] == pytest.approx(expected, rel=3e-4)
+
+
 def test_cell_period_scales_as_sqrt_mass(tmp_path):
     periods = []
     for mass in (3.0, 12.0):
-        series = lattice_stress_series(tmp_path / f"m{mass}", f"x 20.04 mass {mass}", 2000)
+        series = lattice_stress_series(tmp_path / f"m{mass}", f"x 20.04 mass {mass}", 2000,
+                                       zeta=0.0)
         periods.append(oscillation_period(series[:, 0] * 1e-3, series[:, 2] - 20.04))
     assert periods[1] / periods[0] == pytest.approx(2.0, rel=2e-3)
 
 
 def test_axis_not_named_keeps_its_length_and_default_mass(tmp_path):
     """Default M = 0.3 sum m / sqrt(Lx Ly) = 0.3 * 100 / 9.99."""
-    series = lattice_stress_series(tmp_path, "x 20.04", 1000)
+    series = lattice_stress_series(tmp_path, "x 20.04", 1000, zeta=0.0)
     period = oscillation_period(series[:, 0] * 1e-3, series[:, 2] - 20.04)
     assert period == pytest.approx(2 * math.pi * math.sqrt(0.3 * 100 / 9.99 / KN), rel=2e-3)
     run = run_lammps(LATTICE + "fix baro all pr/baro x 20.04\ntimestep 1e-3\nrun 300\n"
@@ -315,3 +346,38 @@ run 40000
     assert np.max(np.abs(np.diff(rise))) < np.max(rise) / 3
     if cap:
         assert np.max(np.abs(th["f_baro[1]"])) <= 0.05 * (1 + 1e-12)
+
+
+def test_cell_rate_reaches_the_contact_kinematics(tmp_path):
+    """pr/baro publishes Ldot (domain->h_rate, as fix deform does): a touching pair at rest
+    in a shrinking cell feels the viscous force of its affine approach, -eta (Ldot/L) dx,
+    so the cell's motion is damped by the contacts like any relative motion."""
+    zeta, kn = 0.8, 1e4
+    script = HEAD_2D + f"""
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single -0.4 0.3 0
+create_atoms 1 single 0.59995 0.3 0
+set atom * diameter 1.0
+set atom * density/disc {4.0 / math.pi}
+neighbor 0.2 bin
+pair_style cohesive/disk
+pair_coeff * * kn {kn} kt {kn} zeta {zeta} mu 0.5 f0 1 d0 1e-3
+fix int all nve/sphere disc
+fix 2d all enforce2d
+fix baro all pr/baro iso 0.5
+timestep 1e-3
+run 50
+velocity all set 0 0 0
+compute pf all pair/local p3
+compute nv all reduce sum c_pf inputs local
+variable dx equal x[2]-x[1]
+thermo_style custom step c_nv
+run 0
+print "AFFINE $(c_nv:%.17g) $(f_baro[1]:%.17g) $(f_baro[5]:%.17g) $(v_dx:%.17g)"
+"""
+    nv, eps_dot, length, dx = run_lammps(script, tmp_path).printed("AFFINE")[0]
+    assert eps_dot > 0 and dx < 1.0  # compressing, the pair still overlaps
+    ldot = -eps_dot * 10.0  # Ldot = -eps_dot L0
+    eta = zeta * math.sqrt(4 * kn * 1.0 * 1.0 / 2.0)
+    assert nv == pytest.approx(-eta * ldot / length * dx, rel=1e-9)

@@ -162,3 +162,36 @@ print "GAP ${{gap}}"
         assert gap > 2 * D0
     else:
         assert gap < D0
+
+
+@pytest.mark.parametrize("across, remap", [(False, "x"), (True, "x"), (False, "v")])
+def test_a_deforming_cell_adds_the_affine_relative_velocity(tmp_path, across, remap):
+    """Positions remapped by a homogeneous deformation (fix deform remap x, as fix pr/baro
+    does) leave the velocities peculiar: the contact sees v_j - v_i + (Ldot/L)(x_j - x_i).
+    Two disks at rest, touching (one pair across the periodic boundary, the second case),
+    in a cell shrinking at erate -0.01 along x: N^v = -eta (Ldot/L) dx.  With remap v the
+    velocities carry the streaming profile already and nothing is added."""
+    zeta, erate = 0.8, -0.01
+    dx = 1.0 - 5e-5  # x_j - x_i (minimum image): an overlap of 5e-5
+    x1 = 4.6 if across else -0.4  # across: disk 2 is on the left edge of the cell (L = 10)
+    x2 = x1 + dx - (10.0 if across else 0.0)
+    script = two_disks(x1, x2) + f"""
+velocity all set 0 0 0
+pair_style cohesive/disk
+pair_coeff * * kn {KN} kt {KN} zeta {zeta} mu 0.5 f0 {F0} d0 {D0}
+fix int all nve/sphere disc
+fix shrink all deform 1 x erate {erate} remap {remap}
+compute pf all pair/local p3 p6
+compute nv all reduce sum c_pf[1] inputs local
+thermo_style custom step c_nv
+run 0 start 0 stop 1000
+variable nv equal c_nv
+print "NV ${{nv}}"
+"""
+    # (fix deform sets its rate from the run's time span: start/stop give run 0 one)
+    nv = run_lammps(script, tmp_path).printed("NV")[0, 0]
+    eta = zeta * math.sqrt(4 * KN * 1.0 * 1.0 / 2.0)
+    expected = 0.0 if remap == "v" else -eta * erate * dx
+    assert nv == pytest.approx(expected, rel=1e-9, abs=1e-12)
+    if remap == "x":
+        assert nv > 0  # the cell pushes the disks together: the damping resists (repulsive)
