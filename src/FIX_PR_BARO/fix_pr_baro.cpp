@@ -10,7 +10,9 @@
    step, then the cell lengths change by Ldot dt with all positions remapped homogeneously; in
    final_integrate (after the particle integrator's, which must be defined before this fix)
    the stress of this step's forces and velocities, then the second half kick. Particle
-   velocities are peculiar: the remap does not add the affine velocity to them.
+   velocities are peculiar: the remap does not add the affine velocity to them; Ldot is
+   published in domain->h_rate (as fix deform does), from which pair cohesive/disk adds the
+   affine relative velocity of each pair.
 ------------------------------------------------------------------------- */
 
 #include "fix_pr_baro.h"
