@@ -170,27 +170,29 @@ def resolved_xi(fits):
 
 def rigidity_table(records):
     rows = []
-    for (method, series, coh, mu, rr, pstar, n), g in group(
-            records, lambda r: (r["method"], r.get("series") or "—",
-                                "coh" if r["cohesive"] else "no coh", r["mu"], rr_label(r),
-                                r["pstar"], r["N"])).items():
+    for (method, series, coh, mu, rr, pstar, kappa, n), g in group(
+            [r for r in records if not r.get("undamped")],
+            lambda r: (r["method"], r.get("series") or "—", "coh" if r["cohesive"] else "no coh",
+                       r["mu"], rr_label(r), r["pstar"], r["kappa"], r["N"])).items():
         eq = [r for r in g if r.get("equilibrated")]
         # at P* = 0 the Rumpf force vanishes: the ratio is meaningless there
         rumpf = [r.get("rumpf_ratio") if r["pstar"] != 0 else None for r in eq]
-        rows.append([method, series, coh, mu, rr, pstar, n, f"{len(eq)}/{len(g)}",
+        load = "P/K_N=1e-5" if pstar is None else pstar
+        rows.append([method, series, coh, mu, rr, load, f"{kappa:.0e}", n, f"{len(eq)}/{len(g)}",
                      mean_std([r["h"] / r["N"] if r.get("h") is not None else None for r in eq], 3),
                      mean_std([r["k"] / r["N"] if r.get("k") is not None else None for r in eq], 3),
                      mean_std(rumpf, 3),
                      sum(1 for r in g if r.get("rigidity_identity_holds") is False)])
-    return table(rows, ["method", "series", "cohesion", "μ", "RR", "P*", "N", "n eq/n", "h/N", "k/N",
-                        "Rumpf ratio", "identity N_f+h=M+k fails"])
+    return table(rows, ["method", "series", "cohesion", "μ", "RR", "P*", "κ", "N", "n eq/n", "h/N",
+                        "k/N", "Rumpf ratio", "identity N_f+h=M+k fails"])
 
 
 def cost_table(records):
     rows = []
     per_disk_step = []
-    for (method, series, n), g in group(records, lambda r: (r["method"], r.get("series") or "—",
-                                                            r["N"])).items():
+    for (method, series, kappa, undamped, n), g in group(records, lambda r: (
+            r["method"], r.get("series") or "—", r["kappa"], bool(r.get("undamped")),
+            r["N"])).items():
         # a method-2 sample has two records with the same wall time: count it once
         samples = {(r["case"], r["seed"]): r for r in g}.values()
         walls = [r["wall_s"] for r in samples if r.get("wall_s")]
@@ -199,10 +201,22 @@ def cost_table(records):
         for w, s in zip(walls, steps):
             if s:
                 per_disk_step.append(w / (s * n))
-        rows.append([method, series, n, len(samples), mean_std(walls, 0), mean_std(steps, 0),
+        rows.append([method, series, f"{kappa:.0e}", "undamped" if undamped else "settled if capped",
+                     n, len(samples), mean_std(walls, 0), mean_std(steps, 0),
                      f"{sum(walls) / 3600:.2f}"])
-    return table(rows, ["method", "series", "N", "samples", "wall s / sample", "steps / sample",
-                        "core-hours"]), per_disk_step
+    return table(rows, ["method", "series", "κ", "protocol", "N", "samples", "wall s / sample",
+                        "steps / sample", "core-hours"]), per_disk_step
+
+
+def settling_summary(records):
+    """How long the settled method-1 records needed beyond their undamped cap."""
+    extra = [r["steps"] - r["max_steps_per_stage"] for r in records
+             if r["method"] == 1 and r.get("equilibrated") and r.get("settled")
+             and r.get("steps") is not None and r.get("max_steps_per_stage")]
+    if not extra:
+        return ""
+    return (f"Settled method-1 records reached the criterion {np.median(extra):.3g} steps "
+            f"(median; at most {max(extra):.3g}) after their undamped cap.")
 
 
 def balance_summary(records):
@@ -294,30 +308,44 @@ def figures(records):
     return made
 
 
-def estimates(per_disk_step):
-    """Core-hours of the paper's full program at the measured cost per disk-step."""
+def estimates(per_disk_step, records=()):
+    """Core-hours of the paper's full program at the measured cost per disk-step, with the steps
+    per sample measured here where the same protocol ran (at kappa = 1e4: times sqrt(10) for
+    kappa = 1e5), else an assumption stated below."""
     if not per_disk_step:
         return "No measured cost yet."
     c = float(np.median(per_disk_step))
     dt_ratio = math.sqrt(10.0)  # kappa = 1e5: time step sqrt(10) smaller than at 1e4
+
+    def measured(pick):
+        per_sample = {}
+        for r in records:
+            if pick(r) and r.get("steps") and not r.get("undamped"):
+                key = (r["case"], r["seed"])
+                per_sample[key] = max(per_sample.get(key, 0), r["steps"])
+        return (float(np.mean(list(per_sample.values()))), len(per_sample)) if per_sample else None
+
     rows = []
-    # (what, N, samples, steps at kappa = 1e4, kappa 1e5?)  steps: the time the runs here needed
-    # (method 1: ~100 T0, ~2.3e5 steps) and the aggregation/compaction durations of the paper's
-    # fig. prep (method 2: ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
+    # (what, N, samples, measured analogue at kappa = 1e4, assumed steps at 1e4, kappa 1e5?)
+    # assumptions: the aggregation/compaction durations of the paper's fig. prep (method 2:
+    # ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
+    m2 = lambda series, n: lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n  # noqa: E731,E501
     plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion × 4 samples, N=1400", 1400, 24 * 4,
-             2.3e5, True),
-            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, 2.3e7, True),
-            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, 4.6e7, True),
-            ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, 5e7, True),
-            ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, 5e6, False),
-            ("V0 scan, 4 V0, N=1400", 1400, 4, 2.3e7, True)]
-    for what, n, samples, steps, stiff in plan:
+             lambda r: r["method"] == 1 and r["kappa"] == 1e4, 2.3e5, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, m2("A", 1400), 2.3e7, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, m2("A", 5600), 4.6e7, True),
+            ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, lambda r: False, 5e7, True),
+            ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, m2("B", 1400), 5e6, False),
+            ("V0 scan, 4 V0, N=1400", 1400, 4, m2("V0", 1400), 2.3e7, True)]
+    for what, n, samples, pick, assumed, stiff in plan:
+        got = measured(pick)
+        steps, source = (got[0], f"measured ({got[1]} samples)") if got else (assumed, "assumed")
         s = steps * (dt_ratio if stiff else 1.0)
-        rows.append([what, samples, f"{s:.2g}", f"{c * n * s * samples / 3600:.0f}"])
+        rows.append([what, samples, f"{s:.2g}", source + (" × √10" if stiff else ""),
+                     f"{c * n * s * samples / 3600:.1f}"])
     return (f"Measured cost: median {c * 1e6:.3f} µs per disk-step (single rank, this machine, "
-            "shared with other jobs).  Estimates for the paper's program (step counts are "
-            "assumptions stated in the generator, not measurements):\n\n"
-            + table(rows, ["what", "samples", "steps / sample", "core-hours"]))
+            "shared with other jobs).  Estimates for the paper's program:\n\n"
+            + table(rows, ["what", "samples", "steps / sample", "steps from", "core-hours"]))
 
 
 def unique(records):
@@ -378,9 +406,15 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 - Units a = 1 (largest diameter), F0 = 1, m(d = a) = 1; ζ = 0.8, K_T = K_N, D0 = 1e-3 a,
   K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
   k = max(K_N, F0/D0).
-- **κ = 1e4 everywhere** (the paper uses 1e5 for method 1 and series A): the time step at
-  1e5 is √10 smaller, which did not fit this session.  Cohesionless packings use K_N = 1e4,
-  P = 0.1 (P/K_N = 1e-5, as in the paper).
+- **κ = 1e4 unless the κ column or the case name (`_k1e+05`) says otherwise** (the paper uses
+  1e5 for method 1 and series A; the time step at 1e5 is √10 smaller, so only one sample per
+  method-1 combination was run at 1e5, `driver.py run method1_k1e5`, with step caps and
+  settling scaled by √10).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **Contact kinematics under the barostat**: the relative velocity of a pair includes the
+  affine part of the cell's deformation, (L̇/L)(x_j − x_i) (`domain->h_rate`, see
+  docs/pair_cohesive_disk.rst), so the contact damping acts on the cell's motion too.  (A
+  first implementation left it out: the cell then coasted through loose aggregates at P* = 0
+  and packings kept creeping.)  {settling_summary(records)}
 - **Step caps**: every stage runs at most `max_steps_per_stage` steps (in the records).
 - **Damped settling**: a stage that has not met the criterion at its cap is continued with
   cycles of (1) a damping of translations and rotations (`fix langevin` at zero temperature,
@@ -459,7 +493,7 @@ Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
 
 ## What was too costly, and what it would take
 
-{estimates(per_disk_step)}
+{estimates(per_disk_step, records)}
 """
     with open(os.path.join(DOCS, "README.md"), "w") as fh:
         fh.write(text)
