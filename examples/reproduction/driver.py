@@ -108,12 +108,12 @@ def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
             for r in (False, True)]
 
 
-def v0_scan_set(n=1400, seeds=(1,), max_steps=400000):
+def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000):
     return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
                  n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
 
 
-def extremes_set(n=1400, seeds=(1,), max_steps=400000):
+def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
     return [case(f"m2B_frictionless_N{n}", 2, 0.26, 0.0, 0.0, series="B-frictionless",
                  kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps),
             case(f"m2B_largeRR_N{n}", 2, 0.26, 0.5, 0.5, series="B-largeRR", kappa_agg=1e2,
@@ -321,20 +321,24 @@ def load_results(path=RESULTS):
         return json.load(fh)
 
 
-def append_records(records, path=RESULTS):
-    """Append under a thread lock and an exclusive file lock (several drivers may share the
-    file), then replace the file by rename: a reader never sees a partial file."""
+def rewrite_records(change, path=RESULTS):
+    """results.json := change(its records), under a thread lock and an exclusive file lock
+    (several drivers may share the file), written to a temporary file then renamed: a reader
+    never sees a partial file."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with _lock, open(path + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        allr = load_results(path) + records
-        os.makedirs(os.path.dirname(path), exist_ok=True)
+        allr = change(load_results(path))
         tmp = f"{path}.tmp{os.getpid()}"
         with open(tmp, "w") as fh:
             json.dump(allr, fh, indent=1)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
+
+
+def append_records(records, path=RESULTS):
+    rewrite_records(lambda old: old + records, path)
 
 
 def record_key(r):
@@ -342,18 +346,10 @@ def record_key(r):
 
 
 def replace_records(updated, path=RESULTS):
-    """Replace, under the same locks as append_records, the records with the keys of
-    `updated` (a record is one run of one stage: case, seed, stage, steps, wall time)."""
+    """Replace the records with the keys of `updated` (a record is one run of one stage:
+    case, seed, stage, steps, wall time)."""
     by_key = {record_key(r): r for r in updated}
-    with _lock, open(path + ".lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        allr = [by_key.get(record_key(r), r) for r in load_results(path)]
-        tmp = f"{path}.tmp{os.getpid()}"
-        with open(tmp, "w") as fh:
-            json.dump(allr, fh, indent=1)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+    rewrite_records(lambda old: [by_key.get(record_key(r), r) for r in old], path)
 
 
 STATE_SUFFIX = {"METHOD1": "", "P0": "_p0", "P001": "_p001"}
