@@ -226,8 +226,9 @@ def test_method1_pressure_is_the_contact_virial_at_N1400(method1_large):
 
 
 @requires_lammps
-@pytest.mark.xfail(strict=False, reason="measured: Rumpf ratio 0.93 at N = 1400 (Phi_I 0.36, "
-                   "mu 0.5, no RR, kappa 1e4): forces correlate with branch lengths by ~7 %")
+@pytest.mark.xfail(strict=False, reason="measured: Rumpf ratio 0.9696 at N = 1400 (Phi_I 0.36, "
+                   "mu 0.5, no RR, kappa 1e4, seed 3), <N><d>/<N l> = 0.9685: forces correlate "
+                   "with branch lengths by ~3 %, just outside the 3 % asked")
 def test_method1_obeys_the_rumpf_relation_at_N1400(method1_large):
     """<N> = (7 pi a/9) P/(z Phi) (paper eq. rumpf2D) within 3 %, as the paper finds."""
     stage, prefix = method1_large
