@@ -36,11 +36,11 @@ import make_istate  # noqa: E402
 import numpy as np  # noqa: E402
 from aggregates import count_aggregates  # noqa: E402
 from cohesive_disk import read_state  # noqa: E402
+from runs import sample_folder, state_prefix  # noqa: E402
 
-# CD_REPRO_RESULTS / CD_REPRO_RUNS move the records and the runs elsewhere (the tests do)
+# CD_REPRO_RESULTS moves the records elsewhere (the tests do; CD_REPRO_RUNS the runs, runs.py)
 RESULTS = os.environ.get("CD_REPRO_RESULTS",
                          os.path.join(ROOT, "docs", "reproduction", "results.json"))
-RUNS = os.environ.get("CD_REPRO_RUNS", os.path.join(HERE, "out"))
 # numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
 # of a damping of translations and rotations, each followed by an undamped check; not the
 # paper's model; every record says whether it was used ("settled")
@@ -244,7 +244,7 @@ def measure_state(r, prefix):
 
 def sample_records(c, seed, nprocs=1):
     """Run one sample and return its records (one per equilibrium stage reported)."""
-    folder = os.path.join(RUNS, c["case"], f"s{seed}")
+    folder = sample_folder(c["case"], seed)
     os.makedirs(folder, exist_ok=True)
     data = os.path.join(folder, "istate.data")
     pos, diam, side = make_istate.make_istate(c["N"], c["phi_I"], seed)
@@ -267,10 +267,9 @@ def sample_records(c, seed, nprocs=1):
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,
                 settle_protocol=SETTLE_PROTOCOL, **SETTLE)
-    if c["method"] == 1:
-        wanted = [("METHOD1", out, 0.01 if c["cohesive"] else None)]
-    else:
-        wanted = [("P0", out + "_p0", 0.0), ("P001", out + "_p001", 0.01)]
+    stages_pstar = ([("METHOD1", 0.01 if c["cohesive"] else None)] if c["method"] == 1
+                    else [("P0", 0.0), ("P001", 0.01)])
+    wanted = [(stage, state_prefix(c["case"], seed, stage), p) for stage, p in stages_pstar]
     error = None
     if proc.returncode != 0:
         m = re.search(r"^ERROR.*$", log + proc.stdout + proc.stderr, re.M)
@@ -352,9 +351,6 @@ def replace_records(updated, path=RESULTS):
     rewrite_records(lambda old: [by_key.get(record_key(r), r) for r in old], path)
 
 
-STATE_SUFFIX = {"METHOD1": "", "P0": "_p0", "P001": "_p001"}
-
-
 def reanalyse(only_missing):
     """Measure again the written state of the latest record of every sample and stage (after a
     change of the post-processors or of the measurements), without running LAMMPS.  A state
@@ -367,7 +363,7 @@ def reanalyse(only_missing):
     for (case_name, seed, stage), r in sorted(latest.items(), key=lambda kv: str(kv[0])):
         if only_missing and "xi_resolved" in r and "max_pair_force_balance" in r:
             continue
-        prefix = os.path.join(RUNS, case_name, f"s{seed}", "state" + STATE_SUFFIX[stage])
+        prefix = state_prefix(case_name, seed, stage)
         if not os.path.exists(prefix + ".contacts") or read_state(prefix).timestep != r.get("steps"):
             skipped += 1
             continue
@@ -413,7 +409,7 @@ def claim(c, seed):
     """Claim a sample for this process (another driver may run the same sets): a claim file
     with our pid, created exclusively; a claim of a dead process, or a run folder whose log
     has not changed for 10 minutes, is taken over."""
-    folder = os.path.join(RUNS, c["case"], f"s{seed}")
+    folder = sample_folder(c["case"], seed)
     os.makedirs(folder, exist_ok=True)
     path = os.path.join(folder, "claim")
     log = os.path.join(folder, "log.lammps")

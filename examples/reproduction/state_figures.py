@@ -20,12 +20,12 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "analysis", "python"))
 from cohesive_disk import plot, read_state  # noqa: E402
 
-RUNS = os.environ.get("CD_REPRO_RUNS", os.path.join(HERE, "out"))
-SUFFIX = {"METHOD1": "", "P0": "_p0", "P001": "_p001"}
+sys.path.insert(0, HERE)
+import runs  # noqa: E402
 
 
 def state_prefix(r):
-    return os.path.join(RUNS, r["case"], f"s{r['seed']}", "state" + SUFFIX[r["stage"]])
+    return runs.state_prefix(r["case"], r["seed"], r["stage"])
 
 
 def measured_curves(records):
