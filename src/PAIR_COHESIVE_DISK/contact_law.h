@@ -16,6 +16,7 @@
 #ifndef COHESIVE_DISK_CONTACT_LAW_H
 #define COHESIVE_DISK_CONTACT_LAW_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace CohesiveDisk {
@@ -30,12 +31,38 @@ struct ContactCoefficients {
   double mu = 0.0;      // friction coefficient
   double mur = 0.0;     // rolling friction length mu_r
   double zeta = 0.0;    // damping, fraction of the critical value
-  // derived in PairCohesiveDisk::init_one()
+  // derived by make_coefficients()
   double damping_prefactor = 0.0;        // 2 zeta sqrt(K_N): eta = prefactor * sqrt(m_eff)
   double tangential_compliance = 0.0;    // 1/K_T, 0 when K_T = 0
   double rolling_compliance = 0.0;       // 1/K_r, 0 when K_r = 0
   double interaction_range = 0.0;        // largest gap with a force: D0 if F0 > 0, else 0
 };
+
+// Inverse of a spring stiffness, 0 for no spring.
+inline double compliance(double stiffness)
+{
+  return stiffness > 0.0 ? 1.0 / stiffness : 0.0;
+}
+
+// The coefficients of a type pair from its pair_coeff values, with the derived ones.
+inline ContactCoefficients make_coefficients(double kn, double kt, double zeta, double mu,
+                                             double f0, double d0, double kr, double mur)
+{
+  ContactCoefficients c;
+  c.kn = kn;
+  c.kt = kt;
+  c.zeta = zeta;
+  c.mu = mu;
+  c.f0 = f0;
+  c.d0 = d0;
+  c.kr = kr;
+  c.mur = mur;
+  c.damping_prefactor = 2.0 * zeta * std::sqrt(kn);
+  c.tangential_compliance = compliance(kt);
+  c.rolling_compliance = compliance(kr);
+  c.interaction_range = f0 > 0.0 ? d0 : 0.0;
+  return c;
+}
 
 // Distant attraction, 0 <= h <= D0: N^a = -F0 (1 - h/D0).                       eq. (attrac)
 inline double attraction_force(double h, double f0, double d0)
@@ -106,23 +133,35 @@ inline double adhesion_velocity(double f0, double d0)
   return std::sqrt(f0 * d0);
 }
 
-// Inverse of a spring stiffness, 0 for no spring.
-inline double compliance(double stiffness)
+// Shortest period of a pair's oscillations, tau = 2 pi / omega_max, over every stiffness of the
+// law (disk inertia I = m R^2 / 2, m_eff = m_i m_j / (m_i + m_j)):
+// - normal: K_N in contact, or F0/D0 across the gap (larger than K_N when D0 < F0/K_N), on m_eff;
+// - tangential: the contact points move with the centres and the spins,
+//   1/m_t = 1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j = 3/m_eff, so omega^2 = 3 K_T / m_eff;
+// - rolling: the relative rotation, omega^2 = K_r (1/I_i + 1/I_j).
+// The time step must resolve it (docs: dt <= tau/50 for the normal mode).
+inline double largest_normal_stiffness(double kn, double f0, double d0)
 {
-  return stiffness > 0.0 ? 1.0 / stiffness : 0.0;
+  return (f0 > 0.0 && d0 > 0.0 && f0 / d0 > kn) ? f0 / d0 : kn;
 }
 
-// Shortest time scale of a pair, tau = 2 pi sqrt(m_eff / k) with k the largest stiffness of the
-// law, K_N in contact or F0/D0 across the gap (which exceeds K_N when D0 < F0/K_N): the time
-// step must resolve it (docs: dt <= tau/50).
+inline double shortest_period(const ContactCoefficients &c, double mi, double mj, double ri,
+                              double rj)
+{
+  const double m_eff = mi * mj / (mi + mj);
+  const double inverse_inertia = 2.0 / (mi * ri * ri) + 2.0 / (mj * rj * rj);
+  const double normal = largest_normal_stiffness(c.kn, c.f0, c.d0) / m_eff;
+  const double tangential = c.mu > 0.0 ? 3.0 * c.kt / m_eff : 0.0;
+  const double rolling = c.mur > 0.0 ? c.kr * inverse_inertia : 0.0;
+  const double omega_sq = std::max(normal, std::max(tangential, rolling));
+  return 2.0 * M_PI / std::sqrt(omega_sq);
+}
+
+// The normal contact period alone, tau_N = 2 pi sqrt(m_eff / k), k = max(K_N, F0/D0): the scale
+// the examples' time steps are chosen from (dt = tau_N / 50).
 inline double contact_period(double stiffness, double mi, double mj)
 {
   return 2.0 * M_PI * std::sqrt(mi * mj / (mi + mj) / stiffness);
-}
-
-inline double largest_stiffness(double kn, double f0, double d0)
-{
-  return (f0 > 0.0 && d0 > 0.0 && f0 / d0 > kn) ? f0 / d0 : kn;
 }
 
 }    // namespace CohesiveDisk

@@ -146,6 +146,7 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
         }
         continue;
       }
+      if (!(rsq > 0.0)) singular_pair(i, j, rsq);
 
       const PairState p{dx,
                         dy,
@@ -181,6 +182,19 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
 }
 
 /* ----------------------------------------------------------------------
+   two disks at the same place (or a non-finite position) have no normal: stop at once, naming
+   them, rather than let a NaN spread through the forces
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::singular_pair(int i, int j, double rsq) const
+{
+  error->one(FLERR,
+             "Pair cohesive/disk: disks {} and {} are at distance {} on step {} (coincident "
+             "centres or non-finite positions): the contact normal is undefined",
+             atom->tag[i], atom->tag[j], std::sqrt(rsq), update->ntimestep);
+}
+
+/* ----------------------------------------------------------------------
    Ldot/L along axis a while the cell deforms homogeneously with the positions remapped
    (fix pr/baro, fix deform remap x: domain->h_rate): the affine relative velocity of a pair,
    Ldot/L (x_j - x_i), that the peculiar velocities v_j - v_i lack.  0 when fix deform remaps
@@ -200,12 +214,15 @@ double PairCohesiveDisk::affine_strain_rate(int a) const
 void PairCohesiveDisk::select_features()
 {
   cohesion = damping = friction = rolling = false;
+  // a minimizer moves positions only: forces that depend on velocities (the viscous force)
+  // would be stale, so they are left out; history is refused in init_style()
+  const bool minimizing = update->whichflag == 2;
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       const ContactCoefficients &c = coefficients(i, j);
       cohesion |= c.f0 > 0.0;
-      damping |= c.zeta > 0.0;
+      damping |= c.zeta > 0.0 && !minimizing;
       friction |= c.mu > 0.0;
       rolling |= c.mur > 0.0;
     }
@@ -321,18 +338,23 @@ void PairCohesiveDisk::init_style()
     error->all(FLERR, "Pair cohesive/disk requires ghost atoms to store velocity: use "
                       "'comm_modify vel yes'");
 
-  // what must be remembered per contact is fixed when the history is first set up
+  // what must be remembered per contact is fixed when the history is first set up; under
+  // pair_style hybrid this instance sees only the type pairs given to it (setflag), the others
+  // are checked by their own styles
   bool need_friction = false, need_rolling = false;
-  double range = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (!setflag[i][j])
-        error->all(FLERR, "Pair cohesive/disk: coefficients for types {} {} are not set", i, j);
+      if (!setflag[i][j]) continue;
       need_friction |= input[MU][i][j] > 0.0;
       need_rolling |= input[MUR][i][j] > 0.0;
-      if (input[F0][i][j] > 0.0) range = MAX(range, input[D0][i][j]);
     }
 
+  if (update->whichflag == 2 && (need_friction || need_rolling))
+    error->all(FLERR,
+               "Pair cohesive/disk: minimize cannot be used with {} > 0: the {} history is "
+               "integrated from velocities, which a minimizer does not have; relax with damped "
+               "dynamics (e.g. fix viscous) or set mu 0 and mur 0 for the minimization",
+               need_friction ? "mu" : "mur", need_friction ? "tangential" : "rolling");
   if (fix_history && ((need_friction && tangential_slot < 0) || (need_rolling && rolling_slot < 0)))
     error->all(FLERR,
                "Pair cohesive/disk: {} was switched on after the contact history was set up "
@@ -352,13 +374,6 @@ void PairCohesiveDisk::init_style()
   else
     neighbor->add_request(this, NeighConst::REQ_SIZE);
 
-  // size lists hold pairs with a gap below the skin when they are built
-  if (range > 0.0 && neighbor->skin <= range)
-    error->all(FLERR,
-               "Pair cohesive/disk: the neighbor skin {} must exceed the attraction range d0 {} "
-               "(use a larger skin in the 'neighbor' command)",
-               neighbor->skin, range);
-
   // largest radius of each type, for the cutoffs
   std::vector<double> local(atom->ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++)
@@ -366,24 +381,44 @@ void PairCohesiveDisk::init_style()
   maxrad.assign(atom->ntypes + 1, 0.0);
   MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
-  // the time step must resolve the stiffest, lightest contact
-  double min_mass = std::numeric_limits<double>::max(), stiffness = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    min_mass = MIN(min_mass, atom->rmass[i]);
-  double global_min_mass;
-  MPI_Allreduce(&min_mass, &global_min_mass, 1, MPI_DOUBLE, MPI_MIN, world);
+  warn_about_time_step();
+}
+
+/* ----------------------------------------------------------------------
+   the time step must resolve the fastest oscillation of the lightest disks under every
+   stiffness of the law (normal, tangential, rolling: contact_law.h shortest_period())
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::warn_about_time_step() const
+{
+  // the lightest disk and the smallest m R^2 (its inertia is m R^2 / 2)
+  double local[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  for (int i = 0; i < atom->nlocal; i++) {
+    local[0] = MIN(local[0], atom->rmass[i]);
+    local[1] = MIN(local[1], atom->rmass[i] * atom->radius[i] * atom->radius[i]);
+  }
+  double lightest[2];
+  MPI_Allreduce(local, lightest, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (!(lightest[0] < std::numeric_limits<double>::max()) || !(lightest[1] > 0.0)) return;
+  const double mass = lightest[0], radius = std::sqrt(lightest[1] / lightest[0]);
+
+  double period = std::numeric_limits<double>::max();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      stiffness =
-          MAX(stiffness, largest_stiffness(input[KN][i][j], input[F0][i][j], input[D0][i][j]));
-  if (global_min_mass < std::numeric_limits<double>::max()) {
-    const double period = contact_period(stiffness, global_min_mass, global_min_mass);
-    if (update->dt > period / 10.0 && comm->me == 0)
-      error->warning(FLERR,
-                     "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest contact "
-                     "period {:.6g}; use about 1/50 of it",
-                     update->dt, period);
-  }
+      if (setflag[i][j])
+        period = MIN(period, shortest_period(input_coefficients(i, j), mass, mass, radius, radius));
+  if (update->dt > period / 10.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest period of the "
+                   "law {:.6g} (normal, tangential and rolling stiffnesses on the lightest disks)",
+                   update->dt, period);
+}
+
+// the coefficients of type pair (i,j) as the pair_coeff values give them now
+ContactCoefficients PairCohesiveDisk::input_coefficients(int i, int j) const
+{
+  return make_coefficients(input[KN][i][j], input[KT][i][j], input[ZETA][i][j], input[MU][i][j],
+                           input[F0][i][j], input[D0][i][j], input[KR][i][j], input[MUR][i][j]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -393,19 +428,14 @@ double PairCohesiveDisk::init_one(int i, int j)
   if (!setflag[i][j])
     error->all(FLERR, "Pair cohesive/disk: coefficients for types {} {} are not set", i, j);
 
-  ContactCoefficients c;
-  c.kn = input[KN][i][j];
-  c.kt = input[KT][i][j];
-  c.zeta = input[ZETA][i][j];
-  c.mu = input[MU][i][j];
-  c.f0 = input[F0][i][j];
-  c.d0 = input[D0][i][j];
-  c.kr = input[KR][i][j];
-  c.mur = input[MUR][i][j];
-  c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
-  c.tangential_compliance = compliance(c.kt);
-  c.rolling_compliance = compliance(c.kr);
-  c.interaction_range = c.f0 > 0.0 ? c.d0 : 0.0;
+  const ContactCoefficients c = input_coefficients(i, j);
+  // size lists hold the pairs closer than radius sum + skin when they are built; checked here,
+  // not only at init, because fix adapt changes d0 through reinit() -> init_one()
+  if (c.interaction_range > 0.0 && neighbor->skin <= c.interaction_range)
+    error->all(FLERR,
+               "Pair cohesive/disk: the neighbor skin {} must exceed the attraction range d0 {} "
+               "of types {} {} (use a larger skin in the 'neighbor' command)",
+               neighbor->skin, c.interaction_range, i, j);
   const int n = atom->ntypes + 1;
   law[i * n + j] = law[j * n + i] = c;
   for (auto &array : input)
@@ -455,6 +485,7 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   double **v = atom->v;
   double **omega = atom->omega;
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+  if (!(rsq > 0.0)) singular_pair(i, j, rsq);
   const PairState p{dx,
                     dy,
                     rsq,

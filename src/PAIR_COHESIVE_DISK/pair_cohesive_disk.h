@@ -59,6 +59,9 @@ class PairCohesiveDisk : public Pair {
   void allocate();
   void select_features();
   double affine_strain_rate(int axis) const;
+  CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
+  void warn_about_time_step() const;
+  [[noreturn]] void singular_pair(int i, int j, double rsq) const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {
     return law[itype * law_stride + jtype];

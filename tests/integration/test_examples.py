@@ -166,6 +166,17 @@ def test_method1_reaches_equilibrium_without_damping(method1):
 
 
 @requires_lammps
+def test_thermo_z_is_the_coordination_of_the_written_state(method1, method2):
+    """monitor.lmp's z (counted from a single-column compute pair/local reduced in thermo: the
+    array-column reduction of LAMMPS 4 Feb 2025 gives nonsense) equals cd-forces' z, counted
+    from the dump local of the same step."""
+    stage, prefix = method1
+    assert stage["z"] == pytest.approx(forces(prefix)["z"], abs=1e-5)
+    stages, prefix2 = method2
+    assert stages["P001"]["z"] == pytest.approx(forces(prefix2 + "_p001")["z"], abs=1e-5)
+
+
+@requires_lammps
 def test_cohesionless_method1_equilibrates_after_damped_settling(istate):
     """Without cohesion (P = 1e-5 K_N, F1 = P a) the rattlers keep spinning (no contact, no
     torque) and their kinetic energy alone fails the criterion; the settling stage damps

@@ -81,3 +81,78 @@ def test_rolling_switched_on_after_history_was_set_up_without_it_is_refused(tmp_
     text = script() + f"pair_coeff * * {GOOD} kr 1 mur 0.01\nrun 0\n"
     run = run_lammps(text, tmp_path, check=False)
     assert run.returncode != 0 and "mur was switched on after" in run.output
+
+
+def two_disk_scene(coeffs=GOOD, second="0.9999 0 0", extra=""):
+    return f"""plugin load ${{plugin}}
+units lj
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+region box block -2 2 -2 2 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {second}
+set type 1 diameter 1.0
+set type 1 density/disc 1.0
+neighbor 0.2 bin
+pair_style cohesive/disk
+pair_coeff * * {coeffs}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+{extra}
+"""
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_coincident_disks_stop_the_run_naming_them(tmp_path, nprocs):
+    run = run_lammps(two_disk_scene(second="0 0 0", extra="run 10"), tmp_path, nprocs=nprocs,
+                     check=False)
+    assert run.returncode != 0
+    assert "disks 1 and 2 are at distance 0" in run.output, run.output[-1500:]
+    assert "nan" not in run.output.lower().replace("nanoseconds", "")
+
+
+def test_minimize_with_contact_history_is_refused(tmp_path):
+    run = run_lammps(two_disk_scene(extra="minimize 0 1e-10 1000 10000"), tmp_path, check=False)
+    assert run.returncode != 0
+    assert "minimize cannot be used with mu > 0" in run.output, run.error()
+
+
+def test_minimize_ignores_stale_velocities_and_finds_the_pair_equilibrium(tmp_path):
+    """Without history a minimization is exact: two disks approaching at +-0.2 (the viscous
+    force of those velocities would shift the balance) relax to the adhesive equilibrium
+    overlap h0 = F0/K_N (eq. h0), whatever the velocities."""
+    coeffs = "kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 1 d0 1e-3"
+    extra = """set atom 1 vx 0.2
+set atom 2 vx -0.2
+min_modify dmax 1e-4
+minimize 0 1e-12 10000 100000
+variable h equal sqrt((x[2]-x[1])^2+(y[2]-y[1])^2)-1
+print "GAP $(v_h:%.12g)"
+"""
+    run = run_lammps(two_disk_scene(coeffs=coeffs, extra=extra), tmp_path)
+    assert run.printed("GAP")[0, 0] == pytest.approx(-1.0 / 1e4, rel=1e-6)
+
+
+def test_time_step_warning_counts_the_tangential_stiffness(tmp_path):
+    """kt 1e8 with kn 1e4: the tangential mode (omega^2 = 3 K_T/m_eff, m_eff = pi/8) has a
+    period of 2.3e-4, so dt = 2e-4 does not resolve it; the normal period is 0.039."""
+    stiff = run_lammps(two_disk_scene(coeffs=GOOD.replace("kt 1e4", "kt 1e8"), extra="run 0"),
+                       tmp_path / "stiff")
+    assert "exceeds 1/10 of the shortest period" in stiff.output
+    paper = run_lammps(two_disk_scene(extra="run 0"), tmp_path / "paper")
+    assert "exceeds 1/10" not in paper.output
+
+
+def test_fix_adapt_cannot_push_d0_beyond_the_skin(tmp_path):
+    extra = """variable range equal ramp(1e-3,0.5)
+fix grow all adapt 1 pair cohesive/disk d0 * * v_range
+run 100
+"""
+    run = run_lammps(two_disk_scene(extra=extra), tmp_path, check=False)
+    assert run.returncode != 0
+    assert "skin 0.2 must exceed the attraction range d0" in run.output, run.error()

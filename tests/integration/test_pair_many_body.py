@@ -244,3 +244,47 @@ timestep 2e-4
 run 1000
 """ + DUMP_FINAL
     assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=rtol)
+
+
+def test_split_damped_run_with_pre_no_continues_exactly(tmp_path, reference):
+    """`run 1000` then `run 1000 pre no` keeps the forces of the last step (evaluated with the
+    half-step velocities of velocity Verlet) instead of re-evaluating them at setup with the
+    full-step ones: the damped trajectory is that of `run 2000` (docs: Restarts)."""
+    data, ref = reference
+    script = scene(data, FULL) + "run 1000\nrun 1000 pre no\n" + DUMP_FINAL
+    assert_same_state(final_state(run_lammps(script, tmp_path)), ref, rtol=1e-13)
+
+
+TWO_TYPES = {(1, 1): FULL,
+             (2, 2): f"kn {2 * KN} kt {KN} zeta 0.5 mu 0.15 f0 0.5 d0 {2 * D0}",
+             (1, 2): f"kn {KN} kt {KN} zeta 0.8 mu 0.3 f0 {F0} d0 {D0} kr {1e-4 * KN} mur 0.01"}
+
+
+def test_hybrid_with_one_instance_per_type_equals_one_style(tmp_path):
+    """pair_style hybrid with two cohesive/disk instances, each on its own type pairs (and the
+    cross pair on the first), gives the forces and the trajectory of one cohesive/disk with the
+    same coefficients per type pair (each instance keeps its own contact history)."""
+    data = gas(tmp_path / "gas.data")
+    types = "set atom 1*100 type 2\n"
+    single = "\n".join(f"pair_coeff {i} {j} {c}" for (i, j), c in TWO_TYPES.items())
+    sub = {(1, 1): 1, (2, 2): 2, (1, 2): 1}
+    hybrid = "\n".join(f"pair_coeff {i} {j} cohesive/disk {sub[i, j]} {c}"
+                       for (i, j), c in TWO_TYPES.items())
+
+    def run(style, coeffs, folder):
+        script = HEAD_2D + f"""read_data {data} extra/atom/types 1
+{types}neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+pair_style {style}
+{coeffs}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+run 2000
+""" + DUMP_FINAL
+        return final_state(run_lammps(script, tmp_path / folder))
+
+    one = run("cohesive/disk", single, "one")
+    two = run("hybrid cohesive/disk cohesive/disk", hybrid, "hybrid")
+    assert_same_state(two, one, rtol=1e-10)
+    assert np.max(np.abs(one[1]["omegaz"])) > 0  # friction and rolling acted

@@ -9,22 +9,11 @@ using namespace CohesiveDisk;
 
 namespace {
 
+// the paper's table I values, through the function init_one() uses
 ContactCoefficients paper_coefficients()
 {
-  ContactCoefficients c;
-  c.kn = 1e4;
-  c.kt = 1e4;
-  c.kr = 1.0;
-  c.f0 = 1.0;
-  c.d0 = 1e-3;
-  c.mu = 0.5;
-  c.mur = 0.005;
-  c.zeta = 0.8;
-  c.damping_prefactor = 2.0 * c.zeta * std::sqrt(c.kn);
-  c.tangential_compliance = compliance(c.kt);
-  c.rolling_compliance = compliance(c.kr);
-  c.interaction_range = c.d0;
-  return c;
+  return make_coefficients(/*kn*/ 1e4, /*kt*/ 1e4, /*zeta*/ 0.8, /*mu*/ 0.5, /*f0*/ 1.0,
+                           /*d0*/ 1e-3, /*kr*/ 1.0, /*mur*/ 0.005);
 }
 
 PairState at_rest(double gap, double ri = 0.5, double rj = 0.5)
@@ -185,4 +174,36 @@ TEST(ContactKernel, head_on_elastic_collision_conserves_energy)
   EXPECT_GT(v, 0.0);    // bounced
   EXPECT_NEAR(v, 0.1, 1e-6);
   EXPECT_LT(emax_error, 1e-4);
+}
+
+TEST(ContactLaw, derived_coefficients_follow_the_paper)
+{
+  const auto c = paper_coefficients();
+  // eta = zeta sqrt(4 K_N m_eff): the prefactor of sqrt(m_eff) is 2 zeta sqrt(K_N)
+  EXPECT_DOUBLE_EQ(damping_coefficient(c.damping_prefactor, 2.0, 2.0),
+                   0.8 * std::sqrt(4.0 * 1e4 * 1.0));
+  EXPECT_DOUBLE_EQ(c.tangential_compliance, 1e-4);
+  EXPECT_DOUBLE_EQ(c.rolling_compliance, 1.0);
+  EXPECT_DOUBLE_EQ(c.interaction_range, 1e-3);
+  EXPECT_DOUBLE_EQ(make_coefficients(1e4, 0, 0, 0, 0.0, 1e-3, 0, 0).interaction_range, 0.0);
+  EXPECT_DOUBLE_EQ(make_coefficients(1e4, 0, 0, 0, 0, 0, 0, 0).tangential_compliance, 0.0);
+}
+
+TEST(ContactLaw, shortest_period_counts_every_stiffness)
+{
+  // equal disks m = 1, R = 1/2: m_eff = 1/2, 1/I_i + 1/I_j = 2 * 2 / (m R^2) = 16
+  const double m = 1.0, r = 0.5;
+  auto period = [&](double omega_sq) { return 2.0 * M_PI / std::sqrt(omega_sq); };
+  // normal only (no friction, no rolling): omega^2 = K_N / m_eff
+  EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e4, 1e8, 0, 0, 0, 0, 0, 0), m, m, r, r),
+                   period(2e4));
+  // F0/D0 > K_N across the gap
+  EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e2, 0, 0, 0, 1.0, 1e-3, 0, 0), m, m, r, r),
+                   period(2e3));
+  // tangential with the spins: 1/m_t = 1/m + 1/m + R^2/I + R^2/I = 6 = 3/m_eff
+  EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e4, 1e8, 0, 0.5, 0, 0, 0, 0), m, m, r, r),
+                   period(6e8));
+  // rolling: K_r (1/I_i + 1/I_j)
+  EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e4, 0, 0, 0, 0, 0, 1e5, 0.1), m, m, r, r),
+                   period(1.6e6));
 }
