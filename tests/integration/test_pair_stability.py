@@ -94,4 +94,4 @@ timestep {tau / 5}
 run 0
 """
     run = run_lammps(script, tmp_path)
-    assert "exceeds 1/10 of the shortest contact period" in run.output
+    assert "exceeds 1/10 of the shortest period" in run.output
