@@ -13,6 +13,7 @@
 #ifndef COHESIVE_DISK_CONTACT_KERNEL_H
 #define COHESIVE_DISK_CONTACT_KERNEL_H
 
+#include "contact_history.h"
 #include "contact_law.h"
 #include "elastic_plastic_spring.h"
 
@@ -25,7 +26,11 @@ template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Featu
   static constexpr bool damping = DAMPING;
   static constexpr bool friction = FRICTION;
   static constexpr bool rolling = ROLLING;
+  static constexpr HistoryLayout history = history_layout(FRICTION, ROLLING);
 };
+
+// What a pair is doing: the value of compute pair/local's p7 and of the state files' column.
+enum class PairKind : int { none = -1, distant = 0, contact = 1 };
 
 // Geometry and kinematics of a pair, in the plane.
 struct PairState {
@@ -50,13 +55,20 @@ struct Interaction {
   double torque_i;          // moment on i
   double torque_j;          // moment on j
   double energy;            // potential energy of the pair
-  int kind;                 // 1 contact, 0 distant attraction, -1 no interaction
+  PairKind kind;
 };
 
 // Largest centre distance at which a pair interacts.
 inline double interaction_cutoff(const ContactCoefficients &c, double radius_sum)
 {
   return radius_sum + c.interaction_range;
+}
+
+// A pair that is not in contact keeps no history: both elastic parts restart from zero.
+template <class F> inline void forget_history(double *tangential_spring, double *rolling_spring)
+{
+  if constexpr (F::friction) *tangential_spring = 0.0;
+  if constexpr (F::rolling) *rolling_spring = 0.0;
 }
 
 // Evaluate the law for one pair.  History (the elastic parts of the tangential displacement and
@@ -74,13 +86,12 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   out.gap = h;
 
   if (h >= 0.0) {
-    if constexpr (F::friction) *tangential_spring = 0.0;
-    if constexpr (F::rolling) *rolling_spring = 0.0;
+    forget_history<F>(tangential_spring, rolling_spring);
     out.elastic_normal = out.viscous_normal = out.tangential = out.rolling_moment = 0.0;
     out.torque_i = out.torque_j = 0.0;
     if constexpr (F::cohesion) {
       if (h <= c.interaction_range && c.interaction_range > 0.0) {
-        out.kind = 0;
+        out.kind = PairKind::distant;
         out.normal = attraction_force(h, c.f0, c.d0);
         out.energy = ENERGY ? attraction_energy(h, c.f0, c.d0) : 0.0;
         const double scale = out.normal / r;
@@ -89,12 +100,12 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
         return out;
       }
     }
-    out.kind = -1;
+    out.kind = PairKind::none;
     out.normal = out.energy = out.fx = out.fy = 0.0;
     return out;
   }
 
-  out.kind = 1;
+  out.kind = PairKind::contact;
   const double inv_r = 1.0 / r;
   const double nx = p.dx * inv_r, ny = p.dy * inv_r;
   const double tx = -ny, ty = nx;
@@ -120,12 +131,11 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   double tangential = 0.0;
   out.tangential = 0.0;
   if constexpr (F::friction) {
-    // velocity of j's contact point relative to i's, along t
-    const double slip_rate =
-        tx * p.dvx + ty * p.dvy - (p.omega_i * p.radius_i + p.omega_j * p.radius_j);
     if (advance)
-      *tangential_spring = advance_elastic_part(*tangential_spring, slip_rate, dt,
-                                                c.tangential_compliance, coulomb_limit(c.mu, ne));
+      *tangential_spring = advance_elastic_part(
+          *tangential_spring,
+          slip_rate(tx * p.dvx + ty * p.dvy, p.omega_i, p.radius_i, p.omega_j, p.radius_j), dt,
+          c.tangential_compliance, coulomb_limit(c.mu, ne));
     tangential = spring_force(c.kt, *tangential_spring);
     out.tangential = tangential;
     if constexpr (ENERGY) out.energy += spring_energy(c.kt, *tangential_spring);
@@ -144,9 +154,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
 
   out.fx = normal * nx + tangential * tx;
   out.fy = normal * ny + tangential * ty;
-  // eq. (gamma): moment of i on j is -T R_j + Gamma^r; j's reaction on i is -T R_i - Gamma^r
-  out.torque_j = -tangential * p.radius_j + rolling;
-  out.torque_i = -tangential * p.radius_i - rolling;
+  out.torque_j = moment_on_j(tangential, p.radius_j, rolling);
+  out.torque_i = moment_on_i(tangential, p.radius_i, rolling);
   return out;
 }
 

@@ -109,6 +109,26 @@ inline double coulomb_limit(double mu, double elastic_normal_force)
   return mu * elastic_normal_force;
 }
 
+// Rate of the relative tangential displacement of the contact points, j's relative to i's,
+// along t: d(Delta u^T)/dt = t.(v_j - v_i) - (omega_i R_i + omega_j R_j).      section II.B
+inline double slip_rate(double tangential_velocity, double omega_i, double radius_i,
+                        double omega_j, double radius_j)
+{
+  return tangential_velocity - (omega_i * radius_i + omega_j * radius_j);
+}
+
+// Moments of a contact about z: of i on j, Gamma_ij = -T R_j + Gamma^r; of j on i (its
+// reaction), -T R_i - Gamma^r.                                                    eq. (gamma)
+inline double moment_on_j(double tangential, double radius_j, double rolling_moment)
+{
+  return -tangential * radius_j + rolling_moment;
+}
+
+inline double moment_on_i(double tangential, double radius_i, double rolling_moment)
+{
+  return -tangential * radius_i - rolling_moment;
+}
+
 // Rolling friction condition: |Gamma^r| <= mu_r N^e.                          eq. (ineqRR)
 inline double rolling_limit(double mur, double elastic_normal_force)
 {

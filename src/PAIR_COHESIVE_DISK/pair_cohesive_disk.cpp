@@ -27,6 +27,25 @@ using namespace CohesiveDisk;
 const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "zeta", "mu",
                                                                  "f0", "d0", "kr",   "mur"};
 
+// Geometry and kinematics of pair (i,j), r_ij = (dx, dy), from the per-atom arrays: the relative
+// velocity includes the affine part (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).
+static inline PairState pair_state(double *const *v, double *const *omega, const double *radius,
+                                   const double *rmass, int i, int j, double dx, double dy,
+                                   double rsq, double rate_x, double rate_y)
+{
+  return PairState{dx,
+                   dy,
+                   rsq,
+                   radius[i],
+                   radius[j],
+                   rmass[i],
+                   rmass[j],
+                   v[j][0] - v[i][0] + rate_x * dx,
+                   v[j][1] - v[i][1] + rate_y * dy,
+                   omega[i][2],
+                   omega[j][2]};
+}
+
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
 // rolling 8) and tallies energy and virial when I >= 16
 template <int I>
@@ -43,7 +62,7 @@ PairCohesiveDisk::kernels(std::index_sequence<I...>)
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    history_size(0), tangential_slot(-1), rolling_slot(-1), fix_history(nullptr)
+    history(history_layout(false, false)), fix_history(nullptr)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;
@@ -104,10 +123,8 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
 
   // the kernel's features are exactly the history kept (select_features()), so the layout
   // of a contact's history is known at compile time
-  constexpr bool with_history = F::friction || F::rolling;
-  constexpr int stride = (F::friction ? 1 : 0) + (F::rolling ? 1 : 0);
-  constexpr int tangential = 0;
-  constexpr int rolling_part = F::friction ? 1 : 0;
+  constexpr HistoryLayout layout = F::history;
+  constexpr bool with_history = layout.size > 0;
   int **firsttouch = with_history ? fix_history->firstflag : nullptr;
   double **firstvalue = with_history ? fix_history->firstvalue : nullptr;
   const ContactCoefficients *const table = law.data();
@@ -136,33 +153,23 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
       const double dy = x[j][1] - yi;
       const double rsq = dx * dx + dy * dy;
       const double cut = interaction_cutoff(c, radius_i + radius[j]);
-      double *spring = with_history ? &values[stride * jj] : nullptr;
+      double *spring = with_history ? &values[layout.size * jj] : nullptr;
+      double *tangential_spring = F::friction ? spring + layout.tangential() : nullptr;
+      double *rolling_spring = F::rolling ? spring + layout.rolling() : nullptr;
 
       if (rsq >= cut * cut) {
         if constexpr (with_history) {
           touch[jj] = 0;
-          if constexpr (F::friction) spring[tangential] = 0.0;
-          if constexpr (F::rolling) spring[rolling_part] = 0.0;
+          forget_history<F>(tangential_spring, rolling_spring);
         }
         continue;
       }
       if (!(rsq > 0.0)) singular_pair(i, j, rsq);
 
-      const PairState p{dx,
-                        dy,
-                        rsq,
-                        radius_i,
-                        radius[j],
-                        rmass[i],
-                        rmass[j],
-                        v[j][0] - v[i][0] + rate_x * dx,
-                        v[j][1] - v[i][1] + rate_y * dy,
-                        omega[i][2],
-                        omega[j][2]};
+      const PairState p = pair_state(v, omega, radius, rmass, i, j, dx, dy, rsq, rate_x, rate_y);
       const Interaction it =
-          interact<F, EVFLAG>(c, p, dt, advance, F::friction ? spring + tangential : nullptr,
-                              F::rolling ? spring + rolling_part : nullptr);
-      if constexpr (with_history) touch[jj] = (it.kind == 1);
+          interact<F, EVFLAG>(c, p, dt, advance, tangential_spring, rolling_spring);
+      if constexpr (with_history) touch[jj] = (it.kind == PairKind::contact);
 
       fxi -= it.fx;
       fyi -= it.fy;
@@ -228,13 +235,13 @@ void PairCohesiveDisk::select_features()
     }
   // history that is kept must be kept up to date (touch flags, resets), even while a
   // coefficient is zero (fix adapt may ramp it through zero)
-  friction |= tangential_slot >= 0;
-  rolling |= rolling_slot >= 0;
-  if ((friction && tangential_slot < 0) || (rolling && rolling_slot < 0))
+  friction |= history.tangential() >= 0;
+  rolling |= history.rolling() >= 0;
+  if ((friction && history.tangential() < 0) || (rolling && history.rolling() < 0))
     error->all(FLERR,
                "Pair cohesive/disk: {} was switched on after the contact history was set up "
                "without it; give it a non-zero value before the first run",
-               friction && tangential_slot < 0 ? "mu" : "mur");
+               friction && history.tangential() < 0 ? "mu" : "mur");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -355,18 +362,17 @@ void PairCohesiveDisk::init_style()
                "integrated from velocities, which a minimizer does not have; relax with damped "
                "dynamics (e.g. fix viscous) or set mu 0 and mur 0 for the minimization",
                need_friction ? "mu" : "mur", need_friction ? "tangential" : "rolling");
-  if (fix_history && ((need_friction && tangential_slot < 0) || (need_rolling && rolling_slot < 0)))
+  if (fix_history &&
+      ((need_friction && history.tangential() < 0) || (need_rolling && history.rolling() < 0)))
     error->all(FLERR,
                "Pair cohesive/disk: {} was switched on after the contact history was set up "
                "without it; give it a non-zero value before the first run",
-               need_friction && tangential_slot < 0 ? "mu" : "mur");
+               need_friction && history.tangential() < 0 ? "mu" : "mur");
   if (!fix_history && (need_friction || need_rolling)) {
-    tangential_slot = need_friction ? 0 : -1;
-    rolling_slot = need_rolling ? (need_friction ? 1 : 0) : -1;
-    history_size = (need_friction ? 1 : 0) + (need_rolling ? 1 : 0);
+    history = history_layout(need_friction, need_rolling);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(history_id + "_DUMMY",
-                            fmt::format("{} all NEIGH_HISTORY {}", history_id, history_size), 1));
+                            fmt::format("{} all NEIGH_HISTORY {}", history_id, history.size), 1));
     fix_history->pair = this;
   }
   if (fix_history)
@@ -482,21 +488,10 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
 {
   select_features();
   double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
   if (!(rsq > 0.0)) singular_pair(i, j, rsq);
-  const PairState p{dx,
-                    dy,
-                    rsq,
-                    atom->radius[i],
-                    atom->radius[j],
-                    atom->rmass[i],
-                    atom->rmass[j],
-                    v[j][0] - v[i][0] + affine_strain_rate(0) * dx,
-                    v[j][1] - v[i][1] + affine_strain_rate(1) * dy,
-                    omega[i][2],
-                    omega[j][2]};
+  const PairState p = pair_state(atom->v, atom->omega, atom->radius, atom->rmass, i, j, dx, dy,
+                                 rsq, affine_strain_rate(0), affine_strain_rate(1));
 
   // the stored history, seen from i to j
   double tangential = 0.0, rolling_part = 0.0;
@@ -504,8 +499,12 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
     bool swapped = false;
     const double *spring = find_history(i, j, swapped);
     if (spring) {
-      if (tangential_slot >= 0) tangential = spring[tangential_slot];
-      if (rolling_slot >= 0) rolling_part = swapped ? -spring[rolling_slot] : spring[rolling_slot];
+      const auto seen_from_i = [&](HistoryPart part) {
+        const int k = static_cast<int>(part);
+        return swapped ? SWAP_SIGN[k] * spring[history.slot[k]] : spring[history.slot[k]];
+      };
+      if (history.tangential() >= 0) tangential = seen_from_i(HistoryPart::tangential);
+      if (history.rolling() >= 0) rolling_part = seen_from_i(HistoryPart::rolling);
     }
   }
 
@@ -521,8 +520,8 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   svector[3] = it.tangential;
   svector[4] = it.rolling_moment;
   svector[5] = it.gap;
-  svector[6] = it.kind;
-  fforce = it.kind >= 0 ? it.normal / std::sqrt(rsq) : 0.0;
+  svector[6] = static_cast<int>(it.kind);
+  fforce = it.kind != PairKind::none ? it.normal / std::sqrt(rsq) : 0.0;
   return it.energy;
 }
 
@@ -536,7 +535,7 @@ double *PairCohesiveDisk::find_history(int i, int j, bool &swapped)
     const int *jlist = list->firstneigh[owner];
     for (int jj = 0; jj < jnum; jj++)
       if ((jlist[jj] & NEIGHMASK) == partner)
-        return &fix_history->firstvalue[owner][history_size * jj];
+        return &fix_history->firstvalue[owner][history.size * jj];
     return nullptr;
   };
   swapped = false;
@@ -547,16 +546,15 @@ double *PairCohesiveDisk::find_history(int i, int j, bool &swapped)
 }
 
 /* ----------------------------------------------------------------------
-   the stored order of a pair flips (i,j) -> (j,i): n and t change sign, so
-   - the tangential elastic displacement, measured along t of j's contact point relative to
-     i's, is unchanged: (-dv).(-t) = dv.t;
-   - the rolling elastic rotation, integrated from omega_j - omega_i, changes sign.
+   the stored order of a pair flips (i,j) -> (j,i): each kept part takes its declared sign
+   (contact_history.h SWAP_SIGN: tangential unchanged, rolling reversed)
 ------------------------------------------------------------------------- */
 
 void PairCohesiveDisk::transfer_history(double *source, double *target, int, int)
 {
-  if (tangential_slot >= 0) target[tangential_slot] = source[tangential_slot];
-  if (rolling_slot >= 0) target[rolling_slot] = -source[rolling_slot];
+  for (int part = 0; part < NPARTS; part++)
+    if (history.slot[part] >= 0)
+      target[history.slot[part]] = SWAP_SIGN[part] * source[history.slot[part]];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -8,6 +8,7 @@
 #ifndef LMP_PAIR_COHESIVE_DISK_H
 #define LMP_PAIR_COHESIVE_DISK_H
 
+#include "contact_history.h"
 #include "contact_kernel.h"
 #include "pair.h"
 
@@ -51,8 +52,8 @@ class PairCohesiveDisk : public Pair {
 
   // features a scene switches on (any type pair), chosen anew before every compute()
   bool cohesion, damping, friction, rolling;
-  // history layout, fixed when the history fix is created
-  int history_size, tangential_slot, rolling_slot;
+  // history layout (contact_history.h), fixed when the history fix is created
+  CohesiveDisk::HistoryLayout history;
   std::string history_id;
   FixNeighHistory *fix_history;
 

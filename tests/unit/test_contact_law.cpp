@@ -54,8 +54,8 @@ TEST(ContactLaw, force_and_energy_are_continuous_where_the_contact_opens)
   const Interaction open = interact<All>(c, at_rest(1e-14), 1e-4, false, &t, &r);
   EXPECT_NEAR(closed.normal, open.normal, 1e-9);
   EXPECT_NEAR(closed.energy, open.energy, 1e-12);
-  EXPECT_EQ(closed.kind, 1);
-  EXPECT_EQ(open.kind, 0);
+  EXPECT_EQ(closed.kind, PairKind::contact);
+  EXPECT_EQ(open.kind, PairKind::distant);
 }
 
 TEST(ContactLaw, equilibrium_deflection_is_F0_over_KN)
@@ -206,4 +206,28 @@ TEST(ContactLaw, shortest_period_counts_every_stiffness)
   // rolling: K_r (1/I_i + 1/I_j)
   EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e4, 0, 0, 0, 0, 0, 1e5, 0.1), m, m, r, r),
                    period(1.6e6));
+}
+
+TEST(ContactHistory, layout_packs_the_parts_a_scene_keeps)
+{
+  constexpr auto none = history_layout(false, false);
+  constexpr auto friction = history_layout(true, false);
+  constexpr auto rolling = history_layout(false, true);
+  constexpr auto both = history_layout(true, true);
+  static_assert(none.size == 0 && none.tangential() < 0 && none.rolling() < 0);
+  static_assert(friction.size == 1 && friction.tangential() == 0 && friction.rolling() < 0);
+  static_assert(rolling.size == 1 && rolling.rolling() == 0 && rolling.tangential() < 0);
+  static_assert(both.size == 2 && both.tangential() == 0 && both.rolling() == 1);
+  EXPECT_EQ((Features<true, true, true, true>::history.size), 2);
+}
+
+TEST(ContactHistory, swap_signs_follow_from_the_kinematics_of_the_exchange)
+{
+  // exchange i <-> j: n, t -> -n, -t, v_j - v_i -> -(v_j - v_i), omega_i <-> omega_j
+  const double tx = 0.6, ty = 0.8, dvx = 0.3, dvy = -0.2, wi = 1.5, wj = -0.7, ri = 0.4,
+               rj = 0.25;
+  const double forward = slip_rate(tx * dvx + ty * dvy, wi, ri, wj, rj);
+  const double backward = slip_rate((-tx) * (-dvx) + (-ty) * (-dvy), wj, rj, wi, ri);
+  EXPECT_DOUBLE_EQ(backward, SWAP_SIGN[static_cast<int>(HistoryPart::tangential)] * forward);
+  EXPECT_DOUBLE_EQ(wi - wj, SWAP_SIGN[static_cast<int>(HistoryPart::rolling)] * (wj - wi));
 }
