@@ -47,3 +47,21 @@ def test_autoload_from_plugin_path(tmp_path):
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "cohesive/disk" in out.stdout
+
+
+def test_pair_style_cites_the_paper(tmp_path):
+    """Like LAMMPS's own models, the style registers its reference with citeme."""
+    script = """plugin load ${plugin}
+units lj
+dimension 2
+atom_style sphere
+comm_modify vel yes
+region b block 0 2 0 2 -0.5 0.5
+create_box 1 b
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0 mu 0 f0 0 d0 0
+run 0
+"""
+    run = run_lammps(script, tmp_path)
+    assert "pair cohesive/disk command: doi:10.1103/PhysRevE.75.011303" in run.output
+    assert "Gilabert2007" in open(run.path("log.lammps")).read()
