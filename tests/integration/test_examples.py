@@ -18,12 +18,12 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from cohesive_disk.istate import (make_istate, maxwell_velocities, overlaps, solid_fraction,
+                                  write_data)
 from lammps_runner import ENV, HEAD_2D, LMP, ROOT, read_dump, requires_lammps, run_lammps
 
 sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
 from aggregates import count_aggregates  # noqa: E402
-from make_istate import (make_istate, maxwell_velocities, overlaps, solid_fraction,  # noqa: E402
-                         write_data)
 
 EXAMPLES = os.path.join(ROOT, "examples")
 BIN = os.path.join(os.environ.get("COHESIVE_DISK_BUILD", os.path.join(ROOT, "build")), "bin")

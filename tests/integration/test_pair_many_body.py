@@ -1,16 +1,13 @@
 """Many-disk checks of cohesive/disk: conservation laws, an independent numpy evaluation of the
 law, and trajectories that must not depend on ranks, newton, atom order or restarts."""
 import math
-import os
-import sys
 
 import numpy as np
 import pytest
 
-from lammps_runner import HEAD_2D, ROOT, read_dump, requires_lammps, run_lammps
+from cohesive_disk.istate import make_istate, write_data
+from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 
-sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
-from make_istate import make_istate, write_data  # noqa: E402
 
 pytestmark = requires_lammps
 

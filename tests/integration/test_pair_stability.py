@@ -1,16 +1,13 @@
 """Numerical soundness at the extremes of the parameters, with the documented time step rule:
 dt = tau/50, tau = 2 pi sqrt(m_eff / k), m_eff = m_min/2 and k = max(K_N, F0/D0)."""
 import math
-import os
-import sys
 
 import numpy as np
 import pytest
 
-from lammps_runner import HEAD_2D, ROOT, requires_lammps, run_lammps
+from cohesive_disk.istate import make_istate, write_data
+from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 
-sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
-from make_istate import make_istate, write_data  # noqa: E402
 
 pytestmark = requires_lammps
 
