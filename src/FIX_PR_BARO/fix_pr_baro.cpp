@@ -103,10 +103,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   if (!controlled[0] && !controlled[1])
     error->all(FLERR,
                "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY' or 'iso P'");
-  for (int a = 0; a < NAXES; a++)
-    if (controlled[a] && !domain->periodicity[a])
-      error->all(FLERR, "Fix pr/baro: the {} axis is stress controlled but not periodic",
-                 AXIS_NAME[a]);
+  check_periodic_axes();
 
   int ncontrolled = 0;
   for (int a = 0; a < NAXES; a++)
@@ -167,6 +164,7 @@ int FixPRBaro::setmask()
 
 void FixPRBaro::init()
 {
+  check_periodic_axes();    // change_box may have changed the boundaries since the constructor
   publish_cell_rate();
   virial = modify->get_compute_by_id(id_virial);
   if (!virial) error->all(FLERR, "Fix pr/baro: its virial compute {} was deleted", id_virial);
@@ -184,6 +182,23 @@ void FixPRBaro::init()
                  ifix->id, ifix->style);
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   a stress-controlled axis must be periodic: a fixed or shrink-wrapped boundary has no
+   cell stress to control, and its length would still be changed
+------------------------------------------------------------------------- */
+
+void FixPRBaro::check_periodic_axes() const
+{
+  static const char BOUNDARY_LETTER[] = "pfsm";    // domain->boundary codes 0..3
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a] && !domain->periodicity[a])
+      error->all(FLERR,
+                 "Fix pr/baro: the {} axis is stress controlled but not periodic (boundary {}{}); "
+                 "make it periodic or control only the periodic axes",
+                 AXIS_NAME[a], BOUNDARY_LETTER[domain->boundary[a][0]],
+                 BOUNDARY_LETTER[domain->boundary[a][1]]);
 }
 
 /* ---------------------------------------------------------------------- */

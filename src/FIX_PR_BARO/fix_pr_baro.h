@@ -47,6 +47,7 @@ class FixPRBaro : public Fix {
   char *id_virial;
   class Compute *virial;    // compute pressure NULL virial: the contact part of sigma^M
 
+  void check_periodic_axes() const;
   void measure_stress();
   void half_kick();
   void deform_cell();

@@ -286,6 +286,13 @@ BAD_INPUT = {
     "group": ("group half id 1:50\nfix baro half pr/baro iso 1.0", "group must be 'all'"),
     "non-periodic axis": ("change_box all boundary p f p\nfix baro all pr/baro y 1.0",
                           "the y axis is stress controlled but not periodic"),
+    # the boundary changed after the fix was defined: checked again at init
+    "boundary made fixed afterwards": (
+        "fix baro all pr/baro x 0.01 y 0.01\nchange_box all boundary f p p",
+        "the x axis is stress controlled but not periodic (boundary ff)"),
+    "boundary made shrink-wrapped afterwards": (
+        "fix baro all pr/baro y 0.01\nchange_box all boundary p s p",
+        "the y axis is stress controlled but not periodic (boundary ss)"),
     "another fix changes x": ("fix baro all pr/baro x 1.0\nfix squeeze all deform 1 x scale 0.9",
                               "Must not have multiple fixes change box parameter x"),
     "defined before the integrator": (
