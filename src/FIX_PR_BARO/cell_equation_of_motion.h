@@ -5,6 +5,8 @@
    Conventions (the paper's): compressive stresses and strains are positive. The strain of
    axis alpha is eps_alpha with eps_dot_alpha = -Ldot_alpha / L0_alpha, L0_alpha the length
    when the stress control started. A measured stress above the imposed one makes the cell grow.
+   Per-axis control (the paper's) has one equation per axis; coupled (iso) control has one
+   strain eps for both axes, driven by the mean stress, so that L_a = L0_a (1 - eps) for both.
 ------------------------------------------------------------------------- */
 
 #ifndef COHESIVE_DISK_CELL_EQUATION_OF_MOTION_H
@@ -25,6 +27,12 @@ inline double measured_stress(double kinetic_sum, double area, double virial_str
 inline double strain_acceleration(double imposed_stress, double measured_stress, double cell_mass)
 {
   return (imposed_stress - measured_stress) / cell_mass;
+}
+
+// iso: M d^2 eps/dt^2 = P - sigma^M_mean, the mean of the diagonal: (sigma_xx + sigma_yy)/2
+inline double mean_stress(double stress_xx, double stress_yy)
+{
+  return 0.5 * (stress_xx + stress_yy);
 }
 
 // |eps_dot_a| <= eps_dot_max; a cap <= 0 means no cap

@@ -2,10 +2,13 @@
    cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell.
 
    fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX]
+   fix ID all pr/baro aniso P [mass M] [erate EMAX]
    fix ID all pr/baro iso P [mass M] [erate EMAX]
 
-   Each stress-controlled axis a obeys M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with
-   eps_dot_a = -Ldot_a / L0_a (paper eq. cell). The cell is advanced by velocity Verlet around
+   Per-axis control (x, y, aniso = x P y P): each stress-controlled axis a obeys
+   M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with eps_dot_a = -Ldot_a / L0_a (paper eq. cell).
+   Coupled control (iso): one strain for both axes, M d^2 eps/dt^2 = P - (sigma^M_xx +
+   sigma^M_yy)/2, both lengths scaled by the same factor. The cell is advanced by velocity Verlet around
    the particle integrator: in initial_integrate a half kick with the stress of the previous
    step, then the cell lengths change by Ldot dt with all positions remapped homogeneously; in
    final_integrate (after the particle integrator's, which must be defined before this fix)
@@ -41,13 +44,16 @@ using CohesiveDisk::length_rate;
 using CohesiveDisk::strain_acceleration;
 
 static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i / L (paper II.A)
-static constexpr int RESTART_SIZE = 5;                  // eps_dot_x, eps_dot_y, L0_x, L0_y, M
+// restart format 2: tag, coupled, eps_dot_x, eps_dot_y, L0_x, L0_y, M.  Format 1 (5 values:
+// eps_dot_x, eps_dot_y, L0_x, L0_y, M) began with a strain rate, which is never the tag.
+static constexpr int RESTART_SIZE = 7;
+static constexpr double RESTART_TAG = -2.0e6;    // "format 2"
 static const char *const AXIS_NAME[2] = {"x", "y"};
 
 /* ---------------------------------------------------------------------- */
 
 FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false), imposed_mean(0.0),
+    Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false), imposed_mean(0.0),
     measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
   if (domain->dimension != 2)
@@ -71,24 +77,29 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
     if (keyword == "z")
       error->all(FLERR,
                  "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation does not have");
-    if (keyword != "x" && keyword != "y" && keyword != "iso" && keyword != "mass" &&
-        keyword != "erate")
-      error->all(FLERR, "Fix pr/baro: unknown keyword '{}' (expected x, y, iso, mass or erate)",
+    if (keyword != "x" && keyword != "y" && keyword != "aniso" && keyword != "iso" &&
+        keyword != "mass" && keyword != "erate")
+      error->all(FLERR,
+                 "Fix pr/baro: unknown keyword '{}' (expected x, y, aniso, iso, mass or erate)",
                  keyword);
     if (iarg + 1 >= narg) error->all(FLERR, "Fix pr/baro: keyword '{}' needs a value", keyword);
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (keyword == "x" || keyword == "y") {
       const int a = keyword == "x" ? 0 : 1;
       if (controlled[a])
-        error->all(FLERR, "Fix pr/baro: the {} stress is given twice (by 'iso' or '{}')", keyword,
-                   keyword);
+        error->all(FLERR, "Fix pr/baro: the {} stress is given twice (by 'iso', 'aniso' or '{}')",
+                   keyword, keyword);
       controlled[a] = 1;
       imposed[a] = value;
-    } else if (keyword == "iso") {
+    } else if (keyword == "aniso" || keyword == "iso") {
       if (controlled[0] || controlled[1])
-        error->all(FLERR, "Fix pr/baro: 'iso' sets both axes: do not combine it with 'x' or 'y'");
+        error->all(FLERR,
+                   "Fix pr/baro: '{}' sets both axes: do not combine it with 'x', 'y', 'aniso' "
+                   "or 'iso'",
+                   keyword);
       controlled[0] = controlled[1] = 1;
       imposed[0] = imposed[1] = value;
+      coupled = keyword == "iso";
     } else if (keyword == "mass") {
       if (value <= 0.0) error->all(FLERR, "Fix pr/baro: mass must be > 0, got {}", value);
       cell_mass = value;
@@ -102,7 +113,8 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   }
   if (!controlled[0] && !controlled[1])
     error->all(FLERR,
-               "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY' or 'iso P'");
+               "Fix pr/baro: no axis is stress controlled: give 'x SXX', 'y SYY', 'aniso P' or "
+               "'iso P'");
   check_periodic_axes();
 
   int ncontrolled = 0;
@@ -257,11 +269,13 @@ void FixPRBaro::measure_stress()
       ncontrolled++;
     }
   }
-  measured_mean = measured_sum / ncontrolled;
+  measured_mean = coupled ? CohesiveDisk::mean_stress(measured[0], measured[1])
+                          : measured_sum / ncontrolled;
 }
 
 /* ----------------------------------------------------------------------
-   eps_dot_a += dt/2 (sigma^I_aa - sigma^M_aa)/M, then the cap
+   eps_dot_a += dt/2 (sigma^I_aa - sigma^M_aa)/M, then the cap; iso: eps_dot += dt/2
+   (P - sigma^M_mean)/M, the same for both axes
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::half_kick()
@@ -269,6 +283,13 @@ void FixPRBaro::half_kick()
   // stress/M in pressure units per mass -> strain per time^2
   const double to_strain_acceleration = force->ftm2v / force->nktv2p;
   const double half_dt = 0.5 * update->dt;
+  if (coupled) {
+    const double rate = strain_rate[0] +
+        half_dt * to_strain_acceleration *
+            strain_acceleration(imposed_mean, measured_mean, cell_mass);
+    strain_rate[0] = strain_rate[1] = capped_strain_rate(rate, strain_rate_cap);
+    return;
+  }
   for (int a = 0; a < NAXES; a++) {
     if (!controlled[a]) continue;
     strain_rate[a] +=
@@ -318,13 +339,14 @@ void FixPRBaro::publish_cell_rate()
 }
 
 /* ----------------------------------------------------------------------
-   the cell's state: strain rates, L0, M (the stress is measured again at setup)
+   the cell's state: the coupling, strain rates, L0, M (the stress is measured again at setup)
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::write_restart(FILE *fp)
 {
-  const double list[RESTART_SIZE] = {strain_rate[0], strain_rate[1], initial_length[0],
-                                     initial_length[1], cell_mass};
+  const double list[RESTART_SIZE] = {RESTART_TAG,       coupled ? 1.0 : 0.0, strain_rate[0],
+                                     strain_rate[1],    initial_length[0],   initial_length[1],
+                                     cell_mass};
   if (comm->me == 0) {
     const int size = RESTART_SIZE * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -335,11 +357,26 @@ void FixPRBaro::write_restart(FILE *fp)
 void FixPRBaro::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
+  if (list[0] != RESTART_TAG)
+    error->all(FLERR,
+               "Fix pr/baro {}: the restart file was written by an older fix pr/baro (restart "
+               "format 1), which this version does not read; define the fix with another ID to "
+               "start the cell afresh",
+               id);
+  const bool written_coupled = list[1] != 0.0;
+  if (written_coupled != coupled)
+    error->all(FLERR,
+               "Fix pr/baro {}: the restart file holds a cell under {} control, the fix now asks "
+               "for {}: define it with the same coupling, or with another ID to start afresh",
+               id, written_coupled ? "iso (coupled)" : "per-axis (x, y, aniso)",
+               coupled ? "iso (coupled)" : "per-axis (x, y, aniso)");
+  const double *rate = list + 2;
+  const double *length = rate + NAXES;
   for (int a = 0; a < NAXES; a++) {
-    strain_rate[a] = controlled[a] ? list[a] : 0.0;
-    initial_length[a] = list[NAXES + a];
+    strain_rate[a] = controlled[a] ? rate[a] : 0.0;
+    initial_length[a] = length[a];
   }
-  if (!mass_given) cell_mass = list[2 * NAXES];
+  if (!mass_given) cell_mass = length[NAXES];
 }
 
 /* ----------------------------------------------------------------------

@@ -3,6 +3,8 @@
    Parrinello-Rahman (Gilabert, Roux & Castellanos 2006, section II.A, eq. cell).
    The cell lengths are dynamic variables with inertia M, integrated by velocity Verlet around
    the particle integrator; the equation itself is in cell_equation_of_motion.h.
+   Per-axis control (x, y, aniso: the paper's) gives each axis its own strain; iso couples
+   them: one strain, driven by the mean stress, scales both lengths alike.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -35,6 +37,7 @@ class FixPRBaro : public Fix {
  private:
   static constexpr int NAXES = 2;    // x, y: the fix is two-dimensional
   int controlled[NAXES];             // 1 if the axis is stress controlled
+  bool coupled;                      // iso: one strain rate for both axes, from the mean stress
   double imposed[NAXES];             // sigma^I_aa, pressure units, compression positive
   double measured[NAXES];            // sigma^M_aa of the last force evaluation
   double strain_rate[NAXES];         // eps_dot_a = -Ldot_a / L0_a

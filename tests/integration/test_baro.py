@@ -204,17 +204,21 @@ def test_axis_not_named_keeps_its_length_and_default_mass(tmp_path):
 # the strain-rate cap
 
 
+@pytest.mark.parametrize("coupling", ["aniso", "iso"])
 @pytest.mark.parametrize("cap", [None, 0.05])
-def test_strain_rate_never_exceeds_the_cap(tmp_path, packing_data, cap):
+def test_strain_rate_never_exceeds_the_cap(tmp_path, packing_data, cap, coupling):
     """Compaction of a loose (Phi = 0.27) cohesionless packing at P/K_N = 1e-5: without a cap
-    the cell reaches |eps_dot| ~ 0.15 before jamming, with erate 0.05 it is held at the cap."""
-    baro = "iso 0.1" + (f" erate {cap}" if cap else "")
+    the cell reaches |eps_dot| ~ 0.15 before jamming, with erate 0.05 it is held at the cap,
+    per axis (aniso) or for the one shared strain rate (iso)."""
+    baro = f"{coupling} 0.1" + (f" erate {cap}" if cap else "")
     script = packing_scene(packing_data, COHESIONLESS, baro) + """
 fix series all ave/time 1 1 1 f_baro[1] f_baro[2] file series.txt format " %.17g"
 run 15000
 """
     run_lammps(script, tmp_path)
     rates = np.abs(np.loadtxt(os.path.join(tmp_path, "series.txt"))[:, 1:])
+    if coupling == "iso":
+        np.testing.assert_array_equal(rates[:, 0], rates[:, 1])
     if cap:
         assert rates.max() <= cap * (1 + 1e-14)
         assert rates.max() == pytest.approx(cap, rel=1e-12)   # the cap was active
@@ -231,8 +235,9 @@ COMPACTION_STEPS = 6000  # from the I-state into the first contacts (they form n
 UNDAMPED = COHESIVE.replace("zeta 0.8", "zeta 0")
 
 
-def compaction(tmp_path, data, nprocs=1, coeffs=COHESIVE, steps=COMPACTION_STEPS):
-    script = packing_scene(data, coeffs, "iso 0.1") + f'print "L0 $(lx:%.17g)"\nrun {steps}\n' + (
+def compaction(tmp_path, data, nprocs=1, coeffs=COHESIVE, steps=COMPACTION_STEPS,
+               baro="aniso 0.1"):
+    script = packing_scene(data, coeffs, baro) + f'print "L0 $(lx:%.17g)"\nrun {steps}\n' + (
         'print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"\n'
         + DUMP_FINAL)
     run = run_lammps(script, tmp_path, nprocs=nprocs)
@@ -247,13 +252,14 @@ def test_one_and_two_ranks_agree(tmp_path, packing_data):
     assert_same_state(state2, state1, rtol=1e-10)
 
 
-def test_restart_continues_identically(tmp_path, packing_data):
+@pytest.mark.parametrize("baro", ["aniso 0.1", "iso 0.1"])
+def test_restart_continues_identically(tmp_path, packing_data, baro):
     """write_restart at mid-compaction; the restarted run (plugin loaded, fixes redefined with
     the same IDs, no mass given) takes eps_dot, L0 and M from the file. Undamped contacts make
     the continuation exact (with damping the first restarted force uses full-step velocities)."""
     half = COMPACTION_STEPS // 2
-    ref_cell, ref_state = compaction(tmp_path / "ref", packing_data, coeffs=UNDAMPED)
-    first = packing_scene(packing_data, UNDAMPED, "iso 0.1") + (
+    ref_cell, ref_state = compaction(tmp_path / "ref", packing_data, coeffs=UNDAMPED, baro=baro)
+    first = packing_scene(packing_data, UNDAMPED, baro) + (
         f"run {half}\nwrite_restart half.restart\n")
     run_lammps(first, tmp_path / "a")
     second = HEAD_2D.replace("newton on\n", "") + f"""
@@ -261,7 +267,7 @@ read_restart {tmp_path / 'a' / 'half.restart'}
 neighbor 0.1 bin
 fix int all nve/sphere disc
 fix 2d all enforce2d
-fix baro all pr/baro iso 0.1
+fix baro all pr/baro {baro}
 run {half}
 print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"
 """ + DUMP_FINAL
@@ -270,33 +276,120 @@ print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]
     assert_same_state(final_state(run), ref_state, rtol=1e-10)
 
 
+@pytest.mark.parametrize("written, asked", [("aniso 0.1", "iso 0.1"), ("iso 0.1", "x 0.1")])
+def test_restart_under_another_coupling_is_a_clear_error(tmp_path, packing_data, written, asked):
+    """A restarted cell continues only with the coupling it was written with: per-axis strain
+    rates and reference lengths do not make one iso strain, nor the converse."""
+    run_lammps(packing_scene(packing_data, UNDAMPED, written) + "run 10\nwrite_restart c.restart\n",
+               tmp_path / "a")
+    script = HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {tmp_path / 'a' / 'c.restart'}
+fix int all nve/sphere disc
+fix baro all pr/baro {asked}
+run 10
+"""
+    run = run_lammps(script, tmp_path / "b", check=False)
+    assert run.returncode != 0
+    kinds = {"aniso": "per-axis (x, y, aniso)", "iso": "iso (coupled)", "x": "per-axis (x, y, aniso)"}
+    expected = (f"Fix pr/baro baro: the restart file holds a cell under {kinds[written.split()[0]]} "
+                f"control, the fix now asks for {kinds[asked.split()[0]]}")
+    assert run.error() is not None and expected in run.error(), run.error()
+
+
+def test_aniso_is_x_P_y_P_bit_for_bit(tmp_path, packing_data):
+    """aniso P is the paper's per-axis control (what iso was before iso coupled the axes): the
+    same trajectory as x P y P, to the last bit."""
+    cell_aniso, state_aniso = compaction(tmp_path / "aniso", packing_data, baro="aniso 0.1")
+    cell_xy, state_xy = compaction(tmp_path / "xy", packing_data, baro="x 0.1 y 0.1")
+    np.testing.assert_array_equal(cell_aniso, cell_xy)    # printed with 17 digits
+    (box_aniso, disks_aniso), (box_xy, disks_xy) = state_aniso, state_xy
+    np.testing.assert_array_equal(box_aniso, box_xy)
+    for column in disks_aniso:
+        np.testing.assert_array_equal(disks_aniso[column], disks_xy[column], err_msg=column)
+
+
+# ---------------------------------------------------------------------------------------------
+# iso: one strain for both axes, driven by the mean stress
+
+
+def rectangular_lattice(spacing_x, spacing_y):
+    """10 x 10 unit disks (m = 1) at spacings s_x, s_y < 1: contacts along x and y only, with
+    sigma_xx = K_N (1 - s_x) / s_y and sigma_yy = K_N (1 - s_y) / s_x (no kinetic part)."""
+    return LATTICE.replace(
+        "lattice sq $(1.0/0.999^2)",
+        f"lattice custom 1.0 a1 {spacing_x} 0 0 a2 0 {spacing_y} 0 a3 0 0 1 basis 0 0 0")
+
+
+def lattice_stresses(scale, spacing_x, spacing_y):
+    """(sigma_xx, sigma_yy) of the lattice with both spacings multiplied by `scale`."""
+    sx, sy = scale * spacing_x, scale * spacing_y
+    return KN * (1 - sx) / sy, KN * (1 - sy) / sx
+
+
+@pytest.mark.parametrize("coupling", ["iso", "aniso"])
+def test_iso_keeps_the_cell_shape_aniso_balances_each_axis(tmp_path, coupling):
+    """A lattice squeezed more along x (s_x = 0.998, s_y = 0.9995: sigma_xx = 20.01, sigma_yy =
+    5.01) under P = 10, damped by its contacts (zeta = 0.8).  iso scales both lengths by one
+    factor lambda: Lx/Ly stays 0.998/0.9995 at every step, and the cell comes to rest where the
+    mean stress (sigma_xx + sigma_yy)/2 of the scaled lattice is P (lambda by root finding on
+    the analytic stresses), with sigma_xx != sigma_yy.  aniso brings each axis to P: the
+    spacings become equal, s = K_N/(K_N + P)."""
+    from scipy.optimize import brentq
+    sx0, sy0, pressure = 0.998, 0.9995, 10.0
+    script = rectangular_lattice(sx0, sy0) + f"""fix baro all pr/baro {coupling} {pressure} mass 3.0
+fix series all ave/time 1 1 1 f_baro[1] f_baro[2] f_baro[5] f_baro[6] file series.txt &
+  format " %.17g"
+timestep 1e-3
+run 3000
+print "FINAL $(f_baro[3]:%.17g) $(f_baro[4]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"
+"""
+    run = run_lammps(script, tmp_path)
+    rate_x, rate_y, lx, ly = np.loadtxt(run.path("series.txt"))[:, 1:].T
+    sxx, syy, lx_end, ly_end = run.printed("FINAL")[0]
+    if coupling == "iso":
+        np.testing.assert_array_equal(rate_x, rate_y)
+        np.testing.assert_allclose(lx / ly, sx0 / sy0, rtol=1e-13)
+        scale = brentq(lambda k: 0.5 * sum(lattice_stresses(k, sx0, sy0)) - pressure, 0.99, 1.01)
+        assert scale > 1.0   # the mean stress 12.51 exceeds P: the cell grows
+        assert lx_end == pytest.approx(10 * scale * sx0, rel=1e-10)
+        assert ly_end == pytest.approx(10 * scale * sy0, rel=1e-10)
+        np.testing.assert_allclose([sxx, syy], lattice_stresses(scale, sx0, sy0), rtol=1e-6)
+        assert 0.5 * (sxx + syy) == pytest.approx(pressure, rel=1e-8)
+        assert sxx - syy > 10.0
+    else:
+        spacing = KN / (KN + pressure)
+        np.testing.assert_allclose([lx_end, ly_end], [10 * spacing, 10 * spacing], rtol=1e-10)
+        np.testing.assert_allclose([sxx, syy], [pressure, pressure], rtol=1e-7)
+
+
 # ---------------------------------------------------------------------------------------------
 # bad input: each a LAMMPS ERROR naming what is wrong
 
 
 BAD_INPUT = {
     "unknown keyword": ("fix baro all pr/baro x 1.0 couple xy", "unknown keyword 'couple'"),
-    "negative mass": ("fix baro all pr/baro iso 1.0 mass -2", "mass must be > 0, got -2"),
-    "negative cap": ("fix baro all pr/baro iso 1.0 erate -0.1", "erate (the strain-rate cap)"),
+    "negative mass": ("fix baro all pr/baro aniso 1.0 mass -2", "mass must be > 0, got -2"),
+    "negative cap": ("fix baro all pr/baro aniso 1.0 erate -0.1", "erate (the strain-rate cap)"),
     "z stress in 2D": ("fix baro all pr/baro x 1.0 z 1.0", "keyword 'z' sets a z stress"),
     "no axis": ("fix baro all pr/baro mass 1.0", "no axis is stress controlled"),
     "missing value": ("fix baro all pr/baro x", "keyword 'x' needs a value"),
     "not a number": ("fix baro all pr/baro x high", "Expected floating point"),
     "iso and x": ("fix baro all pr/baro iso 1.0 x 1.0", "the x stress is given twice"),
-    "group": ("group half id 1:50\nfix baro half pr/baro iso 1.0", "group must be 'all'"),
+    "aniso and iso": ("fix baro all pr/baro aniso 1.0 iso 1.0", "'iso' sets both axes"),
+    "group": ("group half id 1:50\nfix baro half pr/baro aniso 1.0", "group must be 'all'"),
     "non-periodic axis": ("change_box all boundary p f p\nfix baro all pr/baro y 1.0",
                           "the y axis is stress controlled but not periodic"),
     # the boundary changed after the fix was defined: checked again at init
     "boundary made fixed afterwards": (
-        "fix baro all pr/baro x 0.01 y 0.01\nchange_box all boundary f p p",
+        "fix baro all pr/baro aniso 0.01\nchange_box all boundary f p p",
         "the x axis is stress controlled but not periodic (boundary ff)"),
-    "boundary made shrink-wrapped afterwards": (
-        "fix baro all pr/baro y 0.01\nchange_box all boundary p s p",
+    "boundary made shrink-wrapped afterwards (iso)": (
+        "fix baro all pr/baro iso 0.01\nchange_box all boundary p s p",
         "the y axis is stress controlled but not periodic (boundary ss)"),
     "another fix changes x": ("fix baro all pr/baro x 1.0\nfix squeeze all deform 1 x scale 0.9",
                               "Must not have multiple fixes change box parameter x"),
     "defined before the integrator": (
-        "unfix int\nfix baro all pr/baro iso 1.0\nfix int all nve/sphere disc",
+        "unfix int\nfix baro all pr/baro aniso 1.0\nfix int all nve/sphere disc",
         "Fix pr/baro must be defined after the time integration fix int"),
 }
 
@@ -318,7 +411,7 @@ def test_bad_scene_is_a_clear_error(tmp_path, dimension, atoms, message):
 region box block 0 4 0 4 -0.5 0.5
 create_box 1 box
 {atoms}
-fix baro all pr/baro iso 1.0
+fix baro all pr/baro aniso 1.0
 """
     run = run_lammps(script, tmp_path, check=False)
     assert run.returncode != 0
@@ -335,7 +428,7 @@ def test_compaction_is_smooth_and_monotonic(tmp_path, packing_data, cap):
     without oscillating (Phi never decreases, sampled every 200 steps) and without jumps (the
     change of the 200-step increment stays below 1/3 of the largest increment). The cap only
     slows it down."""
-    script = packing_scene(packing_data, COHESIONLESS, f"iso 0.1 {cap}") + """
+    script = packing_scene(packing_data, COHESIONLESS, f"aniso 0.1 {cap}") + """
 compute diameter all property/atom diameter
 variable disk_area atom PI*c_diameter^2/4
 compute solid all reduce sum v_disk_area
@@ -372,7 +465,7 @@ pair_style cohesive/disk
 pair_coeff * * kn {kn} kt {kn} zeta {zeta} mu 0.5 f0 1 d0 1e-3
 fix int all nve/sphere disc
 fix 2d all enforce2d
-fix baro all pr/baro iso 0.5
+fix baro all pr/baro aniso 0.5
 timestep 1e-3
 run 50
 velocity all set 0 0 0

@@ -87,7 +87,7 @@ def assert_equilibrated(run, tag, imposed, f0, components=None):
 def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data):
     """Method 1 without cohesion: 150 disks at Phi_I = 0.27, P/K_N = 1e-5 applied at once,
     F1 = P a."""
-    script = packing_scene(packing_data, COHESIONLESS, "iso 0.1") + EQUILIBRIUM + (
+    script = packing_scene(packing_data, COHESIONLESS, "aniso 0.1") + EQUILIBRIUM + (
         run_to_equilibrium("EQ", stop_free_spins=True))
     run = run_lammps(script, tmp_path)
     phi = assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0)
@@ -105,8 +105,8 @@ def test_anisotropic_stresses_are_reached_axis_by_axis(tmp_path, packing_data):
 def test_cohesive_packing_equilibrates_at_P_star_0_01_then_at_zero_stress(tmp_path, packing_data):
     """Method 1 with cohesion (F0 = 1, kappa = 1e4, F1 = F0): P* = 0.01 applied at once, then
     the stress is released: the cohesive aggregate relaxes at sigma = 0, expanding slightly."""
-    script = packing_scene(packing_data, COHESIVE, "iso 0.01") + EQUILIBRIUM + (
-        run_to_equilibrium("LOADED") + "unfix baro\nfix baro all pr/baro iso 0.0\n"
+    script = packing_scene(packing_data, COHESIVE, "aniso 0.01") + EQUILIBRIUM + (
+        run_to_equilibrium("LOADED") + "unfix baro\nfix baro all pr/baro aniso 0.0\n"
         + run_to_equilibrium("RELEASED"))
     run = run_lammps(script, tmp_path)
     loaded = assert_equilibrated(run, "LOADED", imposed=0.01, f0=1.0)
