@@ -7,6 +7,8 @@
    kinetic energy per disk/(F1 a); [5], [6] = the units F1 and a used; scalar = 1 when all four are below the paper's tolerances
    (section II.D), else 0. P_I and P_M are the imposed and measured mean stresses of the
    fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
+   A NaN in a disk's force, torque, velocity or spin, or in the pressure, makes its element NaN,
+   which fails the criterion (a NaN compares false with everything).
 ------------------------------------------------------------------------- */
 
 #include "compute_cohesive_equilibrium.h"
@@ -16,6 +18,7 @@
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
 #include "pair.h"
 #include "update.h"
@@ -23,8 +26,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace LAMMPS_NS;
+
+// the largest of two values, NaN if either is NaN (std::max(largest, NaN) keeps largest)
+static double max_or_nan(double largest, double value)
+{
+  return (std::isnan(value) || value > largest) ? value : largest;
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -72,6 +82,10 @@ void ComputeCohesiveEquilibrium::init()
     error->all(FLERR,
                "compute cohesive/equilibrium requires atom_style sphere (radius, rmass, "
                "omega, torque)");
+  if (group->count(igroup) == 0)
+    error->all(FLERR,
+               "compute cohesive/equilibrium: group '{}' is empty: it has no equilibrium to judge",
+               group->names[igroup]);
   baro = nullptr;
   if (!baro_id.empty()) {
     baro = modify->get_fix_by_id(baro_id);
@@ -132,22 +146,28 @@ void ComputeCohesiveEquilibrium::compute_vector()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  // largest |F_i|, |Gamma_i| and diameter; kinetic energy and number of disks in the group
+  // largest |F_i|, |Gamma_i| and diameter; kinetic energy and number of disks in the group;
+  // and whether a NaN hid in a force or a torque (MPI_MAX need not keep a NaN: it is counted)
   double local_max[3] = {0.0, 0.0, 0.0};
-  double local_sum[2] = {0.0, 0.0};
+  double local_sum[4] = {0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     local_max[2] = std::max(local_max[2], 2.0 * radius[i]);
     if (!(mask[i] & groupbit)) continue;
-    local_max[0] = std::max(local_max[0], std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]));
-    local_max[1] = std::max(local_max[1], std::fabs(torque[i][2]));
+    local_max[0] = max_or_nan(local_max[0], std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]));
+    local_max[1] = max_or_nan(local_max[1], std::fabs(torque[i][2]));
     const double disk_inertia = 0.5 * rmass[i] * radius[i] * radius[i];    // m d^2/8
     local_sum[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]) +
         0.5 * disk_inertia * omega[i][2] * omega[i][2];
     local_sum[1] += 1.0;
   }
-  double largest[3], sum[2];
+  local_sum[2] = std::isnan(local_max[0]) ? 1.0 : 0.0;
+  local_sum[3] = std::isnan(local_max[1]) ? 1.0 : 0.0;
+  double largest[3], sum[4];
   MPI_Allreduce(local_max, largest, 3, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(local_sum, sum, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local_sum, sum, 4, MPI_DOUBLE, MPI_SUM, world);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (sum[2] > 0.0) largest[0] = nan;
+  if (sum[3] > 0.0) largest[1] = nan;
 
   int dim;
   const double nktv2p = force->nktv2p;    // 2D stress in pressure units -> force per length
@@ -163,6 +183,7 @@ void ComputeCohesiveEquilibrium::compute_vector()
                "a = {} must be > 0: give f1 (and length)",
                F1, a);
 
+  // a NaN sum (a NaN velocity or spin) and a NaN measured stress stay NaN on their own
   vector[0] = largest[0] / F1;
   vector[1] = largest[1] / (F1 * a);
   vector[2] = std::fabs(imposed - measured) / nktv2p / (F1 / a);

@@ -3,6 +3,7 @@
    (Gilabert, Roux & Castellanos 2006, section II.D) with F1 = max(F0, P a):
    max |F_i| < 1e-4 F1, max |Gamma_i| < 1e-4 F1 a, |P_I - P_M| < 1e-4 F1/a,
    kinetic energy per disk < 5e-8 F1 a (disk inertia m d^2/8).
+   A NaN in any of them fails its criterion.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS

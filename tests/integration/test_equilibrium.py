@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from lammps_runner import read_dump, requires_lammps, run_lammps
+from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 from test_baro import COHESIONLESS, COHESIVE, KN, LATTICE, packing_data, packing_scene  # noqa: F401
 
 pytestmark = requires_lammps
@@ -157,6 +157,83 @@ def test_a_damping_fix_is_named_in_a_warning(tmp_path, fix):
     assert f"fix damp (style {style}) adds forces that the criterion counts" in warnings[0]
 
 
+# ---------------------------------------------------------------------------------------------
+# NaN never passes: a NaN compares false with everything (std::max(x, NaN) is x), so the
+# criterion carries it instead of dropping it
+
+
+# inf - inf: LAMMPS's variables raise no error on exp overflow, so this is a NaN
+NAN_VARIABLES = """variable nan equal exp(1000)-exp(1000)
+variable nan_atom atom exp(1000)-exp(1000)
+group first id 1
+"""
+
+NAN_CASES = {
+    # where the NaN is put, how the state is evaluated, the elements (1-4) that must be NaN
+    "force": ("fix nan first setforce v_nan NULL NULL", "run 0 post no", [1]),
+    # the kinetic energy, and the kinetic part of fix pr/baro's measured stress
+    "velocity": ("set atom 1 vx v_nan_atom", "run 0 post no", [3, 4]),
+    "spin": ("set atom 1 omega 0 0 v_nan_atom", "run 0 post no", [4]),
+    # a step with friction: the NaN spin enters the tangential spring, hence the torque, the
+    # force and the contact virial
+    "torque": ("set atom 1 omega 0 0 v_nan_atom", "run 1 post no", [1, 2, 3, 4]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(NAN_CASES))
+def test_a_nan_fails_the_criterion(tmp_path, case):
+    """The balanced lattice at rest (every criterion 0 but for round-off; undamped, frictional
+    contacts) with one NaN: each element it enters is NaN, the others are not, the scalar is
+    0."""
+    command, evaluation, nan_elements = NAN_CASES[case]
+    script = LATTICE.replace("zeta 0.8 mu 0 ", "zeta 0 mu 0.5 ") + NAN_VARIABLES + """
+fix baro all pr/baro aniso 10.01001 mass 3.0
+compute eq all cohesive/equilibrium f1 1.0 baro baro
+thermo_style custom step c_eq
+timestep 1e-3
+run 0 post no
+print "BEFORE $(c_eq) $(c_eq[1]) $(c_eq[2]) $(c_eq[3]) $(c_eq[4])"
+""" + command + "\n" + evaluation + """
+print "AFTER $(c_eq) $(c_eq[1]) $(c_eq[2]) $(c_eq[3]) $(c_eq[4])"
+"""
+    run = run_lammps(script, tmp_path)
+    before, after = run.printed("BEFORE")[0], run.printed("AFTER")[0]
+    assert before[0] == 1.0 and np.all(before[1:] < TOLERANCES), before  # balanced before
+    assert after[0] == 0.0, after
+    for k in range(1, 5):
+        assert np.isnan(after[k]) == (k in nan_elements), (k, after)
+
+
+def test_fix_halt_does_not_stop_a_gas_with_a_nan(tmp_path):
+    """200 disks of a gas at rest (no contact, every criterion 0) but for one NaN force on a
+    disk that is not integrated (so that its position stays a number): fix halt on c_eq == 1
+    never fires."""
+    script = HEAD_2D + NAN_VARIABLES.replace("group first id 1", "") + """
+region box block 0 40 0 40 -0.5 0.5
+create_box 1 box
+create_atoms 1 random 200 5531 NULL overlap 1.0
+set type 1 diameter 0.5
+set type 1 density/disc 1.0
+group first id 1
+group others subtract all first
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0 mu 0 f0 0 d0 0
+neighbor 0.1 bin
+fix int others nve/sphere disc
+fix 2d all enforce2d
+fix nan first setforce v_nan NULL NULL
+compute eq all cohesive/equilibrium f1 1.0
+variable eq equal c_eq
+fix stop all halt 10 v_eq == 1 error continue
+thermo_style custom step c_eq
+run 100
+print "END $(step) $(c_eq)"
+"""
+    run = run_lammps(script, tmp_path)
+    assert run.printed("END")[0].tolist() == [100.0, 0.0]
+    assert "Fix halt condition" not in run.output
+
+
 COMPUTE_BAD_INPUT = {
     "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
                         "unknown keyword 'tolerance'"),
@@ -169,6 +246,9 @@ COMPUTE_BAD_INPUT = {
                         "compute eq all cohesive/equilibrium",
                         "no f1 given and the pair style has no f0"),
     "F1 is zero": ("compute eq all cohesive/equilibrium", "must be > 0: give f1"),
+    # an empty group would be "equilibrated" at once (no force, no disk)
+    "empty group": ("group nothing empty\ncompute eq nothing cohesive/equilibrium f1 1.0",
+                    "group 'nothing' is empty"),
 }
 
 
