@@ -2,11 +2,13 @@
    cohesive-disk: compute cohesive/equilibrium, the paper's equilibrium criterion.
 
    compute ID group cohesive/equilibrium [f1 F1] [length A] [baro FIXID]
+                                         [rattlers include|exclude]
 
    vector [1..4] = max_i |F_i|/F1, max_i |Gamma_i|/(F1 a), |P_I - P_M|/(F1/a),
-   kinetic energy per disk/(F1 a); [5], [6] = the units F1 and a used; scalar = 1 when all four are below the paper's tolerances
-   (section II.D), else 0. P_I and P_M are the imposed and measured mean stresses of the
-   fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
+   kinetic energy per disk/(F1 a); [5], [6] = the units F1 and a used; [7] = the number of
+   contact-free disks left out (rattlers exclude, else 0); scalar = 1 when all four are below
+   the paper's tolerances (section II.D), else 0. P_I and P_M are the imposed and measured mean
+   stresses of the fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
    A NaN in a disk's force, torque, velocity or spin, or in the pressure, makes its element NaN,
    which fails the criterion (a NaN compares false with everything).
 ------------------------------------------------------------------------- */
@@ -19,7 +21,10 @@
 #include "fix.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "update.h"
 #include "utils.h"
@@ -39,19 +44,29 @@ static double max_or_nan(double largest, double value)
 /* ---------------------------------------------------------------------- */
 
 ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), force_unit(0.0), length_unit(0.0), baro(nullptr)
+    Compute(lmp, narg, arg), force_unit(0.0), length_unit(0.0), baro(nullptr),
+    exclude_rattlers(false), list(nullptr), range(nullptr), nmax(0), in_contact(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
     const std::string keyword = arg[iarg];
-    if (keyword != "f1" && keyword != "length" && keyword != "baro")
+    if (keyword != "f1" && keyword != "length" && keyword != "baro" && keyword != "rattlers")
       error->all(FLERR,
-                 "compute cohesive/equilibrium: unknown keyword '{}' (expected f1, length or baro)",
+                 "compute cohesive/equilibrium: unknown keyword '{}' (expected f1, length, baro "
+                 "or rattlers)",
                  keyword);
     if (iarg + 1 >= narg)
       error->all(FLERR, "compute cohesive/equilibrium: keyword '{}' needs a value", keyword);
     if (keyword == "baro") {
       baro_id = arg[iarg + 1];
+    } else if (keyword == "rattlers") {
+      const std::string choice = arg[iarg + 1];
+      if (choice != "include" && choice != "exclude")
+        error->all(FLERR,
+                   "compute cohesive/equilibrium: rattlers must be 'include' or 'exclude', got "
+                   "'{}'",
+                   choice);
+      exclude_rattlers = choice == "exclude";
     } else {
       const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (value <= 0.0)
@@ -62,7 +77,7 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
   }
 
   scalar_flag = vector_flag = 1;
-  size_vector = NCRITERIA + 2;
+  size_vector = NCRITERIA + 3;
   extscalar = extvector = 0;
   vector = new double[size_vector];
 }
@@ -72,6 +87,8 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
 ComputeCohesiveEquilibrium::~ComputeCohesiveEquilibrium()
 {
   delete[] vector;
+  memory->destroy(range);
+  memory->destroy(in_contact);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -96,6 +113,22 @@ void ComputeCohesiveEquilibrium::init()
   if (force_unit <= 0.0 && pair_force_unit() < 0.0)
     error->all(FLERR, "compute cohesive/equilibrium: no f1 given and the pair style has no f0");
   warn_about_damping_fixes();
+
+  if (exclude_rattlers) {
+    if (!force->pair)
+      error->all(FLERR, "compute cohesive/equilibrium: rattlers exclude needs a pair style");
+    // a size list holds the pairs closer than R_i + R_j + skin, and pair cohesive/disk
+    // requires skin > d0: every pair within the interaction range is listed
+    neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE |
+                              NeighConst::REQ_OCCASIONAL);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -131,6 +164,56 @@ double ComputeCohesiveEquilibrium::pair_force_unit() const
   return largest;
 }
 
+/* ----------------------------------------------------------------------
+   the largest gap with a force of each type pair, as pair cohesive/disk defines it: d0 where
+   f0 > 0, else 0 (contact = overlap); 0 for pair styles without f0 and d0
+------------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::read_interaction_range()
+{
+  const int n = atom->ntypes + 1;
+  if (!range) memory->create(range, n, n, "cohesive/equilibrium:range");
+  int dim_f0 = -1, dim_d0 = -1;
+  auto f0 = static_cast<double **>(force->pair->extract("f0", dim_f0));
+  auto d0 = static_cast<double **>(force->pair->extract("d0", dim_d0));
+  const bool cohesive = f0 && d0 && dim_f0 == 2 && dim_d0 == 2;
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++)
+      range[i][j] = range[j][i] = (cohesive && f0[i][j] > 0.0) ? d0[i][j] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   in_contact[i] = 1 when local disk i has a neighbour (any group) at a gap
+   h = r - R_i - R_j below the interaction range, the pair style's own test for a force
+------------------------------------------------------------------------- */
+
+void ComputeCohesiveEquilibrium::find_contacts()
+{
+  if (atom->nmax > nmax) {
+    memory->destroy(in_contact);
+    nmax = atom->nmax;
+    memory->create(in_contact, nmax, "cohesive/equilibrium:in_contact");
+  }
+  read_interaction_range();    // follows fix adapt, as F0 does
+  neighbor->build_one(list);
+
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) in_contact[i] = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i] && !in_contact[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0];
+      const double dy = x[j][1] - x[i][1];
+      const double cut = radius[i] + radius[j] + range[type[i]][type[j]];
+      if (dx * dx + dy * dy < cut * cut) in_contact[i] = 1;
+    }
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void ComputeCohesiveEquilibrium::compute_vector()
@@ -146,13 +229,20 @@ void ComputeCohesiveEquilibrium::compute_vector()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  // largest |F_i|, |Gamma_i| and diameter; kinetic energy and number of disks in the group;
-  // and whether a NaN hid in a force or a torque (MPI_MAX need not keep a NaN: it is counted)
+  if (exclude_rattlers) find_contacts();
+
+  // largest |F_i|, |Gamma_i| and diameter; kinetic energy and number of the disks judged, the
+  // number left out as contact-free; and whether a NaN hid in a force or a torque (MPI_MAX
+  // need not keep a NaN: it is counted instead)
   double local_max[3] = {0.0, 0.0, 0.0};
-  double local_sum[4] = {0.0, 0.0, 0.0, 0.0};
+  double local_sum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     local_max[2] = std::max(local_max[2], 2.0 * radius[i]);
     if (!(mask[i] & groupbit)) continue;
+    if (exclude_rattlers && !in_contact[i]) {
+      local_sum[2] += 1.0;
+      continue;
+    }
     local_max[0] = max_or_nan(local_max[0], std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]));
     local_max[1] = max_or_nan(local_max[1], std::fabs(torque[i][2]));
     const double disk_inertia = 0.5 * rmass[i] * radius[i] * radius[i];    // m d^2/8
@@ -160,14 +250,14 @@ void ComputeCohesiveEquilibrium::compute_vector()
         0.5 * disk_inertia * omega[i][2] * omega[i][2];
     local_sum[1] += 1.0;
   }
-  local_sum[2] = std::isnan(local_max[0]) ? 1.0 : 0.0;
-  local_sum[3] = std::isnan(local_max[1]) ? 1.0 : 0.0;
-  double largest[3], sum[4];
+  local_sum[3] = std::isnan(local_max[0]) ? 1.0 : 0.0;
+  local_sum[4] = std::isnan(local_max[1]) ? 1.0 : 0.0;
+  double largest[3], sum[5];
   MPI_Allreduce(local_max, largest, 3, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(local_sum, sum, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local_sum, sum, 5, MPI_DOUBLE, MPI_SUM, world);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (sum[2] > 0.0) largest[0] = nan;
-  if (sum[3] > 0.0) largest[1] = nan;
+  if (sum[3] > 0.0) largest[0] = nan;
+  if (sum[4] > 0.0) largest[1] = nan;
 
   int dim;
   const double nktv2p = force->nktv2p;    // 2D stress in pressure units -> force per length
@@ -183,13 +273,15 @@ void ComputeCohesiveEquilibrium::compute_vector()
                "a = {} must be > 0: give f1 (and length)",
                F1, a);
 
-  // a NaN sum (a NaN velocity or spin) and a NaN measured stress stay NaN on their own
+  // a NaN sum (a NaN velocity or spin) and a NaN measured stress stay NaN on their own;
+  // with every disk of the group left out there is no kinetic energy per disk: NaN too
   vector[0] = largest[0] / F1;
   vector[1] = largest[1] / (F1 * a);
   vector[2] = std::fabs(imposed - measured) / nktv2p / (F1 / a);
-  vector[3] = sum[1] > 0.0 ? force->mvv2e * sum[0] / sum[1] / (F1 * a) : 0.0;
+  vector[3] = sum[1] > 0.0 ? force->mvv2e * sum[0] / sum[1] / (F1 * a) : nan;
   vector[4] = F1;
   vector[5] = a;
+  vector[6] = sum[2];
 }
 
 /* ----------------------------------------------------------------------

@@ -3,7 +3,7 @@
    (Gilabert, Roux & Castellanos 2006, section II.D) with F1 = max(F0, P a):
    max |F_i| < 1e-4 F1, max |Gamma_i| < 1e-4 F1 a, |P_I - P_M| < 1e-4 F1/a,
    kinetic energy per disk < 5e-8 F1 a (disk inertia m d^2/8).
-   A NaN in any of them fails its criterion.
+   A NaN in any of them fails its criterion; contact-free disks (rattlers) may be left out.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -26,6 +26,7 @@ class ComputeCohesiveEquilibrium : public Compute {
   ComputeCohesiveEquilibrium(class LAMMPS *, int, char **);
   ~ComputeCohesiveEquilibrium() override;
   void init() override;
+  void init_list(int, class NeighList *) override;
   double compute_scalar() override;
   void compute_vector() override;
 
@@ -38,8 +39,15 @@ class ComputeCohesiveEquilibrium : public Compute {
   double length_unit;    // a from the length keyword, <= 0: largest disk diameter
   std::string baro_id;
   class Fix *baro;
+  bool exclude_rattlers;     // rattlers exclude: contact-free disks are not judged
+  class NeighList *list;     // occasional full size list, to find the contact-free disks
+  double **range;            // [itype][jtype] largest gap with a force, from the pair style
+  int nmax;
+  int *in_contact;           // per local disk: 1 if it has a contact (rattlers exclude only)
 
   double pair_force_unit() const;
+  void read_interaction_range();
+  void find_contacts();
   void warn_about_damping_fixes() const;
 };
 

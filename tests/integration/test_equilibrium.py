@@ -234,6 +234,77 @@ print "END $(step) $(c_eq)"
     assert "Fix halt condition" not in run.output
 
 
+# ---------------------------------------------------------------------------------------------
+# rattlers: contact-free disks may be left out of the criterion
+
+
+def lattice_with_a_rattler(coeffs="kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0", omega=1.0):
+    """The balanced 10 x 10 lattice (spacing s0 = 0.999, at rest) and one disk of diameter 0.3
+    (m = 4 r^2 = 0.09 with density/disc 4/pi) at the centre of a lattice square, spinning: its
+    gap to each of its four neighbours is h = s0/sqrt(2) - 0.5 - 0.15 = 0.0564, it has no
+    contact."""
+    return LATTICE.replace("pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0",
+                           f"pair_coeff * * {coeffs}") + f"""create_atoms 1 single 4.4955 4.4955 0 units box
+set atom 101 diameter 0.3
+set atom 101 density/disc $(4.0/PI)
+set atom 101 omega 0 0 {omega}
+"""
+
+
+RATTLER_GAP = 0.999 / math.sqrt(2) - 0.5 - 0.15
+RATTLER_KINETIC = 0.5 * (0.5 * 4 * 0.15 ** 2 * 0.15 ** 2) * 1.0 ** 2   # (m r^2/2) omega^2 / 2
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_a_spinning_rattler_is_left_out_with_rattlers_exclude(tmp_path, nprocs):
+    """Cohesionless: with rattlers include (the default) the spinning rattler's kinetic energy,
+    RATTLER_KINETIC / 101 per disk = 5.0e-6 F1 a, fails criterion 4; with rattlers exclude the
+    100 lattice disks at rest are judged alone, the state is equilibrated, and element 7 counts
+    the one disk left out."""
+    script = lattice_with_a_rattler() + """compute with all cohesive/equilibrium f1 1.0
+compute without all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_with c_without
+run 0
+print "WITH $(c_with) $(c_with[4]:%.17g) $(c_with[7])"
+print "WITHOUT $(c_without) $(c_without[1]) $(c_without[2]) $(c_without[4]) $(c_without[7])"
+"""
+    run = run_lammps(script, tmp_path, nprocs=nprocs)
+    eq, kinetic, left_out = run.printed("WITH")[0]
+    assert eq == 0.0 and left_out == 0.0
+    assert kinetic == pytest.approx(RATTLER_KINETIC / 101, rel=1e-12)
+    eq, force, moment, kinetic, left_out = run.printed("WITHOUT")[0]
+    assert eq == 1.0 and left_out == 1.0 and kinetic == 0.0
+    assert force < 1e-9 and moment == 0.0
+
+
+@pytest.mark.parametrize("d0, left_out", [(0.06, 0), (0.05, 1)])
+def test_a_disk_within_the_attraction_range_is_not_a_rattler(tmp_path, d0, left_out):
+    """With cohesion a contact is any gap h < d0 (the pair style's interaction range): the disk
+    at h = 0.0564 from its neighbours interacts with them for d0 = 0.06 and is contact-free for
+    d0 = 0.05."""
+    assert left_out == (RATTLER_GAP >= d0)
+    script = lattice_with_a_rattler(f"kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 1 d0 {d0}") + """
+compute eq all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_eq
+run 0
+print "LEFT $(c_eq[7])"
+"""
+    assert run_lammps(script, tmp_path).printed("LEFT")[0][0] == left_out
+
+
+def test_a_gas_is_not_equilibrated_with_rattlers_exclude(tmp_path):
+    """Every disk contact-free: nothing is left to judge, the kinetic element is NaN and the
+    scalar 0, however still the gas (here at rest)."""
+    script = LATTICE.replace("lattice sq $(1.0/0.999^2)", "lattice sq 0.25") + """
+compute eq all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_eq
+run 0
+print "GAS $(c_eq) $(c_eq[4]) $(c_eq[7])"
+"""
+    eq, kinetic, left_out = run_lammps(script, tmp_path).printed("GAS")[0]
+    assert eq == 0.0 and np.isnan(kinetic) and left_out == 100
+
+
 COMPUTE_BAD_INPUT = {
     "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
                         "unknown keyword 'tolerance'"),
@@ -249,6 +320,8 @@ COMPUTE_BAD_INPUT = {
     # an empty group would be "equilibrated" at once (no force, no disk)
     "empty group": ("group nothing empty\ncompute eq nothing cohesive/equilibrium f1 1.0",
                     "group 'nothing' is empty"),
+    "rattlers": ("compute eq all cohesive/equilibrium f1 1.0 rattlers some",
+                 "rattlers must be 'include' or 'exclude', got 'some'"),
 }
 
 
