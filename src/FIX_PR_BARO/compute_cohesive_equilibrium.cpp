@@ -119,8 +119,8 @@ void ComputeCohesiveEquilibrium::init()
       error->all(FLERR, "compute cohesive/equilibrium: rattlers exclude needs a pair style");
     // a size list holds the pairs closer than R_i + R_j + skin, and pair cohesive/disk
     // requires skin > d0: every pair within the interaction range is listed
-    neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE |
-                              NeighConst::REQ_OCCASIONAL);
+    neighbor->add_request(this,
+                          NeighConst::REQ_FULL | NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
   }
 }
 

@@ -8,11 +8,13 @@
    Per-axis control (x, y, aniso = x P y P): each stress-controlled axis a obeys
    M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with eps_dot_a = -Ldot_a / L0_a (paper eq. cell).
    Coupled control (iso): one strain for both axes, M d^2 eps/dt^2 = P - (sigma^M_xx +
-   sigma^M_yy)/2, both lengths scaled by the same factor. The cell is advanced by velocity Verlet around
-   the particle integrator: in initial_integrate a half kick with the stress of the previous
-   step, then the cell lengths change by Ldot dt with all positions remapped homogeneously; in
-   final_integrate (after the particle integrator's, which must be defined before this fix)
-   the stress of this step's forces and velocities, then the second half kick. Particle
+   sigma^M_yy)/2, both lengths scaled by the same factor.
+
+   The cell is advanced by velocity Verlet around the particle integrator: in initial_integrate
+   a half kick with the stress of the previous step, then the cell lengths change by Ldot dt
+   with all positions remapped homogeneously; in final_integrate (after the particle
+   integrator's, which must be defined before this fix) the stress of this step's forces and
+   velocities, then the second half kick. Particle
    velocities are peculiar: the remap does not add the affine velocity to them; Ldot is
    published in domain->h_rate (as fix deform does), from which pair cohesive/disk adds the
    affine relative velocity of each pair.
@@ -53,8 +55,8 @@ static const char *const AXIS_NAME[2] = {"x", "y"};
 /* ---------------------------------------------------------------------- */
 
 FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false), imposed_mean(0.0),
-    measured_mean(0.0), id_virial(nullptr), virial(nullptr)
+    Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false),
+    imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix pr/baro requires 'dimension 2' (it controls the stress of a 2D cell)");
@@ -269,8 +271,8 @@ void FixPRBaro::measure_stress()
       ncontrolled++;
     }
   }
-  measured_mean = coupled ? CohesiveDisk::mean_stress(measured[0], measured[1])
-                          : measured_sum / ncontrolled;
+  measured_mean =
+      coupled ? CohesiveDisk::mean_stress(measured[0], measured[1]) : measured_sum / ncontrolled;
 }
 
 /* ----------------------------------------------------------------------
@@ -344,8 +346,8 @@ void FixPRBaro::publish_cell_rate()
 
 void FixPRBaro::write_restart(FILE *fp)
 {
-  const double list[RESTART_SIZE] = {RESTART_TAG,       coupled ? 1.0 : 0.0, strain_rate[0],
-                                     strain_rate[1],    initial_length[0],   initial_length[1],
+  const double list[RESTART_SIZE] = {RESTART_TAG,    coupled ? 1.0 : 0.0, strain_rate[0],
+                                     strain_rate[1], initial_length[0],   initial_length[1],
                                      cell_mass};
   if (comm->me == 0) {
     const int size = RESTART_SIZE * sizeof(double);

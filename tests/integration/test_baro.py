@@ -290,9 +290,11 @@ run 10
 """
     run = run_lammps(script, tmp_path / "b", check=False)
     assert run.returncode != 0
-    kinds = {"aniso": "per-axis (x, y, aniso)", "iso": "iso (coupled)", "x": "per-axis (x, y, aniso)"}
-    expected = (f"Fix pr/baro baro: the restart file holds a cell under {kinds[written.split()[0]]} "
-                f"control, the fix now asks for {kinds[asked.split()[0]]}")
+    per_axis, coupled = "per-axis (x, y, aniso)", "iso (coupled)"
+    kinds = {"aniso": per_axis, "x": per_axis, "iso": coupled}
+    expected = (f"Fix pr/baro baro: the restart file holds a cell under "
+                f"{kinds[written.split()[0]]} control, the fix now asks for "
+                f"{kinds[asked.split()[0]]}")
     assert run.error() is not None and expected in run.error(), run.error()
 
 

@@ -243,8 +243,9 @@ def lattice_with_a_rattler(coeffs="kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0", omega
     (m = 4 r^2 = 0.09 with density/disc 4/pi) at the centre of a lattice square, spinning: its
     gap to each of its four neighbours is h = s0/sqrt(2) - 0.5 - 0.15 = 0.0564, it has no
     contact."""
-    return LATTICE.replace("pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0",
-                           f"pair_coeff * * {coeffs}") + f"""create_atoms 1 single 4.4955 4.4955 0 units box
+    lattice = LATTICE.replace("pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0",
+                              f"pair_coeff * * {coeffs}")
+    return lattice + f"""create_atoms 1 single 4.4955 4.4955 0 units box
 set atom 101 diameter 0.3
 set atom 101 density/disc $(4.0/PI)
 set atom 101 omega 0 0 {omega}
