@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from lammps_runner import read_dump, requires_lammps, run_lammps
+from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 from test_baro import COHESIONLESS, COHESIVE, KN, LATTICE, packing_data, packing_scene  # noqa: F401
 
 pytestmark = requires_lammps
@@ -87,7 +87,7 @@ def assert_equilibrated(run, tag, imposed, f0, components=None):
 def test_cohesionless_packing_reaches_the_imposed_stress(tmp_path, packing_data):
     """Method 1 without cohesion: 150 disks at Phi_I = 0.27, P/K_N = 1e-5 applied at once,
     F1 = P a."""
-    script = packing_scene(packing_data, COHESIONLESS, "iso 0.1") + EQUILIBRIUM + (
+    script = packing_scene(packing_data, COHESIONLESS, "aniso 0.1") + EQUILIBRIUM + (
         run_to_equilibrium("EQ", stop_free_spins=True))
     run = run_lammps(script, tmp_path)
     phi = assert_equilibrated(run, "EQ", imposed=0.1, f0=0.0)
@@ -105,8 +105,8 @@ def test_anisotropic_stresses_are_reached_axis_by_axis(tmp_path, packing_data):
 def test_cohesive_packing_equilibrates_at_P_star_0_01_then_at_zero_stress(tmp_path, packing_data):
     """Method 1 with cohesion (F0 = 1, kappa = 1e4, F1 = F0): P* = 0.01 applied at once, then
     the stress is released: the cohesive aggregate relaxes at sigma = 0, expanding slightly."""
-    script = packing_scene(packing_data, COHESIVE, "iso 0.01") + EQUILIBRIUM + (
-        run_to_equilibrium("LOADED") + "unfix baro\nfix baro all pr/baro iso 0.0\n"
+    script = packing_scene(packing_data, COHESIVE, "aniso 0.01") + EQUILIBRIUM + (
+        run_to_equilibrium("LOADED") + "unfix baro\nfix baro all pr/baro aniso 0.0\n"
         + run_to_equilibrium("RELEASED"))
     run = run_lammps(script, tmp_path)
     loaded = assert_equilibrated(run, "LOADED", imposed=0.01, f0=1.0)
@@ -157,6 +157,155 @@ def test_a_damping_fix_is_named_in_a_warning(tmp_path, fix):
     assert f"fix damp (style {style}) adds forces that the criterion counts" in warnings[0]
 
 
+# ---------------------------------------------------------------------------------------------
+# NaN never passes: a NaN compares false with everything (std::max(x, NaN) is x), so the
+# criterion carries it instead of dropping it
+
+
+# inf - inf: LAMMPS's variables raise no error on exp overflow, so this is a NaN
+NAN_VARIABLES = """variable nan equal exp(1000)-exp(1000)
+variable nan_atom atom exp(1000)-exp(1000)
+group first id 1
+"""
+
+NAN_CASES = {
+    # where the NaN is put, how the state is evaluated, the elements (1-4) that must be NaN
+    "force": ("fix nan first setforce v_nan NULL NULL", "run 0 post no", [1]),
+    # the kinetic energy, and the kinetic part of fix pr/baro's measured stress
+    "velocity": ("set atom 1 vx v_nan_atom", "run 0 post no", [3, 4]),
+    "spin": ("set atom 1 omega 0 0 v_nan_atom", "run 0 post no", [4]),
+    # a step with friction: the NaN spin enters the tangential spring, hence the torque, the
+    # force and the contact virial
+    "torque": ("set atom 1 omega 0 0 v_nan_atom", "run 1 post no", [1, 2, 3, 4]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(NAN_CASES))
+def test_a_nan_fails_the_criterion(tmp_path, case):
+    """The balanced lattice at rest (every criterion 0 but for round-off; undamped, frictional
+    contacts) with one NaN: each element it enters is NaN, the others are not, the scalar is
+    0."""
+    command, evaluation, nan_elements = NAN_CASES[case]
+    script = LATTICE.replace("zeta 0.8 mu 0 ", "zeta 0 mu 0.5 ") + NAN_VARIABLES + """
+fix baro all pr/baro aniso 10.01001 mass 3.0
+compute eq all cohesive/equilibrium f1 1.0 baro baro
+thermo_style custom step c_eq
+timestep 1e-3
+run 0 post no
+print "BEFORE $(c_eq) $(c_eq[1]) $(c_eq[2]) $(c_eq[3]) $(c_eq[4])"
+""" + command + "\n" + evaluation + """
+print "AFTER $(c_eq) $(c_eq[1]) $(c_eq[2]) $(c_eq[3]) $(c_eq[4])"
+"""
+    run = run_lammps(script, tmp_path)
+    before, after = run.printed("BEFORE")[0], run.printed("AFTER")[0]
+    assert before[0] == 1.0 and np.all(before[1:] < TOLERANCES), before  # balanced before
+    assert after[0] == 0.0, after
+    for k in range(1, 5):
+        assert np.isnan(after[k]) == (k in nan_elements), (k, after)
+
+
+def test_fix_halt_does_not_stop_a_gas_with_a_nan(tmp_path):
+    """200 disks of a gas at rest (no contact, every criterion 0) but for one NaN force on a
+    disk that is not integrated (so that its position stays a number): fix halt on c_eq == 1
+    never fires."""
+    script = HEAD_2D + NAN_VARIABLES.replace("group first id 1", "") + """
+region box block 0 40 0 40 -0.5 0.5
+create_box 1 box
+create_atoms 1 random 200 5531 NULL overlap 1.0
+set type 1 diameter 0.5
+set type 1 density/disc 1.0
+group first id 1
+group others subtract all first
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0 mu 0 f0 0 d0 0
+neighbor 0.1 bin
+fix int others nve/sphere disc
+fix 2d all enforce2d
+fix nan first setforce v_nan NULL NULL
+compute eq all cohesive/equilibrium f1 1.0
+variable eq equal c_eq
+fix stop all halt 10 v_eq == 1 error continue
+thermo_style custom step c_eq
+run 100
+print "END $(step) $(c_eq)"
+"""
+    run = run_lammps(script, tmp_path)
+    assert run.printed("END")[0].tolist() == [100.0, 0.0]
+    assert "Fix halt condition" not in run.output
+
+
+# ---------------------------------------------------------------------------------------------
+# rattlers: contact-free disks may be left out of the criterion
+
+
+def lattice_with_a_rattler(coeffs="kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0", omega=1.0):
+    """The balanced 10 x 10 lattice (spacing s0 = 0.999, at rest) and one disk of diameter 0.3
+    (m = 4 r^2 = 0.09 with density/disc 4/pi) at the centre of a lattice square, spinning: its
+    gap to each of its four neighbours is h = s0/sqrt(2) - 0.5 - 0.15 = 0.0564, it has no
+    contact."""
+    lattice = LATTICE.replace("pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0",
+                              f"pair_coeff * * {coeffs}")
+    return lattice + f"""create_atoms 1 single 4.4955 4.4955 0 units box
+set atom 101 diameter 0.3
+set atom 101 density/disc $(4.0/PI)
+set atom 101 omega 0 0 {omega}
+"""
+
+
+RATTLER_GAP = 0.999 / math.sqrt(2) - 0.5 - 0.15
+RATTLER_KINETIC = 0.5 * (0.5 * 4 * 0.15 ** 2 * 0.15 ** 2) * 1.0 ** 2   # (m r^2/2) omega^2 / 2
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_a_spinning_rattler_is_left_out_with_rattlers_exclude(tmp_path, nprocs):
+    """Cohesionless: with rattlers include (the default) the spinning rattler's kinetic energy,
+    RATTLER_KINETIC / 101 per disk = 5.0e-6 F1 a, fails criterion 4; with rattlers exclude the
+    100 lattice disks at rest are judged alone, the state is equilibrated, and element 7 counts
+    the one disk left out."""
+    script = lattice_with_a_rattler() + """compute with all cohesive/equilibrium f1 1.0
+compute without all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_with c_without
+run 0
+print "WITH $(c_with) $(c_with[4]:%.17g) $(c_with[7])"
+print "WITHOUT $(c_without) $(c_without[1]) $(c_without[2]) $(c_without[4]) $(c_without[7])"
+"""
+    run = run_lammps(script, tmp_path, nprocs=nprocs)
+    eq, kinetic, left_out = run.printed("WITH")[0]
+    assert eq == 0.0 and left_out == 0.0
+    assert kinetic == pytest.approx(RATTLER_KINETIC / 101, rel=1e-12)
+    eq, force, moment, kinetic, left_out = run.printed("WITHOUT")[0]
+    assert eq == 1.0 and left_out == 1.0 and kinetic == 0.0
+    assert force < 1e-9 and moment == 0.0
+
+
+@pytest.mark.parametrize("d0, left_out", [(0.06, 0), (0.05, 1)])
+def test_a_disk_within_the_attraction_range_is_not_a_rattler(tmp_path, d0, left_out):
+    """With cohesion a contact is any gap h < d0 (the pair style's interaction range): the disk
+    at h = 0.0564 from its neighbours interacts with them for d0 = 0.06 and is contact-free for
+    d0 = 0.05."""
+    assert left_out == (RATTLER_GAP >= d0)
+    script = lattice_with_a_rattler(f"kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 1 d0 {d0}") + """
+compute eq all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_eq
+run 0
+print "LEFT $(c_eq[7])"
+"""
+    assert run_lammps(script, tmp_path).printed("LEFT")[0][0] == left_out
+
+
+def test_a_gas_is_not_equilibrated_with_rattlers_exclude(tmp_path):
+    """Every disk contact-free: nothing is left to judge, the kinetic element is NaN and the
+    scalar 0, however still the gas (here at rest)."""
+    script = LATTICE.replace("lattice sq $(1.0/0.999^2)", "lattice sq 0.25") + """
+compute eq all cohesive/equilibrium f1 1.0 rattlers exclude
+thermo_style custom step c_eq
+run 0
+print "GAS $(c_eq) $(c_eq[4]) $(c_eq[7])"
+"""
+    eq, kinetic, left_out = run_lammps(script, tmp_path).printed("GAS")[0]
+    assert eq == 0.0 and np.isnan(kinetic) and left_out == 100
+
+
 COMPUTE_BAD_INPUT = {
     "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
                         "unknown keyword 'tolerance'"),
@@ -169,6 +318,11 @@ COMPUTE_BAD_INPUT = {
                         "compute eq all cohesive/equilibrium",
                         "no f1 given and the pair style has no f0"),
     "F1 is zero": ("compute eq all cohesive/equilibrium", "must be > 0: give f1"),
+    # an empty group would be "equilibrated" at once (no force, no disk)
+    "empty group": ("group nothing empty\ncompute eq nothing cohesive/equilibrium f1 1.0",
+                    "group 'nothing' is empty"),
+    "rattlers": ("compute eq all cohesive/equilibrium f1 1.0 rattlers some",
+                 "rattlers must be 'include' or 'exclude', got 'some'"),
 }
 
 
