@@ -31,20 +31,57 @@ std::string to_string(RigidityModel model)
 
 namespace {
 
+// alpha - sin(alpha) cos(alpha): the area of a circular segment of half-angle alpha over R^2
+// (series for small angles, where the difference loses its digits).
+double segment_area_factor(double alpha)
+{
+  if (alpha < 1e-2) {
+    const double a2 = alpha * alpha;
+    return alpha * a2 * (2.0 / 3.0 - a2 * (2.0 / 15.0 - a2 * 4.0 / 315.0));
+  }
+  return alpha - 0.5 * std::sin(2.0 * alpha);
+}
+
+}    // namespace
+
+double contact_point_distance(double d, double ri, double rj)
+{
+  const double gap = d - ri - rj;
+  if (d <= std::fabs(ri - rj)) return ri <= rj ? 0.0 : d;    // one disk inside the other
+  // (2 d x half chord)^2, as a product of the four factors of Heron's formula: exact for a small
+  // overlap -gap, where d^2 - (...)^2 would cancel.
+  const double product = -gap * (d + ri - rj) * (d - ri + rj) * (d + ri + rj);
+  if (!(gap < 0.0) || !(product > 0.0)) return ri + 0.5 * gap;
+  const double half_chord = std::sqrt(product) / (2.0 * d);
+  const double chord_from_i = (d * d + ri * ri - rj * rj) / (2.0 * d);
+  // The intersection is the segment of i beyond the chord plus the segment of j beyond it. A
+  // segment of half-angle alpha has area R^2 f(alpha) and first moment 2 s^3 / 3 about its
+  // disk's centre (s the half chord): the two moments cancel in the centroid, l_i = d A_j / A.
+  const double alpha_i = std::atan2(half_chord, chord_from_i);
+  const double alpha_j = std::atan2(half_chord, d - chord_from_i);
+  const double area_i = ri * ri * segment_area_factor(alpha_i);
+  const double area_j = rj * rj * segment_area_factor(alpha_j);
+  if (!(area_i + area_j > 0.0)) return ri + 0.5 * gap;
+  return d * area_j / (area_i + area_j);
+}
+
+namespace {
+
 // One row of G: the relative displacement component `e` (unit vector) of the contact point of j
-// with respect to i, delta u = u_j - u_i - (R_i dtheta_i + R_j dtheta_j) t - eps . r_ij  (eq.
-// deprel1)
-void relative_displacement_row(SparseMatrix &g, long row, const Vec2 &e, double lever, long dof_i,
+// with respect to i, delta u = u_j - u_i - (l_i dtheta_i + l_j dtheta_j) t - eps . r_ij  (eq.
+// deprel1, with the lever arms l_i + l_j = |r_ij| to the contact point; rotate = false for the
+// normal row). Columns are a dtheta and a eps, so the lever arms enter as l / a.
+void relative_displacement_row(SparseMatrix &g, long row, const Vec2 &e, bool rotate, long dof_i,
                                long dof_j, long dof_theta_i, long dof_theta_j, long dof_strain,
-                               const Vec2 &r_ij, double ri_over_a, double rj_over_a, double a)
+                               const Vec2 &r_ij, double li_over_a, double lj_over_a, double a)
 {
   g.entries.push_back({row, dof_j, e.x});
   g.entries.push_back({row, dof_j + 1, e.y});
   g.entries.push_back({row, dof_i, -e.x});
   g.entries.push_back({row, dof_i + 1, -e.y});
-  if (lever != 0.0 && dof_theta_i >= 0) {
-    g.entries.push_back({row, dof_theta_i, -lever * ri_over_a});
-    g.entries.push_back({row, dof_theta_j, -lever * rj_over_a});
+  if (rotate && dof_theta_i >= 0) {
+    g.entries.push_back({row, dof_theta_i, -li_over_a});
+    g.entries.push_back({row, dof_theta_j, -lj_over_a});
   }
   if (dof_strain >= 0) {
     g.entries.push_back({row, dof_strain, -e.x * r_ij.x / a});
@@ -71,11 +108,12 @@ RigidityMatrix::RigidityMatrix(const State &state, const RigidityOptions &opt)
     const Vec2 nrm{r.x / len, r.y / len}, tan{-nrm.y, nrm.x};
     const long di = dofs_per_disk_ * p.i, dj = dofs_per_disk_ * p.j;
     const long ti = rotations ? di + 2 : -1, tj = rotations ? dj + 2 : -1;
-    const double ri = state.disks[p.i].radius / a, rj = state.disks[p.j].radius / a;
-    relative_displacement_row(g_, row++, nrm, 0.0, di, dj, ti, tj, strain, r, ri, rj, a);
+    const double li = contact_point_distance(len, state.disks[p.i].radius, state.disks[p.j].radius);
+    const double li_a = li / a, lj_a = (len - li) / a;
+    relative_displacement_row(g_, row++, nrm, false, di, dj, ti, tj, strain, r, li_a, lj_a, a);
     kc_.push_back(p.contact ? k.kn : -k.f0 / k.d0);    // distant pair: attraction slope -F0/D0
     if (!p.contact || opt.model == RigidityModel::frictionless) continue;
-    relative_displacement_row(g_, row++, tan, 1.0, di, dj, ti, tj, strain, r, ri, rj, a);
+    relative_displacement_row(g_, row++, tan, true, di, dj, ti, tj, strain, r, li_a, lj_a, a);
     kc_.push_back(k.kt);
     if (opt.model == RigidityModel::rolling) {
       g_.entries.push_back({row, tj, 1.0});

@@ -5,7 +5,8 @@
 // a*dtheta (a = length unit, so every column is a length); plus a*eps_x, a*eps_y for the cell
 // unless the cell is fixed. Rows per pair: contacts give the normal relative displacement, the
 // tangential one (friction, rolling) and a*(dtheta_j - dtheta_i) (rolling); a distant attractive
-// pair gives the normal one only.
+// pair gives the normal one only. The tangential rows take the lever arms from the centres to
+// the contact point, l_i + l_j = |r_ij|, so that rigid motions are exact null vectors of G.
 #pragma once
 
 #include <string>
@@ -17,6 +18,12 @@ namespace cohesive_disk {
 
 enum class RigidityModel { friction, rolling, frictionless };
 RigidityModel parse_rigidity_model(const std::string &name);
+
+// Distance from the centre of disk i to the contact point of the pair (i, j), along n: the
+// centroid of the intersection of the two disks (section II: "the center of the intersecting
+// surface"), or the middle of the gap for disks apart, which carry a normal force only.
+// l_i = contact_point_distance(|r_ij|, R_i, R_j) and l_j = |r_ij| - l_i are the lever arms.
+double contact_point_distance(double distance, double radius_i, double radius_j);
 std::string to_string(RigidityModel model);
 
 struct ContactStiffness {

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 
 from analysis_builders import cluster_state, chain, double_triangle, make_state, neighbour_pairs, ring, save, triangle
 from analysis_programs import run_json
@@ -39,6 +40,23 @@ def test_small_cluster_counts(tmp_path, name, model):
     assert out["model"] == model
     # a free cluster keeps its rigid-body motions: K is not positive definite
     assert out["positive_definite"] is False
+
+
+@pytest.mark.parametrize("decimals", [5, 6, 8])
+def test_double_triangle_rotates_rigidly_with_rolling_resistance(tmp_path, decimals):
+    """The issue's case: centres 0.99999 apart in a 20 x 20 cell, the positions rounded as a dump
+    writes them, so that the five distances differ slightly. With the radii as lever arms a rigid
+    rotation left a residual omega h on every tangential row and the SVD found a rank one too
+    high (h, k = 5, 2); counting frames gives h = 3 N_c - 3 N + 3 = 6 and k = 3."""
+    d = 0.99999
+    x = np.array([[10, 10], [10 + d, 10], [10 + d / 2, 10 + d * np.sqrt(3) / 2],
+                  [10 + d / 2, 10 - d * np.sqrt(3) / 2]]).round(decimals)
+    state = make_state(x, 0.5, neighbour_pairs(x, 0.5, (20, 20)), (20, 20))
+    expected = {"friction": (12, 10, 1, 3), "rolling": (12, 15, 6, 3), "frictionless": (8, 5, 0, 3)}
+    for model, counts in expected.items():
+        out = rigidity(tmp_path, state, model, "--fixed-cell")
+        assert (out["N_f"], out["M"], out["h"], out["k"]) == counts, model
+        assert out["k_internal"] == 0
 
 
 def test_ring_with_rolling_resistance_has_three_self_stresses(tmp_path):
@@ -87,8 +105,23 @@ def test_rattler_makes_stiffness_singular(tmp_path):
 
 # ---- random packings against a dense SVD rank computed here, independently -------------------
 
+def lens_centroid(d, ri, rj):
+    """Distance from the centre of i to the centroid of the intersection of two disks (the
+    contact point, section II), by quadrature across the line of centres; the middle of the gap
+    for disks apart."""
+    if d >= ri + rj:
+        return ri + (d - ri - rj) / 2
+    width = lambda x: 2 * np.sqrt(max(0.0, min(ri ** 2 - x ** 2, rj ** 2 - (d - x) ** 2)))  # noqa: E731
+    lo, hi = max(-ri, d - rj), min(ri, d + rj)
+    chord = (d ** 2 + ri ** 2 - rj ** 2) / (2 * d)  # where the width changes formula
+    chord = [chord] if lo < chord < hi else None
+    area = quad(width, lo, hi, points=chord, epsabs=0, epsrel=1e-10)[0]
+    return quad(lambda x: x * width(x), lo, hi, points=chord, epsabs=0, epsrel=1e-10)[0] / area
+
+
 def numpy_rigidity_matrix(state, model, fixed_cell):
-    """G built directly from the definition of the relative displacements (eq. deprel1)."""
+    """G built directly from the definition of the relative displacements (eq. deprel1), with
+    the lever arms from the centres to the contact point."""
     i, j = state.pair_indices()
     r = state.branch_vectors()
     a = state.largest_diameter()
@@ -99,15 +132,16 @@ def numpy_rigidity_matrix(state, model, fixed_cell):
     for p in range(state.n_pairs):
         n = r[p] / np.linalg.norm(r[p])
         t = np.array([-n[1], n[0]])
-        ri, rj = state.radius[i[p]], state.radius[j[p]]
+        li = lens_centroid(np.linalg.norm(r[p]), state.radius[i[p]], state.radius[j[p]])
+        lj = np.linalg.norm(r[p]) - li
         directions = [n] if (model == "frictionless" or not state.pairs["contact"][p]) else [n, t]
         for e in directions:
             g = np.zeros(n_f)
             g[per * j[p]:per * j[p] + 2] += e
             g[per * i[p]:per * i[p] + 2] -= e
             if rot and e is t:
-                g[per * i[p] + 2] -= ri / a
-                g[per * j[p] + 2] -= rj / a
+                g[per * i[p] + 2] -= li / a
+                g[per * j[p] + 2] -= lj / a
             if not fixed_cell:
                 g[-2:] = -e * r[p] / a
             rows.append(g)
