@@ -28,6 +28,30 @@ std::vector<std::string> split(const std::string &line)
   return words;
 }
 
+// A value as read, shortest form that round-trips (1.5, 7, -1.5e-05).
+std::string format_number(double v)
+{
+  for (int digits = 6; digits < 17; ++digits) {
+    std::ostringstream out;
+    out.precision(digits);
+    out << v;
+    if (std::strtod(out.str().c_str(), nullptr) == v) return out.str();
+  }
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+// A value computed here, to 6 digits.
+std::string format_computed(double v)
+{
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
 bool starts_with(const std::string &s, const std::string &prefix)
 {
   return s.compare(0, prefix.size(), prefix) == 0;
@@ -145,7 +169,9 @@ std::vector<DumpFrame> read_dump_frames(const std::string &path, const std::stri
       count = parse_integer(w[0], src, "count");
       if (count < 0) throw src.error("negative count");
     }
-    frame.box = read_box(src, expect_item(src, src.require("'ITEM: BOX BOUNDS'"), "BOX BOUNDS"));
+    const std::string box_item = src.require("'ITEM: BOX BOUNDS'");
+    frame.box_line = src.line();
+    frame.box = read_box(src, expect_item(src, box_item, "BOX BOUNDS"));
     frame.columns = split(expect_item(src, src.require("'ITEM: " + table_item + "'"), table_item));
     frame.header_line = src.line();
     if (frame.columns.empty()) throw src.error("no column names after 'ITEM: " + table_item + "'");
@@ -179,6 +205,20 @@ std::vector<DumpFrame> read_dump_frames(const std::string &path, const std::stri
 }
 
 namespace {
+
+std::string box_text(const Box &b)
+{
+  return "[" + format_number(b.xlo) + ", " + format_number(b.xhi) + "] x [" +
+         format_number(b.ylo) + ", " + format_number(b.yhi) + "]";
+}
+
+bool same_box(const Box &a, const Box &b)
+{
+  const double tx = kBoxTolerance * a.lx(), ty = kBoxTolerance * a.ly();
+  return std::fabs(a.xlo - b.xlo) <= tx && std::fabs(a.xhi - b.xhi) <= tx &&
+         std::fabs(a.ylo - b.ylo) <= ty && std::fabs(a.yhi - b.yhi) <= ty &&
+         a.periodic_x == b.periodic_x && a.periodic_y == b.periodic_y;
+}
 
 std::size_t column(const DumpFrame &f, const std::string &path, const std::string &name)
 {
@@ -214,19 +254,33 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
   for (std::size_t r = 0; r < atoms.rows(); ++r) {
     Disk d;
     const double id = atoms.at(r, c_id);
-    if (id != std::floor(id))
-      throw InputError(atoms_path, atoms.row_lines[r], "id is not an integer");
+    if (id != std::floor(id) || std::fabs(id) > 9.0e15)
+      throw InputError(atoms_path, atoms.row_lines[r],
+                       "id is not an integer ('" + format_number(id) + "')");
     d.id = static_cast<std::int64_t>(id);
-    d.type = c_type < atoms.columns.size() ? static_cast<int>(atoms.at(r, c_type)) : 1;
+    if (c_type < atoms.columns.size()) {
+      const double type = atoms.at(r, c_type);
+      if (type != std::floor(type) || std::fabs(type) > 1e9)
+        throw InputError(atoms_path, atoms.row_lines[r],
+                         "type is not an integer ('" + format_number(type) + "')");
+      d.type = static_cast<int>(type);
+    }
     d.r = {atoms.at(r, c_x), atoms.at(r, c_y)};
     d.radius = atoms.at(r, c_r);
-    if (!(d.radius > 0.0)) throw InputError(atoms_path, atoms.row_lines[r], "radius must be > 0");
+    if (!(d.radius > 0.0))
+      throw InputError(atoms_path, atoms.row_lines[r],
+                       "radius must be > 0, got " + format_number(d.radius));
     if (s.has_mass) d.mass = atoms.at(r, c_mass);
     if (!index.emplace(d.id, static_cast<int>(s.disks.size())).second)
       throw InputError(atoms_path, atoms.row_lines[r],
                        "atom id " + std::to_string(d.id) + " appears twice");
     s.disks.push_back(d);
   }
+  if (!same_box(atoms.box, pairs.box))
+    throw InputError(contacts_path, pairs.box_line,
+                     "box " + box_text(pairs.box) + " differs from the box " + box_text(atoms.box) +
+                         " of " + atoms_path + " at timestep " + std::to_string(atoms.timestep) +
+                         " (the files do not describe the same state)");
   const char *names[] = {"id1", "id2", "N", "Ne", "Nv", "T", "Gr", "h", "contact"};
   std::size_t c[9];
   for (int k = 0; k < 9; ++k)
@@ -244,14 +298,16 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
       const auto it = index.find(static_cast<std::int64_t>(id));
       if (id != std::floor(id) || it == index.end())
         throw InputError(contacts_path, line,
-                         std::string(names[e]) + " = " +
-                             std::to_string(static_cast<long long>(id)) + " is not an atom id of " +
-                             atoms_path + " at timestep " + std::to_string(atoms.timestep));
+                         std::string(names[e]) + " = " + format_number(id) +
+                             " is not an atom id of " + atoms_path + " at timestep " +
+                             std::to_string(atoms.timestep));
       ends[e] = it->second;
     }
-    if (ends[0] == ends[1]) throw InputError(contacts_path, line, "pair of an atom with itself");
+    const std::string ids = "pair (" + std::to_string(s.disks[ends[0]].id) + ", " +
+                            std::to_string(s.disks[ends[1]].id) + ")";
+    if (ends[0] == ends[1]) throw InputError(contacts_path, line, ids + " of an atom with itself");
     if (!seen.insert({std::min(ends[0], ends[1]), std::max(ends[0], ends[1])}).second)
-      throw InputError(contacts_path, line, "pair listed twice");
+      throw InputError(contacts_path, line, ids + " listed twice");
     p.i = ends[0];
     p.j = ends[1];
     p.N = pairs.at(r, c[2]);
@@ -262,8 +318,18 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
     p.h = pairs.at(r, c[7]);
     const double flag = pairs.at(r, c[8]);
     if (flag != 0.0 && flag != 1.0)
-      throw InputError(contacts_path, line, "contact flag must be 1, 0 or -1");
+      throw InputError(contacts_path, line,
+                       "contact flag must be 1, 0 or -1, got " + format_number(flag));
     p.contact = flag == 1.0;
+    const Disk &di = s.disks[p.i], &dj = s.disks[p.j];
+    const Vec2 rij = s.box.minimum_image(di.r, dj.r);
+    const double gap = std::hypot(rij.x, rij.y) - di.radius - dj.radius;
+    if (!(std::fabs(p.h - gap) <= kGapTolerance * (di.radius + dj.radius)))
+      throw InputError(contacts_path, line,
+                       ids + ": h = " + format_number(p.h) + " but |r_ij| - R_i - R_j = " +
+                           format_computed(gap) + " from the positions in " + atoms_path +
+                           " (the files do not describe the same state, or the dump has too "
+                           "few digits: dump_modify format float %.17g)");
     s.pairs.push_back(p);
   }
   return s;

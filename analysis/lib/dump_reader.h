@@ -1,6 +1,11 @@
 // Reader of LAMMPS text dumps: `dump custom` of the disks (PREFIX.atoms) and `dump local` of the
 // interacting pairs (PREFIX.contacts). Files may hold several timesteps; frames are matched by
 // timestep. Every problem is reported as an InputError naming the file, the line and the problem.
+//
+// The two files must describe the same state: the same box (within kBoxTolerance of its
+// lengths), and for every pair the dumped gap h within kGapTolerance (R_i + R_j) of
+// |r_ij| - R_i - R_j computed from the atom positions (minimum image). The dumps written by
+// examples/common/write_state.lmp (17 digits) agree to round-off.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +17,9 @@
 #include "state.h"
 
 namespace cohesive_disk {
+
+constexpr double kGapTolerance = 1e-6;    // relative to R_i + R_j
+constexpr double kBoxTolerance = 1e-9;    // relative to the cell lengths
 
 class InputError : public std::runtime_error {
  public:
@@ -27,6 +35,7 @@ struct DumpFrame {
   std::vector<double> values;     // row-major, rows x columns.size()
   std::vector<long> row_lines;    // line number of each row, for messages
   long first_line = 0;            // line of ITEM: TIMESTEP
+  long box_line = 0;              // line of ITEM: BOX BOUNDS
   long header_line = 0;           // line of ITEM: ATOMS / ITEM: ENTRIES
   std::size_t rows() const { return row_lines.size(); }
   double at(std::size_t row, std::size_t col) const { return values[row * columns.size() + col]; }

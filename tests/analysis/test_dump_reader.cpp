@@ -31,7 +31,7 @@ TEST(DumpReader, ReadsSeveralTimestepsWithColumnsInAnyOrder)
 {
   const std::string atoms = write_file(
       "a.atoms", frame(5, "ATOMS", "x radius id y vx", "1 0.5 10 2 0\n2.1 0.5 20 2 0\n", 2) +
-                     frame(6, "ATOMS", "id x y radius", "10 1 2 0.5\n20 2 2 0.5\n", 2));
+                     frame(6, "ATOMS", "id x y radius", "10 1 2 0.5\n20 1.9 2 0.5\n", 2));
   const std::string pairs =
       write_file("a.contacts", frame(6, "ENTRIES", "contact h Gr T Nv Ne N id2 id1",
                                      "1 -0.1 0 0.2 0 1 0.5 10 20\n", 1) +
@@ -74,4 +74,48 @@ TEST(DumpReader, PairListedTwiceIsAnError)
       write_file("c.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
                                      "1 2 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 0 1\n", 2));
   EXPECT_THROW(read_states(atoms, pairs), InputError);
+}
+
+TEST(DumpReader, PositionsThatDoNotGiveTheDumpedGapsAreRejected)
+{
+  // the positions of ids 1 and 3 swapped: the gap of pair (1, 2) becomes 1.2 - 1 = 0.2
+  const std::string atoms = write_file(
+      "d.atoms", frame(1, "ATOMS", "id x y radius", "1 4 2 0.5\n2 1.9 2 0.5\n3 1 2 0.5\n", 3));
+  const std::string pairs =
+      write_file("d.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
+                                     "2 3 0 0 0 0 0 -0.1 1\n1 2 0 0 0 0 0 -0.1 1\n", 2));
+  try {
+    read_states(atoms, pairs);
+    FAIL() << "inconsistent gaps accepted";
+  } catch (const InputError &e) {
+    const std::string expected = pairs + ":11: pair (1, 2): h = -0.1 but |r_ij| - R_i - R_j = 1.1";
+    EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected);
+    EXPECT_NE(std::string(e.what()).find("from the positions in " + atoms), std::string::npos);
+  }
+  // across the periodic boundary (L = 10): 1 at x = 0.45, 2 at 9.5, h = -0.05 (minimum image)
+  const std::string wrapped = write_file(
+      "e.atoms", frame(1, "ATOMS", "id x y radius", "1 0.45 2 0.5\n2 9.5 2 0.5\n", 2));
+  const std::string wrapped_pairs = write_file(
+      "e.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
+                          "1 2 0 0 0 0 0 -0.05 1\n", 1));
+  EXPECT_EQ(read_states(wrapped, wrapped_pairs).front().pairs.size(), 1u);
+}
+
+TEST(DumpReader, ContactsBoxMustBeTheAtomsBox)
+{
+  const std::string atoms =
+      write_file("f.atoms", frame(1, "ATOMS", "id x y radius", "1 1 2 0.5\n2 1.9 2 0.5\n", 2));
+  std::string text = frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
+                           "1 2 0 0 0 0 0 -0.1 1\n", 1);
+  text.replace(text.find("0 10\n"), 5, "0 20\n");
+  const std::string pairs = write_file("f.contacts", text);
+  try {
+    read_states(atoms, pairs);
+    FAIL() << "different boxes accepted";
+  } catch (const InputError &e) {
+    EXPECT_EQ(std::string(e.what()), pairs + ":5: box [0, 20] x [-1, 9] differs from the box " +
+                                         "[0, 10] x [-1, 9] of " + atoms +
+                                         " at timestep 1 (the files do not describe the same "
+                                         "state)");
+  }
 }

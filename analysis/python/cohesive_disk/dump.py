@@ -1,4 +1,8 @@
-"""Reading and writing LAMMPS text dumps of states (several timesteps per file allowed)."""
+"""Reading and writing LAMMPS text dumps of states (several timesteps per file allowed).
+
+The reader checks what the C++ reader (analysis/lib/dump_reader.cpp) checks, with the same
+messages: the two programs must accept and reject the same files (tests/analysis/data/bad).
+"""
 
 import math
 import os
@@ -8,6 +12,11 @@ import numpy as np
 from .state import PAIR_COLUMNS, Box, State
 
 ATOM_COLUMNS_REQUIRED = ("id", "x", "y", "radius")
+# The two files must describe the same state: the same box (within BOX_TOLERANCE of its
+# lengths) and, for every pair, the dumped gap h within GAP_TOLERANCE (R_i + R_j) of
+# |r_ij| - R_i - R_j from the positions (minimum image). As in dump_reader.h.
+GAP_TOLERANCE = 1e-6
+BOX_TOLERANCE = 1e-9
 
 
 class DumpError(ValueError):
@@ -15,6 +24,19 @@ class DumpError(ValueError):
 
     def __init__(self, path, line, problem):
         super().__init__(f"{path}:{line}: {problem}")
+
+
+def _format(v):
+    """A value as read, in the shortest form that round-trips (as the C++ reader prints it)."""
+    for digits in range(6, 17):
+        text = f"{v:.{digits}g}"
+        if float(text) == v:
+            return text
+    return f"{v:.17g}"
+
+
+def _is_integer(v, limit=9.0e15):
+    return v == math.floor(v) and abs(v) <= limit
 
 
 def _frames(path, table_item):
@@ -41,9 +63,20 @@ def _frames(path, table_item):
             v = float(word)
         except ValueError:
             raise DumpError(path, pos, f"cannot read {what} from '{word}'") from None
+        if math.isnan(v):
+            raise DumpError(path, pos, f"{what} is NaN")
         if not math.isfinite(v):
-            raise DumpError(path, pos, f"{what} is {'NaN' if math.isnan(v) else 'not finite'}")
+            raise DumpError(path, pos, f"{what} is not finite ('{word}')")
         return v
+
+    def integer(line, what):
+        words = line.split()
+        if len(words) != 1:
+            raise DumpError(path, pos, f"{what} line must hold one integer")
+        v = number(words[0], what)
+        if not _is_integer(v):
+            raise DumpError(path, pos, f"{what} must be an integer, got '{words[0]}'")
+        return int(v)
 
     while pos < len(lines):
         if not lines[pos].strip():
@@ -51,41 +84,60 @@ def _frames(path, table_item):
             continue
         if lines[pos].startswith(("ITEM: UNITS", "ITEM: TIME")) and \
                 not lines[pos].startswith("ITEM: TIMESTEP"):
-            pos += 2
+            pos += 1
+            take("value")
             continue
         first = pos + 1
         item(take("ITEM: TIMESTEP"), "TIMESTEP")
-        timestep = int(number(take("timestep"), "timestep"))
-        item(take(count_item), count_item)
-        count = int(number(take("count"), "count"))
-        flags = item(take("ITEM: BOX BOUNDS"), "BOX BOUNDS").split()
+        timestep = integer(take("timestep value"), "timestep")
+        item(take(f"'ITEM: {count_item}'"), count_item)
+        count = integer(take("count"), "count")
+        if count < 0:
+            raise DumpError(path, pos, "negative count")
+        flags = item(take("'ITEM: BOX BOUNDS'"), "BOX BOUNDS").split()
+        box_line = pos
+        if len(flags) == 6 or (flags and flags[0] == "xy"):
+            raise DumpError(path, pos, "triclinic boxes are not supported")
         bounds = []
-        for _ in range(3):
+        for d in range(3):
             words = take("box bounds").split()
             if len(words) < 2:
                 raise DumpError(path, pos, "box bounds line needs two numbers")
-            bounds.append((number(words[0], "box bound"), number(words[1], "box bound")))
-        columns = item(take("ITEM: " + table_item), table_item).split()
+            lo, hi = number(words[0], "box lower bound"), number(words[1], "box upper bound")
+            if d < 2 and not hi > lo:
+                raise DumpError(path, pos, "box has zero or negative length")
+            bounds.append((lo, hi))
+        columns = item(take(f"'ITEM: {table_item}'"), table_item).split()
         header = pos
+        if not columns:
+            raise DumpError(path, pos, f"no column names after 'ITEM: {table_item}'")
+        for k, c in enumerate(columns):
+            if c in columns[:k]:
+                raise DumpError(path, pos, f"column '{c}' appears twice")
         rows = np.empty((count, len(columns)))
         for r in range(count):
-            words = take(f"{count} rows").split()
+            row = take(f"{count} rows, got {r}")
+            words = row.split()
             if len(words) != len(columns):
+                if row.startswith("ITEM:"):
+                    raise DumpError(path, pos, f"table has {r} rows, header says {count}")
                 raise DumpError(path, pos, f"row has {len(words)} values, expected {len(columns)}")
             rows[r] = [number(w, f"column '{c}'") for w, c in zip(words, columns)]
         periodic = tuple(f == "pp" for f in (flags + ["pp", "pp"])[:2])
         box = Box(np.array([bounds[0][0], bounds[1][0]]), np.array([bounds[0][1], bounds[1][1]]),
                   periodic)
-        frames.append((timestep, box, columns, rows, first, header))
+        frames.append({"timestep": timestep, "box": box, "columns": columns, "rows": rows,
+                       "first": first, "box_line": box_line, "header": header})
     if not frames:
         raise DumpError(path, max(1, len(lines)), "no timestep found (empty file?)")
     return frames
 
 
-def _column(columns, rows, name, path, line):
-    if name not in columns:
-        raise DumpError(path, line, f"missing column '{name}'")
-    return rows[:, columns.index(name)]
+def _column(frame, name, path):
+    if name not in frame["columns"]:
+        raise DumpError(path, frame["header"],
+                        f"missing column '{name}' (timestep {frame['timestep']})")
+    return frame["rows"][:, frame["columns"].index(name)]
 
 
 def _paths(prefix_or_paths):
@@ -95,40 +147,111 @@ def _paths(prefix_or_paths):
     return prefix + ".atoms", prefix + ".contacts"
 
 
+def _box_text(box):
+    return (f"[{_format(box.lo[0])}, {_format(box.hi[0])}] x "
+            f"[{_format(box.lo[1])}, {_format(box.hi[1])}]")
+
+
+def _same_box(a, b):
+    tol = BOX_TOLERANCE * a.lengths
+    return bool(np.all(np.abs(a.lo - b.lo) <= tol) and np.all(np.abs(a.hi - b.hi) <= tol)
+                and tuple(a.periodic) == tuple(b.periodic))
+
+
+def _make_state(atoms, atoms_path, pairs, contacts_path):
+    """One state from matching frames, checked as make_state() in dump_reader.cpp."""
+    timestep = atoms["timestep"]
+    n = len(atoms["rows"])
+    if n == 0:
+        raise DumpError(atoms_path, atoms["first"],
+                        f"empty state: no atoms at timestep {timestep}")
+    ids, x, y, radius = (_column(atoms, c, atoms_path) for c in ATOM_COLUMNS_REQUIRED)
+    types = _column(atoms, "type", atoms_path) if "type" in atoms["columns"] else np.ones(n)
+    mass = _column(atoms, "mass", atoms_path) if "mass" in atoms["columns"] else None
+    line_of_atom = atoms["header"] + 1 + np.arange(n)
+    index = {}
+    for r in range(n):
+        if not _is_integer(ids[r]):
+            raise DumpError(atoms_path, line_of_atom[r],
+                            f"id is not an integer ('{_format(ids[r])}')")
+        if not _is_integer(types[r], 1e9):
+            raise DumpError(atoms_path, line_of_atom[r],
+                            f"type is not an integer ('{_format(types[r])}')")
+        if not radius[r] > 0.0:
+            raise DumpError(atoms_path, line_of_atom[r],
+                            f"radius must be > 0, got {_format(radius[r])}")
+        if int(ids[r]) in index:
+            raise DumpError(atoms_path, line_of_atom[r], f"atom id {int(ids[r])} appears twice")
+        index[int(ids[r])] = r
+    state = State(timestep, atoms["box"], ids.astype(np.int64), types.astype(int),
+                  np.column_stack([x, y]), radius.copy(), mass)
+    if not _same_box(atoms["box"], pairs["box"]):
+        raise DumpError(contacts_path, pairs["box_line"],
+                        f"box {_box_text(pairs['box'])} differs from the box "
+                        f"{_box_text(atoms['box'])} of {atoms_path} at timestep {timestep} "
+                        "(the files do not describe the same state)")
+    columns = {c: _column(pairs, c, contacts_path) for c in PAIR_COLUMNS}
+    # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
+    kept = np.nonzero(columns["contact"] != -1)[0]
+    seen = set()
+    for r in kept:
+        line = pairs["header"] + 1 + r
+        ends = []
+        for name in ("id1", "id2"):
+            v = columns[name][r]
+            if not _is_integer(v) or int(v) not in index:
+                raise DumpError(contacts_path, line, f"{name} = {_format(v)} is not an atom id of "
+                                                     f"{atoms_path} at timestep {timestep}")
+            ends.append(index[int(v)])
+        i, j = ends
+        ids_text = f"pair ({state.ids[i]}, {state.ids[j]})"
+        if i == j:
+            raise DumpError(contacts_path, line, f"{ids_text} of an atom with itself")
+        if (min(i, j), max(i, j)) in seen:
+            raise DumpError(contacts_path, line, f"{ids_text} listed twice")
+        seen.add((min(i, j), max(i, j)))
+        flag = columns["contact"][r]
+        if flag not in (0.0, 1.0):
+            raise DumpError(contacts_path, line,
+                            f"contact flag must be 1, 0 or -1, got {_format(flag)}")
+        gap = float(np.linalg.norm(state.box.minimum_image(state.x[j] - state.x[i]))
+                    - radius[i] - radius[j])
+        h = columns["h"][r]
+        if not abs(h - gap) <= GAP_TOLERANCE * (radius[i] + radius[j]):
+            raise DumpError(contacts_path, line,
+                            f"{ids_text}: h = {_format(h)} but |r_ij| - R_i - R_j = {gap:.6g} "
+                            f"from the positions in {atoms_path} (the files do not describe the "
+                            "same state, or the dump has too few digits: dump_modify format "
+                            "float %.17g)")
+    state.pairs = {c: v[kept] for c, v in columns.items()}
+    for c in ("id1", "id2", "contact"):
+        state.pairs[c] = state.pairs[c].astype(np.int64)
+    return state
+
+
 def read_states(prefix_or_paths):
     """Every state of PREFIX.atoms / PREFIX.contacts (or an (atoms, contacts) pair of paths)."""
     atoms_path, contacts_path = _paths(prefix_or_paths)
     atom_frames = _frames(atoms_path, "ATOMS")
-    pair_frames = {f[0]: f for f in _frames(contacts_path, "ENTRIES")}
-    states = []
-    for timestep, box, columns, rows, line, header in atom_frames:
-        if timestep not in pair_frames:
-            raise DumpError(atoms_path, line, f"timestep {timestep} has no frame in {contacts_path}")
-        if len(rows) == 0:
-            raise DumpError(atoms_path, line, f"empty state: no atoms at timestep {timestep}")
-        _, _, pcols, prows, pline, pheader = pair_frames[timestep]
-        get = lambda name: _column(columns, rows, name, atoms_path, header)  # noqa: E731
-        mass = get("mass") if "mass" in columns else None
-        types = get("type").astype(int) if "type" in columns else np.ones(len(rows), int)
-        state = State(timestep, box, get("id").astype(np.int64), types,
-                      np.column_stack([get("x"), get("y")]), get("radius"), mass)
-        state.pairs = {c: _column(pcols, prows, c, contacts_path, pheader) for c in PAIR_COLUMNS}
-        for c in ("id1", "id2", "contact"):
-            state.pairs[c] = state.pairs[c].astype(np.int64)
-        # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
-        interacting = state.pairs["contact"] != -1
-        rows_kept = np.nonzero(interacting)[0]
-        state.pairs = {c: v[interacting] for c, v in state.pairs.items()}
-        known = set(state.ids.tolist())
-        for k, (i, j) in enumerate(zip(state.pairs["id1"], state.pairs["id2"])):
-            if i not in known or j not in known:
-                raise DumpError(contacts_path, pheader + 1 + rows_kept[k],
-                                f"pair ({i}, {j}) names an atom id not in {atoms_path}")
-        states.append(state)
-    extra = set(pair_frames) - {f[0] for f in atom_frames}
-    if extra:
-        raise DumpError(contacts_path, pair_frames[min(extra)][4],
-                        f"timestep {min(extra)} has no frame in {atoms_path}")
+    pair_frames = {}
+    for f in _frames(contacts_path, "ENTRIES"):
+        if f["timestep"] in pair_frames:
+            raise DumpError(contacts_path, f["first"], f"timestep {f['timestep']} appears twice")
+        pair_frames[f["timestep"]] = f
+    states, atom_steps = [], set()
+    for f in atom_frames:
+        step = f["timestep"]
+        if step in atom_steps:
+            raise DumpError(atoms_path, f["first"], f"timestep {step} appears twice")
+        atom_steps.add(step)
+        if step not in pair_frames:
+            raise DumpError(atoms_path, f["first"], f"timestep {step} has no frame in "
+                                                    f"{contacts_path} (mismatched timesteps)")
+        states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path))
+    for step, f in pair_frames.items():
+        if step not in atom_steps:
+            raise DumpError(contacts_path, f["first"], f"timestep {step} has no frame in "
+                                                       f"{atoms_path} (mismatched timesteps)")
     return states
 
 
