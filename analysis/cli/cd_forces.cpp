@@ -19,14 +19,18 @@ JSON: z, z_plus, z_minus, z_zero, z_star, x_k, rattler_fraction, phi, N_plus_mea
       N_plus_rms, N_minus_rms, F_perc, rumpf_ratio, pressure, ... (see docs/analysis.rst)
 )";
 
-// Reads the states, computes, writes the JSON.
+// Reads the options and the states, computes, writes the JSON.
 static void analyse(const Arguments &args)
 {
-  const std::vector<State> states = read_states(args);
   ForceOptions opt;
+  opt.f0 = args.number("f0", 1.0, at_least(0.0));
+  opt.tolerance = args.has("tol") ? args.number("tol", 0.0, at_least(0.0)) : -1.0;
+  const std::string unit = args.choice("force-unit", "F0", {"F0", "mean"});
+  const int bins = static_cast<int>(args.integer("bins", 50, between(1, 1e6, true, true)));
+  if (args.has("csv-prefix") && unit == "F0" && !(opt.f0 > 0.0))
+    throw std::invalid_argument("--force-unit F0 needs --f0 > 0, got " + args.text("f0"));
+  const std::vector<State> states = read_states(args);
   opt.length_unit = length_unit(args, states);
-  opt.f0 = args.number("f0", 1.0);
-  opt.tolerance = args.number("tol", -1.0);
   std::vector<ForceStatistics> stats;
   std::vector<nlohmann::json> per_state;
   std::vector<long> timesteps;
@@ -46,12 +50,11 @@ static void analyse(const Arguments &args)
   out["n_states"] = states.size();
   if (states.size() > 1) out["states"] = per_state;
   if (args.has("csv-prefix")) {
-    const std::string unit = args.text("force-unit", "F0");
-    if (unit != "F0" && unit != "mean") throw std::invalid_argument("--force-unit is F0 or mean");
     const double value = unit == "F0" ? opt.f0 : mean_n;
-    if (!(value > 0.0)) throw std::invalid_argument("force unit " + unit + " is not > 0");
-    write_force_histograms(args.text("csv-prefix"), stats, timesteps, value, unit,
-                           static_cast<int>(args.integer("bins", 50)));
+    if (!(value > 0.0))
+      throw std::invalid_argument("--force-unit mean: <N> = " + std::to_string(value) +
+                                  " is not > 0");
+    write_force_histograms(args.text("csv-prefix"), stats, timesteps, value, unit, bins);
   }
   write_json(args, out);
 }

@@ -48,23 +48,22 @@ static nlohmann::json to_json(const RigidityResult &r, std::int64_t timestep)
             {"cholesky", r.seconds_cholesky}}}};
 }
 
-// Reads the states, computes, writes the JSON.
+// Reads the options and the states, computes, writes the JSON.
 static void analyse(const Arguments &args)
 {
-  const std::vector<State> states = read_states(args);
   RigidityOptions opt;
   opt.model = parse_rigidity_model(args.text("model", "friction"));
   opt.fixed_cell = args.has("fixed-cell");
-  opt.svd_limit = args.integer("svd-limit", 1500);
-  opt.length_unit = length_unit(args, states);
+  opt.svd_limit = args.integer("svd-limit", 1500, at_least(-1));
   ContactStiffness &k = opt.stiffness;
-  k.kn = args.number("kn", 1e5);
-  k.kt = args.number("kt", k.kn);
-  k.kr = args.number("kr", 1e-4 * k.kn * opt.length_unit * opt.length_unit);
-  k.f0 = args.number("f0", 1.0);
-  k.d0 = args.number("d0", 1e-3);
-  if (!(k.kn > 0 && k.kt > 0 && k.kr > 0 && k.f0 >= 0 && k.d0 > 0))
-    throw std::invalid_argument("need kn, kt, kr, d0 > 0 and f0 >= 0");
+  k.kn = args.number("kn", 1e5, above(0.0));
+  k.kt = args.number("kt", k.kn, above(0.0));
+  if (args.has("kr")) k.kr = args.number("kr", 0.0, above(0.0));
+  k.f0 = args.number("f0", 1.0, at_least(0.0));
+  k.d0 = args.number("d0", 1e-3, above(0.0));
+  const std::vector<State> states = read_states(args);
+  opt.length_unit = length_unit(args, states);
+  if (!args.has("kr")) k.kr = 1e-4 * k.kn * opt.length_unit * opt.length_unit;
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states)
     per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));

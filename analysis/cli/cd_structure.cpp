@@ -28,23 +28,39 @@ static const char *kUsage =
 JSON: k, I, I_err, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, percolating, ...}
 )";
 
-// Reads the states, computes, writes the JSON.
+// Options that describe the states, meaningless with --fit-input.
+static const char *const kStateOnly[] = {"atoms",   "contacts",       "timestep",   "spacing",
+                                         "nbins",   "min-hole-nodes", "linear-bins"};
+
+// Reads the options and the states (or the I(k) of --fit-input), computes, writes the JSON.
 static void analyse(const Arguments &args)
 {
   nlohmann::json out;
   ScatteringCurve curve;
-  double phi = args.number("phi", 0.0), a = args.number("a", 1.0);
-  if (args.has("fit-input")) {
+  const bool fit_input = args.has("fit-input");
+  double phi = 0.0, a = args.number("a", 1.0, above(0.0));
+  const double k_lo = args.number("fit-kmin", 0.0, at_least(0.0));
+  if (args.has("fit-kmax")) args.number("fit-kmax", 1.0, above(k_lo));
+  if (fit_input) {
+    for (const char *name : kStateOnly)
+      if (args.has(name))
+        throw std::invalid_argument(std::string("option --") + name +
+                                    " describes a state: not used with --fit-input");
+    if (!args.has("phi")) throw std::invalid_argument("--fit-input needs --phi in (0, 1)");
+    phi = args.number("phi", 0.0, between(0.0, 1.0, false, false));
     curve = read_spectrum_csv(args.text("fit-input"));
-    if (!(phi > 0.0)) throw std::invalid_argument("--fit-input needs --phi > 0");
   } else {
+    if (args.has("phi"))
+      throw std::invalid_argument("option --phi is used with --fit-input only (a state gives phi)");
+    StructureOptions opt;
+    opt.bins = static_cast<int>(args.integer("nbins", 60, between(1, 1e6, true, true)));
+    opt.logarithmic_bins = !args.has("linear-bins");
+    opt.min_hole_nodes = args.integer("min-hole-nodes", 1, at_least(1));
+    if (args.has("spacing")) args.number("spacing", 0.01, above(0.0));
     const std::vector<State> states = read_states(args);
     a = length_unit(args, states);
-    StructureOptions opt;
-    opt.spacing = args.number("spacing", a / 100.0);
-    opt.bins = static_cast<int>(args.integer("nbins", 60));
-    opt.logarithmic_bins = !args.has("linear-bins");
-    opt.min_hole_nodes = args.integer("min-hole-nodes", 1);
+    // the grid must resolve the disks: at least two nodes across the largest one
+    opt.spacing = args.number("spacing", a / 100.0, between(0.0, a / 2.0, false, true));
     const StructureResult r = analyse_structure(states, opt);
     curve = r.curve;
     phi = r.phi;
@@ -76,7 +92,7 @@ static void analyse(const Arguments &args)
   out["I_err"] = curve.I_err;
   if (args.has("csv-prefix")) write_spectrum_csv(args.text("csv-prefix") + "_Ik.csv", curve);
   if (!args.has("no-fit")) {
-    const double k_lo = args.number("fit-kmin", 0.0), k_hi = args.number("fit-kmax", 2 * M_PI / a);
+    const double k_hi = args.number("fit-kmax", 2 * M_PI / a, above(k_lo));
     try {
       const FractalFit fit = fit_fractal_blob(curve.k, curve.I, curve.I_err, phi, k_lo, k_hi);
       out["fit"] = to_json(fit);

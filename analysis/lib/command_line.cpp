@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "dump_reader.h"
@@ -12,6 +13,44 @@
 namespace cohesive_disk {
 
 const std::set<std::string> kStateOptions = {"atoms", "contacts", "json", "timestep", "a"};
+
+namespace {
+std::string format_value(double x)
+{
+  std::ostringstream out;
+  out.precision(15);
+  out << x;
+  return out.str();
+}
+}    // namespace
+
+bool Range::contains(double x) const
+{
+  return (lo_closed ? x >= lo : x > lo) && (hi_closed ? x <= hi : x < hi);
+}
+
+std::string Range::text() const
+{
+  if (hi == HUGE_VAL) return (lo_closed ? ">= " : "> ") + format_value(lo);
+  if (lo == -HUGE_VAL) return (hi_closed ? "<= " : "< ") + format_value(hi);
+  return std::string("in ") + (lo_closed ? "[" : "(") + format_value(lo) + ", " + format_value(hi) +
+         (hi_closed ? "]" : ")");
+}
+
+Range above(double lo)
+{
+  return {lo, HUGE_VAL, false, false};
+}
+
+Range at_least(double lo)
+{
+  return {lo, HUGE_VAL, true, false};
+}
+
+Range between(double lo, double hi, bool lo_closed, bool hi_closed)
+{
+  return {lo, hi, lo_closed, hi_closed};
+}
 
 Arguments::Arguments(int argc, char **argv, const std::set<std::string> &options,
                      const std::set<std::string> &flags)
@@ -69,15 +108,46 @@ double Arguments::number(const std::string &name, double fallback) const
 long Arguments::integer(const std::string &name, long fallback) const
 {
   const double x = number(name, static_cast<double>(fallback));
-  if (x != static_cast<double>(static_cast<long>(x)))
-    throw std::invalid_argument("option --" + name + " must be an integer");
+  if (std::fabs(x) > 9.0e15 || x != static_cast<double>(static_cast<long>(x)))
+    throw std::invalid_argument("option --" + name + " must be an integer, got " + text(name));
   return static_cast<long>(x);
+}
+
+double Arguments::number(const std::string &name, double fallback, const Range &range) const
+{
+  const double x = number(name, fallback);
+  if (!range.contains(x))
+    throw std::invalid_argument("option --" + name + " must be " + range.text() + ", got " +
+                                text(name, format_value(x)));
+  return x;
+}
+
+long Arguments::integer(const std::string &name, long fallback, const Range &range) const
+{
+  const long x = integer(name, fallback);
+  if (!range.contains(static_cast<double>(x)))
+    throw std::invalid_argument("option --" + name + " must be an integer " + range.text() +
+                                ", got " + text(name, std::to_string(x)));
+  return x;
+}
+
+std::string Arguments::choice(const std::string &name, const std::string &fallback,
+                              const std::vector<std::string> &choices) const
+{
+  const std::string v = text(name, fallback);
+  if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+  std::string list;
+  for (const std::string &c : choices)
+    list += (list.empty() ? "" : ", ") + c;
+  throw std::invalid_argument("option --" + name + " must be one of " + list + ", got '" + v +
+                              "'");
 }
 
 std::vector<State> read_states(const Arguments &args)
 {
   std::optional<std::int64_t> timestep;
-  if (args.has("timestep")) timestep = args.integer("timestep", 0);
+  if (args.has("a")) args.number("a", 1.0, above(0.0));    // checked before the files are read
+  if (args.has("timestep")) timestep = args.integer("timestep", 0, at_least(0));
   return read_states(args.required("atoms"), args.required("contacts"), timestep);
 }
 
@@ -86,9 +156,7 @@ double length_unit(const Arguments &args, const std::vector<State> &states)
   double a = 0.0;
   for (const State &s : states)
     a = std::max(a, s.largest_diameter());
-  a = args.number("a", a);
-  if (!(a > 0.0)) throw std::invalid_argument("length unit --a must be > 0");
-  return a;
+  return args.number("a", a, above(0.0));
 }
 
 void write_json(const Arguments &args, const nlohmann::json &out)

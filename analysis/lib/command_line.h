@@ -2,6 +2,7 @@
 // files, the common physical options, and the error handling (message, exit code 2).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,18 @@
 
 namespace cohesive_disk {
 
+// The values a numeric option may take: lo < x (lo <= x if lo_closed), x < hi (x <= hi if
+// hi_closed). Built with above(), at_least(), between().
+struct Range {
+  double lo = -HUGE_VAL, hi = HUGE_VAL;
+  bool lo_closed = false, hi_closed = false;
+  bool contains(double x) const;
+  std::string text() const;    // "> 0", ">= 1", "in (0, 1)", "in (0, 0.5]"
+};
+Range above(double lo);                                            // x > lo
+Range at_least(double lo);                                         // x >= lo
+Range between(double lo, double hi, bool lo_closed, bool hi_closed);
+
 class Arguments {
  public:
   // `flags` take no value; every other known option takes one.
@@ -24,6 +37,12 @@ class Arguments {
   std::string required(const std::string &name) const;
   double number(const std::string &name, double fallback) const;
   long integer(const std::string &name, long fallback) const;
+  // The same, with an error "option --name must be RANGE, got VALUE" outside the range.
+  double number(const std::string &name, double fallback, const Range &range) const;
+  long integer(const std::string &name, long fallback, const Range &range) const;
+  // A text option that must be one of `choices`.
+  std::string choice(const std::string &name, const std::string &fallback,
+                     const std::vector<std::string> &choices) const;
   bool help() const { return help_; }
 
  private:

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "hypergeometric.h"
@@ -141,11 +142,24 @@ FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<doub
   }
   best.k_min = k_min;
   best.k_max = k_max;
-  // A correlation length beyond the largest length the fitted range probes (2 pi / k_lo), or a
-  // dimension outside (0, 2], is not determined by the data: the fit did not converge to a
-  // meaningful minimum, whatever the optimiser says.
-  if (!(best.value.xi < 2.0 * M_PI / k_lo) || !(best.value.dF > 0.0 && best.value.dF <= 2.0))
-    best.converged = false;
+  best.minimised = best.converged;
+  best.reduced_chi2 = best.chi2 / std::max(1, best.n_points - 4);
+  // A correlation length beyond the largest length the fitted range probes (2 pi / k_lo), a
+  // dimension outside (0, 2], or residuals far beyond the errors: the data are not described,
+  // whatever the optimiser says.
+  if (!best.minimised)
+    best.reason = "the optimiser did not reach a minimum";
+  else if (!(best.reduced_chi2 <= kMaxReducedChi2)) {
+    std::ostringstream text;
+    text.precision(4);
+    text << "reduced chi2 = " << best.reduced_chi2 << " > " << kMaxReducedChi2;
+    best.reason = text.str();
+  }
+  else if (!(best.value.dF > 0.0 && best.value.dF <= 2.0))
+    best.reason = "dF outside (0, 2]";
+  else if (!(best.value.xi < 2.0 * M_PI / k_lo))
+    best.reason = "xi beyond 2 pi / k_min of the fitted points";
+  best.converged = best.reason.empty();
   return best;
 }
 

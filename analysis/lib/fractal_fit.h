@@ -3,6 +3,7 @@
 // the Fourier transform of C(r) - Phi^2 = Phi (r/l)^(dF-2) exp(-r/xi)  (eq. crexp).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace cohesive_disk {
@@ -14,11 +15,20 @@ struct FractalParameters {
 // eq. (sk-exp)
 double fractal_blob_intensity(double k, const FractalParameters &p, double phi);
 
+// A fit is "converged" only if it describes the data: the optimiser stopped at a minimum, the
+// reduced chi^2 = chi^2 / (n - 4) is at most kMaxReducedChi2 (residuals of a few sigma at most
+// on average), and the parameters are in their physical ranges: 0 < dF <= 2 and xi below
+// 2 pi / k_lo, the largest length the fitted range probes. `reason` says which test failed.
+constexpr double kMaxReducedChi2 = 10.0;
+
 struct FractalFit {
   FractalParameters value, error;    // error: one standard deviation
   double chi2 = 0;                   // sum of squared weighted residuals
+  double reduced_chi2 = 0;           // chi2 / (n_points - 4)
   int n_points = 0, iterations = 0;
-  bool converged = false;
+  bool minimised = false;            // the optimiser found no downhill step left
+  bool converged = false;            // minimised and a description of the data (see above)
+  std::string reason;                // why not converged (empty when converged)
   double k_min = 0, k_max = 0;
 };
 

@@ -53,9 +53,12 @@ nlohmann::json to_json(const FractalFit &f)
           {"ell_err", f.error.ell},
           {"cst_err", f.error.cst},
           {"chi2", f.chi2},
+          {"reduced_chi2", f.reduced_chi2},
           {"n_points", f.n_points},
           {"iterations", f.iterations},
+          {"minimised", f.minimised},
           {"converged", f.converged},
+          {"reason", f.reason},
           {"k_min", f.k_min},
           {"k_max", f.k_max}};
 }

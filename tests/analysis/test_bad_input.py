@@ -127,6 +127,55 @@ def test_bad_options(args, problem):
     assert proc.returncode == 2 and problem in proc.stderr
 
 
+# Every option is checked when it is read: the message names the option and the value.
+BAD_OPTIONS = [
+    ("cd-structure", ["--spacing", "0"], "option --spacing must be > 0, got 0"),
+    ("cd-structure", ["--spacing", "-1"], "option --spacing must be > 0, got -1"),
+    ("cd-structure", ["--spacing", "100"], "option --spacing must be in (0, 0.5], got 100"),
+    ("cd-structure", ["--nbins", "0"], "option --nbins must be an integer in [1, 1000000], got 0"),
+    ("cd-structure", ["--min-hole-nodes", "0"], "option --min-hole-nodes must be an integer >= 1"),
+    ("cd-structure", ["--fit-kmin", "-1"], "option --fit-kmin must be >= 0, got -1"),
+    ("cd-structure", ["--fit-kmin", "2", "--fit-kmax", "1"], "option --fit-kmax must be > 2, got 1"),
+    ("cd-structure", ["--phi", "0.3"], "option --phi is used with --fit-input only"),
+    ("cd-forces", ["--tol", "-1"], "option --tol must be >= 0, got -1"),
+    ("cd-forces", ["--f0", "-1"], "option --f0 must be >= 0, got -1"),
+    ("cd-forces", ["--force-unit", "bogus"], "option --force-unit must be one of F0, mean, got 'bogus'"),
+    ("cd-forces", ["--bins", "0"], "option --bins must be an integer in [1, 1000000], got 0"),
+    ("cd-forces", ["--bins", "2.5"], "option --bins must be an integer, got 2.5"),
+    ("cd-forces", ["--f0", "0", "--csv-prefix", "/tmp/x"], "--force-unit F0 needs --f0 > 0, got 0"),
+    ("cd-rigidity", ["--kn", "-1"], "option --kn must be > 0, got -1"),
+    ("cd-rigidity", ["--kt", "0"], "option --kt must be > 0, got 0"),
+    ("cd-rigidity", ["--kr", "0"], "option --kr must be > 0, got 0"),
+    ("cd-rigidity", ["--d0", "0"], "option --d0 must be > 0, got 0"),
+    ("cd-rigidity", ["--f0", "-1"], "option --f0 must be >= 0, got -1"),
+    ("cd-rigidity", ["--svd-limit", "-2"], "option --svd-limit must be an integer >= -1, got -2"),
+    ("cd-rigidity", ["--a", "0"], "option --a must be > 0, got 0"),
+    ("cd-forces", ["--a", "-1"], "option --a must be > 0, got -1"),
+    ("cd-forces", ["--timestep", "-1"], "option --timestep must be an integer >= 0, got -1"),
+]
+
+
+@pytest.mark.parametrize("program,args,problem", BAD_OPTIONS)
+def test_options_are_checked_with_their_name_and_value(program, args, problem):
+    proc = run(program, "--atoms", GOOD_ATOMS, "--contacts", GOOD_CONTACTS, *args, check=False)
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.startswith(f"{program}: error: {problem}"), proc.stderr
+
+
+@pytest.mark.parametrize("args,problem", [
+    (["--phi", "2"], "option --phi must be in (0, 1), got 2"),
+    (["--phi", "0"], "option --phi must be in (0, 1), got 0"),
+    ([], "--fit-input needs --phi in (0, 1)"),
+    (["--phi", "0.3", "--spacing", "0.01"], "option --spacing describes a state"),
+])
+def test_fit_input_options(tmp_path, args, problem):
+    path = tmp_path / "ik.csv"
+    path.write_text("k,I\n" + "".join(f"{0.1 * n},{1.0 / n}\n" for n in range(1, 10)))
+    proc = run("cd-structure", "--fit-input", path, *args, check=False)
+    assert proc.returncode == 2 and proc.stderr.startswith(f"cd-structure: error: {problem}"), \
+        proc.stderr
+
+
 def test_missing_files_and_help():
     proc = run("cd-forces", "--atoms", "/nonexistent.atoms", "--contacts", GOOD_CONTACTS, check=False)
     assert proc.returncode == 2 and "/nonexistent.atoms: cannot open file" in proc.stderr

@@ -120,3 +120,19 @@ def test_states_are_averaged(tmp_path):
     assert out["N_plus_mean"] == pytest.approx(2.0) and out["N_plus_mean_err"] == pytest.approx(1.0)
     one = run_json("cd-forces", tmp_path / "m", "--timestep", "2")
     assert one["N_plus_mean"] == pytest.approx(3.0)
+
+
+def test_fractions_are_exact_ratios_of_counts(tmp_path):
+    """42 disks, none carrying force: x_0 = 42/42 is 1 exactly (summing 1/42 42 times gave
+    1.0000000000000007); with 3 of them in one force-carrying triangle, x_0 = 39/42, x_2 = 3/42."""
+    x = np.array([[2.0 * (k % 7) + 1.0, 2.0 * (k // 7) + 1.0] for k in range(42)])
+    out = run_json("cd-forces", save(tmp_path, "free", make_state(x, 0.5, [], (14.0, 12.0))))
+    assert out["rattler_fraction"] == 1.0 and out["x_k"][0] == 1.0
+    assert out["z_star"] == 0.0
+    x[1] = x[0] + [0.99, 0.0]
+    x[2] = x[0] + [0.495, 0.99 * np.sqrt(3) / 2]
+    state = make_state(x, 0.5, [(0, 1, 1), (1, 2, 1), (0, 2, 1)], (14.0, 12.0),
+                       forces={"N": [0.5, 0.5, 0.5]})
+    out = run_json("cd-forces", save(tmp_path, "tri", state))
+    assert out["rattler_fraction"] == 39 / 42 and out["x_k"][2] == 3 / 42
+    assert out["z_star"] == 2 * 3 / 3  # 3 force-carrying pairs among the 3 backbone disks

@@ -81,6 +81,7 @@ def test_fit_recovers_synthetic_parameters(tmp_path, true):
     assert fit["xi"] == pytest.approx(xi, abs=max(4 * fit["xi_err"], 0.02 * xi))
     assert fit["ell"] == pytest.approx(ell, rel=0.1)
     assert fit["dF_err"] < 0.05 and fit["chi2"] / (fit["n_points"] - 4) < 2.0
+    assert fit["reduced_chi2"] < 2.0 and fit["reason"] == ""
 
 
 def test_hole_inside_a_ring_of_overlapping_disks(tmp_path):
@@ -121,3 +122,29 @@ def test_too_few_points_for_the_fit_is_reported_not_fatal(tmp_path):
     out = run_json("cd-structure", prefix, "--fit-kmax", 2.5)
     assert out["fit"]["converged"] is False and "fewer than 5 points" in out["fit"]["error"]
     assert len(out["k"]) > 0
+
+
+def test_fit_of_an_increasing_spectrum_is_not_converged(tmp_path):
+    """I(k) rising with k is not a fractal blob: the optimiser stops (it reported converged with
+    chi2 = 1e4), but a fit whose residuals are far beyond the errors does not describe the
+    data: reduced chi2 > 10 is not converged, and the reason is given."""
+    k = np.geomspace(0.03, 6.0, 50)
+    intensity = 1e-3 * (1 + k ** 2)
+    path = tmp_path / "rising.csv"
+    with open(path, "w") as f:
+        f.write("k,I,I_err\n")
+        for row in zip(k, intensity, 0.01 * intensity):
+            f.write(",".join(f"{v:.12g}" for v in row) + "\n")
+    out = run_json_fit(tmp_path, path, 0.3)
+    fit = out["fit"]
+    assert fit["reduced_chi2"] == pytest.approx(fit["chi2"] / (fit["n_points"] - 4))
+    assert fit["reduced_chi2"] > 10
+    assert fit["converged"] is False and "reduced chi2" in fit["reason"]
+
+
+def run_json_fit(tmp_path, csv_path, phi, *extra):
+    out_path = tmp_path / "fit.json"
+    run("cd-structure", "--fit-input", csv_path, "--phi", phi, "--json", out_path, *extra)
+    import json
+    with open(out_path) as f:
+        return json.load(f)
