@@ -29,8 +29,8 @@ JSON: k, I, I_err, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, 
 )";
 
 // Options that describe the states, meaningless with --fit-input.
-static const char *const kStateOnly[] = {"atoms",   "contacts",       "timestep",   "spacing",
-                                         "nbins",   "min-hole-nodes", "linear-bins"};
+static const char *const kStateOnly[] = {"atoms", "contacts",       "timestep",   "spacing",
+                                         "nbins", "min-hole-nodes", "linear-bins"};
 
 // Reads the options and the states (or the I(k) of --fit-input), computes, writes the JSON.
 static void analyse(const Arguments &args)

@@ -139,8 +139,7 @@ std::string Arguments::choice(const std::string &name, const std::string &fallba
   std::string list;
   for (const std::string &c : choices)
     list += (list.empty() ? "" : ", ") + c;
-  throw std::invalid_argument("option --" + name + " must be one of " + list + ", got '" + v +
-                              "'");
+  throw std::invalid_argument("option --" + name + " must be one of " + list + ", got '" + v + "'");
 }
 
 std::vector<State> read_states(const Arguments &args)

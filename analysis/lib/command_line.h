@@ -23,8 +23,8 @@ struct Range {
   bool contains(double x) const;
   std::string text() const;    // "> 0", ">= 1", "in (0, 1)", "in (0, 0.5]"
 };
-Range above(double lo);                                            // x > lo
-Range at_least(double lo);                                         // x >= lo
+Range above(double lo);       // x > lo
+Range at_least(double lo);    // x >= lo
 Range between(double lo, double hi, bool lo_closed, bool hi_closed);
 
 class Arguments {

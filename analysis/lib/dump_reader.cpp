@@ -208,8 +208,8 @@ namespace {
 
 std::string box_text(const Box &b)
 {
-  return "[" + format_number(b.xlo) + ", " + format_number(b.xhi) + "] x [" +
-         format_number(b.ylo) + ", " + format_number(b.yhi) + "]";
+  return "[" + format_number(b.xlo) + ", " + format_number(b.xhi) + "] x [" + format_number(b.ylo) +
+         ", " + format_number(b.yhi) + "]";
 }
 
 bool same_box(const Box &a, const Box &b)

@@ -107,14 +107,14 @@ ForceStatistics compute_force_statistics(const State &state, const ForceOptions 
   out.z_minus = 2.0 * n_minus / n;
   out.z_zero = 2.0 * n_zero / n;
   out.z_active = 2.0 * n_active / n;
-  // fractions from integer counts, one division each: exact ratios (3/3 is 1, not 1 + 7e-16)
+  // fractions from integer counts, one division each (adding 1/42 42 times gave 1 + 7e-16)
   std::array<long, 8> disks_with{};
   for (int c : active_pairs)
     ++disks_with[std::min(c, 7)];
   for (int c = 0; c < 8; ++c)
     out.x_k[c] = disks_with[c] / n;
   out.rattler_fraction = out.x_k[0];
-  const long backbone = out.N - disks_with[0];    // disks that are not rattlers
+  const long backbone = out.N - disks_with[0];                    // disks that are not rattlers
   out.z_star = backbone > 0 ? 2.0 * n_active / backbone : 0.0;    // eq. defzs
   out.zero_force_fraction = out.n_pairs ? static_cast<double>(n_zero_force) / out.n_pairs : 0.0;
   out.N_mean = out.n_pairs ? sum_n / out.n_pairs : 0.0;

@@ -154,8 +154,7 @@ FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<doub
     text.precision(4);
     text << "reduced chi2 = " << best.reduced_chi2 << " > " << kMaxReducedChi2;
     best.reason = text.str();
-  }
-  else if (!(best.value.dF > 0.0 && best.value.dF <= 2.0))
+  } else if (!(best.value.dF > 0.0 && best.value.dF <= 2.0))
     best.reason = "dF outside (0, 2]";
   else if (!(best.value.xi < 2.0 * M_PI / k_lo))
     best.reason = "xi beyond 2 pi / k_min of the fitted points";

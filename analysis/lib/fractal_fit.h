@@ -26,9 +26,9 @@ struct FractalFit {
   double chi2 = 0;                   // sum of squared weighted residuals
   double reduced_chi2 = 0;           // chi2 / (n_points - 4)
   int n_points = 0, iterations = 0;
-  bool minimised = false;            // the optimiser found no downhill step left
-  bool converged = false;            // minimised and a description of the data (see above)
-  std::string reason;                // why not converged (empty when converged)
+  bool minimised = false;    // the optimiser found no downhill step left
+  bool converged = false;    // minimised and a description of the data (see above)
+  std::string reason;        // why not converged (empty when converged)
   double k_min = 0, k_max = 0;
 };
 

@@ -93,11 +93,11 @@ TEST(DumpReader, PositionsThatDoNotGiveTheDumpedGapsAreRejected)
     EXPECT_NE(std::string(e.what()).find("from the positions in " + atoms), std::string::npos);
   }
   // across the periodic boundary (L = 10): 1 at x = 0.45, 2 at 9.5, h = -0.05 (minimum image)
-  const std::string wrapped = write_file(
-      "e.atoms", frame(1, "ATOMS", "id x y radius", "1 0.45 2 0.5\n2 9.5 2 0.5\n", 2));
-  const std::string wrapped_pairs = write_file(
-      "e.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
-                          "1 2 0 0 0 0 0 -0.05 1\n", 1));
+  const std::string wrapped =
+      write_file("e.atoms", frame(1, "ATOMS", "id x y radius", "1 0.45 2 0.5\n2 9.5 2 0.5\n", 2));
+  const std::string wrapped_pairs =
+      write_file("e.contacts", frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
+                                     "1 2 0 0 0 0 0 -0.05 1\n", 1));
   EXPECT_EQ(read_states(wrapped, wrapped_pairs).front().pairs.size(), 1u);
 }
 
@@ -105,8 +105,8 @@ TEST(DumpReader, ContactsBoxMustBeTheAtomsBox)
 {
   const std::string atoms =
       write_file("f.atoms", frame(1, "ATOMS", "id x y radius", "1 1 2 0.5\n2 1.9 2 0.5\n", 2));
-  std::string text = frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact",
-                           "1 2 0 0 0 0 0 -0.1 1\n", 1);
+  std::string text =
+      frame(1, "ENTRIES", "id1 id2 N Ne Nv T Gr h contact", "1 2 0 0 0 0 0 -0.1 1\n", 1);
   text.replace(text.find("0 10\n"), 5, "0 20\n");
   const std::string pairs = write_file("f.contacts", text);
   try {

@@ -89,8 +89,8 @@ double lens_centroid_by_quadrature(double d, double ri, double rj)
   double area = 0.0, moment = 0.0;
   for (int k = 0; k < n; ++k) {
     const double x = lo + (k + 0.5) * (hi - lo) / n;
-    const double w = 2.0 * std::sqrt(std::max(0.0, std::min(ri * ri - x * x,
-                                                             rj * rj - (d - x) * (d - x))));
+    const double w =
+        2.0 * std::sqrt(std::max(0.0, std::min(ri * ri - x * x, rj * rj - (d - x) * (d - x))));
     area += w;
     moment += w * x;
   }
@@ -116,7 +116,8 @@ State mixed_cluster()
   };
   const auto at = [&](int from, double distance, double degrees) {
     const double t = degrees * M_PI / 180.0;
-    return Vec2{s.disks[from].r.x + distance * std::cos(t), s.disks[from].r.y + distance * std::sin(t)};
+    return Vec2{s.disks[from].r.x + distance * std::cos(t),
+                s.disks[from].r.y + distance * std::sin(t)};
   };
   disk(50.0, 50.0, 0.5);
   Vec2 r = at(0, 0.79, 10.0);    // overlap 1e-2
