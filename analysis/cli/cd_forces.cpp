@@ -10,8 +10,8 @@ using namespace cohesive_disk;
 static const char *kUsage = R"(usage: cd-forces --atoms FILE --contacts FILE [--json OUT] [options]
   --timestep T        one timestep (default: every state, numbers averaged, KEY_err = std. error)
   --a A               length unit (default: largest diameter)
-  --f0 F              maximal tensile force F0 (default 1); F1 = max(F0, P a)
-  --tol F             force tolerance (default 1e-4 F1)
+  --f0 F              maximal tensile force F0 >= 0 (default 1); F1 = max(F0, P a)
+  --tol F             force tolerance >= 0 (default 1e-4 F1)
   --csv-prefix P      write P_pdf_N.csv, P_theta.csv, P_NT.csv
   --force-unit U      unit of the p.d.f. of N: F0 (default) or mean (<N> over all pairs)
   --bins B            bins of the p.d.f. of N (default 50)

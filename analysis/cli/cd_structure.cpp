@@ -18,13 +18,14 @@ static const char *kUsage =
        cd-structure --fit-input CSV --phi PHI [--json OUT] [--fit-kmin K --fit-kmax K]
   --timestep T       one timestep (default: I(k) averaged over every state, standard errors)
   --a A              length unit (default: largest diameter)
-  --spacing D        grid spacing (default a/100)
+  --spacing D        grid spacing, in (0, a/2] (default a/100)
   --nbins B          number of logarithmic |k| bins (default 60); --linear-bins for linear ones
   --fit-kmin K --fit-kmax K   k range of the fit (default: all k <= 2 pi / a)
   --no-fit           skip the fit of eq. (sk-exp)
   --min-hole-nodes N smallest hole counted (default 1 node)
   --csv-prefix P     write P_Ik.csv (k, I, I_err) and P_holes.csv (nodes, R_H, wraps)
-  --fit-input CSV    fit a given I(k) (columns k, I and optionally I_err) instead of a state
+  --fit-input CSV    fit a given I(k) (columns k, I and optionally I_err) instead of a state,
+                     with --phi PHI in (0, 1); converged = minimised and reduced chi2 <= 10
 JSON: k, I, I_err, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, percolating, ...}
 )";
 
