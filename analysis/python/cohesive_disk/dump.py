@@ -169,8 +169,42 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
     types = _column(atoms, "type", atoms_path) if "type" in atoms["columns"] else np.ones(n)
     mass = _column(atoms, "mass", atoms_path) if "mass" in atoms["columns"] else None
     line_of_atom = atoms["header"] + 1 + np.arange(n)
+    if _atoms_ok(ids, types, radius):
+        index = dict(zip(ids.astype(np.int64).tolist(), range(n)))
+    else:
+        index = _check_atoms(ids, types, radius, atoms_path, line_of_atom)
+    state = State(timestep, atoms["box"], ids.astype(np.int64), types.astype(int),
+                  np.column_stack([x, y]), radius.copy(), mass)
+    if not _same_box(atoms["box"], pairs["box"]):
+        raise DumpError(contacts_path, pairs["box_line"],
+                        f"box {_box_text(pairs['box'])} differs from the box "
+                        f"{_box_text(atoms['box'])} of {atoms_path} at timestep {timestep} "
+                        "(the files do not describe the same state)")
+    columns = {c: _column(pairs, c, contacts_path) for c in PAIR_COLUMNS}
+    # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
+    kept = np.nonzero(columns["contact"] != -1)[0]
+    if not _pairs_ok(state, {c: v[kept] for c, v in columns.items()}):
+        _check_pairs(state, index, columns, kept, pairs["header"], atoms_path, contacts_path)
+    state.pairs = {c: v[kept] for c, v in columns.items()}
+    for c in ("id1", "id2", "contact"):
+        state.pairs[c] = state.pairs[c].astype(np.int64)
+    return state
+
+
+def _integers(v, limit=9.0e15):
+    return (v == np.floor(v)) & (np.abs(v) <= limit)
+
+
+def _atoms_ok(ids, types, radius):
+    """Every atom row valid (the fast path; _check_atoms finds the first bad row)."""
+    return bool(np.all(_integers(ids)) and np.all(_integers(types, 1e9)) and np.all(radius > 0.0)
+                and np.unique(ids).size == ids.size)
+
+
+def _check_atoms(ids, types, radius, atoms_path, line_of_atom):
+    """Index of every id, raising at the first bad row in the order of dump_reader.cpp."""
     index = {}
-    for r in range(n):
+    for r in range(len(ids)):
         if not _is_integer(ids[r]):
             raise DumpError(atoms_path, line_of_atom[r],
                             f"id is not an integer ('{_format(ids[r])}')")
@@ -183,19 +217,41 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
         if int(ids[r]) in index:
             raise DumpError(atoms_path, line_of_atom[r], f"atom id {int(ids[r])} appears twice")
         index[int(ids[r])] = r
-    state = State(timestep, atoms["box"], ids.astype(np.int64), types.astype(int),
-                  np.column_stack([x, y]), radius.copy(), mass)
-    if not _same_box(atoms["box"], pairs["box"]):
-        raise DumpError(contacts_path, pairs["box_line"],
-                        f"box {_box_text(pairs['box'])} differs from the box "
-                        f"{_box_text(atoms['box'])} of {atoms_path} at timestep {timestep} "
-                        "(the files do not describe the same state)")
-    columns = {c: _column(pairs, c, contacts_path) for c in PAIR_COLUMNS}
-    # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
-    kept = np.nonzero(columns["contact"] != -1)[0]
+    return index
+
+
+def _gaps(state, i, j):
+    """|r_ij| - R_i - R_j from the positions (minimum image)."""
+    r = state.box.minimum_image(state.x[j] - state.x[i])
+    return np.linalg.norm(r, axis=-1) - state.radius[i] - state.radius[j]
+
+
+def _pairs_ok(state, p):
+    """Every kept pair row valid (the fast path; _check_pairs finds the first bad row)."""
+    if not (np.all(_integers(p["id1"])) and np.all(_integers(p["id2"]))):
+        return False
+    order = np.argsort(state.ids)
+    ends = []
+    for name in ("id1", "id2"):
+        v = p[name].astype(np.int64)
+        at = np.minimum(np.searchsorted(state.ids[order], v), len(order) - 1)
+        if not np.all(state.ids[order][at] == v):
+            return False
+        ends.append(order[at])
+    i, j = ends
+    keys = np.minimum(i, j) * state.n_disks + np.maximum(i, j)
+    tolerance = GAP_TOLERANCE * (state.radius[i] + state.radius[j])
+    return bool(np.all(i != j) and np.unique(keys).size == keys.size
+                and np.all((p["contact"] == 0) | (p["contact"] == 1))
+                and np.all(np.abs(p["h"] - _gaps(state, i, j)) <= tolerance))
+
+
+def _check_pairs(state, index, columns, kept, header, atoms_path, contacts_path):
+    """Raise at the first bad pair row, with the checks in the order of dump_reader.cpp."""
+    timestep, radius = state.timestep, state.radius
     seen = set()
     for r in kept:
-        line = pairs["header"] + 1 + r
+        line = header + 1 + r
         ends = []
         for name in ("id1", "id2"):
             v = columns[name][r]
@@ -214,8 +270,7 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
         if flag not in (0.0, 1.0):
             raise DumpError(contacts_path, line,
                             f"contact flag must be 1, 0 or -1, got {_format(flag)}")
-        gap = float(np.linalg.norm(state.box.minimum_image(state.x[j] - state.x[i]))
-                    - radius[i] - radius[j])
+        gap = float(_gaps(state, i, j))
         h = columns["h"][r]
         if not abs(h - gap) <= GAP_TOLERANCE * (radius[i] + radius[j]):
             raise DumpError(contacts_path, line,
@@ -223,10 +278,7 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
                             f"from the positions in {atoms_path} (the files do not describe the "
                             "same state, or the dump has too few digits: dump_modify format "
                             "float %.17g)")
-    state.pairs = {c: v[kept] for c, v in columns.items()}
-    for c in ("id1", "id2", "contact"):
-        state.pairs[c] = state.pairs[c].astype(np.int64)
-    return state
+    raise AssertionError("a pair row failed a check that _check_pairs does not know")
 
 
 def read_states(prefix_or_paths):
