@@ -8,12 +8,17 @@ pressure stage of method 2) to docs/reproduction/results.json.
     /usr/bin/python3 examples/reproduction/driver.py run method1 seriesB --jobs 2 --budget-min 55
     /usr/bin/python3 examples/reproduction/driver.py report          # docs/reproduction/README.md
 
+Files: the records are docs/reproduction/results.json, or --results FILE, or $CD_REPRO_RESULTS;
+the runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/, or to
+--runs DIR, or to $CD_REPRO_RUNS (an option wins over its variable; the tests use both).
+
 Resumable: a sample whose records are already in results.json is skipped, so an interrupted
 driver is simply started again.  Records are written atomically (temporary file + rename,
-under a lock), one sample at a time, as soon as the sample is done.  A run that fails or that
-reaches its step cap before the equilibrium criterion holds is recorded with
-"equilibrated": false (and "error" when it failed); the report never counts it as a result.
-Runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/.
+under a lock), one sample at a time, as soon as the sample is done; results.json is checked
+first (a JSON list of records with the record keys), and nothing is run or written while it is
+not.  A run that fails or that reaches its step cap before the equilibrium criterion holds is
+recorded with "equilibrated": false (and "error" when it failed); the report never counts it
+as a result.
 """
 import argparse
 import fcntl
@@ -36,9 +41,10 @@ import make_istate  # noqa: E402
 import numpy as np  # noqa: E402
 from aggregates import count_aggregates  # noqa: E402
 from cohesive_disk import read_state  # noqa: E402
+import runs  # noqa: E402
 from runs import sample_folder, state_prefix  # noqa: E402
 
-# CD_REPRO_RESULTS moves the records elsewhere (the tests do; CD_REPRO_RUNS the runs, runs.py)
+# the records; main() sets it from --results (CD_REPRO_RESULTS the default; the runs: runs.py)
 RESULTS = os.environ.get("CD_REPRO_RESULTS",
                          os.path.join(ROOT, "docs", "reproduction", "results.json"))
 # numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
@@ -55,6 +61,9 @@ VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
         "wall_s", "steps", "equilibrated"]
+# the measurements of a record: missing in a record made before one was added, until reanalysed
+MEASURED = ["phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw"]
+RECORD_KEYS = [k for k in KEYS if k not in MEASURED]  # in every record
 
 
 # --------------------------------------------------------------------------------------------
@@ -313,42 +322,72 @@ def sample_records(c, seed, nprocs=1):
 _lock = threading.Lock()
 
 
-def load_results(path=RESULTS):
-    if not os.path.exists(path):
+class ResultsError(Exception):
+    """RESULTS is not a list of records: nothing is run or written until it is mended."""
+
+
+def json_type(value):
+    return {dict: "an object", list: "an array", str: "a string", bool: "a boolean",
+            int: "a number", float: "a number", type(None): "null"}[type(value)]
+
+
+def load_results():
+    """The records of RESULTS ([] if there is no such file yet), checked: a JSON list of
+    objects, each with the RECORD_KEYS.  Anything else is a ResultsError naming the file."""
+    if not os.path.exists(RESULTS):
         return []
-    with open(path) as fh:
-        return json.load(fh)
+    try:
+        with open(RESULTS) as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as e:
+        raise ResultsError(f"{RESULTS} cannot be read: {e}") from None
+    if not text.strip():
+        raise ResultsError(f"{RESULTS} is empty, not a JSON list of records (remove it to "
+                           "start with none)")
+    try:
+        records = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise ResultsError(f"{RESULTS} is not valid JSON (truncated?): {e}") from None
+    if not isinstance(records, list):
+        raise ResultsError(f"{RESULTS} holds {json_type(records)}, not a JSON list of records")
+    for i, r in enumerate(records):
+        if not isinstance(r, dict):
+            raise ResultsError(f"{RESULTS}: record {i} is {json_type(r)}, not an object")
+        missing = [k for k in RECORD_KEYS if k not in r]
+        if missing:
+            raise ResultsError(f"{RESULTS}: record {i} lacks the record keys {', '.join(missing)}")
+    return records
 
 
-def rewrite_records(change, path=RESULTS):
+def rewrite_records(change):
     """results.json := change(its records), under a thread lock and an exclusive file lock
     (several drivers may share the file), written to a temporary file then renamed: a reader
     never sees a partial file."""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with _lock, open(path + ".lock", "w") as lock:
+    os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
+    with _lock, open(RESULTS + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        allr = change(load_results(path))
-        tmp = f"{path}.tmp{os.getpid()}"
+        allr = change(load_results())
+        tmp = f"{RESULTS}.tmp{os.getpid()}"
         with open(tmp, "w") as fh:
             json.dump(allr, fh, indent=1)
             fh.flush()
             os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        os.replace(tmp, RESULTS)
 
 
-def append_records(records, path=RESULTS):
-    rewrite_records(lambda old: old + records, path)
+def append_records(records):
+    rewrite_records(lambda old: old + records)
 
 
 def record_key(r):
     return (r["case"], r["seed"], r["stage"], r.get("steps"), r.get("wall_s"))
 
 
-def replace_records(updated, path=RESULTS):
+def replace_records(updated):
     """Replace the records with the keys of `updated` (a record is one run of one stage:
     case, seed, stage, steps, wall time)."""
     by_key = {record_key(r): r for r in updated}
-    rewrite_records(lambda old: [by_key.get(record_key(r), r) for r in old], path)
+    rewrite_records(lambda old: [by_key.get(record_key(r), r) for r in old])
 
 
 def reanalyse(only_missing):
@@ -380,12 +419,12 @@ RETRY_FAILED = False
 RETRY_UNEQUILIBRATED = False
 
 
-def done_keys(path=RESULTS):
+def done_keys():
     """Samples with records; with --retry-failed, those whose every record carries an error
     (a crash, not a missed criterion) count as not done; with --retry-unequilibrated, those
     with no equilibrated record.  A retry appends new records; the old ones stay in the file and
     the report uses the latest run of each sample, whatever its outcome."""
-    records = load_results(path)
+    records = load_results()
     done = {(r["case"], r["seed"]) for r in records}
     if RETRY_FAILED:
         done &= {(r["case"], r["seed"]) for r in records if not r.get("error")}
@@ -496,10 +535,18 @@ def run_sets(names, jobs, budget_min, nprocs, reverse=False):
 
 
 def main():
+    global RESULTS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    files = argparse.ArgumentParser(add_help=False)
+    files.add_argument("--results", metavar="FILE", default=RESULTS,
+                       help="the records (default: $CD_REPRO_RESULTS, else "
+                            "docs/reproduction/results.json)")
+    files.add_argument("--runs", metavar="DIR", default=runs.RUNS,
+                       help="the run folders DIR/<case>/s<seed>/ (default: $CD_REPRO_RUNS, else "
+                            "examples/reproduction/out)")
     sub = ap.add_subparsers(dest="cmd", required=True)
     sub.add_parser("list", help="the case sets and their samples")
-    r = sub.add_parser("run", help="run case sets")
+    r = sub.add_parser("run", parents=[files], help="run case sets")
     r.add_argument("sets", nargs="+", choices=sorted(CASE_SETS))
     r.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
                    help="samples run at once (single-rank LAMMPS each; default: cores)")
@@ -513,11 +560,23 @@ def main():
                         "a change of the settling protocol)")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
-    ra = sub.add_parser("reanalyse", help="measure the written states again (no LAMMPS run)")
+    ra = sub.add_parser("reanalyse", parents=[files],
+                        help="measure the written states again (no LAMMPS run)")
     ra.add_argument("--only-missing", action="store_true",
                     help="only records that lack measurements added since they were made")
-    sub.add_parser("report", help="write docs/reproduction/README.md from results.json")
+    sub.add_parser("report", parents=[files],
+                   help="write docs/reproduction/README.md from results.json")
     a = ap.parse_args()
+    if a.cmd != "list":
+        RESULTS = os.path.abspath(a.results)
+        runs.RUNS = os.path.abspath(a.runs)
+    try:
+        command(a)
+    except ResultsError as e:
+        sys.exit(f"driver.py {a.cmd}: {e}; nothing was run or written")
+
+
+def command(a):
     if a.cmd == "list":
         for name, make in CASE_SETS.items():
             cs = make()
