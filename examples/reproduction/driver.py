@@ -13,22 +13,33 @@ the runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/, 
 --runs DIR, or to $CD_REPRO_RUNS (an option wins over its variable; the tests use both).
 
 Resumable: a sample whose records are already in results.json is skipped, so an interrupted
-driver is simply started again.  Records are written atomically (temporary file + rename,
-under a lock), one sample at a time, as soon as the sample is done; results.json is checked
-first (a JSON list of records with the record keys), and nothing is run or written while it is
-not.  A run that fails or that reaches its step cap before the equilibrium criterion holds is
-recorded with "equilibrated": false (and "error" when it failed); the report never counts it
-as a result.
+driver is simply started again.  SIGINT (Ctrl-C) and SIGTERM are forwarded to the LAMMPS and
+post-processor runs (each in its own process group; what is left of them is killed when they
+or the driver end, a second signal kills them at once), and a sample they interrupt is not
+recorded at all: an interrupted run is no outcome of the sample (unlike a crash or a missed
+criterion), and method 2 runs all its stages in one LAMMPS run, so nothing could be resumed
+from it; a plain restart runs the sample again from its I-state.  Each run folder is locked
+(fcntl.flock on <runs>/<case>/s<seed>/lock) by the driver running it and by its LAMMPS, which
+inherits the lock, so the lock lasts while either lives and goes when both have ended, however
+they end: another driver on the same sets skips that sample and says so.  Records are written
+atomically (temporary file + rename, under a lock), one sample at a time, as soon as the
+sample is done; results.json is checked first (a JSON list of records with the record keys),
+and nothing is run or written while it is not.  A run that fails or that reaches its step cap
+before the equilibrium criterion holds is recorded with "equilibrated": false (and "error" when
+it failed); the report never counts it as a result.
 """
 import argparse
+import contextlib
 import fcntl
 import itertools
 import json
 import math
 import os
 import re
+import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -149,6 +160,102 @@ CASE_SETS = {
 
 
 # --------------------------------------------------------------------------------------------
+# child processes (LAMMPS, the post-processors): own process groups, signals forwarded
+
+class Interrupted(BaseException):
+    """The driver was told to stop while a sample ran: the sample has no outcome.  A
+    BaseException, like KeyboardInterrupt, so that no `except Exception` records it as a failure."""
+
+
+def signal_session(sid, signum):
+    """signum to every live process of session sid: a child started in a session of its own
+    and all it started (mpirun gives each rank a process group of its own, in its session)."""
+    for entry in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{entry}/stat") as fh:
+                state, _, _, session = fh.read().rsplit(")", 1)[1].split()[:4]
+            if int(session) == sid and state != "Z":
+                os.kill(int(entry), signum)
+        except (OSError, ValueError):
+            pass  # ended meanwhile
+
+
+class Children:
+    """The driver's running children, each the leader of its own session and process group (so
+    a terminal's Ctrl-C reaches the driver only, which forwards it).  A session is signalled
+    only while its leader is unreaped: its pid, the session id, cannot be reused meanwhile."""
+
+    GRACE_S = 10.0  # after a forwarded signal, what is still running is killed
+
+    def __init__(self):
+        self._lock = threading.RLock()
+        self._running = set()
+        self.stop_signal = None
+
+    def run(self, cmd, cwd=None, pass_fds=()):
+        """Run cmd to its end: (exit code, stdout, stderr).  Interrupted when the driver is
+        stopping (before the start or during the run).  What the child leaves running in its
+        session (e.g. MPI ranks) is killed when it ends."""
+        with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+            with self._lock:
+                if self.stop_signal:
+                    raise Interrupted()
+                proc = subprocess.Popen(cmd, cwd=cwd, stdout=out, stderr=err, pass_fds=pass_fds,
+                                        start_new_session=True)
+                self._running.add(proc)
+            try:
+                os.waitid(os.P_PID, proc.pid, os.WEXITED | os.WNOWAIT)  # ended, not yet reaped
+            finally:  # also when the driver ends meanwhile (an exception here)
+                with self._lock:
+                    self._running.discard(proc)
+                    signal_session(proc.pid, signal.SIGKILL)
+                    proc.wait()
+            if self.stop_signal:
+                raise Interrupted()
+            out.seek(0)
+            err.seek(0)
+            return proc.returncode, out.read().decode(errors="replace"), err.read().decode(
+                errors="replace")
+
+    def stop(self, signum):
+        """Start no child any more and forward signum to every running child's session
+        (SIGCONT after it, so that a stopped process acts on it); from the second call on,
+        and GRACE_S after the first, SIGKILL."""
+        with self._lock:
+            forward = signum if self.stop_signal is None else signal.SIGKILL
+            self.stop_signal = self.stop_signal or signum
+            for proc in self._running:
+                signal_session(proc.pid, forward)
+                signal_session(proc.pid, signal.SIGCONT)
+        if forward != signal.SIGKILL:
+            timer = threading.Timer(self.GRACE_S, self.stop, (signal.SIGKILL,))
+            timer.daemon = True
+            timer.start()
+
+
+CHILDREN = Children()
+
+
+@contextlib.contextmanager
+def signals_forwarded():
+    """SIGINT and SIGTERM stop the children (CHILDREN.stop) while in the block."""
+    handlers = {s: signal.signal(s, lambda signum, frame: CHILDREN.stop(signum))
+                for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, handler in handlers.items():
+            signal.signal(s, handler)
+
+
+def end_as_killed(signum):
+    """Exit as killed by signum (what a shell expects of a process it signalled)."""
+    sys.stdout.flush()
+    signal.signal(signum, signal.SIG_DFL)
+    os.kill(os.getpid(), signum)
+
+
+# --------------------------------------------------------------------------------------------
 # one sample
 
 def lammps_command(c, data, out, nprocs=1):
@@ -187,9 +294,9 @@ def equilibrium_lines(log_text):
 
 
 def run_json(cmd):
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0:
-        raise RuntimeError(f"{os.path.basename(cmd[0])} failed: {p.stderr.strip()[-300:]}")
+    returncode, _, stderr = CHILDREN.run(cmd)
+    if returncode != 0:
+        raise RuntimeError(f"{os.path.basename(cmd[0])} failed: {stderr.strip()[-300:]}")
     with open(cmd[cmd.index("--json") + 1]) as fh:
         return json.load(fh)
 
@@ -251,8 +358,9 @@ def measure_state(r, prefix):
         r["equilibrated"] = False  # not measured
 
 
-def sample_records(c, seed, nprocs=1):
-    """Run one sample and return its records (one per equilibrium stage reported)."""
+def sample_records(c, seed, nprocs=1, lock=None):
+    """Run one sample and return its records (one per equilibrium stage reported); LAMMPS
+    inherits the descriptor `lock` of the run folder's lock (see lock_sample)."""
     folder = sample_folder(c["case"], seed)
     os.makedirs(folder, exist_ok=True)
     data = os.path.join(folder, "istate.data")
@@ -264,8 +372,8 @@ def sample_records(c, seed, nprocs=1):
     make_istate.write_data(data, pos, diam, side, velocities=vel)
     out = os.path.join(folder, "state")
     start = time.time()
-    proc = subprocess.run(lammps_command(c, data, out, nprocs), cwd=folder, capture_output=True,
-                          text=True)
+    returncode, stdout, stderr = CHILDREN.run(lammps_command(c, data, out, nprocs), cwd=folder,
+                                              pass_fds=() if lock is None else (lock,))
     wall = time.time() - start
     log = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
         os.path.join(folder, "log.lammps")) else ""
@@ -280,9 +388,9 @@ def sample_records(c, seed, nprocs=1):
                     else [("P0", 0.0), ("P001", 0.01)])
     wanted = [(stage, state_prefix(c["case"], seed, stage), p) for stage, p in stages_pstar]
     error = None
-    if proc.returncode != 0:
-        m = re.search(r"^ERROR.*$", log + proc.stdout + proc.stderr, re.M)
-        error = m.group(0) if m else f"LAMMPS exit {proc.returncode}"
+    if returncode != 0:
+        m = re.search(r"^ERROR.*$", log + stdout + stderr, re.M)
+        error = m.group(0) if m else f"LAMMPS exit {returncode}"
     aggregation = stages.get("AGGREGATE")
     agg_exact = None
     if c["method"] == 2 and os.path.exists(out + "_agg.contacts"):
@@ -444,30 +552,32 @@ def interleave(names):
     return order
 
 
-def claim(c, seed):
-    """Claim a sample for this process (another driver may run the same sets): a claim file
-    with our pid, created exclusively; a claim of a dead process, or a run folder whose log
-    has not changed for 10 minutes, is taken over."""
-    folder = sample_folder(c["case"], seed)
+class SampleLocked(Exception):
+    pass
+
+
+def lock_sample(folder):
+    """The descriptor of <folder>/lock, exclusively locked (fcntl.flock) for this driver;
+    SampleLocked if another process holds it.  The lock goes with the last descriptor of it:
+    the LAMMPS run inherits one, so a LAMMPS that outlives its driver still holds it."""
     os.makedirs(folder, exist_ok=True)
-    path = os.path.join(folder, "claim")
-    log = os.path.join(folder, "log.lammps")
-    if not os.path.exists(path) and os.path.exists(log) and time.time() - os.path.getmtime(log) < 600:
-        return False  # a driver without claims is running it
+    fd = os.open(os.path.join(folder, "lock"), os.O_RDWR | os.O_CREAT, 0o644)
     try:
-        fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
-    except FileExistsError:
-        try:
-            pid = int(open(path).read() or 0)
-            os.kill(pid, 0)
-            if pid != os.getpid() and time.time() - os.path.getmtime(log if os.path.exists(log) else path) < 600:
-                return False
-        except (ValueError, ProcessLookupError, PermissionError):
-            pass
-        fd = os.open(path, os.O_WRONLY | os.O_TRUNC)
-    os.write(fd, str(os.getpid()).encode())
-    os.close(fd)
-    return True
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.read(fd, 200).decode(errors="replace").strip() or "unknown pid"
+        os.close(fd)
+        raise SampleLocked(f"{folder} is locked by another process ({holder}, or the LAMMPS "
+                           "it started)") from None
+    os.ftruncate(fd, 0)
+    os.write(fd, f"driver pid {os.getpid()}\n".encode())
+    return fd
+
+
+def say(line):
+    """Print a line in one write: the samples' threads print at the same time."""
+    sys.stdout.write(line + "\n")
+    sys.stdout.flush()
 
 
 def run_sets(names, jobs, budget_min, nprocs, reverse=False):
@@ -480,7 +590,8 @@ def run_sets(names, jobs, budget_min, nprocs, reverse=False):
     print(f"{len(todo)} samples to run, {len(skipped)} already in {os.path.relpath(RESULTS, ROOT)}",
           flush=True)
     start = time.time()
-    state = {"done": 0, "running": set(), "walls": [], "unstarted": 0}
+    state = {"done": 0, "running": set(), "walls": [], "unstarted": 0, "locked": [],
+             "interrupted": [], "stopped_before": 0}
     stop = threading.Event()
 
     def progress():
@@ -489,49 +600,80 @@ def run_sets(names, jobs, budget_min, nprocs, reverse=False):
 
     def report_progress():
         el = time.time() - start
-        left = len(todo) - state["done"] - state["unstarted"]
+        left = (len(todo) - state["done"] - state["unstarted"] - len(state["locked"])
+                - len(state["interrupted"]) - state["stopped_before"])
         mean = sum(state["walls"]) / len(state["walls"]) if state["walls"] else None
         eta = f"{mean * (left - len(state['running']) / 2) / jobs / 60:.1f} min" if mean else "?"
-        print(f"[{el / 60:6.1f} min] done {state['done']}/{len(todo)}, running "
-              f"{len(state['running'])} ({', '.join(sorted(state['running']))}), ETA {eta}",
-              flush=True)
+        say(f"[{el / 60:6.1f} min] done {state['done']}/{len(todo)}, running "
+            f"{len(state['running'])} ({', '.join(sorted(state['running']))}), ETA {eta}")
 
     def work(item):
         c, seed = item
+        if CHILDREN.stop_signal:
+            state["stopped_before"] += 1
+            return
         if budget_min and time.time() - start > budget_min * 60:
             state["unstarted"] += 1
             return
         tag = f"{c['case']}/s{seed}"
-        if (c["case"], seed) in done_keys() or not claim(c, seed):
-            state["unstarted"] += 1  # done or being run by another driver
-            return
-        state["running"].add(tag)
         try:
-            recs = sample_records(c, seed, nprocs)
-        except Exception as e:  # noqa: BLE001 (recorded as a failed sample)
-            recs = [dict({k: None for k in KEYS}, case=c["case"], method=c["method"],
-                         series=c["series"], phi_I=c["phi_I"], cohesive=c["cohesive"], mu=c["mu"],
-                         rolling=c["rolling"], kappa=c["kappa"], N=c["N"], seed=seed,
-                         equilibrated=False, error=f"driver: {e}")]
-        append_records(recs)
-        state["running"].discard(tag)
+            lock = lock_sample(sample_folder(c["case"], seed))
+        except SampleLocked as e:
+            state["locked"].append(tag)
+            say(f"  skipped {tag}: {e}")
+            return
+        try:
+            if (c["case"], seed) in done_keys():
+                state["unstarted"] += 1  # recorded by another driver since we started
+                return
+            state["running"].add(tag)
+            try:
+                recs = sample_records(c, seed, nprocs, lock)
+            except Interrupted:
+                state["interrupted"].append(tag)
+                say(f"  interrupted {tag}: nothing recorded")
+                return
+            except Exception as e:  # noqa: BLE001 (recorded as a failed sample)
+                recs = [dict({k: None for k in KEYS}, case=c["case"], method=c["method"],
+                             series=c["series"], phi_I=c["phi_I"], cohesive=c["cohesive"],
+                             mu=c["mu"], rolling=c["rolling"], kappa=c["kappa"], N=c["N"],
+                             seed=seed, equilibrated=False, error=f"driver: {e}")]
+            append_records(recs)
+        finally:
+            state["running"].discard(tag)
+            os.close(lock)
         state["done"] += 1
         state["walls"].append(max(r["wall_s"] or 0 for r in recs))
         eq = ", ".join(f"{r.get('stage')}: phi={r['phi'] if r['phi'] is None else round(r['phi'], 4)}"
                        f" z={r['z'] if r['z'] is None else round(r['z'], 3)} eq={r['equilibrated']}"
                        for r in recs)
-        print(f"  finished {tag} in {recs[0]['wall_s']} s: {eq}", flush=True)
+        say(f"  finished {tag} in {recs[0]['wall_s']} s: {eq}")
         report_progress()
 
     t = threading.Thread(target=progress, daemon=True)
     t.start()
-    with ThreadPoolExecutor(max_workers=jobs) as pool:
-        list(pool.map(work, todo))
-    stop.set()
+    try:
+        with signals_forwarded(), ThreadPoolExecutor(max_workers=jobs) as pool:
+            try:
+                list(pool.map(work, todo))
+            except BaseException:
+                CHILDREN.stop(signal.SIGKILL)  # no run outlives the driver
+                raise
+    finally:
+        stop.set()
+    if state["locked"]:
+        print(f"{len(state['locked'])} samples skipped: their run folders are locked by another "
+              "driver (or a LAMMPS it left running): run again once it has ended")
     if state["unstarted"]:
         print(f"{state['unstarted']} samples not started here (budget of {budget_min} min "
-              "reached, or done/claimed by another driver): run again to resume")
-    print(f"total {(time.time() - start) / 60:.1f} min")
+              "reached, or recorded by another driver): run again to resume")
+    print(f"total {(time.time() - start) / 60:.1f} min", flush=True)
+    signum = CHILDREN.stop_signal
+    if signum:
+        print(f"stopped by {signal.Signals(signum).name}: {len(state['interrupted'])} samples "
+              f"interrupted and {state['stopped_before']} not started, nothing recorded for "
+              "them: run the same command to resume")
+        end_as_killed(signum)
 
 
 def main():
@@ -591,7 +733,12 @@ def command(a):
         RETRY_UNEQUILIBRATED = a.retry_unequilibrated
         run_sets(a.sets, a.jobs, a.budget_min, a.nprocs, a.reverse)
     elif a.cmd == "reanalyse":
-        reanalyse(a.only_missing)
+        try:
+            with signals_forwarded():
+                reanalyse(a.only_missing)
+        except Interrupted:
+            print(f"stopped by {signal.Signals(CHILDREN.stop_signal).name}: no record changed")
+            end_as_killed(CHILDREN.stop_signal)
     else:
         import report
         report.write_report(load_results())

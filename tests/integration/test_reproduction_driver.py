@@ -2,21 +2,27 @@
 sample and stage with the issue's keys, the equilibrium flag backed by the written state's own
 force balance, and a second call that finds everything done (resumable, nothing re-run).
 
-A results.json that is not a list of records stops the driver, with the file's name, before
-anything is run or written."""
+A driver stopped by SIGINT (Ctrl-C) or SIGTERM leaves no LAMMPS running and records nothing of
+the samples it stopped, so a plain restart runs them; a second driver on the same set skips
+the samples the first one is running; a results.json that is not a list of records stops the
+driver, with the file's name, before anything is run or written."""
 import json
 import os
+import re
+import signal
 import subprocess
+import time
 
 import pytest
 
-from lammps_runner import ENV, ROOT, requires_lammps
+from lammps_runner import ENV, LMP, ROOT, requires_lammps
 
 PYTHON = "/usr/bin/python3"
 DRIVER = os.path.join(ROOT, "examples", "reproduction", "driver.py")
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
         "wall_s", "steps", "equilibrated"]
+SMOKE_SAMPLES = 3
 
 
 def files_env(tmp_path):
@@ -36,11 +42,83 @@ def drive(tmp_path, *args):
     return proc.stdout
 
 
+def proc_stat(pid):
+    """(state, parent pid, process group) of a live process from /proc, None if it is gone."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            fields = fh.read().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return fields[0], int(fields[1]), int(fields[2])
+
+
+def lammps_children(pid):
+    """The pids of the LAMMPS runs ($LMP) that process `pid` started."""
+    out = []
+    for entry in filter(str.isdigit, os.listdir("/proc")):
+        stat = proc_stat(entry)
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as fh:
+                program = fh.read().split(b"\0")[0].decode()
+        except OSError:
+            continue
+        if stat and stat[1] == pid and program == LMP:
+            out.append(int(entry))
+    return out
+
+
+def alive_in_groups(pgids):
+    """The processes, zombies aside, still in any of the process groups pgids."""
+    stats = {int(e): proc_stat(e) for e in filter(str.isdigit, os.listdir("/proc"))}
+    return [pid for pid, s in stats.items() if s and s[0] != "Z" and s[2] in pgids]
+
+
+def stop_mid_run(tmp_path, signum, while_running=lambda: None):
+    """Start the driver on the smoke set, all samples at once; once its LAMMPS runs are up,
+    freeze them (SIGSTOP: none can end first), call while_running(), send signum to the driver
+    alone, let the runs go on (SIGCONT) and wait for the driver.  Returns its exit code and
+    output, the LAMMPS pids and process groups, what while_running returned and the records
+    then in the results file (None: no file)."""
+    driver = subprocess.Popen([PYTHON, DRIVER, "run", "smoke", "--jobs", str(SMOKE_SAMPLES)],
+                              env=files_env(tmp_path), stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True)
+    lammps = []
+    try:
+        deadline = time.time() + 120
+        while len(lammps) < SMOKE_SAMPLES and driver.poll() is None and time.time() < deadline:
+            time.sleep(0.01)
+            lammps = lammps_children(driver.pid)
+        groups = {stat[2] for stat in map(proc_stat, lammps) if stat}
+        for pid in lammps:
+            os.kill(pid, signal.SIGSTOP)
+        during = while_running()
+        driver.send_signal(signum)
+        for pid in lammps:
+            if proc_stat(pid):
+                os.kill(pid, signal.SIGCONT)
+        output = driver.communicate(timeout=120)[0]
+    finally:
+        if driver.poll() is None:
+            driver.kill()
+            driver.wait()
+        for pid in lammps:  # what a driver that does not stop its runs left behind
+            if proc_stat(pid):
+                os.kill(pid, signal.SIGKILL)
+    results = tmp_path / "results.json"
+    records = json.load(open(results)) if results.exists() else None
+    return dict(returncode=driver.returncode, output=output, lammps=lammps, groups=groups,
+                during=during, records=records)
+
+
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
-    """The smoke set run in one folder, named by --results/--runs (CD_REPRO_* pointing
-    elsewhere), as the later calls find it."""
+    """In one folder: a driver stopped by SIGINT, then a plain restart stopped by SIGTERM
+    while a second driver is started on the same set, then a plain restart that runs the set
+    (named by --results/--runs, with CD_REPRO_* pointing elsewhere), as the later calls find."""
     tmp = tmp_path_factory.mktemp("driver")
+    sigint = stop_mid_run(tmp, signal.SIGINT)
+    sigterm = stop_mid_run(tmp, signal.SIGTERM,
+                           lambda: driver_call(files_env(tmp), "run", "smoke", "--jobs", "3"))
     decoy = tmp / "decoy"
     env = dict(ENV, CD_REPRO_RESULTS=str(decoy / "results.json"),
                CD_REPRO_RUNS=str(decoy / "out"))
@@ -48,7 +126,7 @@ def smoke(tmp_path_factory):
                        "--runs", str(tmp / "out"))
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     return dict(tmp=tmp, first=proc.stdout, records=json.load(open(tmp / "results.json")),
-                decoy=decoy)
+                stopped={signal.SIGINT: sigint, signal.SIGTERM: sigterm}, decoy=decoy)
 
 
 @requires_lammps
@@ -103,6 +181,46 @@ def test_reanalyse_measures_the_written_states_again_without_running_lammps(smok
     assert "4 records measured again, 0 without their state" in out
     assert json.load(open(tmp / "results.json")) == records
     assert [p.stat().st_mtime for p in logs] == before
+
+
+@requires_lammps
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_a_stopped_driver_stops_its_lammps_runs_and_records_nothing_of_them(smoke, signum):
+    """The signal reaches the LAMMPS runs through the driver (the test signals the driver
+    alone): none of them, nor anything in their process groups, outlives the driver, which ends
+    as killed by that signal; the samples it stopped have no record (none had ended)."""
+    stopped = smoke["stopped"][signum]
+    assert len(stopped["lammps"]) == 3, stopped["output"]
+    assert stopped["groups"] == set(stopped["lammps"])  # each the leader of its own group
+    assert stopped["returncode"] == -signum, stopped["output"]
+    assert [pid for pid in stopped["lammps"] if proc_stat(pid)] == []
+    assert alive_in_groups(stopped["groups"]) == []
+    assert len(re.findall(r"^  interrupted \S+: nothing recorded$", stopped["output"],
+                          re.M)) == 3, stopped["output"]
+    assert f"stopped by {signal.Signals(signum).name}: 3 samples interrupted" in stopped["output"]
+    assert stopped["records"] is None
+
+
+@requires_lammps
+def test_a_plain_restart_runs_the_samples_a_stop_interrupted(smoke):
+    """After SIGINT the restart (the one later stopped by SIGTERM) has all three samples to
+    run, and after SIGTERM the next restart runs and records all three."""
+    assert "3 samples to run, 0 already" in smoke["stopped"][signal.SIGTERM]["output"]
+    assert "3 samples to run, 0 already" in smoke["first"]
+    assert {(r["case"], r["seed"]) for r in smoke["records"] if r["error"] is None} == {
+        ("m1_coh_phi0.13_mu0.15_norr_N100", 1), ("m1_coh_phi0.13_mu0.15_rr_N100", 1),
+        ("m2B_phi0.26_mu0.5_norr_N100", 1)}
+
+
+@requires_lammps
+def test_a_second_driver_skips_the_samples_the_first_one_is_running(smoke):
+    """Started while the first driver's three LAMMPS runs are going, it runs none of them (it
+    would have written a second log and state in their folders) and says why."""
+    second = smoke["stopped"][signal.SIGTERM]["during"]
+    assert second.returncode == 0, second.stderr
+    assert second.stdout.count("is locked by another process") == 3, second.stdout
+    assert "3 samples skipped" in second.stdout
+    assert "finished" not in second.stdout
 
 
 BAD_RESULTS = {
