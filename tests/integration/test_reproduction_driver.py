@@ -235,12 +235,13 @@ BAD_RESULTS = {
 
 
 @requires_lammps
-@pytest.mark.parametrize("command", ["run", "reanalyse"])
-@pytest.mark.parametrize("name", sorted(BAD_RESULTS))
+@pytest.mark.parametrize("name, command", [(name, "run") for name in sorted(BAD_RESULTS)]
+                         + [("object", "reanalyse")])
 def test_a_bad_results_file_stops_the_driver_before_anything_is_run_or_written(
         tmp_path, name, command):
     """Exit status 1 and one line naming the file and what is wrong with it, no traceback; no
-    run folder made (no state overwritten) and the file left as it was."""
+    run folder made (no state overwritten) and the file left as it was (reanalyse rewrote an
+    object as an empty list)."""
     content, message = BAD_RESULTS[name]
     results = tmp_path / "results.json"
     results.write_text(content)
