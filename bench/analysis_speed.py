@@ -75,9 +75,17 @@ def synthetic_state(n, phi, contact_gap, seed=1):
     contact = np.array(contact)
     s.pairs = {"id1": np.array(i_list) + 1, "id2": np.array(j_list) + 1,
                "N": np.where(contact == 1, 0.0, -0.5), "Ne": contact * 1.0, "Nv": np.zeros(m),
-               "T": np.zeros(m), "Gr": np.zeros(m), "h": np.where(contact == 1, -1e-5, 5e-4),
+               "T": np.zeros(m), "Gr": np.zeros(m), "h": gaps(s, i_list, j_list),
                "contact": contact}
     return s
+
+
+def gaps(s, i, j):
+    """h = |r_ij| - R_i - R_j of the pairs (0-based indices), as a written state dumps it: the
+    readers check the dumped gaps against the positions."""
+    i, j = np.asarray(i), np.asarray(j)
+    d = s.box.minimum_image(s.x[j] - s.x[i])
+    return np.hypot(d[:, 0], d[:, 1]) - s.radius[i] - s.radius[j]
 
 
 def dense_lattice(nx=70, ny=80, seed=3):
@@ -97,7 +105,8 @@ def dense_lattice(nx=70, ny=80, seed=3):
     s = State(0, box, np.arange(1, n + 1), np.ones(n, int), x, np.full(n, 0.5), mass=np.ones(n))
     s.pairs = {"id1": np.array([p[0] for p in pairs]) + 1, "id2": np.array([p[1] for p in pairs]) + 1,
                "N": np.zeros(m), "Ne": np.ones(m), "Nv": np.zeros(m), "T": np.zeros(m),
-               "Gr": np.zeros(m), "h": np.full(m, -1e-5), "contact": np.ones(m, int)}
+               "Gr": np.zeros(m), "h": gaps(s, [p[0] for p in pairs], [p[1] for p in pairs]),
+               "contact": np.ones(m, int)}
     return s
 
 
