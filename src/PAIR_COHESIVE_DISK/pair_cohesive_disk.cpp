@@ -11,6 +11,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
+#include "fix_nh_sphere.h"
+#include "fix_nve_sphere.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -46,6 +48,12 @@ static inline PairState pair_state(double *const *v, double *const *omega, const
                    omega[i][2],
                    omega[j][2]};
 }
+
+// The moment-of-inertia prefactor (0.4 sphere, 0.5 disc) that LAMMPS's sphere integrators keep
+// protected: read through a derived class, which may name the protected member.
+template <class Integrator> struct InertiaPrefactor : Integrator {
+  static double of(const Integrator *fix) { return fix->*(&InertiaPrefactor::inertia); }
+};
 
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
 // rolling 8) and tallies energy and virial when I >= 16
@@ -402,6 +410,29 @@ void PairCohesiveDisk::init_style()
   MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
   warn_about_time_step();
+  warn_about_sphere_inertia();
+}
+
+/* ----------------------------------------------------------------------
+   the disks' spins must be integrated with the disk inertia m R^2/2: fix nve/sphere (and
+   nvt/nph/npt/sphere) default to the sphere's 2/5 unless given 'disc'
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::warn_about_sphere_inertia() const
+{
+  if (comm->me != 0) return;
+  for (const auto &fix : modify->get_fix_list()) {
+    double prefactor = 0.5;
+    if (auto *nve = dynamic_cast<FixNVESphere *>(fix))
+      prefactor = InertiaPrefactor<FixNVESphere>::of(nve);
+    else if (auto *nh = dynamic_cast<FixNHSphere *>(fix))
+      prefactor = InertiaPrefactor<FixNHSphere>::of(nh);
+    if (prefactor != 0.5)
+      error->warning(FLERR,
+                     "Pair cohesive/disk: fix {} ({}) integrates the spins with the moment of "
+                     "inertia of spheres, {} m R^2; disks have m R^2/2: add the keyword 'disc'",
+                     fix->id, fix->style, prefactor);
+  }
 }
 
 /* ----------------------------------------------------------------------

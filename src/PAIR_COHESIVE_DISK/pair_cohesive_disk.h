@@ -62,6 +62,7 @@ class PairCohesiveDisk : public Pair {
   double affine_strain_rate(int axis) const;
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;
+  void warn_about_sphere_inertia() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {

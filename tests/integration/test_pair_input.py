@@ -156,3 +156,15 @@ run 100
     run = run_lammps(two_disk_scene(extra=extra), tmp_path, check=False)
     assert run.returncode != 0
     assert "skin 0.2 must exceed the attraction range d0" in run.output, run.error()
+
+
+@pytest.mark.parametrize("integrator, warned", [
+    ("fix 1 all nve/sphere", True), ("fix 1 all nve/sphere disc", False),
+    ("fix 1 all nvt/sphere temp 1e-6 1e-6 1.0", True),
+    ("fix 1 all nvt/sphere temp 1e-6 1e-6 1.0 disc", False)])
+def test_sphere_inertia_for_disks_is_warned_about(tmp_path, integrator, warned):
+    """Without 'disc' LAMMPS's sphere integrators give the spins 2/5 m R^2 instead of the disk's
+    1/2: silently wrong rotations and rolling."""
+    text = two_disk_scene(extra="run 0").replace("fix 1 all nve/sphere disc", integrator)
+    run = run_lammps(text, tmp_path)
+    assert ("moment of inertia of spheres, 0.4 m R^2" in run.output) == warned, run.output[-800:]
