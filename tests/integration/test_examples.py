@@ -312,3 +312,27 @@ def test_flagship_pipeline_runs_to_its_summary_on_a_tiny_packing(tmp_path):
 @pytest.mark.skipif(not SLOW, reason="minutes: set CD_SLOW_TESTS=1")
 def test_flagship_runs_and_prints_its_summary(tmp_path):
     run_flagship(tmp_path)
+
+
+@requires_lammps
+def test_restart_example_keeps_the_contact_history_and_the_cell_state(tmp_path):
+    """examples/restart: the pair forces evaluated from the restart file equal those at the
+    write (tangential ones from the stored history), and fix pr/baro takes back its strain
+    rate."""
+    pos, diam, side = make_istate(150, 0.26, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    for script, extra in (("in.first", dict(data="istate.data")), ("in.continue", {})):
+        cmd = [LMP, "-in", os.path.join(EXAMPLES, "restart", script), "-var", "steps", "4000",
+               "-log", script + ".log", "-screen", "none"]
+        for k, v in extra.items():
+            cmd += ["-var", k, str(v)]
+        proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True)
+        assert proc.returncode == 0, open(tmp_path / (script + ".log")).read()[-2000:]
+    written = read_dump(str(tmp_path / "forces_written.dump"))[-1][2]
+    read = read_dump(str(tmp_path / "forces_read.dump"))[-1][2]
+    assert len(written["c_pairs[2]"]) > 50 and np.any(np.abs(written["c_pairs[2]"]) > 1e-6)
+    for column in written:
+        assert np.array_equal(written[column], read[column]), column
+    log = open(tmp_path / "in.continue.log").read()
+    first_row = re.findall(r"^\s*Step.*\n\s*(\d+.*)$", log, re.M)[-1].split()
+    assert int(first_row[0]) == 4000 and float(first_row[4]) > 0  # f_baro[1]: eps_dot restored
