@@ -35,6 +35,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -45,7 +46,7 @@ using CohesiveDisk::capped_strain_rate;
 using CohesiveDisk::length_rate;
 using CohesiveDisk::strain_acceleration;
 
-static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i / L (paper II.A)
+static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i a / L (paper II.A)
 // restart format 2: tag, coupled, eps_dot_x, eps_dot_y, L0_x, L0_y, M.  Format 1 (5 values:
 // eps_dot_x, eps_dot_y, L0_x, L0_y, M) began with a strain rate, which is never the tag.
 static constexpr int RESTART_SIZE = 7;
@@ -130,16 +131,22 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   initial_length[0] = domain->xprd;
   initial_length[1] = domain->yprd;
   if (!mass_given) {
-    double local_mass = 0.0;
-    for (int i = 0; i < atom->nlocal; i++)
-      local_mass += atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    double total_mass = 0.0;
-    MPI_Allreduce(&local_mass, &total_mass, 1, MPI_DOUBLE, MPI_SUM, world);
-    if (total_mass <= 0.0)
+    // the paper's M = 0.3 sum_i m_i / L has L in its unit of length a (the largest diameter):
+    // M = 0.3 sum_i m_i a / L is a mass, as M d^2 eps/dt^2 = sigma with a 2D stress needs
+    double local[2] = {0.0, 0.0};    // sum of masses, largest diameter
+    for (int i = 0; i < atom->nlocal; i++) {
+      local[0] += atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+      if (atom->radius) local[1] = std::max(local[1], 2.0 * atom->radius[i]);
+    }
+    double total[2];
+    MPI_Allreduce(&local[0], &total[0], 1, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&local[1], &total[1], 1, MPI_DOUBLE, MPI_MAX, world);
+    if (total[0] <= 0.0 || total[1] <= 0.0)
       error->all(FLERR,
-                 "Fix pr/baro: the default mass 0.3 sum(m)/L needs the disks: define the fix "
-                 "after creating them, or give 'mass'");
-    cell_mass = DEFAULT_MASS_FRACTION * total_mass / std::sqrt(domain->xprd * domain->yprd);
+                 "Fix pr/baro: the default mass 0.3 sum(m) a/L needs the disks (masses and "
+                 "diameters): define the fix after creating them, or give 'mass'");
+    cell_mass = DEFAULT_MASS_FRACTION * total[0] * total[1] /
+        std::sqrt(domain->xprd * domain->yprd);
   }
 
   box_change |= (controlled[0] ? BOX_CHANGE_X : 0) | (controlled[1] ? BOX_CHANGE_Y : 0);

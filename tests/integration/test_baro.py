@@ -190,7 +190,7 @@ def test_cell_period_scales_as_sqrt_mass(tmp_path):
 
 
 def test_axis_not_named_keeps_its_length_and_default_mass(tmp_path):
-    """Default M = 0.3 sum m / sqrt(Lx Ly) = 0.3 * 100 / 9.99."""
+    """Default M = 0.3 sum m a / sqrt(Lx Ly) = 0.3 * 100 * 1 / 9.99 (a = 1, the diameter)."""
     series = lattice_stress_series(tmp_path, "x 20.04", 1000, zeta=0.0)
     period = oscillation_period(series[:, 0] * 1e-3, series[:, 2] - 20.04)
     assert period == pytest.approx(2 * math.pi * math.sqrt(0.3 * 100 / 9.99 / KN), rel=2e-3)
@@ -406,7 +406,7 @@ def test_bad_input_is_a_clear_error(tmp_path, case):
 
 @pytest.mark.parametrize("dimension, atoms, message", [
     (3, "create_atoms 1 single 1 1 0", "Fix pr/baro requires 'dimension 2'"),
-    (2, "", "the default mass 0.3 sum(m)/L needs the disks"),
+    (2, "", "the default mass 0.3 sum(m) a/L needs the disks"),
 ])
 def test_bad_scene_is_a_clear_error(tmp_path, dimension, atoms, message):
     script = HEAD_2D.replace("dimension 2", f"dimension {dimension}") + f"""
