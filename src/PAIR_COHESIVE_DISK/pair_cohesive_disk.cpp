@@ -411,6 +411,28 @@ void PairCohesiveDisk::init_style()
 
   warn_about_time_step();
   warn_about_sphere_inertia();
+  warn_about_skin();
+}
+
+/* ----------------------------------------------------------------------
+   size lists hold the pairs closer than radius sum + skin when built: a pair beyond that closes
+   by less than the skin before the next rebuild (each disk moves < skin/2), so it is seen only
+   if it has not reached d0 by then.  Measured (bench/stability_map.py, D0 = 0.1 a): skin 2 D0
+   broke energy conservation 15 times more than skin 5 D0 or 10 D0, which agree.
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::warn_about_skin() const
+{
+  double range = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && input[F0][i][j] > 0.0) range = MAX(range, input[D0][i][j]);
+  if (range > 0.0 && neighbor->skin < 5.0 * range && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair cohesive/disk: the neighbor skin {} is less than 5 times the attraction "
+                   "range d0 {}: pairs that close faster than skin - d0 between list rebuilds "
+                   "miss their attraction",
+                   neighbor->skin, range);
 }
 
 /* ----------------------------------------------------------------------

@@ -63,6 +63,7 @@ class PairCohesiveDisk : public Pair {
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;
   void warn_about_sphere_inertia() const;
+  void warn_about_skin() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {

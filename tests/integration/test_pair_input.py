@@ -168,3 +168,10 @@ def test_sphere_inertia_for_disks_is_warned_about(tmp_path, integrator, warned):
     text = two_disk_scene(extra="run 0").replace("fix 1 all nve/sphere disc", integrator)
     run = run_lammps(text, tmp_path)
     assert ("moment of inertia of spheres, 0.4 m R^2" in run.output) == warned, run.output[-800:]
+
+
+@pytest.mark.parametrize("skin, warned", [(0.2, False), (0.004, True)])
+def test_a_skin_below_five_attraction_ranges_is_warned_about(tmp_path, skin, warned):
+    text = two_disk_scene(extra="run 0").replace("neighbor 0.2 bin", f"neighbor {skin} bin")
+    run = run_lammps(text, tmp_path)
+    assert ("is less than 5 times the attraction range" in run.output) == warned
