@@ -3,7 +3,7 @@
 rigidity under 30 s, one core), with the peak memory of each run, and the FFT step of
 cd-structure (FFTW r2c) next to numpy.fft.rfft2 of the same grid.
 
-usage: bench/analysis_speed.py [--build BUILD] [--phi 0.26] [--n 5600] [--out bench/out]
+usage: source build/env.sh && bench/analysis_speed.py [--build BUILD] [--phi 0.26] [--n 5600] [--out bench/out]
 The state is synthetic: random sequential addition of disks with diameters uniform in
 [a/2, a] (a = 1) at solid fraction phi; pairs with a gap below 0.1 a are contacts (overlap set
 to 1e-5; only the directions matter for G) and those with a gap in [g, g + 0.001] distant
@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cohesive_disk import Box, State, write_state
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "analysis" / "python"))
-from cohesive_disk import Box, State, write_state  # noqa: E402
 
 
 def synthetic_state(n, phi, contact_gap, seed=1):

@@ -25,13 +25,10 @@ import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
-from make_istate import make_istate, write_data  # noqa: E402
+from cohesive_disk.istate import make_istate, write_data
+from cohesive_disk.lammps_input import HEAD_2D  # the tests' 2D head; plugin via -var plugin
 
-sys.path.insert(0, os.path.join(ROOT, "tests"))
-from lammps_runner import HEAD_2D  # noqa: E402  (the project's 2D head; plugin via -var plugin)
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 LMP = os.environ.get("LMP")
 PLUGIN = os.environ.get("COHESIVE_DISK_PLUGIN")

@@ -4,11 +4,13 @@ The environment comes from build/env.sh (LMP, COHESIVE_DISK_PLUGIN); tests are s
 the plugin has not been built.
 """
 import os
-import re
 import subprocess
 
 import numpy as np
 import pytest
+
+from cohesive_disk import log, read_frames
+from cohesive_disk.lammps_input import HEAD_2D  # noqa: F401 (the tests' script head)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("COHESIVE_DISK_BUILD", os.path.join(ROOT, "build"))
@@ -56,28 +58,12 @@ class Run:
         return np.array(rows)
 
     def error(self):
-        m = re.search(r"^ERROR.*$", self.output, re.M)
-        return m.group(0) if m else None
+        return log.error_line(self.output)
 
     def thermo(self):
         """The thermo table of the last run, as a dict of numpy columns."""
-        blocks = re.findall(r"^\s*Step(.*?)\n(.*?)^Loop time", self.output, re.M | re.S)
-        if not blocks:
-            return {}
-        header, body = blocks[-1]
-        names = ["Step"] + header.split()
-        rows = [l.split() for l in body.strip().splitlines()]
-        rows = [r for r in rows if len(r) == len(names) and _is_number(r[0])]
-        data = np.array(rows, dtype=float)
-        return {n: data[:, k] for k, n in enumerate(names)}
-
-
-def _is_number(s):
-    try:
-        float(s)
-        return True
-    except ValueError:
-        return False
+        tables = log.thermo_tables(self.output)
+        return tables[-1] if tables else {}
 
 
 def run_lammps(script, cwd, nprocs=1, variables=None, check=True, timeout=600, plugin=None):
@@ -102,31 +88,6 @@ def run_lammps(script, cwd, nprocs=1, variables=None, check=True, timeout=600, p
 
 
 def read_dump(path):
-    """All timesteps of a LAMMPS text dump (custom or local): list of (step, box, dict)."""
-    frames = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    k = 0
-    while k < len(lines):
-        assert lines[k].startswith("ITEM: TIMESTEP"), lines[k]
-        step = int(lines[k + 1])
-        n = int(lines[k + 3])
-        box = np.array([[float(v) for v in lines[k + 5 + d].split()[:2]] for d in range(3)])
-        names = lines[k + 8].split()[2:]
-        rows = [l.split() for l in lines[k + 9:k + 9 + n]]
-        data = np.array(rows, dtype=float).reshape(n, len(names))
-        frames.append((step, box, {nm: data[:, c] for c, nm in enumerate(names)}))
-        k += 9 + n
-    return frames
-
-
-# The common head of test scripts: 2D disks, plugin loaded, disk masses via density/disc.
-HEAD_2D = """plugin load ${plugin}
-units lj
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-newton on
-"""
+    """All timesteps of a LAMMPS text dump (custom or local): list of (step, box, dict), box the
+    (3, 2) bounds as dumped (cohesive_disk.read_frames reads it)."""
+    return [(f.timestep, f.bounds, f.columns) for f in read_frames(path)]

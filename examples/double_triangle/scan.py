@@ -14,16 +14,14 @@ DIR/forces.png (N versus speed, one panel per pair, a line per delta).
 import argparse
 import csv
 import os
-import re
 import subprocess
-import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from cohesive_disk import log, read_state
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-from aggregates import last_frame  # noqa: E402
 
 PAIRS = [(1, 2), (1, 3), (2, 3), (1, 4), (2, 4)]
 
@@ -36,21 +34,15 @@ def run_one(out, speed, delta, extra):
            "-screen", "none", "-var", "speed", str(speed), "-var", "delta", str(delta),
            "-var", "out", "state"] + extra
     p = subprocess.run(cmd, cwd=folder, capture_output=True, text=True)
-    log = open(os.path.join(folder, "log.lammps")).read()
-    m = re.search(r"^EQUILIBRIUM DOUBLE_TRIANGLE (.*)$", log, re.M)
-    if p.returncode != 0 or not m:
+    eq = log.equilibrium_lines(open(os.path.join(folder, "log.lammps")).read()).get(
+        "DOUBLE_TRIANGLE")
+    if p.returncode != 0 or not eq:
         return dict(speed=speed, delta=delta, error=f"LAMMPS exit {p.returncode}")
-    v = m.group(1).split()
-    names, rows = last_frame(os.path.join(folder, "state.contacts"))
-    col = {n: k for k, n in enumerate(names)}
-    forces = {}
-    for row in rows:
-        if row[col["contact"]] < 0:
-            continue
-        pair = tuple(sorted((int(row[col["id1"]]), int(row[col["id2"]]))))
-        forces[pair] = row[col["N"]]
-    rec = dict(speed=speed, delta=delta, equilibrated=v[8] == "1", settled=v[9] == "1",
-               contacts=len(forces), steps=int(v[0]), error="")
+    pairs = read_state(os.path.join(folder, "state")).pairs  # the interacting pairs
+    forces = {tuple(sorted((int(i), int(j)))): n
+              for i, j, n in zip(pairs["id1"], pairs["id2"], pairs["N"])}
+    rec = dict(speed=speed, delta=delta, equilibrated=eq["eq"], settled=eq["settled"],
+               contacts=len(forces), steps=eq["step"], error="")
     for pair in PAIRS:
         rec[f"N{pair[0]}{pair[1]}"] = forces.get(pair, float("nan"))
     return rec

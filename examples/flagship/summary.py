@@ -11,82 +11,32 @@ is missing or unreadable.
 import argparse
 import json
 import os
-import re
 import sys
 
 import numpy as np
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from aggregates import count_aggregates, last_frame  # noqa: E402
+from cohesive_disk import log, plot, read_state
+from cohesive_disk.aggregates import count_aggregates
 
 STAGES = ("AGGREGATE", "P0", "P001")
 
 
-def thermo_series(log):
-    """(time, phi) of every thermo line (columns step time phi ...), in order."""
-    rows = re.findall(r"^\s+(\d+)\s+([0-9.e+-]+)\s+([0-9.e+-]+)\s", log, re.M)
-    t, phi = [], []
-    for step, time, p in rows:
-        try:
-            t.append(float(time))
-            phi.append(float(p))
-        except ValueError:
-            pass
-    return np.array(t), np.array(phi)
-
-
-def equilibria(log):
-    out = {}
-    for stage, rest in re.findall(r"^EQUILIBRIUM (\S+) (.*)$", log, re.M):
-        v = rest.split()
-        out[stage] = dict(step=int(v[0]), time=float(v[1]), phi=float(v[2]), z=float(v[3]),
-                          criteria=[float(x) for x in v[4:8]], eq=v[8] == "1",
-                          settled=len(v) > 9 and v[9] == "1")
-    return out
+def phi_series(log_text):
+    """(time, phi) of every thermo row of the log (columns step time phi ...), in order."""
+    tables = [list(t.values()) for t in log.thermo_tables(log_text)]
+    return (np.concatenate([t[1] for t in tables]) if tables else np.array([]),
+            np.concatenate([t[2] for t in tables]) if tables else np.array([]))
 
 
 def draw_network(prefix, path, title):
-    names, atoms = last_frame(prefix + ".atoms")
-    col = {n: k for k, n in enumerate(names)}
-    pnames, pairs = last_frame(prefix + ".contacts")
-    pc = {n: k for k, n in enumerate(pnames)}
-    with open(prefix + ".atoms") as fh:
-        lines = fh.read().splitlines()
-    k = max(i for i, l in enumerate(lines) if l.startswith("ITEM: BOX"))
-    lo = np.array([float(lines[k + 1 + d].split()[0]) for d in range(2)])
-    hi = np.array([float(lines[k + 1 + d].split()[1]) for d in range(2)])
-    length = hi - lo
-    index = {int(i): n for n, i in enumerate(atoms[:, col["id"]])}
-    x = atoms[:, [col["x"], col["y"]]]
-    fig, ax = plt.subplots(figsize=(5, 5 * length[1] / length[0]))
-    for (cx, cy), r in zip(x, atoms[:, col["radius"]]):
-        ax.add_patch(plt.Circle((cx, cy), r, fc="0.9", ec="0.6", lw=0.3))
-    keep = pairs[:, pc["contact"]] >= 0
-    segs, widths, colors = [], [], []
-    for row in pairs[keep]:
-        i, j = index[int(row[pc["id1"]])], index[int(row[pc["id2"]])]
-        d = x[j] - x[i]
-        d -= length * np.round(d / length)
-        segs.append([x[i], x[i] + d])
-        n = row[pc["N"]]
-        widths.append(0.3 + 2.5 * min(abs(n), 1.0))
-        colors.append("blue" if row[pc["contact"]] == 0 else ("red" if n > 0 else "green"))
-    ax.add_collection(LineCollection(segs, linewidths=widths, colors=colors))
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    ax.set_title(title + "\nred compression, green tension, blue distant; width ∝ |N|/F0",
+    state = read_state(prefix)
+    lx, ly = state.box.lengths
+    plt = plot.pyplot()
+    fig, ax = plt.subplots(figsize=(5, 5 * ly / lx))
+    plot.force_network(state, ax=ax)
+    ax.set_title(title + "\nred compressive, green tensile, blue distant; width ∝ |F|",
                  fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    plot.save(fig, path, dpi=90)
 
 
 def main():
@@ -95,10 +45,11 @@ def main():
     ap.add_argument("--seconds", type=float, default=None)
     a = ap.parse_args()
     out = a.out
-    log = open(os.path.join(out, "log.lammps")).read()
-    eq = equilibria(log)
-    t, phi = thermo_series(log)
+    log_text = open(os.path.join(out, "log.lammps")).read()
+    eq = log.equilibrium_lines(log_text)
+    t, phi = phi_series(log_text)
 
+    plt = plot.pyplot()
     fig, ax = plt.subplots(figsize=(5, 3))
     ax.plot(t, phi, "-")
     for stage, e in eq.items():
@@ -107,9 +58,7 @@ def main():
     ax.set_ylabel("Φ")
     ax.legend(fontsize=7)
     ax.set_title("Solid fraction versus time (method 2)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "phi_time.png"), dpi=90)
-    plt.close(fig)
+    plot.save(fig, os.path.join(out, "phi_time.png"), dpi=90)
 
     forces = {s: json.load(open(os.path.join(out, f"forces_{s}.json"))) for s in ("p0", "p001")}
     rigidity = {s: json.load(open(os.path.join(out, f"rigidity_{s}.json"))) for s in ("p0", "p001")}
@@ -133,12 +82,9 @@ def main():
     ax.set_ylabel("I(k)")
     ax.set_title("Scattering function (fit: cd-structure; small N, rough fit)", fontsize=9)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "structure.png"), dpi=90)
-    plt.close(fig)
+    plot.save(fig, os.path.join(out, "structure.png"), dpi=90)
 
-    aggregates = count_aggregates(os.path.join(out, "state_agg.atoms"),
-                                  os.path.join(out, "state_agg.contacts"))
+    aggregates = count_aggregates(read_state(os.path.join(out, "state_agg")))
     print("\n=== flagship summary ===")
     print(f"output folder: {out}")
     if a.seconds is not None:
@@ -176,5 +122,5 @@ def main():
 if __name__ == "__main__":
     try:
         main()
-    except (OSError, KeyError, ValueError) as e:
+    except (OSError, KeyError, ValueError) as e:  # DumpError is a ValueError
         sys.exit(f"flagship summary: {e}")

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from cohesive_disk import Box, State, write_state
+from cohesive_disk import Box, PairKind, State, write_state
 
 
 def make_state(x, radius, pairs, box=(100.0, 100.0), timestep=0, forces=None):
@@ -36,9 +36,9 @@ def neighbour_pairs(x, radius, box, contact_gap=0.0, distant_gap=None):
         for j in range(i + 1, len(x)):
             gap = np.linalg.norm(b.minimum_image(x[j] - x[i])) - radius[i] - radius[j]
             if gap < contact_gap:
-                pairs.append((i, j, 1))
+                pairs.append((i, j, PairKind.CONTACT))
             elif distant_gap is not None and gap < distant_gap:
-                pairs.append((i, j, 0))
+                pairs.append((i, j, PairKind.DISTANT))
     return pairs
 
 

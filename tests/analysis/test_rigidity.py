@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from cohesive_disk import PairKind
 from analysis_builders import cluster_state, chain, double_triangle, make_state, neighbour_pairs, ring, save, triangle
 from analysis_programs import run_json
 
@@ -134,7 +135,8 @@ def numpy_rigidity_matrix(state, model, fixed_cell):
         t = np.array([-n[1], n[0]])
         li = lens_centroid(np.linalg.norm(r[p]), state.radius[i[p]], state.radius[j[p]])
         lj = np.linalg.norm(r[p]) - li
-        directions = [n] if (model == "frictionless" or not state.pairs["contact"][p]) else [n, t]
+        directions = [n] if (model == "frictionless"
+                             or state.pairs["contact"][p] != PairKind.CONTACT) else [n, t]
         for e in directions:
             g = np.zeros(n_f)
             g[per * j[p]:per * j[p] + 2] += e
@@ -145,7 +147,7 @@ def numpy_rigidity_matrix(state, model, fixed_cell):
             if not fixed_cell:
                 g[-2:] = -e * r[p] / a
             rows.append(g)
-        if model == "rolling" and state.pairs["contact"][p]:
+        if model == "rolling" and state.pairs["contact"][p] == PairKind.CONTACT:
             g = np.zeros(n_f)
             g[per * j[p] + 2], g[per * i[p] + 2] = 1.0, -1.0
             rows.append(g)

@@ -12,18 +12,16 @@ import math
 import os
 import re
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 from scipy import stats
 
+from cohesive_disk import PairKind, read_state
+from cohesive_disk.aggregates import count_aggregates
 from cohesive_disk.istate import (make_istate, maxwell_velocities, overlaps, solid_fraction,
                                   write_data)
 from lammps_runner import ENV, HEAD_2D, LMP, ROOT, read_dump, requires_lammps, run_lammps
-
-sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
-from aggregates import count_aggregates  # noqa: E402
 
 EXAMPLES = os.path.join(ROOT, "examples")
 BIN = os.path.join(os.environ.get("COHESIVE_DISK_BUILD", os.path.join(ROOT, "build")), "bin")
@@ -216,7 +214,7 @@ def rumpf_with_correlations(prefix):
     diam = 2 * atoms["radius"]
     radius = dict(zip(atoms["id"].astype(int), atoms["radius"]))
     pairs = read_dump(prefix + ".contacts")[-1][2]
-    keep = pairs["contact"] >= 0
+    keep = pairs["contact"] != PairKind.NONE
     ell = np.array([radius[int(i)] + radius[int(j)] for i, j in
                     zip(pairs["id1"][keep], pairs["id2"][keep])]) + pairs["h"][keep]
     normal = pairs["N"][keep]
@@ -260,7 +258,7 @@ def test_method1_rumpf_relation_is_rough_at_N150(method1):
 @requires_lammps
 def test_method2_forms_one_aggregate_then_equilibrates_at_P0_and_P001(method2):
     stages, prefix = method2
-    assert count_aggregates(prefix + "_agg.atoms", prefix + "_agg.contacts") == 1
+    assert count_aggregates(read_state(prefix + "_agg")) == 1
     for stage, pstar in (("P0", 0.0), ("P001", 0.01)):
         assert stages[stage]["eq"], (stage, stages[stage])
         assert_criterion_holds(f"{prefix}_{stage.lower()}", pstar)

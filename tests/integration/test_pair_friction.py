@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from cohesive_disk import PairKind
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 
 pytestmark = requires_lammps
@@ -59,7 +60,7 @@ print "END $(y[2]) $(c_Ne) $(c_kind)"
     if slides:
         assert abs(y) > 30 * threshold / KN
     else:
-        assert kind == 1 and abs(y) < 3 * push / KN
+        assert kind == PairKind.CONTACT and abs(y) < 3 * push / KN
         assert ne == pytest.approx(F0 - normal_load, rel=1e-3)
 
 
@@ -127,11 +128,11 @@ print "BACK $(c_T) $(c_Gr) $(c_kind)"
 """
     run = run_lammps(script, tmp_path)
     sheared, opened, back = run.printed("SHEARED")[0], run.printed("OPEN")[0], run.printed("BACK")[0]
-    assert sheared[0] < -1e-3 and sheared[1] == 1
-    assert opened[1] <= 0  # no contact left (0: attraction only or -1: not interacting)
+    assert sheared[0] < -1e-3 and sheared[1] == PairKind.CONTACT
+    assert opened[1] in (PairKind.DISTANT, PairKind.NONE)  # no contact left
     # what is left is the slip of the few steps since the new contact formed (the approach is
     # not exactly along the normal), not the sheared history
-    assert back[2] == 1 and abs(back[0]) < 1e-3 * abs(sheared[0]) and abs(back[1]) < 1e-9
+    assert back[2] == PairKind.CONTACT and abs(back[0]) < 1e-3 * abs(sheared[0]) and abs(back[1]) < 1e-9
 
 
 def test_history_survives_pairs_flipping_in_the_neighbor_list(tmp_path):
@@ -165,7 +166,7 @@ thermo 1
 run 4000
 """
     th = run_lammps(script, tmp_path).thermo()
-    assert np.all(th["c_kind"] == 1)
+    assert np.all(th["c_kind"] == PairKind.CONTACT)
     # Gamma^r is the moment on the second disk of the dumped pair: orient it as on disk 2
     rolling = np.where(th["c_id1"] == 1, 1.0, -1.0) * th["c_Gr"]
     assert len(set(th["c_id1"])) == 2  # the dumped order flipped too

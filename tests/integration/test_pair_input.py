@@ -1,7 +1,7 @@
 """Bad input to cohesive/disk gives a LAMMPS ERROR naming the problem, never a crash or a run."""
 import pytest
 
-from lammps_runner import requires_lammps, run_lammps
+from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 
 pytestmark = requires_lammps
 
@@ -84,14 +84,7 @@ def test_rolling_switched_on_after_history_was_set_up_without_it_is_refused(tmp_
 
 
 def two_disk_scene(coeffs=GOOD, second="0.9999 0 0", extra=""):
-    return f"""plugin load ${{plugin}}
-units lj
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-region box block -2 2 -2 2 -0.5 0.5
+    return HEAD_2D + f"""region box block -2 2 -2 2 -0.5 0.5
 create_box 1 box
 create_atoms 1 single 0 0 0
 create_atoms 1 single {second}

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from cohesive_disk import PairKind
 from cohesive_disk.istate import make_istate, write_data
 from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 
@@ -130,7 +131,7 @@ dump a all custom 1 atoms.dump id x y vx vy radius mass fx fy c_tq
 dump_modify a format float %.17g
 dump c all local 1 pairs.dump c_ids[1] c_ids[2] c_pf[*]
 dump_modify c colname 1 id1 colname 2 id2 colname 3 N colname 4 Ne colname 5 Nv &
-            colname 6 T colname 7 Gr colname 8 h colname 9 kind format float %.17g
+            colname 6 T colname 7 Gr colname 8 h colname 9 contact format float %.17g
 run 0
 """
     run = run_lammps(script, tmp_path)
@@ -140,10 +141,12 @@ run 0
     coeffs = dict(kn=KN, zeta=0.8, f0=F0, d0=D0)
     i, j, n, t, h, ne, nv, normal = numpy_law(atoms, pairs, side, coeffs)
 
-    live = pairs["kind"] >= 0
-    assert np.sum(pairs["kind"] == 1) > 50 and np.sum(pairs["kind"] == 0) > 0
+    live = pairs["contact"] != PairKind.NONE
+    assert np.sum(pairs["contact"] == PairKind.CONTACT) > 50
+    assert np.sum(pairs["contact"] == PairKind.DISTANT) > 0
     assert np.allclose(pairs["h"], h, rtol=0, atol=1e-12)
-    assert np.array_equal(pairs["kind"][live], np.where(h[live] < 0, 1.0, 0.0))
+    assert np.array_equal(pairs["contact"][live],
+                          np.where(h[live] < 0, PairKind.CONTACT, PairKind.DISTANT))
     assert np.allclose(pairs["Ne"], ne, rtol=1e-9, atol=1e-12)
     assert np.allclose(pairs["Nv"], nv, rtol=1e-9, atol=1e-12)
     assert np.allclose(pairs["N"][live], normal[live], rtol=1e-9, atol=1e-12)

@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from cohesive_disk import PairKind
 from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 
 pytestmark = requires_lammps
@@ -70,12 +71,12 @@ run 0
     for h in gaps:
         if h > D0:
             entry = [v for g, v in by_gap.items() if abs(g - h) < 1e-9]
-            assert not entry or entry[0] == (0.0, -1.0)
+            assert not entry or entry[0] == (0.0, PairKind.NONE)
             continue
         n, kind = next(v for g, v in by_gap.items() if abs(g - h) < 1e-9)
         expected = -KN * h - F0 if h < 0 else -F0 * (1 - h / D0)
         assert n == pytest.approx(expected, rel=1e-6, abs=1e-9)
-        assert kind == (1 if h < 0 else 0)
+        assert kind == (PairKind.CONTACT if h < 0 else PairKind.DISTANT)
     # the largest tensile force is F0, reached as the contact opens
     assert min(v[0] for v in by_gap.values()) == pytest.approx(-F0, rel=1e-3)
 

@@ -1,7 +1,10 @@
 """cohesive_disk: read, write and compare dumped states of cohesive-disk simulations (numpy only).
 
 A state is the pair of LAMMPS text dumps PREFIX.atoms (``dump custom``: id type x y radius
-[mass]) and PREFIX.contacts (``dump local``: id1 id2 N Ne Nv T Gr h contact) at one timestep.
+[mass]) and PREFIX.contacts (``dump local``: id1 id2 N Ne Nv T Gr h contact) at one timestep;
+the column ``contact`` holds a PairKind (CONTACT 1, DISTANT 0, NONE -1).  Modules: dump (the
+reader), state, compare, plot, istate (I-states), aggregates, log (LAMMPS logs),
+lammps_input (script heads), reproduction (the paper's reproduction: cases, runs, records).
 
 >>> from cohesive_disk import read_state, compare_states
 >>> a = read_state("out/final")               # PREFIX, or (atoms_path, contacts_path)
@@ -9,9 +12,9 @@ A state is the pair of LAMMPS text dumps PREFIX.atoms (``dump custom``: id type 
 >>> assert report.ok, report.message
 """
 
-from .state import Box, State
-from .dump import DumpError, read_state, read_states, write_state
+from .state import Box, PairKind, State
+from .dump import DumpError, Frame, read_frames, read_state, read_states, write_state
 from .compare import Report, compare_states, assert_states_close
 
-__all__ = ["Box", "State", "DumpError", "read_state", "read_states", "write_state",
-           "Report", "compare_states", "assert_states_close"]
+__all__ = ["Box", "PairKind", "State", "DumpError", "Frame", "read_frames", "read_state",
+           "read_states", "write_state", "Report", "compare_states", "assert_states_close"]

@@ -1,4 +1,6 @@
-"""Reading and writing LAMMPS text dumps of states (several timesteps per file allowed).
+"""Reading and writing LAMMPS text dumps (several timesteps per file allowed): the one Python
+reader of the format.  read_frames() reads any custom or local text dump as Frames (columns by
+name); read_state() / read_states() make States of a pair PREFIX.atoms, PREFIX.contacts.
 
 The reader checks what the C++ reader (analysis/lib/dump_reader.cpp) checks, with the same
 messages: the two programs must accept and reject the same files (tests/analysis/data/bad).
@@ -6,10 +8,11 @@ messages: the two programs must accept and reject the same files (tests/analysis
 
 import math
 import os
+from dataclasses import dataclass
 
 import numpy as np
 
-from .state import PAIR_COLUMNS, Box, State
+from .state import PAIR_COLUMNS, Box, PairKind, State
 
 ATOM_COLUMNS_REQUIRED = ("id", "x", "y", "radius")
 # The two files must describe the same state: the same box (within BOX_TOLERANCE of its
@@ -126,11 +129,32 @@ def _frames(path, table_item):
         periodic = tuple(f == "pp" for f in (flags + ["pp", "pp"])[:2])
         box = Box(np.array([bounds[0][0], bounds[1][0]]), np.array([bounds[0][1], bounds[1][1]]),
                   periodic)
-        frames.append({"timestep": timestep, "box": box, "columns": columns, "rows": rows,
-                       "first": first, "box_line": box_line, "header": header})
+        frames.append({"timestep": timestep, "box": box, "bounds": np.array(bounds),
+                       "columns": columns, "rows": rows, "first": first, "box_line": box_line,
+                       "header": header})
     if not frames:
         raise DumpError(path, max(1, len(lines)), "no timestep found (empty file?)")
     return frames
+
+
+@dataclass
+class Frame:
+    """One timestep of a dump: its box (the x, y cell; bounds: the three lines of BOX BOUNDS
+    as read, shape (3, 2)) and its table as {column name: array}."""
+    timestep: int
+    box: Box
+    bounds: np.ndarray
+    columns: dict
+
+
+def read_frames(path):
+    """Every timestep of a LAMMPS text dump, custom (ITEM: ATOMS) or local (ITEM: ENTRIES), as
+    Frames, with the checks of the format (counts, numbers, box) but none of a state's."""
+    with open(path) as f:
+        local = any(line.startswith("ITEM: NUMBER OF ENTRIES") for line in f)
+    return [Frame(f["timestep"], f["box"], f["bounds"],
+                  {c: f["rows"][:, k] for k, c in enumerate(f["columns"])})
+            for f in _frames(os.fspath(path), "ENTRIES" if local else "ATOMS")]
 
 
 def _column(frame, name, path):
@@ -182,7 +206,7 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
                         "(the files do not describe the same state)")
     columns = {c: _column(pairs, c, contacts_path) for c in PAIR_COLUMNS}
     # compute pair/local lists every pair within the cutoff: -1 marks those not interacting
-    kept = np.nonzero(columns["contact"] != -1)[0]
+    kept = np.nonzero(columns["contact"] != PairKind.NONE)[0]
     if not _pairs_ok(state, {c: v[kept] for c, v in columns.items()}):
         _check_pairs(state, index, columns, kept, pairs["header"], atoms_path, contacts_path)
     state.pairs = {c: v[kept] for c, v in columns.items()}
@@ -242,7 +266,7 @@ def _pairs_ok(state, p):
     keys = np.minimum(i, j) * state.n_disks + np.maximum(i, j)
     tolerance = GAP_TOLERANCE * (state.radius[i] + state.radius[j])
     return bool(np.all(i != j) and np.unique(keys).size == keys.size
-                and np.all((p["contact"] == 0) | (p["contact"] == 1))
+                and np.all((p["contact"] == PairKind.DISTANT) | (p["contact"] == PairKind.CONTACT))
                 and np.all(np.abs(p["h"] - _gaps(state, i, j)) <= tolerance))
 
 
@@ -267,7 +291,7 @@ def _check_pairs(state, index, columns, kept, header, atoms_path, contacts_path)
             raise DumpError(contacts_path, line, f"{ids_text} listed twice")
         seen.add((min(i, j), max(i, j)))
         flag = columns["contact"][r]
-        if flag not in (0.0, 1.0):
+        if flag not in (PairKind.DISTANT, PairKind.CONTACT):
             raise DumpError(contacts_path, line,
                             f"contact flag must be 1, 0 or -1, got {_format(flag)}")
         gap = float(_gaps(state, i, j))

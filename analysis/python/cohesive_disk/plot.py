@@ -1,27 +1,40 @@
 """Pictures of states and of the post-processors' outputs (matplotlib, imported on use).
 
 Force network conventions (the paper's figures): a line joins the centres of every interacting
-pair, its width proportional to the total force |F| = |N n + T t|; red for compression (N > 0),
-green for tension (N < 0), blue when |F| is below the threshold; disks whose pairs all carry
-forces below the threshold are filled light grey. Pairs across the periodic boundary are drawn
-at both ends.
+pair, its width proportional to the total force |F| = |N n + T t|; red for a compressive
+contact (N > 0), green for a tensile contact (N <= 0), blue for a distant attraction
+(PairKind.DISTANT); disks whose pairs all carry forces below the threshold are filled light
+grey. Pairs across the periodic boundary are drawn at both ends.
 """
 
 import numpy as np
 
+from .state import PairKind
 
-def _pyplot():
+RED, GREEN, BLUE = (0.85, 0.1, 0.1), (0.1, 0.65, 0.1), (0.1, 0.3, 0.9)
+
+
+def pyplot():
+    """matplotlib.pyplot on the file-only Agg backend."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
 
 
+def save(fig, path, dpi):
+    """Lay out `fig`, write it to `path` and close it."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    pyplot().close(fig)
+
+
 def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0):
     """Draw the force network of `state` on `ax` (a new figure if None); returns the axes.
-    threshold: force (absolute) below which a pair is 'stress free'; max_width: line width in
-    points of the largest force (default: a disk radius on the figure scale, like the paper)."""
-    plt = _pyplot()
+    Colours as in the module docstring. threshold: force (absolute) below which a pair is
+    'stress free' (its disks shaded when all their pairs are); max_width: line width in points
+    of the largest force (default: a disk radius on the figure scale, like the paper)."""
+    plt = pyplot()
     from matplotlib.collections import LineCollection, PatchCollection
     from matplotlib.patches import Circle
     if ax is None:
@@ -38,8 +51,8 @@ def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0):
     disks = [Circle(p, rad) for p, rad in zip(state.x, state.radius)]
     ax.add_collection(PatchCollection(disks, facecolor="none", edgecolor="0.6", linewidth=0.3))
     ax.add_collection(PatchCollection(free, facecolor="0.85", edgecolor="0.6", linewidth=0.3))
-    colour = np.where(~carried[:, None], [[0.1, 0.3, 0.9]],
-                      np.where(state.pairs["N"][:, None] > 0, [[0.85, 0.1, 0.1]], [[0.1, 0.65, 0.1]]))
+    distant = (state.pairs["contact"] == PairKind.DISTANT)[:, None]
+    colour = np.where(distant, [BLUE], np.where(state.pairs["N"][:, None] > 0, [RED], [GREEN]))
     start = state.x[i]
     end = start + r
     segments = [np.stack([start, end], 1)]
@@ -73,7 +86,7 @@ def read_csv(path):
 
 def force_distributions(prefix, unit="F0"):
     """p(N), the N-T scatter and the theta histogram from cd-forces --csv-prefix PREFIX."""
-    plt = _pyplot()
+    plt = pyplot()
     pdf = read_csv(f"{prefix}_pdf_N.csv")
     nt = read_csv(f"{prefix}_NT.csv")
     theta = read_csv(f"{prefix}_theta.csv")
@@ -103,7 +116,7 @@ def force_distributions(prefix, unit="F0"):
 def scattering(results, labels=None, ax=None, k_max=None):
     """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s);
     on `ax` (a new figure if None), data up to k_max (all if None).  Returns the figure."""
-    plt = _pyplot()
+    plt = pyplot()
     results = [results] if isinstance(results, dict) else list(results)
     if ax is None:
         fig, ax = plt.subplots(figsize=(6, 4.5))

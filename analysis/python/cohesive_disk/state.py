@@ -2,15 +2,23 @@
 
 Conventions (the paper's): for a pair (i, j) the unit vector n points from i to j (minimum
 image), t = z x n; the force of i on j is F = N n + T t with repulsion N > 0; Gr is the rolling
-moment on j; h is the gap (negative = overlap); contact is 1 for h < 0 and 0 for a distant
-attractive pair.
+moment on j; h is the gap (negative = overlap); the column `contact` holds the pair's
+PairKind (the C++ enum class PairKind of contact_kernel.h).
 """
 
+import enum
 from dataclasses import dataclass, field
 
 import numpy as np
 
 PAIR_COLUMNS = ("id1", "id2", "N", "Ne", "Nv", "T", "Gr", "h", "contact")
+
+
+class PairKind(enum.IntEnum):
+    """The dumped column `contact` (write_state.lmp): what a pair within the cutoff is."""
+    CONTACT = 1    # h < 0: elastic, viscous, friction and rolling forces
+    DISTANT = 0    # 0 <= h < D0: the attraction alone
+    NONE = -1      # no interaction (listed by compute pair/local, dropped by the reader)
 
 
 @dataclass

@@ -3,7 +3,7 @@ records: the scattering function I(k) averaged over the samples of a series with
 eq. (sk-exp) to the average (the paper's fig. s(k) and table fractal are of averaged I(k)), and
 force networks of one sample (the paper's force-network figures).
 
-They read the run folders (examples/reproduction/out/<case>/s<seed>/state*_structure.json and
+They read the run folders (<runs>/<case>/s<seed>/state*_structure.json and
 state*.atoms/.contacts): a clone without the runs keeps the committed pictures and the report
 says the averaged fits were not made.
 """
@@ -11,29 +11,22 @@ import csv
 import json
 import os
 import subprocess
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "analysis", "python"))
-from cohesive_disk import plot, read_state  # noqa: E402
-
-sys.path.insert(0, HERE)
-import runs  # noqa: E402
+from .. import plot, read_state
 
 
-def state_prefix(r):
+def state_prefix(r, runs):
     return runs.state_prefix(r["case"], r["seed"], r["stage"])
 
 
-def measured_curves(records):
+def measured_curves(records, runs):
     """(k, I, I_err, phi) of every record whose structure JSON is there and belongs to the
     record's run (same last timestep)."""
     curves = []
     for r in records:
-        path = state_prefix(r) + "_structure.json"
+        path = state_prefix(r, runs) + "_structure.json"
         if not os.path.exists(path):
             continue
         with open(path) as fh:
@@ -75,11 +68,12 @@ def fit_average(k, i, err, phi, path):
         return json.load(fh)
 
 
-def averaged_scattering(groups, figures, scratch):
-    """groups: {label: [equilibrated records]}.  Returns (table rows, figure names made)."""
+def averaged_scattering(groups, runs, figures, scratch):
+    """groups: {label: [equilibrated records]}, their states in the run folders `runs`.
+    Returns (table rows, figure names made)."""
     rows, results, labels = [], [], []
     for label, rs in groups.items():
-        curves = measured_curves(rs)
+        curves = measured_curves(rs, runs)
         if not curves:
             continue
         k, i, err, phi = average_curve(curves)
@@ -98,7 +92,7 @@ def averaged_scattering(groups, figures, scratch):
         labels.append(f"{label} ({len(curves)} samples)")
     made = []
     if results:
-        import matplotlib.pyplot as plt
+        plt = plot.pyplot()
         # one panel per rolling-resistance case (the paper's fig. s(k) a and b), both pressures
         panels = sorted({label.split(" P*=")[0].split(" ", 1)[1] for label in labels})
         fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4.5), squeeze=False)
@@ -107,19 +101,18 @@ def averaged_scattering(groups, figures, scratch):
             plot.scattering([results[n] for n in chosen], [labels[n] for n in chosen], ax=ax,
                             k_max=4 * np.pi)
             ax.set_title(panel, fontsize=10)
-        fig.tight_layout()
-        fig.savefig(os.path.join(figures, "scattering_averaged.png"), dpi=110)
-        plt.close(fig)
+        plot.save(fig, os.path.join(figures, "scattering_averaged.png"), dpi=110)
         made.append(("scattering_averaged.png",
                      "I(k) averaged over the equilibrated samples of each series, with the fit "
                      "of eq. (sk-exp) to the average (paper's fig. s(k))"))
     return rows, made
 
 
-def force_networks(records, figures):
+def force_networks(records, runs, figures):
     """The force network of the first equilibrated series-B sample with RR, at P* = 0 and
-    0.01, side by side (line width proportional to |F|, stress-free disks shaded)."""
-    import matplotlib.pyplot as plt
+    0.01, side by side (plot.force_network: line width proportional to |F|, red compressive,
+    green tensile, blue distant, stress-free disks shaded)."""
+    plt = plot.pyplot()
     pick = {}
     for r in records:
         if r.get("series") == "B" and r.get("rolling") and r.get("equilibrated"):
@@ -130,11 +123,9 @@ def force_networks(records, figures):
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.5))
     for ax, stage in zip(axes, ("P0", "P001")):
         r = both[0][stage]
-        plot.force_network(read_state(state_prefix(r)), ax=ax)
+        plot.force_network(read_state(state_prefix(r, runs)), ax=ax)
         ax.set_title(f"{r['case']} s{r['seed']}, P* = {r['pstar']}: Φ = {r['phi']:.3f}, "
                      f"z = {r['z']:.2f}", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(figures, "force_network_seriesB.png"), dpi=110)
-    plt.close(fig)
+    plot.save(fig, os.path.join(figures, "force_network_seriesB.png"), dpi=110)
     return [("force_network_seriesB.png", "Force networks of one series-B sample with RR at "
              "P* = 0 (the aggregate) and P* = 0.01 (line width proportional to |F|)")]

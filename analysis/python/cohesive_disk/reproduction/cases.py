@@ -1,0 +1,104 @@
+"""The experimental design: the paper's cases (section III, table I parameters; kappa = 1e4
+throughout unless named, see the report) and the named sets of them the driver runs."""
+import itertools
+import math
+
+# numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
+# of a damping of translations and rotations, each followed by an undamped check; not the
+# paper's model; every record says whether it was used ("settled")
+SETTLE = {"settle_damping": 1.0, "settle_steps": 100000, "settle_check_steps": 20000,
+          "settle_cycles": 4}
+# the settling protocol of the records (version 1, fix viscous ending on the damped dynamics,
+# flagged states whose contact forces were not balanced: those records were discarded)
+SETTLE_PROTOCOL = 2
+VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
+
+
+def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
+         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False):
+    """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
+    paper's dynamics only, up to max_steps)."""
+    return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
+                cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
+                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped)
+
+
+def rr(mu):
+    return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
+
+
+def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4):
+    """Every Phi_I x mu x RR x cohesion; kappa != 1e4 is named in the case ("_k1e+05")."""
+    out = []
+    for cohesive, phi, mu, with_rr in itertools.product((True, False), (0.13, 0.36, 0.52),
+                                                      (0.15, 0.5), (False, True)):
+        name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
+                f"_N{n}" + ("" if kappa == 1e4 else f"_k{kappa:.0e}"))
+        out.append(case(name, 1, phi, mu, rr(mu) if with_rr else 0.0, cohesive, n=n, seeds=seeds,
+                        max_steps=max_steps, kappa=kappa))
+    return out
+
+
+def undamped_set(max_steps=3000000):
+    """Method-1 samples of the main set again, on the paper's dynamics alone with a 15x longer
+    cap: does the criterion hold without the settling stage, and do the settled states differ?"""
+    picked = [("coh", 0.36, 0.5, False, (1, 2)), ("coh", 0.36, 0.5, True, (1, 2)),
+              ("nocoh", 0.36, 0.5, False, (1,))]
+    return [case(f"m1_{coh}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_undamped", 1,
+                 phi, mu, rr(mu) if with_rr else 0.0, coh == "coh", seeds=seeds,
+                 max_steps=max_steps, undamped=True)
+            for coh, phi, mu, with_rr, seeds in picked]
+
+
+def series_b_set(n=1400, seeds=(1, 2), max_steps=1000000):
+    return [case(f"m2B_phi0.26_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.26, 0.5,
+                 rr(0.5) if r else 0.0, series="B", kappa_agg=1e2, n=n, seeds=seeds,
+                 max_steps=max_steps) for r in (False, True)]
+
+
+def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
+    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.36, 0.5,
+                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps)
+            for r in (False, True)]
+
+
+def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000):
+    return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
+                 n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
+
+
+def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
+    return [case(f"m2B_frictionless_N{n}", 2, 0.26, 0.0, 0.0, series="B-frictionless",
+                 kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps),
+            case(f"m2B_largeRR_N{n}", 2, 0.26, 0.5, 0.5, series="B-largeRR", kappa_agg=1e2,
+                 n=n, seeds=seeds, max_steps=max_steps)]
+
+
+CASE_SETS = {
+    "smoke": lambda: method1_set(n=100, seeds=(1,), max_steps=20000)[:2]
+    + series_b_set(n=100, seeds=(1,), max_steps=20000)[:1],
+    "method1": method1_set,
+    "method1_undamped": undamped_set,
+    # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
+    # unless scaled: the caps (and the settling steps, see run.lammps_command) scale with 1/dt
+    "method1_k1e5": lambda: method1_set(seeds=(1,), max_steps=630000, kappa=1e5),
+    "seriesB": series_b_set,
+    "seriesA": series_a_set,
+    "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
+    "seriesA_N5600": lambda: series_a_set(n=5600, seeds=(1,)),
+    "v0scan": v0_scan_set,
+    "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
+    "extremes": extremes_set,
+    "extremes_small": lambda: extremes_set(n=400, max_steps=300000),
+}
+
+
+def interleave(names):
+    """Samples (case, seed) in an order that covers every set early: the first seed of every
+    case of every set (sets taken in turn), then the second seeds, and so on."""
+    per_set = [[(c, seed) for seed_rank in range(8) for c in CASE_SETS[name]()
+                for seed in c["seeds"][seed_rank:seed_rank + 1]] for name in names]
+    order = []
+    for batch in itertools.zip_longest(*per_set):
+        order += [item for item in batch if item is not None]
+    return order

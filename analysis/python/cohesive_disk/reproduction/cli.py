@@ -1,0 +1,109 @@
+"""Reproduction driver: run a named set of the paper's cases, analyse each equilibrium state
+with cd-forces, cd-rigidity and cd-structure, and append one record per sample (and per
+pressure stage of method 2) to docs/reproduction/results.json.
+
+    source build/env.sh
+    /usr/bin/python3 examples/reproduction/driver.py list
+    /usr/bin/python3 examples/reproduction/driver.py run method1 seriesB --jobs 2 --budget-min 55
+    /usr/bin/python3 examples/reproduction/driver.py report          # docs/reproduction/README.md
+
+(examples/reproduction/driver.py is `python3 -m cohesive_disk.reproduction`: this module.)
+Files: the records are docs/reproduction/results.json, or --results FILE, or $CD_REPRO_RESULTS;
+the runs (LAMMPS logs, states) go to examples/reproduction/out/<case>/s<seed>/, or to
+--runs DIR, or to $CD_REPRO_RUNS (an option wins over its variable; the tests use both).
+
+Resumable: a sample whose records are already in results.json is skipped, so an interrupted
+driver is simply started again.  SIGINT (Ctrl-C) and SIGTERM are forwarded to the LAMMPS and
+post-processor runs (each in its own process group; what is left of them is killed when they
+or the driver end, a second signal kills them at once), and a sample they interrupt is not
+recorded at all: an interrupted run is no outcome of the sample (unlike a crash or a missed
+criterion), and method 2 runs all its stages in one LAMMPS run, so nothing could be resumed
+from it; a plain restart runs the sample again from its I-state.  Each run folder is locked
+(fcntl.flock on <runs>/<case>/s<seed>/lock) by the driver running it and by its LAMMPS, which
+inherits the lock, so the lock lasts while either lives and goes when both have ended, however
+they end: another driver on the same sets skips that sample and says so.  Records are written
+atomically (temporary file + rename, under a lock), one sample at a time, as soon as the
+sample is done; results.json is checked first (a JSON list of records with the record keys),
+and nothing is run or written while it is not.  A run that fails or that reaches its step cap
+before the equilibrium criterion holds is recorded with "equilibrated": false (and "error" when
+it failed); the report never counts it as a result.
+"""
+import argparse
+import os
+import signal
+import sys
+
+from . import folders, report
+from .cases import CASE_SETS
+from .measure import reanalyse
+from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
+from .records import Records, ResultsError
+from .schedule import run_sets
+
+
+def parser(prog):
+    ap = argparse.ArgumentParser(prog=prog, description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    files = argparse.ArgumentParser(add_help=False)
+    files.add_argument("--results", metavar="FILE", default=folders.RESULTS,
+                       help="the records (default: $CD_REPRO_RESULTS, else "
+                            "docs/reproduction/results.json)")
+    files.add_argument("--runs", metavar="DIR", default=folders.RUNS,
+                       help="the run folders DIR/<case>/s<seed>/ (default: $CD_REPRO_RUNS, else "
+                            "examples/reproduction/out)")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    sub.add_parser("list", help="the case sets and their samples")
+    r = sub.add_parser("run", parents=[files], help="run case sets")
+    r.add_argument("sets", nargs="+", choices=sorted(CASE_SETS))
+    r.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
+                   help="samples run at once (single-rank LAMMPS each; default: cores)")
+    r.add_argument("--nprocs", type=int, default=1, help="MPI ranks per sample")
+    r.add_argument("--budget-min", type=float, default=None,
+                   help="start no new sample after this many minutes")
+    r.add_argument("--retry-failed", action="store_true",
+                   help="run again samples whose records all carry an error")
+    r.add_argument("--retry-unequilibrated", action="store_true",
+                   help="run again samples none of whose records met the criterion (e.g. after "
+                        "a change of the settling protocol)")
+    r.add_argument("--reverse", action="store_true",
+                   help="take the samples in reverse order (a second driver on the same sets)")
+    ra = sub.add_parser("reanalyse", parents=[files],
+                        help="measure the written states again (no LAMMPS run)")
+    ra.add_argument("--only-missing", action="store_true",
+                    help="only records that lack measurements added since they were made")
+    sub.add_parser("report", parents=[files],
+                   help="write docs/reproduction/README.md from results.json")
+    return ap
+
+
+def main(argv=None, prog="driver.py"):
+    a = parser(prog).parse_args(argv)
+    try:
+        command(a)
+    except ResultsError as e:
+        sys.exit(f"{prog} {a.cmd}: {e}; nothing was run or written")
+
+
+def command(a):
+    if a.cmd == "list":
+        for name, make in CASE_SETS.items():
+            cs = make()
+            print(f"{name}: {sum(len(c['seeds']) for c in cs)} samples")
+            for c in cs:
+                print(f"   {c['case']} seeds {c['seeds']} max_steps/stage {c['max_steps']}")
+        return
+    records, runs = Records(a.results), folders.RunFolders(a.runs)
+    if a.cmd == "run":
+        if "LMP" not in os.environ:
+            sys.exit("source build/env.sh first (LMP is not set)")
+        run_sets(a.sets, records, runs, a.jobs, a.budget_min, a.nprocs, a.reverse,
+                 a.retry_failed, a.retry_unequilibrated)
+    elif a.cmd == "reanalyse":
+        try:
+            with signals_forwarded():
+                reanalyse(records, runs, a.only_missing)
+        except Interrupted:
+            print(f"stopped by {signal.Signals(CHILDREN.stop_signal).name}: no record changed")
+            end_as_killed(CHILDREN.stop_signal)
+    else:
+        report.write_report(records.load(), runs)

@@ -1,0 +1,494 @@
+"""Write docs/reproduction/README.md and its figures from docs/reproduction/results.json alone.
+
+    /usr/bin/python3 examples/reproduction/driver.py report     (or examples/reproduction/report.py)
+
+Every number in the report comes from the records.  Means and standard deviations are taken
+over the samples that reached the equilibrium criterion ("equilibrated": true); samples that
+did not (step cap reached, failure) are counted in the tables' n columns and listed, never
+averaged in.  A second set of columns gives the same statistics over all samples at the end of
+their run, labelled as such, because a packing whose structure is set but whose residual
+vibrations exceed the tolerance still tells something (see "Equilibration" in the report).
+"""
+import math
+import os
+import tempfile
+from collections import defaultdict
+
+import numpy as np
+
+from .. import plot
+from . import state_figures
+from .folders import DOCS, ROOT
+
+FIGURES = os.path.join(DOCS, "figures")
+
+
+def mean_std(values, digits=3):
+    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    if not v:
+        return "—"
+    def fmt(x):
+        return f"{x:.{digits}f}" if abs(x) < 1e4 else f"{x:.2e}"
+    if len(v) == 1:
+        return f"{fmt(v[0])} (1)"
+    return f"{fmt(np.mean(v))} ± {fmt(np.std(v, ddof=1))}"
+
+
+def rr_label(r):
+    if not r["rolling"]:
+        return "no RR"
+    return f"RR μr={r['rolling']:g}a"
+
+
+def table(rows, header):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def group(records, key):
+    g = defaultdict(list)
+    for r in records:
+        g[key(r)].append(r)
+    return dict(sorted(g.items(), key=lambda kv: tuple(str(x) for x in kv[0])))
+
+
+def stat_columns(rs, fields, digits=3):
+    eq = [r for r in rs if r.get("equilibrated")]
+    cols = [f"{len(eq)}/{len(rs)}"]
+    cols += [mean_std([r.get(f) for r in eq], digits) for f in fields]
+    cols += [mean_std([r.get(f) for r in rs], digits) for f in fields[:2]]
+    return cols
+
+
+def settled_count(rs):
+    return sum(1 for r in rs if r.get("equilibrated") and r.get("settled"))
+
+
+def method1_tables(records):
+    parts = []
+    for cohesive in (False, True):
+        rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive
+              and not r.get("undamped")]
+        if not rs:
+            continue
+        rows = []
+        for (phi_i, mu, rr, kappa, n), g in group(rs, lambda r: (
+                r["phi_I"], r["mu"], rr_label(r), r["kappa"], r["N"])).items():
+            rows.append([phi_i, mu, rr, f"{kappa:.0e}", n]
+                        + stat_columns(g, ["phi", "z", "z_star"]) + [settled_count(g)])
+        title = ("Method 1 without cohesion, P/K_N = 1e-5" if not cohesive else
+                 "Method 1 with cohesion, P* = 0.01")
+        parts.append(f"### {title}\n\n" + table(rows, [
+            "Φ_I", "μ", "RR", "κ", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)",
+            "z (all, at end)", "eq. after settling"]))
+    return "\n\n".join(parts)
+
+
+def undamped_table(records):
+    """Samples run twice from the same I-state: with the settling stage after a short cap (the
+    main tables) and on the paper's dynamics alone with a long cap (case suffix _undamped)."""
+    settled = {(r["case"], r["seed"]): r for r in records if not r.get("undamped")}
+    rows = []
+    for u in sorted((r for r in records if r.get("undamped")),
+                    key=lambda r: (r["case"], r["seed"])):
+        d = settled.get((u["case"].replace("_undamped", ""), u["seed"]))
+        def cols(r):
+            if r is None:
+                return ["—"] * 7
+            h = r.get("h")
+            return ["yes" if r.get("equilibrated") else "no",
+                    "yes" if r.get("settled") else "no", f"{r['steps']:.3g}",
+                    f"{r['phi']:.4f}" if r.get("phi") is not None else "—",
+                    f"{r['z']:.3f}" if r.get("z") is not None else "—",
+                    f"{r['z_zero']:.3f}" if r.get("z_zero") is not None else "—",
+                    f"{h / r['N']:.3f}" if h is not None else "—"]
+        rows.append([u["case"].replace("_undamped", ""), u["seed"]] + cols(u) + cols(d))
+    if not rows:
+        return "No undamped runs."
+    return table(rows, ["case", "seed", "eq (undamped)", "settled", "steps", "Φ", "z", "z0",
+                        "h/N", "eq (main)", "settled", "steps", "Φ", "z", "z0", "h/N"])
+
+
+def method2_tables(records):
+    rs = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B", "A0")]
+    if not rs:
+        return "No method-2 series A/B records."
+    rows = []
+    for (series, phi_i, mu, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r["phi_I"], r["mu"], rr_label(r), r["pstar"], r["N"])).items():
+        rows.append([series, phi_i, mu, rr, pstar, n]
+                    + stat_columns(g, ["phi", "z", "z_plus", "z_minus", "z_zero"])
+                    + [settled_count(g)])
+    return table(rows, ["series", "Φ_I", "μ", "RR", "P*", "N", "n eq/n", "Φ", "z", "z+", "z−",
+                        "z0", "Φ (all, at end)", "z (all, at end)", "eq. after settling"])
+
+
+def special_tables(records):
+    rs = [r for r in records if r["method"] == 2 and r.get("series") not in ("A", "B", "A0")]
+    if not rs:
+        return "No V0-scan or extreme-parameter records."
+    rows = []
+    for (series, v0, mu, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r.get("v0"), r["mu"], rr_label(r), r["pstar"],
+                           r["N"])).items():
+        rows.append([series, v0, mu, rr, pstar, n]
+                    + stat_columns(g, ["phi", "z", "z_plus", "z_minus", "z_zero", "N_plus_mean",
+                                       "N_minus_mean"]) + [settled_count(g)])
+    return table(rows, ["series", "V0/V*", "μ", "RR", "P*", "N", "n eq/n", "Φ", "z", "z+", "z−",
+                        "z0", "⟨N+⟩/F0", "⟨N−⟩/F0", "Φ (all, at end)", "z (all, at end)",
+                        "eq. after settling"])
+
+
+def fractal_table(records):
+    rs = [r for r in records if r["method"] == 2]
+    if not rs:
+        return "No method-2 records."
+    rows = []
+    for (series, v0, rr, pstar, n), g in group(
+            rs, lambda r: (r["series"], r.get("v0"), rr_label(r), r["pstar"], r["N"])).items():
+        eq = [r for r in g if r.get("equilibrated")]
+        # a fit that did not converge (LM) gives no d_F, xi
+        fit = [r for r in eq if r.get("fit_converged")]
+        fit_all = [r for r in g if r.get("fit_converged")]
+        rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}", len(fit),
+                     mean_std([r.get("dF") for r in fit], 2), resolved_xi(fit),
+                     mean_std([r.get("Rw") for r in eq], 2), len(fit_all),
+                     mean_std([r.get("dF") for r in fit_all], 2), resolved_xi(fit_all)])
+    return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "fits converged (eq)",
+                        "d_F", "ξ/a [resolved/fits]", "⟨R⟩_w/a", "fits converged (all)",
+                        "d_F (all)", "ξ/a (all) [resolved/fits]"])
+
+
+def resolved_xi(fits):
+    """xi over the fits whose k range reaches below 1/xi (xi_resolved); a larger xi is only a
+    bound the data cannot place.  Records without the key (older driver) count as resolved."""
+    ok = [r for r in fits if r.get("xi_resolved", True)]
+    return f"{mean_std([r.get('xi') for r in ok], 1)} [{len(ok)}/{len(fits)}]"
+
+
+def rigidity_table(records):
+    rows = []
+    for (method, series, coh, mu, rr, pstar, kappa, n), g in group(
+            [r for r in records if not r.get("undamped")],
+            lambda r: (r["method"], r.get("series") or "—", "coh" if r["cohesive"] else "no coh",
+                       r["mu"], rr_label(r), r["pstar"], r["kappa"], r["N"])).items():
+        eq = [r for r in g if r.get("equilibrated")]
+        # at P* = 0 the Rumpf force vanishes: the ratio is meaningless there
+        rumpf = [r.get("rumpf_ratio") if r["pstar"] != 0 else None for r in eq]
+        load = "P/K_N=1e-5" if pstar is None else pstar
+        rows.append([method, series, coh, mu, rr, load, f"{kappa:.0e}", n, f"{len(eq)}/{len(g)}",
+                     mean_std([r["h"] / r["N"] if r.get("h") is not None else None for r in eq], 3),
+                     mean_std([r["k"] / r["N"] if r.get("k") is not None else None for r in eq], 3),
+                     mean_std(rumpf, 3),
+                     sum(1 for r in g if r.get("rigidity_identity_holds") is False)])
+    return table(rows, ["method", "series", "cohesion", "μ", "RR", "P*", "κ", "N", "n eq/n", "h/N",
+                        "k/N", "Rumpf ratio", "identity N_f+h=M+k fails"])
+
+
+def cost_table(records):
+    rows = []
+    per_disk_step = []
+    for (method, series, kappa, undamped, n), g in group(records, lambda r: (
+            r["method"], r.get("series") or "—", r["kappa"], bool(r.get("undamped")),
+            r["N"])).items():
+        # a method-2 sample has two records with the same wall time: count it once
+        samples = {(r["case"], r["seed"]): r for r in g}.values()
+        walls = [r["wall_s"] for r in samples if r.get("wall_s")]
+        steps = [max(x.get("steps") or 0 for x in g if (x["case"], x["seed"]) == (r["case"], r["seed"]))
+                 for r in samples]
+        for w, s in zip(walls, steps):
+            if s:
+                per_disk_step.append(w / (s * n))
+        rows.append([method, series, f"{kappa:.0e}", "undamped" if undamped else "settled if capped",
+                     n, len(samples), mean_std(walls, 0), mean_std(steps, 0),
+                     f"{sum(walls) / 3600:.2f}"])
+    return table(rows, ["method", "series", "κ", "protocol", "N", "samples", "wall s / sample",
+                        "steps / sample", "core-hours"]), per_disk_step
+
+
+def settling_summary(records):
+    """How long the settled method-1 records needed beyond their undamped cap."""
+    extra = [r["steps"] - r["max_steps_per_stage"] for r in records
+             if r["method"] == 1 and r.get("equilibrated") and r.get("settled")
+             and r.get("steps") is not None and r.get("max_steps_per_stage")]
+    if not extra:
+        return ""
+    return (f"Settled method-1 records reached the criterion {np.median(extra):.3g} steps "
+            f"(median; at most {max(extra):.3g}) after their undamped cap.")
+
+
+def balance_summary(records):
+    def span(rs):
+        v = [r["max_pair_force_balance"] for r in rs if r.get("max_pair_force_balance") is not None]
+        return f"{min(v):.2g} to {max(v):.2g} ({len(v)} records)" if v else "not measured"
+    eq = [r for r in records if r.get("equilibrated")]
+    rest = [r for r in records if not r.get("equilibrated")]
+    return f"equilibrated {span(eq)}; the others {span(rest)}"
+
+
+def status_lines(records):
+    samples = {(r["case"], r["seed"]) for r in records}
+    failed = [r for r in records if r.get("error")]
+    eq = [r for r in records if r.get("equilibrated")]
+    settled = [r for r in eq if r.get("settled")]
+    lines = [f"- {len(records)} records from {len(samples)} samples "
+             f"({len({r['case'] for r in records})} cases).",
+             f"- {len(eq)} records reached the equilibrium criterion, {len(settled)} of them only "
+             "after the damped settling stage; "
+             f"{len(records) - len(eq)} did not (step caps), {len(failed)} carry an error.",
+             "- Force balance of the written states, summed from their pair forces "
+             "(`max_pair_force_balance`, max over disks of |net force|/F1): "
+             + balance_summary(records) + "."]
+    for r in failed[:20]:
+        lines.append(f"  - {r['case']} seed {r['seed']} {r.get('stage')}: {r['error']}")
+    return "\n".join(lines)
+
+
+def figures(records):
+    plt = plot.pyplot()
+    os.makedirs(FIGURES, exist_ok=True)
+    made = []
+    m1 = [r for r in records if r["method"] == 1 and r.get("phi") is not None]
+    if m1:
+        fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+        for (coh, mu, rr), g in group(m1, lambda r: (r["cohesive"], r["mu"], rr_label(r))).items():
+            by = group(g, lambda r: (r["phi_I"],))
+            x = [k[0] for k in by]
+            for ax, f in zip(axes, ("phi", "z")):
+                y = [np.mean([r[f] for r in v]) for v in by.values()]
+                e = [np.std([r[f] for r in v]) for v in by.values()]
+                ax.errorbar(x, y, e, marker="o" if coh else "s", ls="-" if coh else "--",
+                            capsize=2, label=f"{'coh' if coh else 'no coh'} μ={mu} {rr}")
+        axes[0].set_ylabel("Φ")
+        axes[1].set_ylabel("z")
+        for ax in axes:
+            ax.set_xlabel("Φ_I")
+        axes[1].legend(fontsize=6)
+        fig.suptitle("Method 1, cohesive (circles) and not (squares): mean ± std over all samples",
+                     fontsize=8)
+        plot.save(fig, os.path.join(FIGURES, "method1_phi_z.png"), dpi=90)
+        made.append(("method1_phi_z.png", "Method 1: Φ and z versus Φ_I (mean and std over all "
+                     "samples at the end of their run)"))
+    v0 = [r for r in records if r.get("series") == "V0" and r.get("z") is not None]
+    if v0:
+        fig, ax = plt.subplots(figsize=(4, 3))
+        for pstar, g in group(v0, lambda r: (r["pstar"],)).items():
+            g = sorted(g, key=lambda r: r["v0"])
+            ax.semilogx([r["v0"] for r in g], [r["z"] for r in g], "o-", label=f"P*={pstar[0]}")
+            ax.semilogx([r["v0"] for r in g if r.get("equilibrated")],
+                        [r["z"] for r in g if r.get("equilibrated")], "k*", ms=10)
+        ax.set_xlabel("V0/V*")
+        ax.set_ylabel("z")
+        ax.legend(fontsize=7)
+        ax.set_title("V0 scan with RR (★ = equilibrated)", fontsize=8)
+        plot.save(fig, os.path.join(FIGURES, "v0_scan_z.png"), dpi=90)
+        made.append(("v0_scan_z.png", "Coordination number versus V0/V* (paper's fig. z-v0)"))
+    xk = [r for r in records if r.get("x_k") and r.get("cohesive")]
+    if xk:
+        fig, ax = plt.subplots(figsize=(4, 3))
+        for (method, pstar), g in group(xk, lambda r: (r["method"], r["pstar"])).items():
+            width = max(len(r["x_k"]) for r in g)
+            m = np.mean([np.pad(r["x_k"], (0, width - len(r["x_k"]))) for r in g], axis=0)
+            ax.plot(range(width), 100 * m, "o-", label=f"method {method}, P*={pstar}")
+        ax.set_xlabel("k (interacting neighbours)")
+        ax.set_ylabel("x_k (%)")
+        ax.legend(fontsize=7)
+        plot.save(fig, os.path.join(FIGURES, "local_coordination.png"), dpi=90)
+        made.append(("local_coordination.png", "Local coordination x_k, cohesive samples"))
+    return made
+
+
+def estimates(per_disk_step, records=()):
+    """Core-hours of the paper's full program at the measured cost per disk-step, with the steps
+    per sample measured here where the same protocol ran (at kappa = 1e4: times sqrt(10) for
+    kappa = 1e5), else an assumption stated below."""
+    if not per_disk_step:
+        return "No measured cost yet."
+    c = float(np.median(per_disk_step))
+    dt_ratio = math.sqrt(10.0)  # kappa = 1e5: time step sqrt(10) smaller than at 1e4
+
+    def measured(pick):
+        per_sample = {}
+        for r in records:
+            if pick(r) and r.get("steps") and not r.get("undamped"):
+                key = (r["case"], r["seed"])
+                per_sample[key] = max(per_sample.get(key, 0), r["steps"])
+        return (float(np.mean(list(per_sample.values()))), len(per_sample)) if per_sample else None
+
+    rows = []
+    # (what, N, samples, measured analogue at kappa = 1e4, assumed steps at 1e4, kappa 1e5?)
+    # assumptions: the aggregation/compaction durations of the paper's fig. prep (method 2:
+    # ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
+    m2 = lambda series, n: lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n  # noqa: E731,E501
+    plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion × 4 samples, N=1400", 1400, 24 * 4,
+             lambda r: r["method"] == 1 and r["kappa"] == 1e4, 2.3e5, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, m2("A", 1400), 2.3e7, True),
+            ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, m2("A", 5600), 4.6e7, True),
+            ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, lambda r: False, 5e7, True),
+            ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, m2("B", 1400), 5e6, False),
+            ("V0 scan, 4 V0, N=1400", 1400, 4, m2("V0", 1400), 2.3e7, True)]
+    for what, n, samples, pick, assumed, stiff in plan:
+        got = measured(pick)
+        steps, source = (got[0], f"measured ({got[1]} samples)") if got else (assumed, "assumed")
+        s = steps * (dt_ratio if stiff else 1.0)
+        rows.append([what, samples, f"{s:.2g}", source + (" × √10" if stiff else ""),
+                     f"{c * n * s * samples / 3600:.1f}"])
+    return (f"Measured cost: median {c * 1e6:.3f} µs per disk-step (single rank, this machine, "
+            "shared with other jobs).  Estimates for the paper's program:\n\n"
+            + table(rows, ["what", "samples", "steps / sample", "steps from", "core-hours"]))
+
+
+def unique(records):
+    """One record per (case, seed, stage): the latest run of the sample (records are appended in
+    time order), whatever its outcome, so that a retry (of a crash, or of a missed criterion
+    after a change of protocol) supersedes the earlier run without choosing by result; a run
+    that crashed is superseded only by a later one.  The others are counted in the status."""
+    chosen = {}
+    for r in records:
+        key = (r["case"], r["seed"], r.get("stage"))
+        if key not in chosen or not r.get("error") or chosen[key].get("error"):
+            chosen[key] = r
+    return list(chosen.values())
+
+
+def averaged_fits(records, runs):
+    """Table and figures from the written states (state_figures.py); needs the run folders
+    `runs` (a folders.RunFolders)."""
+    eq = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B")
+          and r.get("equilibrated")]
+    groups = {f"{series} {rr} P*={pstar} N={n}": g for (series, rr, pstar, n), g in group(
+        eq, lambda r: (r["series"], rr_label(r), r["pstar"], r["N"])).items()}
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            rows, made = state_figures.averaged_scattering(groups, runs, FIGURES, scratch)
+        made += state_figures.force_networks(records, runs, FIGURES)
+    except (OSError, RuntimeError) as e:
+        return f"Not made: {e}", []
+    if not rows:
+        return "Not made: no run folders with the states (examples/reproduction/out).", made
+    return table(rows, ["group", "samples", "Φ", "fit converged", "d_F", "ξ/a"]), made
+
+
+def write_report(records, runs):
+    """docs/reproduction/README.md from `records` (the list of results.json); the figures of the
+    written states from the run folders `runs` (a folders.RunFolders) where they are."""
+    duplicates = len(records) - len(unique(records))
+    records = unique(records)
+    os.makedirs(DOCS, exist_ok=True)
+    made = figures(records) if records else []
+    averaged, more = averaged_fits(records, runs)
+    made += more
+    cost, per_disk_step = cost_table(records) if records else ("No records.", [])
+    text = f"""# Reproduction of the paper's assembling results
+
+Generated by `examples/reproduction/report.py` from `results.json` ({len(records)} records);
+do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
+`examples/reproduction/driver.py report`.  Case definitions: `driver.py list`.
+
+## Status
+
+{status_lines(records) if records else "No records."}
+- {duplicates} records left out: superseded by a later run of the same sample (a retry of a
+  crash, a re-run, or a sample run twice by two drivers at once); the
+  report uses the latest run of each sample, whatever its outcome.
+
+## Protocol and deviations from the paper
+
+- Units a = 1 (largest diameter), F0 = 1, m(d = a) = 1; ζ = 0.8, K_T = K_N, D0 = 1e-3 a,
+  K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
+  k = max(K_N, F0/D0).
+- **κ = 1e4 unless the κ column or the case name (`_k1e+05`) says otherwise** (the paper uses
+  1e5 for method 1 and series A; the time step at 1e5 is √10 smaller, so only one sample per
+  method-1 combination was run at 1e5, `driver.py run method1_k1e5`, with step caps and
+  settling scaled by √10).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **Contact kinematics under the barostat**: the relative velocity of a pair includes the
+  affine part of the cell's deformation, (L̇/L)(x_j − x_i) (`domain->h_rate`, see
+  docs/pair_cohesive_disk.rst), so the contact damping acts on the cell's motion too.  (A
+  first implementation left it out: the cell then coasted through loose aggregates at P* = 0
+  and packings kept creeping.)  {settling_summary(records)}
+- **Step caps**: every stage runs at most `max_steps_per_stage` steps (in the records).
+- **Damped settling**: a stage that has not met the criterion at its cap is continued with
+  cycles of (1) a damping of translations and rotations (`fix langevin` at zero temperature,
+  `omega yes`, rate 1/T0) until the criterion holds for the damped dynamics (at most
+  `settle_steps`), then (2) the paper's undamped dynamics until the criterion holds (at most
+  `settle_check_steps`); at most `settle_cycles` cycles (`examples/common/settle.lmp`).  Only
+  (2) may end a stage as equilibrated, and the driver checks the written state once more: the
+  net force on every disk summed from the dumped pair forces must be below 1e-4 F1.  The
+  damping is *not* the paper's model: the contact law damps only normal relative motion, and
+  tangential/rolling vibrations with max net force 1e-3–1e-2 F0 survive for 1e6+ steps.
+  Records say `settled: true` when it was used; tables give the count.  (A first set of
+  records, settled with `fix viscous` and judged on the damped dynamics, flagged states whose
+  contact forces were out of balance by up to 6e-3 F1; it was discarded and every case re-run
+  with this protocol, `settle_protocol: 2`.)
+- Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
+  diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
+  criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
+  aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
+  recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
+  criterion.  V0 scan and extreme cases use the series-B protocol (κ = 1e2 while aggregating,
+  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N as in the tables.
+- Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
+  they are not results in the paper's sense.
+
+## Method 1 (paper tables method1-nocoh and method1-coh)
+
+{method1_tables(records) or "No method-1 records."}
+
+### The settling stage against the paper's dynamics alone
+
+The same I-states run without any settling stage, with a cap of 3e6 steps instead of 2e5
+(`driver.py run method1_undamped`), beside their records in the tables above.
+
+{undamped_table(records)}
+
+## Method 2, series A and B (paper tables p0 and p001)
+
+{method2_tables(records)}
+
+## V0 scan with RR, frictionless and large-RR cases (paper table momfv, fig. z-v0)
+
+{special_tables(records)}
+
+## Fractal fits of I(k) (paper table fractal)
+
+cd-structure fit of eq. (sk-exp) over k ≤ 2π/a; ξ averaged over the fits that resolve it
+(smallest fitted k below 1/ξ), their count in brackets; ⟨R⟩_w only where holes do not percolate.
+Dense method-1 packings are not fractal (the fit degenerates, ξ → 0); small N makes the
+method-2 fits rough.
+
+{fractal_table(records)}
+
+### Fits of the sample-averaged I(k)
+
+The paper fits I(k) averaged over the samples of a series; here the equilibrated samples of
+each series and pressure, I(k) on the k bins of the first sample (log-log interpolation),
+standard errors of the mean, fitted by `cd-structure --fit-input` over k ≤ 2π/a (ξ "not
+resolved" when the smallest k is above 1/ξ).
+
+{averaged}
+
+## Rigidity and the Rumpf relation
+
+h/N, k/N from cd-rigidity (friction / rolling / frictionless model as in the case), the
+Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
+
+{rigidity_table(records)}
+
+## Figures
+
+""" + "\n\n".join(f"![{cap}](figures/{name})\n\n{cap}" for name, cap in made) + f"""
+
+## Cost
+
+{cost}
+
+## What was too costly, and what it would take
+
+{estimates(per_disk_step, records)}
+"""
+    with open(os.path.join(DOCS, "README.md"), "w") as fh:
+        fh.write(text)
+    print(f"wrote {os.path.relpath(os.path.join(DOCS, 'README.md'), ROOT)} "
+          f"({len(records)} records, {len(made)} figures)")
+

@@ -1,0 +1,123 @@
+"""One sample: its I-state, its LAMMPS run (examples/method1|2/in.method*), and its records,
+one per equilibrium stage, measured on the written states."""
+import fcntl
+import math
+import os
+import time
+
+import numpy as np
+
+from .. import istate, log, read_state
+from ..aggregates import count_aggregates
+from .cases import SETTLE, SETTLE_PROTOCOL, VSTAR
+from .folders import ROOT
+from .measure import measure_state
+from .processes import CHILDREN
+
+
+def lammps_command(c, data, out, nprocs=1):
+    lmp = os.environ["LMP"]
+    script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
+    var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
+           "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
+           "thermo_every": 20000}
+    # the settling stage lasts as long in time units whatever the time step (dt ~ 1/sqrt(k),
+    # k = max(K_N, F0/D0) = K_N for kappa >= 1e3)
+    steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4)
+    var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
+                for k, v in SETTLE.items()})
+    if c.get("undamped"):
+        var["settle_damping"] = 0
+    if c["method"] == 2:
+        var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
+    cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
+    for k, v in var.items():
+        cmd += ["-var", k, str(v)]
+    return (["mpirun", "-np", str(nprocs)] + cmd) if nprocs > 1 else cmd
+
+
+def sample_records(c, seed, folders, nprocs=1, lock=None):
+    """Run one sample in its folder of `folders` (a RunFolders) and return its records (one
+    per equilibrium stage reported); LAMMPS inherits the descriptor `lock` of the run folder's
+    lock (see lock_sample)."""
+    folder = folders.sample(c["case"], seed)
+    os.makedirs(folder, exist_ok=True)
+    data = os.path.join(folder, "istate.data")
+    pos, diam, side = istate.make_istate(c["N"], c["phi_I"], seed)
+    vel = None
+    if c["method"] == 2:
+        vel = istate.maxwell_velocities(diam, c["v0"] * VSTAR, np.random.default_rng([seed, 2]))
+    istate.write_data(data, pos, diam, side, velocities=vel)
+    out = os.path.join(folder, "state")
+    start = time.time()
+    returncode, stdout, stderr = CHILDREN.run(lammps_command(c, data, out, nprocs), cwd=folder,
+                                              pass_fds=() if lock is None else (lock,))
+    wall = time.time() - start
+    log_text = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
+        os.path.join(folder, "log.lammps")) else ""
+    stages = log.equilibrium_lines(log_text)
+    base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
+                                  "rolling", "kappa", "N", "undamped")}
+    base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
+                kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
+                max_steps_per_stage=c["max_steps"], nprocs=nprocs,
+                settle_protocol=SETTLE_PROTOCOL, **SETTLE)
+    stages_pstar = ([("METHOD1", 0.01 if c["cohesive"] else None)] if c["method"] == 1
+                    else [("P0", 0.0), ("P001", 0.01)])
+    wanted = [(stage, folders.state_prefix(c["case"], seed, stage), p) for stage, p in stages_pstar]
+    error = None
+    if returncode != 0:
+        error = log.error_line(log_text + stdout + stderr) or f"LAMMPS exit {returncode}"
+    aggregation = stages.get("AGGREGATE")
+    agg_exact = None
+    if c["method"] == 2 and os.path.exists(out + "_agg.contacts"):
+        try:
+            agg_exact = count_aggregates(read_state(out + "_agg"))
+        except Exception as e:  # noqa: BLE001 (recorded, not fatal)
+            agg_exact = f"error: {e}"
+    records = []
+    for stage, prefix, pstar in wanted:
+        r = dict(base, stage=stage, pstar=pstar,
+                 p_over_kn=None if c["cohesive"] else 1e-5, error=error)
+        for k in ("phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
+                  "steps"):
+            r.setdefault(k, None)
+        s = stages.get(stage)
+        r["equilibrated"] = bool(s and s["eq"] and error is None)
+        if c["method"] == 2:
+            # the paper's procedure: the cell is freed once all disks form one aggregate
+            r["aggregation"] = aggregation
+            r["aggregates_exact"] = agg_exact
+            # (the aggregation-stage criterion itself is recorded in "aggregation")
+            r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
+        if s:
+            r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
+                     settled=s["settled"])
+        if s and os.path.exists(prefix + ".contacts"):
+            measure_state(r, prefix)
+        elif error is None:
+            r["error"] = f"stage {stage} not reached"
+        records.append(r)
+    return records
+
+
+class SampleLocked(Exception):
+    pass
+
+
+def lock_sample(folder):
+    """The descriptor of <folder>/lock, exclusively locked (fcntl.flock) for this driver;
+    SampleLocked if another process holds it.  The lock goes with the last descriptor of it:
+    the LAMMPS run inherits one, so a LAMMPS that outlives its driver still holds it."""
+    os.makedirs(folder, exist_ok=True)
+    fd = os.open(os.path.join(folder, "lock"), os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.read(fd, 200).decode(errors="replace").strip() or "unknown pid"
+        os.close(fd)
+        raise SampleLocked(f"{folder} is locked by another process ({holder}, or the LAMMPS "
+                           "it started)") from None
+    os.ftruncate(fd, 0)
+    os.write(fd, f"driver pid {os.getpid()}\n".encode())
+    return fd
