@@ -1,4 +1,4 @@
-"""The Python package: reading, writing and comparing states."""
+"""The Python package: reading, writing and comparing states; aggregates, PairKind, logs."""
 
 import numpy as np
 import pytest
@@ -76,3 +76,67 @@ def test_net_forces_sum_the_pair_forces_across_the_periodic_boundary():
     np.testing.assert_allclose(net[1], [2.0, 0.0], atol=1e-12)
     np.testing.assert_allclose(net[2], [-2.0, -0.5], atol=1e-12)
     np.testing.assert_allclose(net.sum(axis=0), [0.0, 0.0], atol=1e-12)
+
+
+def test_aggregates_are_the_components_of_the_interacting_pairs_through_the_boundary(tmp_path):
+    """Six disks: a chain 0-1 (contact) and 1-2 (distant attraction) across the x boundary,
+    a contact 3-4, and disk 5 alone: three aggregates (counted by hand).  The reader drops the
+    pair 2-5 dumped as not interacting (PairKind.NONE), so it joins nothing."""
+    from cohesive_disk import PairKind
+    from cohesive_disk.aggregates import aggregate_labels, count_aggregates
+    x = [[9.6, 5.0], [0.55, 5.0], [1.5505, 5.0], [5.0, 2.0], [5.95, 2.0], [2.6, 5.0]]
+    kinds = [(0, 1, PairKind.CONTACT), (1, 2, PairKind.DISTANT), (3, 4, PairKind.CONTACT),
+             (2, 5, PairKind.NONE)]
+    prefix = save(tmp_path, "agg", make_state(x, 0.5, kinds, box=(10.0, 10.0)))
+    state = read_state(prefix)
+    assert state.n_pairs == 3
+    assert count_aggregates(state) == 3
+    assert aggregate_labels(state).tolist() == [0, 0, 0, 1, 1, 2]
+
+
+def test_pair_kinds_are_the_codes_of_the_cpp_enum():
+    """PairKind is the dump's `contact` column: the values of the C++ enum class."""
+    import pathlib
+    import re
+    from cohesive_disk import PairKind
+    header = pathlib.Path(__file__).resolve().parents[2] / "src/PAIR_COHESIVE_DISK/contact_kernel.h"
+    enum = re.search(r"enum class PairKind : int \{(.*?)\}", header.read_text()).group(1)
+    values = {name.strip(): int(v) for name, v in (e.split("=") for e in enum.split(","))}
+    assert values == {k.name.lower(): k.value for k in PairKind}
+
+
+def test_equilibrium_lines_and_thermo_tables_of_a_log():
+    from cohesive_disk import log
+    text = """LAMMPS (4 Feb 2025)
+   Step          Time           v_phi
+         0   0              0.26
+       100   0.5            0.27
+WARNING: something (src/x.cpp:1)
+       200   1.0            0.28
+Loop time of 0.1 on 1 procs for 200 steps with 60 atoms
+EQUILIBRIUM P0 200 1.0 0.28 2.9 6.7e-05 1e-06 2e-06 4.8e-09 1 0
+EQUILIBRIUM AGGREGATE 100 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 0 1 6
+   Step          Time           v_phi
+       200   1.0            0.28
+Loop time of 0.1 on 1 procs for 0 steps with 60 atoms
+ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)
+"""
+    eq = log.equilibrium_lines(text)
+    assert eq["P0"] == dict(step=200, time=1.0, phi=0.28, z=2.9,
+                            criteria=[6.7e-05, 1e-06, 2e-06, 4.8e-09], eq=True, settled=False,
+                            aggregates=None)
+    assert eq["AGGREGATE"]["aggregates"] == 6 and not eq["AGGREGATE"]["eq"]
+    first, second = log.thermo_tables(text)
+    assert first["Step"].tolist() == [0, 100, 200] and first["v_phi"].tolist() == [0.26, 0.27, 0.28]
+    assert second["Time"].tolist() == [1.0]
+    assert log.error_line(text) == "ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)"
+
+
+def test_read_frames_reads_custom_and_local_dumps_by_column(tmp_path):
+    from cohesive_disk import read_frames
+    prefix = save(tmp_path, "f", two_disks())
+    atoms, = read_frames(f"{prefix}.atoms")
+    pairs, = read_frames(f"{prefix}.contacts")
+    assert atoms.timestep == 7 and atoms.columns["x"].tolist() == [0.2, 9.3]
+    assert atoms.bounds.shape == (3, 2) and atoms.box.lengths.tolist() == [10.0, 10.0]
+    assert pairs.columns["N"].tolist() == [0.5] and pairs.columns["contact"].tolist() == [1.0]
