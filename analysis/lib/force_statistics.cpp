@@ -115,7 +115,7 @@ ForceStatistics compute_force_statistics(const State &state, const ForceOptions 
     out.x_k[c] = disks_with[c] / n;
   out.rattler_fraction = out.x_k[0];
   const long backbone = out.N - disks_with[0];                    // disks that are not rattlers
-  out.z_star = backbone > 0 ? 2.0 * n_active / backbone : 0.0;    // eq. defzs
+  out.z_star = backbone > 0 ? 2.0 * n_active / backbone : 0.0;    // eq. (defzs)
   out.zero_force_fraction = out.n_pairs ? static_cast<double>(n_zero_force) / out.n_pairs : 0.0;
   out.N_mean = out.n_pairs ? sum_n / out.n_pairs : 0.0;
   out.Ne_mean = out.n_pairs ? sum_ne / out.n_pairs : 0.0;
@@ -125,7 +125,7 @@ ForceStatistics compute_force_statistics(const State &state, const ForceOptions 
   out.N_minus_rms = n_minus ? std::sqrt(sum_minus2 / n_minus) : 0.0;
   out.percolating = percolation_threshold(state, &out.F_perc);
 
-  // Rumpf relation (eqs. rumpf_D, rumpf2D).
+  // Rumpf relation (eqs. (rumpf_D), (rumpf2D)).
   double mean_d = 0.0, mean_d2 = 0.0;
   for (const Disk &d : state.disks) {
     mean_d += 2.0 * d.radius / n;

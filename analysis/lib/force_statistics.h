@@ -6,7 +6,7 @@
 //  - a pair "carries force" if max(|N|, |T|, N^e, |Gr|/a) > tol. An adhesive contact at rest
 //    (N = T = 0, N^e = F0) carries force: its elastic repulsion balances the attraction F0.
 //  - a rattler is a disk none of whose pairs carries force; x_k is the fraction of disks with k
-//    force-carrying pairs (x_0 = rattler fraction); z* = z_active / (1 - x_0)  (eq. defzs).
+//    force-carrying pairs (x_0 = rattler fraction); z* = z_active / (1 - x_0)  (eq. (defzs)).
 //  - z = 2 (N_c + N_d) / N counts every listed pair (contacts and distant attractions),
 //    z = z_plus + z_minus + z_zero with N > tol, N < -tol, |N| <= tol.
 #pragma once
@@ -40,15 +40,15 @@ struct ForceStatistics {
   double pressure = 0, P_star = 0, F1 = 0, tolerance = 0;
   bool percolating = false;
   double F_perc = 0;         // largest F such that the pairs with |F| >= F wrap the periodic cell
-  double rumpf_force = 0;    // (7 pi a / 9) P / (z Phi)            (eq. rumpf2D)
+  double rumpf_force = 0;    // (7 pi a / 9) P / (z Phi)            (eq. (rumpf2D))
   double rumpf_ratio = 0;    // <N> / rumpf_force
-  double rumpf_ratio_measured_d = 0;    // <N> / (pi <d^2> P / (<d> z Phi))  (eq. rumpf_D)
+  double rumpf_ratio_measured_d = 0;    // <N> / (pi <d^2> P / (<d> z Phi))  (eq. (rumpf_D))
   // Per-pair samples for the histograms: N, T, |F|, theta (degrees, -1 when |F| <= tol).
   std::vector<double> N_values, T_values, F_values, theta_values;
   std::vector<int> contact_flags;
 };
 
-// sigma = (1/A) sum_pairs F (x) r_ij, F the force of i on j  (eq. cell, contact term)
+// sigma = (1/A) sum_pairs F (x) r_ij, F the force of i on j  (eq. (cell), contact term)
 std::array<double, 3> contact_stress(const State &state);
 
 // theta = angle between n and F, 0 for pure repulsion, 180 degrees for pure tension

@@ -1,5 +1,6 @@
-// Rigidity matrix G (appendix, eqs. defu, deprel1, deprel), degrees of force indeterminacy h and
-// of floppy modes k with N_f + h = M + k, and the stiffness matrix K = G^T Kc G (eq. defstiff).
+// Rigidity matrix G (appendix, eqs. (defu), (deprel1), (deprel)), degrees of force indeterminacy
+// h and of floppy modes k with N_f + h = M + k, and the stiffness matrix K = G^T Kc G
+// (eq. (defstiff)).
 //
 // Degrees of freedom per disk: displacement (u_x, u_y) and, except in the frictionless model,
 // a*dtheta (a = length unit, so every column is a length); plus a*eps_x, a*eps_y for the cell

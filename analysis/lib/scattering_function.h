@@ -1,4 +1,4 @@
-// Scattering function I(k) = |chi_hat(k)|^2 / A (eq. scatt) of the solid indicator, by a
+// Scattering function I(k) = |chi_hat(k)|^2 / A (eq. (scatt)) of the solid indicator, by a
 // real-to-complex FFT (FFTW), chi_hat(k) = dx dy sum_r chi(r) exp(-i k.r), orientationally
 // averaged in bins of |k|.
 #pragma once

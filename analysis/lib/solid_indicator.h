@@ -1,4 +1,4 @@
-// The solid indicator chi(r) (eq. cr) sampled at the nodes of a regular grid covering the
+// The solid indicator chi(r) (eq. (cr)) sampled at the nodes of a regular grid covering the
 // periodic cell: node (ix, iy) sits at (xlo + (ix + 1/2) dx, ylo + (iy + 1/2) dy) and is solid
 // when it lies inside (or on) a disk, periodic images included.
 #pragma once

@@ -1,5 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   cohesive-disk: the interaction law of Gilabert, Roux & Castellanos (2006), section II.B.
+   cohesive-disk: the interaction law of Gilabert, Roux & Castellanos (2007), section II.B.
 
    Conventions, stated once for the whole law:
    - Disks i and j; r_ij = r_j - r_i, n = r_ij / |r_ij| (from i to j), t = z x n, so (n, t)

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: pair style cohesive/disk, adhesive elastic-frictional disks with rolling
-   resistance in two dimensions (Gilabert, Roux & Castellanos 2006, section II.B).
+   resistance in two dimensions (Gilabert, Roux & Castellanos 2007, section II.B).
    The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h; this
    class reads input, keeps the contact history and loops over the neighbor list.
 ------------------------------------------------------------------------- */

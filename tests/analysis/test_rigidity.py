@@ -121,7 +121,7 @@ def lens_centroid(d, ri, rj):
 
 
 def numpy_rigidity_matrix(state, model, fixed_cell):
-    """G built directly from the definition of the relative displacements (eq. deprel1), with
+    """G built directly from the definition of the relative displacements (eq. (deprel1)), with
     the lever arms from the centres to the contact point."""
     i, j = state.pair_indices()
     r = state.branch_vectors()

@@ -1,4 +1,4 @@
-// The rigidity matrix of two touching disks, written out by hand (eq. deprel1).
+// The rigidity matrix of two touching disks, written out by hand (eq. (deprel1)).
 #include <gtest/gtest.h>
 
 #include <array>

@@ -205,7 +205,7 @@ def method1_large(tmp_path_factory):
 
 
 def rumpf_with_correlations(prefix):
-    """P = z Phi <N l> / (pi <d^2>) (the step before eq. corrneg: exact for an equilibrated
+    """P = z Phi <N l> / (pi <d^2>) (the step before eq. (corrneg): exact for an equilibrated
     state, l = (d_i + d_j)/2 + h the branch length), with numpy from the written state, and
     the ratio <N><d>/<N l> that eq. (corrneg) sets to 1."""
     d = read_dump(prefix + ".atoms")[-1]
@@ -239,7 +239,7 @@ def test_method1_pressure_is_the_contact_virial_at_N1400(method1_large):
                    "mu 0.5, no RR, kappa 1e4, seed 3), <N><d>/<N l> = 0.9685: forces correlate "
                    "with branch lengths by ~3 %, just outside the 3 % asked")
 def test_method1_obeys_the_rumpf_relation_at_N1400(method1_large):
-    """<N> = (7 pi a/9) P/(z Phi) (paper eq. rumpf2D) within 3 %, as the paper finds."""
+    """<N> = (7 pi a/9) P/(z Phi) (paper eq. (rumpf2D)) within 3 %, as the paper finds."""
     stage, prefix = method1_large
     f = forces(prefix)
     _, correlation = rumpf_with_correlations(prefix)
@@ -272,7 +272,7 @@ def test_method2_forms_one_aggregate_then_equilibrates_at_P0_and_P001(method2):
 @requires_lammps
 def test_method2_obeys_the_rumpf_relation_at_P001(method2):
     """The exact form, P = z Phi <N l>/(pi <d^2>), within 0.5 %; the Rumpf approximation
-    (eq. rumpf2D, force-size correlations neglected) is rough at N = 150 as in method 1:
+    (eq. (rumpf2D), force-size correlations neglected) is rough at N = 150 as in method 1:
     measured 0.912 for this I-state (0.96-0.98 at N = 1400 in docs/reproduction)."""
     prefix = method2[1] + "_p001"
     pressure, _ = rumpf_with_correlations(prefix)

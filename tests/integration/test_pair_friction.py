@@ -67,7 +67,7 @@ print "END $(y[2]) $(c_Ne) $(c_kind)"
 @pytest.mark.parametrize("fraction, rolls", [(0.97, False), (1.03, True)])
 def test_rolling_threshold_is_mur_Ne_over_R(tmp_path, fraction, rolls):
     """A tangential force F at the centre of a disk held by sticking friction is balanced by the
-    rolling moment, |Gamma^r| = F R: the disk rolls away once F R > mu_r N^e (eq. ineqRR)."""
+    rolling moment, |Gamma^r| = F R: the disk rolls away once F R > mu_r N^e (eq. (ineqRR))."""
     mur, radius = 0.05, 0.5
     threshold = mur * F0 / radius
     push = fraction * threshold

@@ -118,7 +118,7 @@ def test_minimize_with_contact_history_is_refused(tmp_path):
 def test_minimize_ignores_stale_velocities_and_finds_the_pair_equilibrium(tmp_path):
     """Without history a minimization is exact: two disks approaching at +-0.2 (the viscous
     force of those velocities would shift the balance) relax to the adhesive equilibrium
-    overlap h0 = F0/K_N (eq. h0), whatever the velocities."""
+    overlap h0 = F0/K_N (eq. (h0)), whatever the velocities."""
     coeffs = "kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 1 d0 1e-3"
     extra = """set atom 1 vx 0.2
 set atom 2 vx -0.2

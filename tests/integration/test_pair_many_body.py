@@ -166,7 +166,7 @@ run 0
     assert np.sum(live) == within
 
     # per-disk sums: F_ij = N n + T t on j, its opposite on i; moments -T R + Gr on j,
-    # -T R_i - Gr on i (eq. gamma)
+    # -T R_i - Gr on i (eq. (gamma))
     force = np.zeros((len(x), 2))
     torque = np.zeros(len(x))
     fij = (pairs["N"] * live)[:, None] * n + pairs["T"][:, None] * t

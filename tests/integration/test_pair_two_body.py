@@ -28,7 +28,7 @@ neigh_modify every 1 delay 0 check yes
 
 
 def test_equilibrium_deflection_is_F0_over_KN(tmp_path):
-    """An isolated adhesive pair comes to rest at h0 = -F0/K_N (eq. h0), any sizes."""
+    """An isolated adhesive pair comes to rest at h0 = -F0/K_N (eq. (h0)), any sizes."""
     script = two_disks(-0.4, 0.3502, d1=0.8, d2=0.7) + f"""
 pair_style cohesive/disk
 pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0}
@@ -82,7 +82,7 @@ run 0
 
 
 def test_damping_coefficient_uses_reduced_mass(tmp_path):
-    """N^v = -zeta sqrt(4 K_N m_i m_j/(m_i+m_j)) n.(v_j - v_i) (eq. damping)."""
+    """N^v = -zeta sqrt(4 K_N m_i m_j/(m_i+m_j)) n.(v_j - v_i) (eq. (damping))."""
     zeta, d1, d2, vrel = 0.8, 1.0, 0.6, 0.01
     script = two_disks(-0.4, -0.4 + 0.5 * (d1 + d2) - 5e-5, d1=d1, d2=d2) + f"""
 velocity all set 0 0 0
@@ -142,7 +142,7 @@ def test_restitution_converges_at_first_order_in_the_time_step(tmp_path):
 @pytest.mark.parametrize("factor, separates", [(1.02, True), (0.98, False)])
 def test_separation_threshold_is_sqrt2_Vstar_for_unit_masses(tmp_path, factor, separates):
     """Unit-mass disks leaving contact (h = 0) escape the attraction iff their receding speed
-    exceeds V* sqrt(2), V* = sqrt(F0 D0) (eq. vsep): the well is F0 D0 / 2 deep."""
+    exceeds V* sqrt(2), V* = sqrt(F0 D0) (eq. (vsep)): the well is F0 D0 / 2 deep."""
     vstar = math.sqrt(F0 * D0)
     v = factor * math.sqrt(2) * vstar / 2
     script = two_disks(-0.5, 0.5 + 1e-12) + f"""
