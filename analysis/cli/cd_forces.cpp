@@ -10,11 +10,13 @@ using namespace cohesive_disk;
 static const char *kUsage = R"(usage: cd-forces --atoms FILE --contacts FILE [--json OUT] [options]
   --timestep T        one timestep (default: every state, numbers averaged, KEY_err = std. error)
   --a A               length unit (default: largest diameter)
-  --f0 F              maximal tensile force F0 >= 0 (default 1); F1 = max(F0, P a)
+  --f0 F              maximal tensile force F0 >= 0 (default: PREFIX.json's f0, else 1);
+                      F1 = max(F0, P a)
   --tol F             force tolerance >= 0 (default 1e-4 F1)
   --csv-prefix P      write P_pdf_N.csv, P_theta.csv, P_NT.csv
   --force-unit U      unit of the p.d.f. of N: F0 (default) or mean (<N> over all pairs)
   --bins B            bins of the p.d.f. of N (default 50)
+PREFIX.json: the state's description beside --atoms PREFIX.atoms (write_state.lmp), if any.
 JSON: z, z_plus, z_minus, z_zero, z_star, x_k, rattler_fraction, phi, N_plus_mean, N_minus_mean,
       N_plus_rms, N_minus_rms, F_perc, rumpf_ratio, pressure, ... (see docs/analysis.rst)
 )";
@@ -23,12 +25,13 @@ JSON: z, z_plus, z_minus, z_zero, z_star, x_k, rattler_fraction, phi, N_plus_mea
 static void analyse(const Arguments &args)
 {
   ForceOptions opt;
-  opt.f0 = args.number("f0", 1.0, at_least(0.0));
+  const StateDescription description = read_description(args);
+  opt.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
   opt.tolerance = args.has("tol") ? args.number("tol", 0.0, at_least(0.0)) : -1.0;
   const std::string unit = args.choice("force-unit", "F0", {"F0", "mean"});
   const int bins = static_cast<int>(args.integer("bins", 50, between(1, 1e6, true, true)));
   if (args.has("csv-prefix") && unit == "F0" && !(opt.f0 > 0.0))
-    throw std::invalid_argument("--force-unit F0 needs --f0 > 0, got " + args.text("f0"));
+    throw std::invalid_argument("--force-unit F0 needs --f0 > 0, got " + format_value(opt.f0));
   const std::vector<State> states = read_states(args);
   opt.length_unit = length_unit(args, states);
   std::vector<ForceStatistics> stats;

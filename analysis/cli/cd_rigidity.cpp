@@ -13,8 +13,10 @@ static const char *kUsage =
                    -1: both (they must agree for identity_holds)
   --timestep T     analyse this timestep only (default: every state; top-level keys = last state)
   --a A            length unit (default: largest diameter)
-  --kn K --kt K --kr K --f0 F --d0 D   contact stiffness for K = G^T Kc G
-                   (defaults kn 1e5, kt = kn, kr = 1e-4 kn a^2, f0 1, d0 1e-3; distant pairs -f0/d0)
+  --kn K --kt K --kr K --f0 F --d0 D   contact stiffness for K = G^T Kc G (defaults: the
+                   values of PREFIX.json, the state's description beside --atoms PREFIX.atoms
+                   written by write_state.lmp, kr and d0 there only if > 0; else kn 1e5,
+                   kt = kn, kr = 1e-4 kn a^2, f0 1, d0 1e-3; distant pairs -f0/d0)
 JSON: N_f, M, rank, h, k, positive_definite, model, identity_holds, ... (see docs/analysis.rst)
 )";
 
@@ -56,14 +58,15 @@ static void analyse(const Arguments &args)
   opt.fixed_cell = args.has("fixed-cell");
   opt.svd_limit = args.integer("svd-limit", 1500, at_least(-1));
   ContactStiffness &k = opt.stiffness;
-  k.kn = args.number("kn", 1e5, above(0.0));
-  k.kt = args.number("kt", k.kn, above(0.0));
-  if (args.has("kr")) k.kr = args.number("kr", 0.0, above(0.0));
-  k.f0 = args.number("f0", 1.0, at_least(0.0));
-  k.d0 = args.number("d0", 1e-3, above(0.0));
+  const StateDescription description = read_description(args);
+  k.kn = coefficient(args, description, "kn", 1e5, above(0.0));
+  k.kt = coefficient(args, description, "kt", k.kn, above(0.0));
+  k.kr = coefficient(args, description, "kr", 0.0, above(0.0), true);    // 0: from a below
+  k.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
+  k.d0 = coefficient(args, description, "d0", 1e-3, above(0.0), true);
   const std::vector<State> states = read_states(args);
   opt.length_unit = length_unit(args, states);
-  if (!args.has("kr")) k.kr = 1e-4 * k.kn * opt.length_unit * opt.length_unit;
+  if (k.kr == 0.0) k.kr = 1e-4 * k.kn * opt.length_unit * opt.length_unit;
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states)
     per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));
@@ -71,6 +74,8 @@ static void analyse(const Arguments &args)
   out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr},
                        {"f0", k.f0}, {"d0", k.d0}, {"a", opt.length_unit}};
   out["atoms"] = args.text("atoms");
+  out["description"] =
+      description.path.empty() ? nlohmann::json() : nlohmann::json(description.path);
   out["contacts"] = args.text("contacts");
   if (states.size() > 1) out["states"] = per_state;
   write_json(args, out);

@@ -14,7 +14,6 @@ namespace cohesive_disk {
 
 const std::set<std::string> kStateOptions = {"atoms", "contacts", "json", "timestep", "a"};
 
-namespace {
 std::string format_value(double x)
 {
   std::ostringstream out;
@@ -22,7 +21,6 @@ std::string format_value(double x)
   out << x;
   return out.str();
 }
-}    // namespace
 
 bool Range::contains(double x) const
 {
@@ -148,6 +146,48 @@ std::vector<State> read_states(const Arguments &args)
   if (args.has("a")) args.number("a", 1.0, above(0.0));    // checked before the files are read
   if (args.has("timestep")) timestep = args.integer("timestep", 0, at_least(0));
   return read_states(args.required("atoms"), args.required("contacts"), timestep);
+}
+
+StateDescription read_description(const Arguments &args)
+{
+  StateDescription d;
+  const std::string atoms = args.text("atoms");
+  const std::string suffix = ".atoms";
+  if (atoms.size() <= suffix.size() ||
+      atoms.compare(atoms.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return d;
+  const std::string path = atoms.substr(0, atoms.size() - suffix.size()) + ".json";
+  std::ifstream in(path);
+  if (!in) return d;
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception &e) {
+    throw std::invalid_argument(path + ": not a JSON state description: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("coefficients") || !j["coefficients"].is_object())
+    throw std::invalid_argument(path + ": not a state description (no \"coefficients\" object)");
+  d.path = path;
+  for (const auto &[name, value] : j["coefficients"].items()) {
+    if (!value.is_number())
+      throw std::invalid_argument(path + ": coefficient " + name + " is not a number");
+    d.coefficients[name] = value.get<double>();
+  }
+  return d;
+}
+
+double coefficient(const Arguments &args, const StateDescription &description,
+                   const std::string &name, double fallback, const Range &range,
+                   bool zero_is_absent)
+{
+  if (args.has(name)) return args.number(name, fallback, range);
+  const auto it = description.coefficients.find(name);
+  if (it == description.coefficients.end() || (zero_is_absent && it->second == 0.0))
+    return fallback;
+  if (!range.contains(it->second))
+    throw std::invalid_argument(description.path + ": " + name + " must be " + range.text() +
+                                ", got " + format_value(it->second) + " (give --" + name + ")");
+  return it->second;
 }
 
 double length_unit(const Arguments &args, const std::vector<State> &states)

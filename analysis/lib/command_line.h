@@ -15,6 +15,9 @@
 
 namespace cohesive_disk {
 
+// A number as the messages print it (15 significant digits, shortest form).
+std::string format_value(double x);
+
 // The values a numeric option may take: lo < x (lo <= x if lo_closed), x < hi (x <= hi if
 // hi_closed). Built with above(), at_least(), between().
 struct Range {
@@ -55,6 +58,23 @@ extern const std::set<std::string> kStateOptions;
 
 // Reads the states named by --atoms/--contacts (and --timestep if given).
 std::vector<State> read_states(const Arguments &args);
+
+// The description write_state.lmp writes beside a state, PREFIX.json for --atoms PREFIX.atoms
+// (the pair coefficients kn kt zeta mu f0 d0 kr mur, the units, the cell, P*): its coefficients
+// are the defaults of the programs' coefficient options. Empty when there is no such file (or
+// --atoms does not end in .atoms); an error naming the file when it is not such a description.
+struct StateDescription {
+  std::string path;
+  std::map<std::string, double> coefficients;
+};
+StateDescription read_description(const Arguments &args);
+
+// Coefficient option --name: the option if given, else the description's value (checked against
+// `range`, the error naming the file; a zero value counts as absent when zero_is_absent: no
+// rolling resistance or no attraction, whose stiffness the program still needs), else fallback.
+double coefficient(const Arguments &args, const StateDescription &description,
+                   const std::string &name, double fallback, const Range &range,
+                   bool zero_is_absent = false);
 
 // Length unit a: --a, or the largest diameter found in the states.
 double length_unit(const Arguments &args, const std::vector<State> &states);

@@ -44,7 +44,7 @@ for s in p0 p001; do
   cd-forces --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" \
     --json "forces_${s}.json" --csv-prefix "forces_${s}" > /dev/null
   cd-rigidity --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" --model friction \
-    --kn 1e4 --json "rigidity_${s}.json" > /dev/null
+    --json "rigidity_${s}.json" > /dev/null
   cd-structure --atoms "state_${s}.atoms" --contacts "state_${s}.contacts" \
     --json "structure_${s}.json" --csv-prefix "structure_${s}" > /dev/null
 done

@@ -10,7 +10,6 @@ the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example
 import json
 import math
 import os
-import re
 import subprocess
 
 import numpy as np
@@ -18,6 +17,7 @@ import pytest
 from scipy import stats
 
 from cohesive_disk import PairKind, read_state
+from cohesive_disk import log as lammps_log
 from cohesive_disk.aggregates import count_aggregates
 from cohesive_disk.istate import (make_istate, maxwell_velocities, overlaps, solid_fraction,
                                   write_data)
@@ -95,14 +95,8 @@ def run_example(folder, script, variables, timeout=900):
     proc = subprocess.run(cmd, cwd=folder, env=ENV, capture_output=True, text=True,
                           timeout=timeout)
     log = open(os.path.join(folder, "log.lammps")).read()
-    assert proc.returncode == 0, re.findall(r"^ERROR.*$", log, re.M) or proc.stderr[-2000:]
-    stages = {}
-    for stage, rest in re.findall(r"^EQUILIBRIUM (\S+) (.*)$", log, re.M):
-        v = rest.split()
-        stages[stage] = dict(step=int(v[0]), phi=float(v[2]), z=float(v[3]),
-                             criteria=np.array(v[4:8], dtype=float), eq=v[8] == "1",
-                             settled=v[9] == "1")
-    return stages
+    assert proc.returncode == 0, lammps_log.error_line(log) or proc.stderr[-2000:]
+    return lammps_log.equilibrium_lines(log)
 
 
 def forces(prefix):
@@ -159,7 +153,7 @@ def method2(istate):
 def test_method1_reaches_equilibrium_without_damping(method1):
     stage, prefix = method1
     assert stage["eq"] and not stage["settled"], stage
-    assert np.all(stage["criteria"] < [1e-4, 1e-4, 1e-4, 5e-8])
+    assert np.all(np.array(stage["criteria"]) < [1e-4, 1e-4, 1e-4, 5e-8])
     assert_criterion_holds(prefix, 0.01)
 
 
@@ -253,6 +247,32 @@ def test_method1_rumpf_relation_is_rough_at_N150(method1):
     neglects: measured ratio 0.885 for this I-state.  Checked within 15 % only."""
     f = forces(method1[1])
     assert f["rumpf_ratio"] == pytest.approx(1.0, abs=0.15), f["rumpf_ratio"]
+
+
+def contact_stiffness(state):
+    """K_N measured on the written state: N^e = -K_N h on the contacts (eq. (totalforce))."""
+    contact = state.pairs["contact"] == PairKind.CONTACT
+    return np.median(-state.pairs["Ne"][contact] / state.pairs["h"][contact])
+
+
+@requires_lammps
+def test_written_states_describe_their_coefficients_cell_and_pressure(method1, method2):
+    """write_state.lmp's PREFIX.json says what made the state: the pair coefficients in force
+    (K_N measured on the contacts: 1e2 while aggregating, 1e4 after series B's ramp), the cell
+    of the dump and the imposed pressure (none in the fixed cell of the aggregation)."""
+    _, prefix1 = method1
+    _, prefix2 = method2
+    law = dict(kn=1e4, kt=1e4, zeta=0.8, mu=0.5, f0=1.0, d0=1e-3, kr=0.0, mur=0.0)
+    for prefix, kn, pressure in ((prefix1, 1e4, 0.01), (prefix2 + "_agg", 1e2, None),
+                                 (prefix2 + "_p0", 1e4, 0.0), (prefix2 + "_p001", 1e4, 0.01)):
+        state = read_state(prefix)
+        d = state.description
+        assert state.coefficients == pytest.approx(dict(law, kn=kn, kt=kn)), prefix
+        assert contact_stiffness(state) == pytest.approx(kn, rel=1e-9), prefix
+        assert d["timestep"] == state.timestep and d["units"] == "lj" and d["a"] == 1
+        np.testing.assert_allclose([d["cell"][k] for k in ("xlo", "ylo", "xhi", "yhi")],
+                                   np.r_[state.box.lo, state.box.hi], rtol=1e-15)
+        assert d["pressure"] == pressure and d["pstar"] == pressure, prefix
 
 
 @requires_lammps

@@ -23,14 +23,10 @@ def law_potential(h):
     return np.where(h < 0, contact, np.where(h <= D0, distant, 0.0))
 
 
-def two_disks(distance, norm="no"):
-    return HEAD_2D + f"""region box block -3 3 -3 3 -0.5 0.5
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single {distance} 0 0
-set type 1 diameter 1.0
-set type 1 density/disc 1.0
-neighbor 0.2 bin
+def energies(norm="no"):
+    """The law of the tests, then the potential energy (thermo pe) beside the sum of the
+    per-atom energies (c_esum) after run 0."""
+    return f"""neighbor 0.2 bin
 pair_style cohesive/disk
 pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0}
 compute eatom all pe/atom
@@ -39,6 +35,16 @@ thermo_style custom step pe c_esum
 thermo_modify norm {norm} format float %.15g
 run 0
 """
+
+
+def two_disks(distance, norm="no"):
+    return HEAD_2D + f"""region box block -3 3 -3 3 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {distance} 0 0
+set type 1 diameter 1.0
+set type 1 density/disc 1.0
+""" + energies(norm)
 
 
 @pytest.mark.parametrize("gap", [-0.005, -1e-4, 5e-4])
@@ -121,16 +127,7 @@ def test_pe_of_a_periodic_lattice_is_the_sum_over_pairs(tmp_path):
                  f"0 {side[1]:.17g} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
         for k, (x, y) in enumerate(pos):
             fh.write(f"{k + 1} 1 1.0 {4 / np.pi:.17g} {x:.17g} {y:.17g} 0\n")
-    script = HEAD_2D + f"""read_data lattice.data
-neighbor 0.2 bin
-pair_style cohesive/disk
-pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0}
-compute eatom all pe/atom
-compute esum all reduce sum c_eatom
-thermo_style custom step pe c_esum
-thermo_modify norm no format float %.15g
-run 0
-"""
+    script = HEAD_2D + "read_data lattice.data\n" + energies()
     th = run_lammps(script, tmp_path, nprocs=2).thermo()
     d = pos[None, :, :] - pos[:, None, :]
     d -= side * np.round(d / side)

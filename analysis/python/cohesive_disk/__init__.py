@@ -2,7 +2,8 @@
 
 A state is the pair of LAMMPS text dumps PREFIX.atoms (``dump custom``: id type x y radius
 [mass]) and PREFIX.contacts (``dump local``: id1 id2 N Ne Nv T Gr h contact) at one timestep;
-the column ``contact`` holds a PairKind (CONTACT 1, DISTANT 0, NONE -1).  Modules: dump (the
+the column ``contact`` holds a PairKind (CONTACT 1, DISTANT 0, NONE -1).  PREFIX.json, when
+write_state.lmp wrote it, describes the state (``State.description``, ``State.coefficients``).  Modules: dump (the
 reader), state, compare, plot, istate (I-states), aggregates, log (LAMMPS logs),
 lammps_input (script heads), reproduction (the paper's reproduction: cases, runs, records).
 
@@ -13,8 +14,9 @@ lammps_input (script heads), reproduction (the paper's reproduction: cases, runs
 """
 
 from .state import Box, PairKind, State
-from .dump import DumpError, Frame, read_frames, read_state, read_states, write_state
+from .dump import (DumpError, Frame, read_description, read_frames, read_state, read_states,
+                   write_state)
 from .compare import Report, compare_states, assert_states_close
 
-__all__ = ["Box", "PairKind", "State", "DumpError", "Frame", "read_frames", "read_state",
-           "read_states", "write_state", "Report", "compare_states", "assert_states_close"]
+__all__ = ["Box", "PairKind", "State", "DumpError", "Frame", "read_description", "read_frames",
+           "read_state", "read_states", "write_state", "Report", "compare_states", "assert_states_close"]

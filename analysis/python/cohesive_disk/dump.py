@@ -6,6 +6,7 @@ The reader checks what the C++ reader (analysis/lib/dump_reader.cpp) checks, wit
 messages: the two programs must accept and reject the same files (tests/analysis/data/bad).
 """
 
+import json
 import math
 import os
 from dataclasses import dataclass
@@ -305,9 +306,33 @@ def _check_pairs(state, index, columns, kept, header, atoms_path, contacts_path)
     raise AssertionError("a pair row failed a check that _check_pairs does not know")
 
 
-def read_states(prefix_or_paths):
-    """Every state of PREFIX.atoms / PREFIX.contacts (or an (atoms, contacts) pair of paths)."""
+def read_description(atoms_path, coefficients=None):
+    """The description write_state.lmp writes beside PREFIX.atoms, PREFIX.json (None when there
+    is none), its coefficients updated by `coefficients` (explicit values win; with no file,
+    a description holding them alone).  DumpError when the file is not such a description."""
+    atoms_path = os.fspath(atoms_path)
+    description = None
+    path = atoms_path[:-len(".atoms")] + ".json" if atoms_path.endswith(".atoms") else None
+    if path and os.path.exists(path):
+        try:
+            with open(path) as f:
+                description = json.load(f)
+        except json.JSONDecodeError as e:
+            raise DumpError(path, e.lineno, f"not a JSON state description: {e.msg}") from None
+        if not isinstance(description, dict) or not isinstance(description.get("coefficients"), dict):
+            raise DumpError(path, 1, "not a state description (no \"coefficients\" object)")
+    if coefficients:
+        description = dict(description or {})
+        description["coefficients"] = dict(description.get("coefficients") or {}, **coefficients)
+    return description
+
+
+def read_states(prefix_or_paths, coefficients=None):
+    """Every state of PREFIX.atoms / PREFIX.contacts (or an (atoms, contacts) pair of paths),
+    each with the description PREFIX.json if there is one (read_description; `coefficients`,
+    a dict, override its values)."""
     atoms_path, contacts_path = _paths(prefix_or_paths)
+    description = read_description(atoms_path, coefficients)
     atom_frames = _frames(atoms_path, "ATOMS")
     pair_frames = {}
     for f in _frames(contacts_path, "ENTRIES"):
@@ -324,6 +349,7 @@ def read_states(prefix_or_paths):
             raise DumpError(atoms_path, f["first"], f"timestep {step} has no frame in "
                                                     f"{contacts_path} (mismatched timesteps)")
         states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path))
+        states[-1].description = description
     for step, f in pair_frames.items():
         if step not in atom_steps:
             raise DumpError(contacts_path, f["first"], f"timestep {step} has no frame in "
@@ -331,9 +357,9 @@ def read_states(prefix_or_paths):
     return states
 
 
-def read_state(prefix_or_paths, timestep=None):
-    """One state: the one at `timestep`, or the last one in the files."""
-    states = read_states(prefix_or_paths)
+def read_state(prefix_or_paths, timestep=None, coefficients=None):
+    """One state: the one at `timestep`, or the last one in the files (see read_states)."""
+    states = read_states(prefix_or_paths, coefficients)
     if timestep is None:
         return states[-1]
     for s in states:

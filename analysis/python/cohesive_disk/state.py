@@ -55,6 +55,14 @@ class State:
     radius: np.ndarray                   # (N,)
     mass: np.ndarray = None              # (N,) or None
     pairs: dict = field(default_factory=dict)  # column name -> (M,) array, see PAIR_COLUMNS
+    # what the state was made with: write_state.lmp's PREFIX.json (coefficients, units, cell,
+    # pressure, pstar), None without one; coefficients given to the reader override its own
+    description: dict = None
+
+    @property
+    def coefficients(self):
+        """The pair coefficients (kn kt zeta mu f0 d0 kr mur) of the description, {} without."""
+        return dict((self.description or {}).get("coefficients") or {})
 
     @property
     def n_disks(self):

@@ -20,17 +20,20 @@ def run_json(cmd):
         return json.load(fh)
 
 
-def analyse(c, prefix):
+def analyse(c, prefix, described):
     """Forces, rigidity and structure of the state ${prefix}.atoms/.contacts: three dicts (empty
-    when that program failed) and the list of failures."""
+    when that program failed) and the list of failures.  described: the state has its
+    description ${prefix}.json, whose coefficients the programs read; else (a state written
+    before descriptions existed) they are given from the case c."""
     a, k = prefix + ".atoms", prefix + ".contacts"
-    f0 = "1" if c["cohesive"] else "0"
     model = "rolling" if c["rolling"] > 0 else ("frictionless" if c["mu"] == 0 else "friction")
+    f0 = "1" if c["cohesive"] else "0"
     commands = {
-        "forces": ["cd-forces", "--atoms", a, "--contacts", k, "--f0", f0],
+        "forces": ["cd-forces", "--atoms", a, "--contacts", k]
+        + ([] if described else ["--f0", f0]),
         # d0 only sets the stiffness of distant pairs (none without cohesion)
-        "rigidity": ["cd-rigidity", "--atoms", a, "--contacts", k, "--model", model,
-                     "--kn", str(c["kappa"]), "--f0", f0, "--d0", "1e-3"],
+        "rigidity": ["cd-rigidity", "--atoms", a, "--contacts", k, "--model", model]
+        + ([] if described else ["--kn", str(c["kappa"]), "--f0", f0, "--d0", "1e-3"]),
         "structure": ["cd-structure", "--atoms", a, "--contacts", k],
     }
     results, failures = {}, []
@@ -43,6 +46,15 @@ def analyse(c, prefix):
     return results["forces"], results["rigidity"], results["structure"], failures
 
 
+def force_unit(state, r):
+    """F1 = max(F0, P a) of the criterion (a = 1): from the state's description, else from
+    the case of record r (F0 = 1 with cohesion, else P = 1e-5 K_N)."""
+    d = state.description
+    if d is None:
+        return 1.0 if r["cohesive"] else 1e-5 * r["kappa"]
+    return max(d["coefficients"]["f0"], (d.get("pressure") or 0.0) * d.get("a", 1.0))
+
+
 def measure_state(r, prefix):
     """The measurements of record r from its written state ${prefix}.atoms/.contacts: the
     force balance summed from the pair forces (r["equilibrated"] can only be withdrawn here),
@@ -50,12 +62,12 @@ def measure_state(r, prefix):
     rolling, mu, kappa)."""
     # independent of the criterion's per-atom forces: the net force on every disk
     # summed from the dumped pair forces, in units of F1 = max(F0, P a)
-    f1 = 1.0 if r["cohesive"] else 1e-5 * r["kappa"]
-    net = read_state(prefix).net_forces()
-    r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / f1)
+    state = read_state(prefix)
+    net = state.net_forces()
+    r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / force_unit(state, r))
     r["equilibrated"] = bool(r["equilibrated"]
                              and r["max_pair_force_balance"] < FORCE_TOLERANCE)
-    forces, rigidity, structure, failures = analyse(r, prefix)
+    forces, rigidity, structure, failures = analyse(r, prefix, state.description is not None)
     r.pop("analysis_errors", None)
     if failures:
         r["analysis_errors"] = failures
