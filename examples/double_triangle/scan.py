@@ -17,8 +17,6 @@ import os
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
-import numpy as np
-
 from cohesive_disk import log, read_state
 
 HERE = os.path.dirname(os.path.abspath(__file__))
