@@ -10,20 +10,18 @@ the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example
 import json
 import math
 import os
-import re
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 from scipy import stats
 
+from cohesive_disk import PairKind, read_state
+from cohesive_disk import log as lammps_log
+from cohesive_disk.aggregates import count_aggregates
 from cohesive_disk.istate import (make_istate, maxwell_velocities, overlaps, solid_fraction,
                                   write_data)
 from lammps_runner import ENV, HEAD_2D, LMP, ROOT, read_dump, requires_lammps, run_lammps
-
-sys.path.insert(0, os.path.join(ROOT, "examples", "common"))
-from aggregates import count_aggregates  # noqa: E402
 
 EXAMPLES = os.path.join(ROOT, "examples")
 BIN = os.path.join(os.environ.get("COHESIVE_DISK_BUILD", os.path.join(ROOT, "build")), "bin")
@@ -97,14 +95,8 @@ def run_example(folder, script, variables, timeout=900):
     proc = subprocess.run(cmd, cwd=folder, env=ENV, capture_output=True, text=True,
                           timeout=timeout)
     log = open(os.path.join(folder, "log.lammps")).read()
-    assert proc.returncode == 0, re.findall(r"^ERROR.*$", log, re.M) or proc.stderr[-2000:]
-    stages = {}
-    for stage, rest in re.findall(r"^EQUILIBRIUM (\S+) (.*)$", log, re.M):
-        v = rest.split()
-        stages[stage] = dict(step=int(v[0]), phi=float(v[2]), z=float(v[3]),
-                             criteria=np.array(v[4:8], dtype=float), eq=v[8] == "1",
-                             settled=v[9] == "1")
-    return stages
+    assert proc.returncode == 0, lammps_log.error_line(log) or proc.stderr[-2000:]
+    return lammps_log.equilibrium_lines(log)
 
 
 def forces(prefix):
@@ -161,7 +153,7 @@ def method2(istate):
 def test_method1_reaches_equilibrium_without_damping(method1):
     stage, prefix = method1
     assert stage["eq"] and not stage["settled"], stage
-    assert np.all(stage["criteria"] < [1e-4, 1e-4, 1e-4, 5e-8])
+    assert np.all(np.array(stage["criteria"]) < [1e-4, 1e-4, 1e-4, 5e-8])
     assert_criterion_holds(prefix, 0.01)
 
 
@@ -207,7 +199,7 @@ def method1_large(tmp_path_factory):
 
 
 def rumpf_with_correlations(prefix):
-    """P = z Phi <N l> / (pi <d^2>) (the step before eq. corrneg: exact for an equilibrated
+    """P = z Phi <N l> / (pi <d^2>) (the step before eq. (corrneg): exact for an equilibrated
     state, l = (d_i + d_j)/2 + h the branch length), with numpy from the written state, and
     the ratio <N><d>/<N l> that eq. (corrneg) sets to 1."""
     d = read_dump(prefix + ".atoms")[-1]
@@ -216,7 +208,7 @@ def rumpf_with_correlations(prefix):
     diam = 2 * atoms["radius"]
     radius = dict(zip(atoms["id"].astype(int), atoms["radius"]))
     pairs = read_dump(prefix + ".contacts")[-1][2]
-    keep = pairs["contact"] >= 0
+    keep = pairs["contact"] != PairKind.NONE
     ell = np.array([radius[int(i)] + radius[int(j)] for i, j in
                     zip(pairs["id1"][keep], pairs["id2"][keep])]) + pairs["h"][keep]
     normal = pairs["N"][keep]
@@ -241,7 +233,7 @@ def test_method1_pressure_is_the_contact_virial_at_N1400(method1_large):
                    "mu 0.5, no RR, kappa 1e4, seed 3), <N><d>/<N l> = 0.9685: forces correlate "
                    "with branch lengths by ~3 %, just outside the 3 % asked")
 def test_method1_obeys_the_rumpf_relation_at_N1400(method1_large):
-    """<N> = (7 pi a/9) P/(z Phi) (paper eq. rumpf2D) within 3 %, as the paper finds."""
+    """<N> = (7 pi a/9) P/(z Phi) (paper eq. (rumpf2D)) within 3 %, as the paper finds."""
     stage, prefix = method1_large
     f = forces(prefix)
     _, correlation = rumpf_with_correlations(prefix)
@@ -257,10 +249,36 @@ def test_method1_rumpf_relation_is_rough_at_N150(method1):
     assert f["rumpf_ratio"] == pytest.approx(1.0, abs=0.15), f["rumpf_ratio"]
 
 
+def contact_stiffness(state):
+    """K_N measured on the written state: N^e = -K_N h on the contacts (eq. (totalforce))."""
+    contact = state.pairs["contact"] == PairKind.CONTACT
+    return np.median(-state.pairs["Ne"][contact] / state.pairs["h"][contact])
+
+
+@requires_lammps
+def test_written_states_describe_their_coefficients_cell_and_pressure(method1, method2):
+    """write_state.lmp's PREFIX.json says what made the state: the pair coefficients in force
+    (K_N measured on the contacts: 1e2 while aggregating, 1e4 after series B's ramp), the cell
+    of the dump and the imposed pressure (none in the fixed cell of the aggregation)."""
+    _, prefix1 = method1
+    _, prefix2 = method2
+    law = dict(kn=1e4, kt=1e4, zeta=0.8, mu=0.5, f0=1.0, d0=1e-3, kr=0.0, mur=0.0)
+    for prefix, kn, pressure in ((prefix1, 1e4, 0.01), (prefix2 + "_agg", 1e2, None),
+                                 (prefix2 + "_p0", 1e4, 0.0), (prefix2 + "_p001", 1e4, 0.01)):
+        state = read_state(prefix)
+        d = state.description
+        assert state.coefficients == pytest.approx(dict(law, kn=kn, kt=kn)), prefix
+        assert contact_stiffness(state) == pytest.approx(kn, rel=1e-9), prefix
+        assert d["timestep"] == state.timestep and d["units"] == "lj" and d["a"] == 1
+        np.testing.assert_allclose([d["cell"][k] for k in ("xlo", "ylo", "xhi", "yhi")],
+                                   np.r_[state.box.lo, state.box.hi], rtol=1e-15)
+        assert d["pressure"] == pressure and d["pstar"] == pressure, prefix
+
+
 @requires_lammps
 def test_method2_forms_one_aggregate_then_equilibrates_at_P0_and_P001(method2):
     stages, prefix = method2
-    assert count_aggregates(prefix + "_agg.atoms", prefix + "_agg.contacts") == 1
+    assert count_aggregates(read_state(prefix + "_agg")) == 1
     for stage, pstar in (("P0", 0.0), ("P001", 0.01)):
         assert stages[stage]["eq"], (stage, stages[stage])
         assert_criterion_holds(f"{prefix}_{stage.lower()}", pstar)
@@ -274,7 +292,7 @@ def test_method2_forms_one_aggregate_then_equilibrates_at_P0_and_P001(method2):
 @requires_lammps
 def test_method2_obeys_the_rumpf_relation_at_P001(method2):
     """The exact form, P = z Phi <N l>/(pi <d^2>), within 0.5 %; the Rumpf approximation
-    (eq. rumpf2D, force-size correlations neglected) is rough at N = 150 as in method 1:
+    (eq. (rumpf2D), force-size correlations neglected) is rough at N = 150 as in method 1:
     measured 0.912 for this I-state (0.96-0.98 at N = 1400 in docs/reproduction)."""
     prefix = method2[1] + "_p001"
     pressure, _ = rumpf_with_correlations(prefix)

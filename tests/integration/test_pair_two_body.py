@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from cohesive_disk import PairKind
 from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 
 pytestmark = requires_lammps
@@ -27,7 +28,7 @@ neigh_modify every 1 delay 0 check yes
 
 
 def test_equilibrium_deflection_is_F0_over_KN(tmp_path):
-    """An isolated adhesive pair comes to rest at h0 = -F0/K_N (eq. h0), any sizes."""
+    """An isolated adhesive pair comes to rest at h0 = -F0/K_N (eq. (h0)), any sizes."""
     script = two_disks(-0.4, 0.3502, d1=0.8, d2=0.7) + f"""
 pair_style cohesive/disk
 pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0}
@@ -70,18 +71,18 @@ run 0
     for h in gaps:
         if h > D0:
             entry = [v for g, v in by_gap.items() if abs(g - h) < 1e-9]
-            assert not entry or entry[0] == (0.0, -1.0)
+            assert not entry or entry[0] == (0.0, PairKind.NONE)
             continue
         n, kind = next(v for g, v in by_gap.items() if abs(g - h) < 1e-9)
         expected = -KN * h - F0 if h < 0 else -F0 * (1 - h / D0)
         assert n == pytest.approx(expected, rel=1e-6, abs=1e-9)
-        assert kind == (1 if h < 0 else 0)
+        assert kind == (PairKind.CONTACT if h < 0 else PairKind.DISTANT)
     # the largest tensile force is F0, reached as the contact opens
     assert min(v[0] for v in by_gap.values()) == pytest.approx(-F0, rel=1e-3)
 
 
 def test_damping_coefficient_uses_reduced_mass(tmp_path):
-    """N^v = -zeta sqrt(4 K_N m_i m_j/(m_i+m_j)) n.(v_j - v_i) (eq. damping)."""
+    """N^v = -zeta sqrt(4 K_N m_i m_j/(m_i+m_j)) n.(v_j - v_i) (eq. (damping))."""
     zeta, d1, d2, vrel = 0.8, 1.0, 0.6, 0.01
     script = two_disks(-0.4, -0.4 + 0.5 * (d1 + d2) - 5e-5, d1=d1, d2=d2) + f"""
 velocity all set 0 0 0
@@ -141,7 +142,7 @@ def test_restitution_converges_at_first_order_in_the_time_step(tmp_path):
 @pytest.mark.parametrize("factor, separates", [(1.02, True), (0.98, False)])
 def test_separation_threshold_is_sqrt2_Vstar_for_unit_masses(tmp_path, factor, separates):
     """Unit-mass disks leaving contact (h = 0) escape the attraction iff their receding speed
-    exceeds V* sqrt(2), V* = sqrt(F0 D0) (eq. vsep): the well is F0 D0 / 2 deep."""
+    exceeds V* sqrt(2), V* = sqrt(F0 D0) (eq. (vsep)): the well is F0 D0 / 2 deep."""
     vstar = math.sqrt(F0 * D0)
     v = factor * math.sqrt(2) * vstar / 2
     script = two_disks(-0.5, 0.5 + 1e-12) + f"""
