@@ -8,6 +8,7 @@ own printed verdicts alone.  Runtime 42 s on 2 idle cores, 3.5 min on loaded one
 the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example (minutes).
 """
 import json
+import re
 import math
 import os
 import subprocess
@@ -241,18 +242,15 @@ def test_method1_obeys_the_rumpf_relation_at_N1400(method1_large):
 
 
 @requires_lammps
-def test_method1_rumpf_relation_is_rough_at_N150(method1):
-    """At N = 150 the mean normal force, a small difference between tensile and compressive
-    forces of order 0.1 F0, is sensitive to force-size correlations that eq. (corrneg)
-    neglects: measured ratio 0.885 for this I-state.  Checked within 15 % only."""
-    f = forces(method1[1])
-    assert f["rumpf_ratio"] == pytest.approx(1.0, abs=0.15), f["rumpf_ratio"]
-
-
-def contact_stiffness(state):
-    """K_N measured on the written state: N^e = -K_N h on the contacts (eq. (totalforce))."""
-    contact = state.pairs["contact"] == PairKind.CONTACT
-    return np.median(-state.pairs["Ne"][contact] / state.pairs["h"][contact])
+def test_method1_obeys_the_exact_rumpf_relation_at_N150(method1):
+    """The exact form, P = z Phi <N l>/(pi <d^2>), within 0.5 %.  The Rumpf approximation itself
+    (eq. (corrneg): force-size correlations neglected) is not checked at N = 150: the mean
+    normal force is a small difference of tensile and compressive forces, and its ratio to the
+    approximation moved from 0.885 to 1.265 between two trajectories of this I-state whose cell
+    masses differ by 0.2 % (the default mass became 0.3 sum(m) a/L with a = 0.998, the largest
+    diameter).  It is checked at N = 1400 (test_method1_obeys_the_rumpf_relation_at_N1400)."""
+    pressure, _ = rumpf_with_correlations(method1[1])
+    assert pressure == pytest.approx(0.01, rel=5e-3)
 
 
 @requires_lammps
