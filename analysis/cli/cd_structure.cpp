@@ -23,6 +23,7 @@ static const char *kUsage =
   --fit-kmin K --fit-kmax K   k range of the fit (default: all k <= 2 pi / a)
   --no-fit           skip the fit of eq. (sk-exp)
   --min-hole-nodes N smallest hole counted (default 1 node)
+  --hole-connectivity C   4 (default) or 8 neighbours of an empty node
   --csv-prefix P     write P_Ik.csv (k, I, I_err) and P_holes.csv (nodes, R_H, wraps)
   --fit-input CSV    fit a given I(k) (columns k, I and optionally I_err) instead of a state,
                      with --phi PHI in (0, 1); converged = minimised and reduced chi2 <= 10
@@ -30,8 +31,9 @@ JSON: k, I, I_err, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, 
 )";
 
 // Options that describe the states, meaningless with --fit-input.
-static const char *const kStateOnly[] = {"atoms", "contacts",       "timestep",   "spacing",
-                                         "nbins", "min-hole-nodes", "linear-bins"};
+static const char *const kStateOnly[] = {
+    "atoms", "contacts",       "timestep",    "spacing",
+    "nbins", "min-hole-nodes", "linear-bins", "hole-connectivity"};
 
 // Reads the options and the states (or the I(k) of --fit-input), computes, writes the JSON.
 static void analyse(const Arguments &args)
@@ -57,6 +59,11 @@ static void analyse(const Arguments &args)
     opt.bins = static_cast<int>(args.integer("nbins", 60, between(1, 1e6, true, true)));
     opt.logarithmic_bins = !args.has("linear-bins");
     opt.min_hole_nodes = args.integer("min-hole-nodes", 1, at_least(1));
+    opt.hole_connectivity =
+        static_cast<int>(args.integer("hole-connectivity", 4, between(4, 8, true, true)));
+    if (opt.hole_connectivity != 4 && opt.hole_connectivity != 8)
+      throw std::invalid_argument("option --hole-connectivity must be 4 or 8, got " +
+                                  std::to_string(opt.hole_connectivity));
     if (args.has("spacing")) args.number("spacing", 0.01, above(0.0));
     const std::vector<State> states = read_states(args);
     a = length_unit(args, states);
@@ -91,12 +98,25 @@ static void analyse(const Arguments &args)
   out["k"] = curve.k;
   out["I"] = curve.I;
   out["I_err"] = curve.I_err;
+  // the weights of the fit: the speckle errors of the mode counts when known
+  const bool modes_known = curve.I_err_modes.size() == curve.I.size();
+  if (modes_known) out["I_err_modes"] = curve.I_err_modes;
   if (args.has("csv-prefix")) write_spectrum_csv(args.text("csv-prefix") + "_Ik.csv", curve);
   if (!args.has("no-fit")) {
     const double k_hi = args.number("fit-kmax", 2 * M_PI / a, above(k_lo));
     try {
-      const FractalFit fit = fit_fractal_blob(curve.k, curve.I, curve.I_err, phi, k_lo, k_hi);
+      const FractalFit fit = fit_fractal_blob(
+          curve.k, curve.I, modes_known ? curve.I_err_modes : curve.I_err, phi, k_lo, k_hi);
       out["fit"] = to_json(fit);
+      out["fit"]["weights"] = modes_known ? "I_err_modes" : "I_err";
+      out["fit"]["amplitude"] = fit.amplitude;
+      out["fit"]["amplitude_err"] = fit.amplitude_error;
+      std::vector<double> fitted_k;    // the points of the fit, where `residuals` are
+      for (std::size_t i = 0; i < curve.k.size(); ++i)
+        if (curve.k[i] >= k_lo && curve.k[i] <= k_hi && curve.I[i] > 0.0)
+          fitted_k.push_back(curve.k[i]);
+      out["fit"]["k_fitted"] = fitted_k;
+      out["fit"]["residuals"] = fit.residuals;
       std::vector<double> model;    // eq. (sk-exp) at every k, for the pictures
       for (double k : curve.k)
         model.push_back(fractal_blob_intensity(k, fit.value, phi));
@@ -113,6 +133,6 @@ int main(int argc, char **argv)
 {
   return run_program("cd-structure", kUsage, argc, argv,
                      {"spacing", "nbins", "fit-kmin", "fit-kmax", "min-hole-nodes", "csv-prefix",
-                      "fit-input", "phi"},
+                      "fit-input", "phi", "hole-connectivity"},
                      {"linear-bins", "no-fit"}, analyse);
 }

@@ -1,6 +1,9 @@
 // The fractal-blob form of I(k), eq. (sk-exp), and its Levenberg-Marquardt fit:
 //   I(k) = Cst + Phi 2 pi l^2 Gamma(dF) (xi/l)^dF 2F1((1+dF)/2, dF/2; 1; -xi^2 k^2),
 // the Fourier transform of C(r) - Phi^2 = Phi (r/l)^(dF-2) exp(-r/xi)  (eq. crexp).
+// l enters only through the amplitude Phi 2 pi l^(2-dF) Gamma(dF) xi^dF = I(0) - Cst: it is a
+// normalisation, not a second length, and it is undetermined as dF -> 2. The fit therefore
+// works with the amplitude and reports l derived from it.
 #pragma once
 
 #include <string>
@@ -12,6 +15,16 @@ struct FractalParameters {
   double dF = 1.8, xi = 10.0, ell = 0.5, cst = 0.0;
 };
 
+// Phi 2 pi l^2 Gamma(dF) (xi/l)^dF: the prefactor of 2F1 in eq. (sk-exp), I(0) - Cst.
+double fractal_blob_amplitude(const FractalParameters &p, double phi);
+
+// l from the amplitude, the inverse of fractal_blob_amplitude (NaN at dF = 2).
+double fractal_blob_length(double amplitude, double dF, double xi, double phi);
+
+// 2F1((1+dF)/2, dF/2; 1; -xi^2 k^2): the k dependence of eq. (sk-exp), 1 at k = 0, k^-dF
+// for xi k >> 1.
+double fractal_blob_shape(double k, double dF, double xi);
+
 // eq. (sk-exp)
 double fractal_blob_intensity(double k, const FractalParameters &p, double phi);
 
@@ -22,21 +35,25 @@ double fractal_blob_intensity(double k, const FractalParameters &p, double phi);
 constexpr double kMaxReducedChi2 = 10.0;
 
 struct FractalFit {
-  FractalParameters value, error;    // error: one standard deviation
-  double chi2 = 0;                   // sum of squared weighted residuals
-  double reduced_chi2 = 0;           // chi2 / (n_points - 4)
+  FractalParameters value, error;               // error: one standard deviation
+  double amplitude = 0, amplitude_error = 0;    // I(0) - Cst, what the data fix instead of l
+  double chi2 = 0;                              // sum of squared weighted residuals (of ln I)
+  double reduced_chi2 = 0;                      // chi2 / (n_points - 4)
   int n_points = 0, iterations = 0;
-  bool minimised = false;    // the optimiser found no downhill step left
+  bool minimised = false;    // the optimiser stopped where the gradient of chi^2 vanishes
   bool converged = false;    // minimised and a description of the data (see above)
   std::string reason;        // why not converged (empty when converged)
   double k_min = 0, k_max = 0;
+  std::vector<double> residuals;    // (ln I_model - ln I) / (sigma / I) at the fitted points
 };
 
-// Weighted least squares over the points with k_min <= k <= k_max, sigma_i = max(I_err_i,
-// 1e-2 I_i). Parameters dF, ln xi, ln l, Cst; a few starting points, best chi^2 kept.
-// Uncertainties from the covariance (J^T J)^-1 scaled by chi^2 / (n - 4).
+// Weighted least squares of ln I over the points with k_min <= k <= k_max and I > 0, with
+// sigma_ln I = sigma_i / I_i (fitting ln I treats an overshoot and an undershoot by the same
+// factor alike, as the errors are relative: speckle). Parameters dF, ln xi, ln amplitude and
+// Cst / amplitude; starts on a grid of dF and xi k_lo, best chi^2 kept. Uncertainties from the
+// covariance (J^T J)^-1 scaled by chi^2 / (n - 4) when that exceeds 1.
 FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<double> &I,
-                            const std::vector<double> &I_err, double phi, double k_min,
+                            const std::vector<double> &sigma, double phi, double k_min,
                             double k_max);
 
 }    // namespace cohesive_disk

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "periodic_union_find.h"
@@ -20,24 +22,34 @@ struct Run {
   long row, x0, x1;    // empty nodes x0..x1 (inclusive) of one row
 };
 
-// Joins the runs of two rows whose x ranges overlap (vertical 4-neighbours).
+// Joins the runs of rows a and b (b above a, shifted by shift_y cells) that touch: x ranges that
+// overlap (4-neighbours), or also meet at a corner (reach = 1: 8-neighbours), then, for
+// 8-neighbours in a periodic row, the corners through the x boundary.
 void join_rows(PeriodicUnionFind &uf, const std::vector<Run> &runs, std::size_t a0, std::size_t a1,
-               std::size_t b0, std::size_t b1, int shift_y)
+               std::size_t b0, std::size_t b1, int shift_y, long reach, long nx, bool periodic_x)
 {
   std::size_t a = a0, b = b0;
   while (a < a1 && b < b1) {
-    if (runs[a].x1 >= runs[b].x0 && runs[b].x1 >= runs[a].x0) uf.unite(a, b, 0, shift_y);
+    if (runs[a].x1 + reach >= runs[b].x0 && runs[b].x1 + reach >= runs[a].x0)
+      uf.unite(a, b, 0, shift_y);
     if (runs[a].x1 < runs[b].x1)
       ++a;
     else
       ++b;
   }
+  if (reach == 0 || !periodic_x || a0 == a1 || b0 == b1) return;
+  if (runs[a1 - 1].x1 == nx - 1 && runs[b0].x0 == 0) uf.unite(a1 - 1, b0, 1, shift_y);
+  if (runs[a0].x0 == 0 && runs[b1 - 1].x1 == nx - 1) uf.unite(a0, b1 - 1, -1, shift_y);
 }
 
 }    // namespace
 
-HoleStatistics find_holes(const SolidIndicator &g, long min_nodes)
+HoleStatistics find_holes(const SolidIndicator &g, long min_nodes, int connectivity)
 {
+  if (connectivity != 4 && connectivity != 8)
+    throw std::invalid_argument("hole connectivity must be 4 or 8, got " +
+                                std::to_string(connectivity));
+  const long reach = connectivity == 8 ? 1 : 0;
   std::vector<Run> runs;
   std::vector<std::size_t> row_start(g.ny + 1, 0);
   long empty = 0;
@@ -66,9 +78,11 @@ HoleStatistics find_holes(const SolidIndicator &g, long min_nodes)
     }
   }
   for (long iy = 0; iy + 1 < g.ny; ++iy)
-    join_rows(uf, runs, row_start[iy], row_start[iy + 1], row_start[iy + 1], row_start[iy + 2], 0);
+    join_rows(uf, runs, row_start[iy], row_start[iy + 1], row_start[iy + 1], row_start[iy + 2], 0,
+              reach, g.nx, g.periodic_x);
   if (g.periodic_y && g.ny > 1)
-    join_rows(uf, runs, row_start[g.ny - 1], row_start[g.ny], row_start[0], row_start[1], 1);
+    join_rows(uf, runs, row_start[g.ny - 1], row_start[g.ny], row_start[0], row_start[1], 1, reach,
+              g.nx, g.periodic_x);
   if (g.periodic_y && g.ny == 1)
     for (std::size_t r = 0; r < runs.size(); ++r)
       uf.unite(r, r, 0, 1);

@@ -127,13 +127,18 @@ BinnedIntensity scattering_function(const SolidIndicator &g, const std::vector<d
   return out;
 }
 
+double speckle_error(double mean_I, double modes)
+{
+  return mean_I / std::sqrt(std::max(1.0, 0.5 * modes));
+}
+
 ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states)
 {
   ScatteringCurve c;
   if (states.empty()) return c;
   const std::size_t nb = states.front().edges.size() - 1;
   for (std::size_t b = 0; b < nb; ++b) {
-    double k_sum = 0, modes = 0, mean_sum = 0, mean2_sum = 0;
+    double k_sum = 0, modes = 0, mean_sum = 0, mean2_sum = 0, speckle2_sum = 0;
     int n = 0;
     for (const BinnedIntensity &s : states) {
       if (s.n_modes[b] <= 0.0) continue;
@@ -142,6 +147,7 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states)
       modes += s.n_modes[b];
       mean_sum += mean;
       mean2_sum += mean * mean;
+      speckle2_sum += std::pow(speckle_error(mean, s.n_modes[b]), 2);
       ++n;
     }
     if (n == 0) continue;
@@ -151,14 +157,12 @@ ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states)
       const double var = std::max(0.0, (mean2_sum - n * mean * mean) / (n - 1));
       err = std::sqrt(var / n);
     } else {
-      // |chi_hat(k)|^2 of one sample fluctuates like an exponential variable (speckle): the
-      // mean of m independent modes (a mode and its mirror -k are one) has relative error
-      // 1/sqrt(m).
-      err = mean / std::sqrt(std::max(1.0, 0.5 * modes));
+      err = speckle_error(mean, modes);
     }
     c.k.push_back(k_sum / modes);
     c.I.push_back(mean);
     c.I_err.push_back(err);
+    c.I_err_modes.push_back(std::sqrt(speckle2_sum) / n);
     c.k_lo.push_back(states.front().edges[b]);
     c.k_hi.push_back(states.front().edges[b + 1]);
     c.n_modes.push_back(modes);

@@ -30,11 +30,22 @@ BinnedIntensity scattering_function(const SolidIndicator &grid, const std::vecto
 
 struct ScatteringCurve {
   std::vector<double> k, I, I_err, k_lo, k_hi, n_modes;
+  // standard error from the mode counts alone (speckle), the weights of the fit
+  std::vector<double> I_err_modes;
   std::vector<int> n_states;
 };
 
-// Average over states (standard error across states when there are several; with one state,
-// the speckle estimate I / sqrt(independent modes in the bin)). Empty bins are dropped.
+// Standard error of the mean I of a bin of `modes` modes of one state (full k plane: a mode
+// and its mirror -k have the same |chi_hat|^2, so modes / 2 are independent): |chi_hat(k)|^2
+// fluctuates like an exponential variable (speckle; chi_hat is a sum over many disks), so the
+// mean of m independent modes has the relative error 1 / sqrt(m). Never zero, at most I.
+double speckle_error(double mean_I, double modes);
+
+// Average over states, each state with weight 1. I_err: the standard error across states when
+// there are several (a noisy estimate with few states: two close values give a tiny error), the
+// speckle estimate with one state. I_err_modes: the speckle error of the average,
+// sqrt(sum_s speckle_s^2) / n_states, which depends on the mode counts only and so is a safe
+// weight even in the bins of a few modes at small k. Empty bins are dropped.
 ScatteringCurve average_intensity(const std::vector<BinnedIntensity> &states);
 
 // The FFT step alone (for the benchmark): forward r2c transform of the grid, in place; returns

@@ -9,7 +9,8 @@
 
 namespace cohesive_disk {
 
-// Columns k, I and optionally I_err, found by name in the header line.
+// Columns k, I and optionally I_err and I_err_modes (the weights of the fit when present),
+// found by name in the header line.
 ScatteringCurve read_spectrum_csv(const std::string &path);
 void write_spectrum_csv(const std::string &path, const ScatteringCurve &curve);
 void write_holes_csv(const std::string &path, const std::vector<HoleStatistics> &states);

@@ -23,7 +23,7 @@ StructureResult analyse_structure(const std::vector<State> &states, const Struct
     const SolidIndicator grid = solid_indicator(s, opt.spacing);
     out.nx = grid.nx;
     out.ny = grid.ny;
-    out.holes.push_back(find_holes(grid, opt.min_hole_nodes));
+    out.holes.push_back(find_holes(grid, opt.min_hole_nodes, opt.hole_connectivity));
     spectra.push_back(scattering_function(grid, edges));
     out.fft_seconds += spectra.back().fft_seconds;
     out.binning_seconds += spectra.back().binning_seconds;

@@ -15,6 +15,7 @@ struct StructureOptions {
   int bins = 60;
   bool logarithmic_bins = true;
   long min_hole_nodes = 1;
+  int hole_connectivity = 4;    // 4 or 8 neighbours of an empty node
 };
 
 struct StructureResult {
