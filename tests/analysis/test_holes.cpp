@@ -85,6 +85,45 @@ TEST(Holes, DiagonalNeighboursAreNotConnected)
   EXPECT_EQ(find_holes(g).count, 2);
 }
 
+TEST(Holes, DiagonalNeighboursAreConnectedWithEightNeighbours)
+{
+  SolidIndicator g = solid_grid(10, 10);
+  carve(g, 2, 2, 1, 1);
+  carve(g, 3, 3, 1, 1);
+  const HoleStatistics h = find_holes(g, 1, 8);
+  ASSERT_EQ(h.count, 1);
+  EXPECT_EQ(h.holes[0].nodes, 2);
+  // two nodes at distance sqrt(2) dx: R_H^2 = 2 * (2 * (dx/2)^2) = dx^2
+  EXPECT_NEAR(h.holes[0].radius, 0.5, 1e-12);
+  EXPECT_THROW(find_holes(g, 1, 6), std::invalid_argument);
+}
+
+TEST(Holes, DiagonalNeighboursThroughThePeriodicBoundary)
+{
+  SolidIndicator g = solid_grid(10, 10);
+  carve(g, 9, 4, 1, 1);    // last column, row 4
+  carve(g, 0, 5, 1, 1);    // first column, row 5: its diagonal neighbour through x
+  carve(g, 0, 0, 1, 1);    // first column, row 0 and last column, row 9: through the corner
+  carve(g, 9, 9, 1, 1);
+  EXPECT_EQ(find_holes(g, 1, 4).count, 4);
+  const HoleStatistics h = find_holes(g, 1, 8);
+  ASSERT_EQ(h.count, 2);
+  EXPECT_FALSE(h.percolating);
+  EXPECT_NEAR(h.holes[0].radius, 0.5, 1e-12);
+  EXPECT_NEAR(h.holes[1].radius, 0.5, 1e-12);
+}
+
+TEST(Holes, DiagonalStaircasePercolatesWithEightNeighboursOnly)
+{
+  SolidIndicator g = solid_grid(12, 12);
+  for (long y = 0; y < 12; ++y)
+    carve(g, y, y, 1, 1);    // one node per row, touching at corners, winding around
+  EXPECT_EQ(find_holes(g, 1, 4).count, 12);
+  const HoleStatistics h = find_holes(g, 1, 8);
+  EXPECT_EQ(h.count, 1);
+  EXPECT_TRUE(h.percolating);
+}
+
 TEST(Holes, WindingStripeMadeOfShiftedPiecesPercolates)
 {
   SolidIndicator g = solid_grid(12, 12);

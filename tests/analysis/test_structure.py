@@ -148,3 +148,108 @@ def run_json_fit(tmp_path, csv_path, phi, *extra):
     import json
     with open(out_path) as f:
         return json.load(f)
+
+
+# --- holes of known size: vacancies and a circular void in a dense lattice of disks ---------
+
+def lattice_state(tmp_path, name, voids):
+    """A triangular lattice of disks of diameter a = 1 covering the cell, with the disks within
+    radius rho of each void centre removed; returns (prefix, reference <R>_w of eq. RHave)."""
+    from cohesive_disk.synthetic_structure import (hole_radius_reference, remove_disks,
+                                                   triangular_lattice)
+    centres, cell = triangular_lattice()
+    cell = np.array(cell)
+    for point, rho in voids:
+        centres = remove_disks(centres, cell, point, rho)
+    holes = [hole_radius_reference(centres, 0.5, cell, point, rho + 1.0) for point, rho in voids]
+    area = np.array([h[0] for h in holes])
+    radius = np.array([h[1] for h in holes])
+    prefix = save(tmp_path, name, make_state(centres, 0.5, [], tuple(cell)))
+    return prefix, float(np.sum(area * radius) / np.sum(area)), radius
+
+
+def test_vacancies_of_a_lattice_have_their_radius_of_gyration(tmp_path):
+    """Single vacancies (rho = 0.1 removes one disk) and a pair of neighbouring ones: eq. (RH)
+    and eq. (RHave) within 2 % of a fine-grid computation of the same holes."""
+    from cohesive_disk.synthetic_structure import triangular_lattice
+    sites = triangular_lattice()[0]
+    # three single vacancies and two neighbouring ones (rho = 0.5 around their midpoint, 0.425
+    # from each)
+    pair = 0.5 * (sites[30 * 25 + 10] + sites[30 * 25 + 11])
+    voids = [(sites[30 * 4 + 4], 0.1), (sites[30 * 6 + 15], 0.1), (sites[30 * 18 + 24], 0.1),
+             (pair, 0.5)]
+    prefix, expected, radii = lattice_state(tmp_path, "vacancies", voids)
+    holes = run_json("cd-structure", prefix, "--no-fit")["holes"]
+    assert holes["count"] == 4 and holes["percolating"] is False
+    assert holes["Rw"] == pytest.approx(expected, rel=0.02)
+    assert holes["R_max"] == pytest.approx(radii.max(), rel=0.02)
+
+
+def test_large_circular_void_has_the_radius_of_a_disk(tmp_path):
+    """Disks within 5 a of a point removed: one void whose R_H is that of a disk of its size
+    (R_H of a disk of radius R is R), within 2 % of the fine-grid value, and close to the
+    radius of a disk of the void's area."""
+    prefix, expected, radii = lattice_state(tmp_path, "void", [((12.0, 13.0), 5.0)])
+    out = run_json("cd-structure", prefix, "--no-fit", "--csv-prefix", tmp_path / "void")
+    holes = out["holes"]
+    assert holes["count"] == 1 and holes["percolating"] is False
+    assert holes["Rw"] == pytest.approx(expected, rel=0.02)
+    with open(tmp_path / "void_holes.csv") as f:
+        nodes = int(next(csv.DictReader(f))["nodes"])
+    equal_area = np.sqrt(nodes * out["spacing"] ** 2 / np.pi)
+    assert holes["Rw"] == pytest.approx(equal_area, rel=0.03)
+
+
+@pytest.mark.parametrize("connectivity", [4, 8])
+def test_connectivity_does_not_change_holes_bounded_by_overlapping_disks(tmp_path, connectivity):
+    from cohesive_disk.synthetic_structure import triangular_lattice
+    sites = triangular_lattice()[0]
+    voids = [(sites[30 * 4 + 4], 0.1), (sites[30 * 20 + 15], 0.1)]
+    prefix, expected, _ = lattice_state(tmp_path, "vac", voids)
+    holes = run_json("cd-structure", prefix, "--no-fit", "--hole-connectivity",
+                     connectivity)["holes"]
+    assert holes["count"] == 2 and holes["Rw"] == pytest.approx(expected, rel=0.02)
+
+
+# --- the fit against synthetic I(k) of a 42 a cell (cohesive_disk.synthetic_structure) -----
+
+def fit_synthetic(tmp_path, curve, phi, *options):
+    from cohesive_disk.synthetic_structure import write_curve_csv
+    path = tmp_path / "synthetic.csv"
+    write_curve_csv(path, curve)
+    return run_json_fit(tmp_path, path, phi, *options)["fit"]
+
+
+@pytest.mark.parametrize("dF", [1.5, 1.85])
+@pytest.mark.parametrize("xi", [2.0, 5.0, 10.0, 15.0])
+def test_fit_recovers_dF_and_xi_of_eq_sk_exp_with_disks_added(tmp_path, dF, xi):
+    """eq. (sk-exp) (l = a/2, Cst = 0) plus the self term of uncorrelated disks of diameters in
+    [a/2, a], averaged over the modes of each bin of a 42 a cell (4 states), with the errors of
+    those mode counts: fitted over k <= 2 pi / (4 a), where the disks' form factor is still
+    nearly flat (Cst takes most of it): d_F within 5 %, xi within 5 % for xi <= 5 a. Larger xi
+    are biased upwards by what Cst cannot take of the form factor (+9 % at 10 a, +20 % at 15 a:
+    the crossover k = 1/xi then lies below or at the smallest k = 2 pi / 42 of the cell), the
+    acceptance of issue 13 (5 % up to 15 a) is not met there; measured in
+    docs/structure_audit.md."""
+    from cohesive_disk.synthetic_structure import synthetic_curve
+    phi = 0.36
+    curve = synthetic_curve(dF, xi, 0.5, phi, cell=42.0, samples=4, noise=False)
+    fit = fit_synthetic(tmp_path, curve, phi, "--fit-kmax", np.pi / 2)
+    assert fit["minimised"] and fit["weights"] == "I_err_modes"
+    assert fit["dF"] == pytest.approx(dF, rel=0.05)
+    assert fit["xi"] == pytest.approx(xi, rel={2.0: 0.05, 5.0: 0.05, 10.0: 0.12, 15.0: 0.25}[xi])
+
+
+def test_fit_errors_of_noisy_synthetic_spectra_are_honest(tmp_path):
+    """Speckle noise of 4 states of a 42 a cell (every independent mode exponential): over 12
+    noise draws the fitted d_F scatters around the true value as its reported error says
+    (median |pull| of a normal variable: 0.67)."""
+    from cohesive_disk.synthetic_structure import synthetic_curve
+    phi, dF, xi = 0.36, 1.85, 5.0
+    pulls = []
+    for seed in range(12):
+        curve = synthetic_curve(dF, xi, 0.5, phi, cell=42.0, samples=4, seed=seed)
+        fit = fit_synthetic(tmp_path, curve, phi, "--fit-kmax", np.pi / 2)
+        pulls.append((fit["dF"] - dF) / fit["dF_err"])
+    assert 0.2 < np.median(np.abs(pulls)) < 1.5
+    assert abs(np.median(pulls)) < 1.0
