@@ -253,3 +253,28 @@ def test_fit_errors_of_noisy_synthetic_spectra_are_honest(tmp_path):
         pulls.append((fit["dF"] - dF) / fit["dF_err"])
     assert 0.2 < np.median(np.abs(pulls)) < 1.5
     assert abs(np.median(pulls)) < 1.0
+
+
+def test_average_of_samples_has_the_speckle_error_of_all_their_modes(tmp_path):
+    """Two single-state cd-structure results of the same cell: the average's I_err_modes is
+    the speckle error of the pooled modes, I / sqrt(m1 + m2) for equal intensities, and the fit
+    of the average uses it."""
+    from cohesive_disk import write_state
+    from cohesive_disk.scattering_average import average_spectra, write_fit_input
+    rng = np.random.default_rng(3)
+    outs = []
+    for n in range(2):
+        x = rng.uniform(0, 24, size=(200, 2))
+        write_state(tmp_path / f"gas{n}", make_state(x, 0.5, [], (24.0, 24.0)))
+        outs.append(run_json("cd-structure", tmp_path / f"gas{n}", "--no-fit", "--spacing",
+                             0.05))
+    avg = average_spectra(outs)
+    assert np.allclose(avg["k"], outs[0]["k"])
+    i1, i2 = np.array(outs[0]["I"]), np.array(outs[1]["I"])
+    assert np.allclose(avg["I"], 0.5 * (i1 + i2))
+    modes = np.array(outs[0]["n_modes"]) / 2    # independent modes of one state
+    expected = np.sqrt(i1 ** 2 / np.maximum(1, modes) + i2 ** 2 / np.maximum(1, modes)) / 2
+    assert np.allclose(avg["I_err_modes"], expected, rtol=1e-9)
+    write_fit_input(tmp_path / "avg.csv", avg)
+    fit = run_json_fit(tmp_path, tmp_path / "avg.csv", avg["phi"])["fit"]
+    assert fit["weights"] == "I_err_modes"
