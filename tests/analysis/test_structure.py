@@ -278,3 +278,13 @@ def test_average_of_samples_has_the_speckle_error_of_all_their_modes(tmp_path):
     write_fit_input(tmp_path / "avg.csv", avg)
     fit = run_json_fit(tmp_path, tmp_path / "avg.csv", avg["phi"])["fit"]
     assert fit["weights"] == "I_err_modes"
+
+
+@pytest.mark.parametrize("value, message", [
+    ("6", "option --hole-connectivity must be 4 or 8, got 6"),
+    ("2", "option --hole-connectivity must be an integer in [4, 8], got 2")])
+def test_hole_connectivity_other_than_4_or_8_is_refused(tmp_path, value, message):
+    prefix = save(tmp_path, "one", make_state([[1.0, 1.0]], 0.5, [], (3.0, 3.0)))
+    proc = run("cd-structure", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+               "--hole-connectivity", value, check=False)
+    assert proc.returncode == 2 and f"cd-structure: error: {message}" in proc.stderr
