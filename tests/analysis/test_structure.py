@@ -288,3 +288,21 @@ def test_hole_connectivity_other_than_4_or_8_is_refused(tmp_path, value, message
     proc = run("cd-structure", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
                "--hole-connectivity", value, check=False)
     assert proc.returncode == 2 and f"cd-structure: error: {message}" in proc.stderr
+
+
+def test_rising_spectrum_is_not_called_a_minimum(tmp_path):
+    """On I(k) = 1e-3 (1 + k^2) the old fit started outside its admissible region (l ~ 1e-7 xi),
+    took no step and returned its start dF = 1.3, xi = 0.5 / k_lo = 16.67 as "minimised". The
+    model decreases with k: the optimiser now runs off to the edge (xi k_lo -> 1e6) and says it
+    found no minimum there (the gradient of chi2 does not vanish)."""
+    k = np.geomspace(0.03, 6.0, 50)
+    intensity = 1e-3 * (1 + k ** 2)
+    path = tmp_path / "rising.csv"
+    with open(path, "w") as f:
+        f.write("k,I,I_err\n")
+        for row in zip(k, intensity, 0.01 * intensity):
+            f.write(",".join(f"{v:.12g}" for v in row) + "\n")
+    fit = run_json_fit(tmp_path, path, 0.3)["fit"]
+    assert fit["iterations"] > 0
+    assert (fit["dF"], fit["xi"]) != pytest.approx((1.3, 0.5 / 0.03))
+    assert fit["minimised"] is False and "did not reach a minimum" in fit["reason"]
