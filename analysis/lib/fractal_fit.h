@@ -1,6 +1,6 @@
 // The fractal-blob form of I(k), eq. (sk-exp), and its Levenberg-Marquardt fit:
 //   I(k) = Cst + Phi 2 pi l^2 Gamma(dF) (xi/l)^dF 2F1((1+dF)/2, dF/2; 1; -xi^2 k^2),
-// the Fourier transform of C(r) - Phi^2 = Phi (r/l)^(dF-2) exp(-r/xi)  (eq. crexp).
+// the Fourier transform of C(r) - Phi^2 = Phi (r/l)^(dF-2) exp(-r/xi)  (eq. (crexp)).
 // l enters only through the amplitude Phi 2 pi l^(2-dF) Gamma(dF) xi^dF = I(0) - Cst: it is a
 // normalisation, not a second length, and it is undetermined as dF -> 2. The fit therefore
 // works with the amplitude and reports l derived from it.

@@ -135,7 +135,7 @@ HoleStatistics find_holes(const SolidIndicator &g, long min_nodes, int connectiv
   });
   out.count = static_cast<long>(out.holes.size());
   out.percolating = out.wrapping > 0;
-  out.Rw = weight > 0 ? weighted / weight : 0.0;    // eq. RHave
+  out.Rw = weight > 0 ? weighted / weight : 0.0;    // eq. (RHave)
   out.R_mean = plain_count ? plain / plain_count : 0.0;
   out.empty_fraction = g.solid.empty() ? 0.0 : static_cast<double>(empty) / g.solid.size();
   out.wrapping_fraction = empty ? wrapping_nodes / empty : 0.0;

@@ -154,7 +154,7 @@ def run_json_fit(tmp_path, csv_path, phi, *extra):
 
 def lattice_state(tmp_path, name, voids):
     """A triangular lattice of disks of diameter a = 1 covering the cell, with the disks within
-    radius rho of each void centre removed; returns (prefix, reference <R>_w of eq. RHave)."""
+    radius rho of each void centre removed; returns (prefix, reference <R>_w of eq. (RHave))."""
     from cohesive_disk.synthetic_structure import (hole_radius_reference, remove_disks,
                                                    triangular_lattice)
     centres, cell = triangular_lattice()

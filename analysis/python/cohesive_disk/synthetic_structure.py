@@ -1,5 +1,5 @@
 """Synthetic scattering functions with known parameters, to test and audit the fractal fit of
-cd-structure (eq. sk-exp of the paper) independently of the C++ code (scipy's 2F1 here).
+cd-structure (eq. (sk-exp) of the paper) independently of the C++ code (scipy's 2F1 here).
 
 A synthetic I(k) is eq. (sk-exp) plus the self term of the disks (their form factor, which is
 what dominates at k >~ 2 pi / a in a real packing), sampled like cd-structure samples a state:
@@ -111,7 +111,7 @@ def remove_disks(centres, cell, point, radius):
 
 def hole_radius_reference(centres, disk_radius, cell, point, extent, spacing=1e-3):
     """(area, R_H) of the empty region around `point` among the disks, from a fine grid of the
-    square of half side `extent` around it (eq. RH with the moments of the fine grid; an
+    square of half side `extent` around it (eq. (RH) with the moments of the fine grid; an
     independent implementation of what cd-structure measures). The region must be enclosed by
     the disks within that square (the lattice is dense, so it is)."""
     n = int(np.ceil(2 * extent / spacing))
