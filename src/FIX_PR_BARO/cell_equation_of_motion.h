@@ -3,8 +3,13 @@
    (Gilabert, Roux & Castellanos 2006, eq. cell), one function per term.
 
    Conventions (the paper's): compressive stresses and strains are positive. The strain of
-   axis alpha is eps_alpha with eps_dot_alpha = -Ldot_alpha / L0_alpha, L0_alpha the length
-   when the stress control started. A measured stress above the imposed one makes the cell grow.
+   axis alpha is eps_alpha with eps_dot_alpha = -Ldot_alpha / L0_alpha (engineering strain, the
+   paper's and the default), L0_alpha the length when the stress control started, or
+   eps_dot_alpha = -Ldot_alpha / L_alpha (true, logarithmic strain: eps = ln(L0/L)), chosen by
+   the fix's 'strain' keyword. A measured stress above the imposed one makes the cell grow.
+   Disk velocities u are peculiar (relative to the homogeneous deformation Ldot/L (r - c) about
+   the cell centre c); the 'inertia' keyword chooses the frame term that the deformation adds
+   to their equation of motion (frame_acceleration).
    Per-axis control (the paper's) has one equation per axis; coupled (iso) control has one
    strain eps for both axes, driven by the mean stress, so that L_a = L0_a (1 - eps) for both.
 ------------------------------------------------------------------------- */
@@ -42,10 +47,58 @@ inline double capped_strain_rate(double strain_rate, double cap)
   return std::copysign(cap, strain_rate);
 }
 
-// Ldot_a = -L0_a eps_dot_a
-inline double length_rate(double strain_rate, double initial_length)
+// the strain measure: engineering eps_dot = -Ldot/L0 (the paper's), true eps_dot = -Ldot/L
+enum class StrainMeasure { ENGINEERING, TRUE_STRAIN };
+
+// Ldot_a = -L0_a eps_dot_a (engineering) or -L_a eps_dot_a (true)
+inline double length_rate(double strain_rate, double initial_length, double length,
+                          StrainMeasure measure)
 {
-  return -initial_length * strain_rate;
+  const double reference = measure == StrainMeasure::TRUE_STRAIN ? length : initial_length;
+  return -reference * strain_rate;
+}
+
+// the strain acceleration the cell actually has after a capped half kick: 0 while the cap holds
+// the rate and the stress pushes it further
+inline double effective_strain_acceleration(double strain_acceleration, double capped_rate,
+                                            double cap)
+{
+  const bool held =
+      cap > 0.0 && std::fabs(capped_rate) >= cap && strain_acceleration * capped_rate > 0.0;
+  return held ? 0.0 : strain_acceleration;
+}
+
+// Lddot_a = -L0_a eps_ddot_a (engineering); true: L = L0 exp(-eps), Lddot = -L (eps_ddot -
+// eps_dot^2)
+inline double length_acceleration(double strain_acceleration, double strain_rate,
+                                  double initial_length, double length, StrainMeasure measure)
+{
+  if (measure == StrainMeasure::TRUE_STRAIN)
+    return -length * (strain_acceleration - strain_rate * strain_rate);
+  return -initial_length * strain_acceleration;
+}
+
+// what the homogeneous deformation does to the peculiar velocities u (see frame_acceleration)
+enum class Inertia { REMAP, PARRINELLO_RAHMAN, LAB };
+
+// du_a/dt - F_a/m, per axis, with l1 = Ldot_a/L_a, l2 = Lddot_a/L_a and r_a the position
+// relative to the fixed point of the lab frame:
+//   REMAP: 0 (peculiar velocities untouched by the deformation);
+//   PARRINELLO_RAHMAN: -l1 u_a (u = L ds/dt with m L^2 ds/dt the momentum conjugate to the
+//     scaled coordinate s, Andersen / Parrinello-Rahman);
+//   LAB: -l2 r_a - l1 u_a, Newton's law for the lab velocity w = u + l1 r, m dw/dt = F: a disk
+//     at rest in the lab keeps still while the cell (and its images) move.
+inline double frame_acceleration(Inertia inertia, double ldot_over_l, double lddot_over_l,
+                                 double position, double velocity)
+{
+  switch (inertia) {
+    case Inertia::PARRINELLO_RAHMAN:
+      return -ldot_over_l * velocity;
+    case Inertia::LAB:
+      return -lddot_over_l * position - ldot_over_l * velocity;
+    default:
+      return 0.0;
+  }
 }
 
 }    // namespace CohesiveDisk

@@ -1,9 +1,10 @@
 /* ----------------------------------------------------------------------
    cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell.
 
-   fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX]
-   fix ID all pr/baro aniso P [mass M] [erate EMAX]
-   fix ID all pr/baro iso P [mass M] [erate EMAX]
+   fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX] [strain engineering|true]
+                      [inertia remap|pr|lab] [kinetic yes|no]
+   fix ID all pr/baro aniso P [...]
+   fix ID all pr/baro iso P [...]
 
    Per-axis control (x, y, aniso = x P y P): each stress-controlled axis a obeys
    M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with eps_dot_a = -Ldot_a / L0_a (paper eq. cell).
@@ -18,6 +19,11 @@
    velocities are peculiar: the remap does not add the affine velocity to them; Ldot is
    published in domain->h_rate (as fix deform does), from which pair cohesive/disk adds the
    affine relative velocity of each pair.
+
+   The readings of the cell dynamics (issue 12), all defaulting to the above: 'strain true'
+   uses eps_dot = -Ldot/L in the equation and the cap; 'inertia pr' and 'inertia lab' add the
+   frame term of the peculiar velocities (frame_acceleration) as a force in post_force; 'kinetic
+   no' leaves the kinetic sum out of sigma^M.
 ------------------------------------------------------------------------- */
 
 #include "fix_pr_baro.h"
@@ -42,8 +48,11 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using CohesiveDisk::capped_strain_rate;
+using CohesiveDisk::effective_strain_acceleration;
+using CohesiveDisk::Inertia;
+using CohesiveDisk::length_acceleration;
 using CohesiveDisk::length_rate;
-using CohesiveDisk::strain_acceleration;
+using CohesiveDisk::StrainMeasure;
 
 static constexpr double DEFAULT_MASS_FRACTION = 0.3;    // M = 0.3 sum_i m_i / L (paper II.A)
 // restart format 2: tag, coupled, eps_dot_x, eps_dot_y, L0_x, L0_y, M.  Format 1 (5 values:
@@ -56,6 +65,7 @@ static const char *const AXIS_NAME[2] = {"x", "y"};
 
 FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false),
+    strain_measure(StrainMeasure::ENGINEERING), inertia(Inertia::REMAP), kinetic_term(true),
     imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
   if (domain->dimension != 2)
@@ -70,7 +80,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
 
   for (int a = 0; a < NAXES; a++) {
     controlled[a] = 0;
-    imposed[a] = measured[a] = strain_rate[a] = 0.0;
+    imposed[a] = measured[a] = strain_rate[a] = strain_acceleration[a] = 0.0;
   }
 
   int iarg = 3;
@@ -80,11 +90,18 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR,
                  "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation does not have");
     if (keyword != "x" && keyword != "y" && keyword != "aniso" && keyword != "iso" &&
-        keyword != "mass" && keyword != "erate")
+        keyword != "mass" && keyword != "erate" && keyword != "strain" && keyword != "inertia" &&
+        keyword != "kinetic")
       error->all(FLERR,
-                 "Fix pr/baro: unknown keyword '{}' (expected x, y, aniso, iso, mass or erate)",
+                 "Fix pr/baro: unknown keyword '{}' (expected x, y, aniso, iso, mass, erate, "
+                 "strain, inertia or kinetic)",
                  keyword);
     if (iarg + 1 >= narg) error->all(FLERR, "Fix pr/baro: keyword '{}' needs a value", keyword);
+    if (keyword == "strain" || keyword == "inertia" || keyword == "kinetic") {
+      parse_choice(keyword, arg[iarg + 1]);
+      iarg += 2;
+      continue;
+    }
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (keyword == "x" || keyword == "y") {
       const int a = keyword == "x" ? 0 : 1;
@@ -167,11 +184,35 @@ FixPRBaro::~FixPRBaro()
       if (controlled[a]) domain->h_rate[a] = domain->h_ratelo[a] = 0.0;
 }
 
+/* ----------------------------------------------------------------------
+   strain engineering|true, inertia remap|pr|lab, kinetic yes|no
+------------------------------------------------------------------------- */
+
+void FixPRBaro::parse_choice(const std::string &keyword, const std::string &value)
+{
+  if (keyword == "strain") {
+    if (value != "engineering" && value != "true")
+      error->all(FLERR, "Fix pr/baro: strain must be 'engineering' or 'true', got '{}'", value);
+    strain_measure = value == "true" ? StrainMeasure::TRUE_STRAIN : StrainMeasure::ENGINEERING;
+  } else if (keyword == "inertia") {
+    if (value != "remap" && value != "pr" && value != "lab")
+      error->all(FLERR, "Fix pr/baro: inertia must be 'remap', 'pr' or 'lab', got '{}'", value);
+    inertia = value == "pr" ? Inertia::PARRINELLO_RAHMAN
+                            : (value == "lab" ? Inertia::LAB : Inertia::REMAP);
+  } else {
+    if (value != "yes" && value != "no")
+      error->all(FLERR, "Fix pr/baro: kinetic must be 'yes' or 'no', got '{}'", value);
+    kinetic_term = value == "yes";
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 int FixPRBaro::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  int mask = INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  if (inertia != Inertia::REMAP) mask |= POST_FORCE;
+  return mask;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -217,10 +258,21 @@ void FixPRBaro::check_periodic_axes() const
 
 /* ---------------------------------------------------------------------- */
 
-void FixPRBaro::setup(int /*vflag*/)
+void FixPRBaro::setup(int vflag)
 {
   measure_stress();
   virial->addstep(update->ntimestep + 1);
+  if (inertia == Inertia::REMAP) return;
+  // the cell's acceleration under this stress, for the frame term of the first step
+  const double to_strain_acceleration = force->ftm2v / force->nktv2p;
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a])
+      strain_acceleration[a] = effective_strain_acceleration(
+          to_strain_acceleration *
+              CohesiveDisk::strain_acceleration(coupled ? imposed_mean : imposed[a],
+                                                coupled ? measured_mean : measured[a], cell_mass),
+          strain_rate[a], strain_rate_cap);
+  post_force(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -229,6 +281,53 @@ void FixPRBaro::initial_integrate(int /*vflag*/)
 {
   half_kick();
   deform_cell();
+}
+
+/* ----------------------------------------------------------------------
+   inertia pr|lab: the frame term of the peculiar velocities as a force, m (du/dt - F/m) of
+   frame_acceleration, with Ldot of the half-kicked cell and Lddot of the last half kick (one
+   step old: the stress of this step is measured in final_integrate). The lab frame's fixed
+   point is the centre of mass of the disks (positions as wrapped in the cell), so that the
+   frame term exerts no net force.
+------------------------------------------------------------------------- */
+
+void FixPRBaro::post_force(int /*vflag*/)
+{
+  double ldot_over_l[NAXES] = {0.0, 0.0}, lddot_over_l[NAXES] = {0.0, 0.0};
+  for (int a = 0; a < NAXES; a++) {
+    if (!controlled[a]) continue;
+    const double length = domain->prd[a];
+    ldot_over_l[a] = cell_length_rate(a) / length;
+    lddot_over_l[a] = length_acceleration(strain_acceleration[a], strain_rate[a], initial_length[a],
+                                          length, strain_measure) /
+        length;
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  double centre[NAXES] = {0.0, 0.0};
+  if (inertia == Inertia::LAB) {
+    double local[NAXES + 1] = {0.0, 0.0, 0.0}, sum[NAXES + 1];
+    for (int i = 0; i < nlocal; i++) {
+      const double m = rmass ? rmass[i] : mass[type[i]];
+      for (int a = 0; a < NAXES; a++) local[a] += m * x[i][a];
+      local[NAXES] += m;
+    }
+    MPI_Allreduce(local, sum, NAXES + 1, MPI_DOUBLE, MPI_SUM, world);
+    for (int a = 0; a < NAXES; a++) centre[a] = sum[a] / sum[NAXES];
+  }
+  // force = mass * acceleration / ftm2v
+  for (int i = 0; i < nlocal; i++) {
+    const double m = (rmass ? rmass[i] : mass[type[i]]) / force->ftm2v;
+    for (int a = 0; a < NAXES; a++)
+      f[i][a] += m * CohesiveDisk::frame_acceleration(inertia, ldot_over_l[a], lddot_over_l[a],
+                                                      x[i][a] - centre[a], v[i][a]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -265,7 +364,8 @@ void FixPRBaro::measure_stress()
   double measured_sum = 0.0;
   int ncontrolled = 0;
   for (int a = 0; a < NAXES; a++) {
-    measured[a] = CohesiveDisk::measured_stress(to_pressure * kinetic[a], area, virial->vector[a]);
+    const double kinetic_sum = kinetic_term ? to_pressure * kinetic[a] : 0.0;
+    measured[a] = CohesiveDisk::measured_stress(kinetic_sum, area, virial->vector[a]);
     if (controlled[a]) {
       measured_sum += measured[a];
       ncontrolled++;
@@ -286,17 +386,24 @@ void FixPRBaro::half_kick()
   const double to_strain_acceleration = force->ftm2v / force->nktv2p;
   const double half_dt = 0.5 * update->dt;
   if (coupled) {
-    const double rate = strain_rate[0] +
-        half_dt * to_strain_acceleration *
-            strain_acceleration(imposed_mean, measured_mean, cell_mass);
+    const double stress_over_mass =
+        CohesiveDisk::strain_acceleration(imposed_mean, measured_mean, cell_mass);
+    const double rate = strain_rate[0] + half_dt * to_strain_acceleration * stress_over_mass;
+    const double acceleration = to_strain_acceleration * stress_over_mass;
     strain_rate[0] = strain_rate[1] = capped_strain_rate(rate, strain_rate_cap);
+    strain_acceleration[0] = strain_acceleration[1] =
+        effective_strain_acceleration(acceleration, strain_rate[0], strain_rate_cap);
     return;
   }
   for (int a = 0; a < NAXES; a++) {
     if (!controlled[a]) continue;
-    strain_rate[a] +=
-        half_dt * to_strain_acceleration * strain_acceleration(imposed[a], measured[a], cell_mass);
+    const double stress_over_mass =
+        CohesiveDisk::strain_acceleration(imposed[a], measured[a], cell_mass);
+    strain_rate[a] += half_dt * to_strain_acceleration * stress_over_mass;
+    const double acceleration = to_strain_acceleration * stress_over_mass;
     strain_rate[a] = capped_strain_rate(strain_rate[a], strain_rate_cap);
+    strain_acceleration[a] =
+        effective_strain_acceleration(acceleration, strain_rate[a], strain_rate_cap);
   }
 }
 
@@ -311,7 +418,7 @@ void FixPRBaro::deform_cell()
     if (!controlled[a]) continue;
     const double centre = 0.5 * (domain->boxlo[a] + domain->boxhi[a]);
     const double length = domain->boxhi[a] - domain->boxlo[a] +
-        update->dt * length_rate(strain_rate[a], initial_length[a]);
+        update->dt * cell_length_rate(a);
     if (length <= 0.0)
       error->one(FLERR, "Fix pr/baro: the {} length of the cell became {}: the cell collapsed",
                  AXIS_NAME[a], length);
@@ -335,9 +442,18 @@ void FixPRBaro::publish_cell_rate()
 {
   for (int a = 0; a < NAXES; a++) {
     if (!controlled[a]) continue;
-    domain->h_rate[a] = length_rate(strain_rate[a], initial_length[a]);
+    domain->h_rate[a] = cell_length_rate(a);
     domain->h_ratelo[a] = -0.5 * domain->h_rate[a];
   }
+}
+
+/* ----------------------------------------------------------------------
+   Ldot of axis a from its strain rate in the chosen strain measure
+------------------------------------------------------------------------- */
+
+double FixPRBaro::cell_length_rate(int a) const
+{
+  return length_rate(strain_rate[a], initial_length[a], domain->prd[a], strain_measure);
 }
 
 /* ----------------------------------------------------------------------

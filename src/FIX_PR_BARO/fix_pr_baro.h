@@ -18,6 +18,10 @@ FixStyle(pr/baro,FixPRBaro);
 
 #include "fix.h"
 
+#include "cell_equation_of_motion.h"
+
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixPRBaro : public Fix {
@@ -28,6 +32,7 @@ class FixPRBaro : public Fix {
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void post_force(int) override;
   void final_integrate() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -40,11 +45,15 @@ class FixPRBaro : public Fix {
   bool coupled;                      // iso: one strain rate for both axes, from the mean stress
   double imposed[NAXES];             // sigma^I_aa, pressure units, compression positive
   double measured[NAXES];            // sigma^M_aa of the last force evaluation
-  double strain_rate[NAXES];         // eps_dot_a = -Ldot_a / L0_a
+  double strain_rate[NAXES];         // eps_dot_a = -Ldot_a / L0_a (or / L_a: strain true)
+  double strain_acceleration[NAXES];    // eps_ddot_a of the last half kick (cap included)
   double initial_length[NAXES];      // L0_a
   double cell_mass;                  // M
   double strain_rate_cap;            // eps_dot_max, <= 0: no cap
   bool mass_given;
+  CohesiveDisk::StrainMeasure strain_measure;    // strain engineering (default) | true
+  CohesiveDisk::Inertia inertia;                 // inertia remap (default) | pr | lab
+  bool kinetic_term;                             // kinetic yes (default) | no: in sigma^M
   double imposed_mean, measured_mean;    // over the controlled axes, for extract()
 
   char *id_virial;
@@ -53,8 +62,10 @@ class FixPRBaro : public Fix {
   void check_periodic_axes() const;
   void measure_stress();
   void half_kick();
+  void parse_choice(const std::string &, const std::string &);
   void deform_cell();
   void publish_cell_rate();
+  double cell_length_rate(int) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -236,12 +236,12 @@ UNDAMPED = COHESIVE.replace("zeta 0.8", "zeta 0")
 
 
 def compaction(tmp_path, data, nprocs=1, coeffs=COHESIVE, steps=COMPACTION_STEPS,
-               baro="aniso 0.1"):
+               baro="aniso 0.1", shrunk_below=0.85):
     script = packing_scene(data, coeffs, baro) + f'print "L0 $(lx:%.17g)"\nrun {steps}\n' + (
         'print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"\n'
         + DUMP_FINAL)
     run = run_lammps(script, tmp_path, nprocs=nprocs)
-    assert run.printed("CELL")[0][2] < 0.85 * run.printed("L0")[0][0], "the cell has shrunk"
+    assert run.printed("CELL")[0][2] < shrunk_below * run.printed("L0")[0][0], "the cell shrank"
     return run.printed("CELL")[0], final_state(run)
 
 
@@ -378,6 +378,13 @@ BAD_INPUT = {
     "not a number": ("fix baro all pr/baro x high", "Expected floating point"),
     "iso and x": ("fix baro all pr/baro iso 1.0 x 1.0", "the x stress is given twice"),
     "aniso and iso": ("fix baro all pr/baro aniso 1.0 iso 1.0", "'iso' sets both axes"),
+    "bad strain": ("fix baro all pr/baro aniso 1.0 strain log",
+                   "strain must be 'engineering' or 'true', got 'log'"),
+    "bad inertia": ("fix baro all pr/baro aniso 1.0 inertia andersen",
+                    "inertia must be 'remap', 'pr' or 'lab', got 'andersen'"),
+    "bad kinetic": ("fix baro all pr/baro aniso 1.0 kinetic 0",
+                    "kinetic must be 'yes' or 'no', got '0'"),
+    "missing inertia": ("fix baro all pr/baro aniso 1.0 inertia", "keyword 'inertia' needs a value"),
     "group": ("group half id 1:50\nfix baro half pr/baro aniso 1.0", "group must be 'all'"),
     "non-periodic axis": ("change_box all boundary p f p\nfix baro all pr/baro y 1.0",
                           "the y axis is stress controlled but not periodic"),
@@ -483,3 +490,143 @@ print "AFFINE $(c_nv:%.17g) $(f_baro[1]:%.17g) $(f_baro[5]:%.17g) $(v_dx:%.17g)"
     ldot = -eps_dot * 10.0  # Ldot = -eps_dot L0
     eta = zeta * math.sqrt(4 * kn * 1.0 * 1.0 / 2.0)
     assert nv == pytest.approx(-eta * ldot / length * dx, rel=1e-9)
+
+
+# ---------------------------------------------------------------------------------------------
+# readings of the cell dynamics (strain, inertia, kinetic): the free fall of a cell whose disks
+# never touch, against its analytic (or independently integrated) motion
+
+FALL_P, FALL_M, FALL_DT, FALL_STEPS, FALL_SIDE, FALL_DISK_MASS = 0.02, 1.0, 1e-3, 4000, 40.0, 25.0
+
+
+def free_fall(tmp_path, keywords):
+    """60 heavy disks (d = 0.5, m = 25) at rest on a 2-apart grid in the middle of a 40 x 40
+    cell under aniso P = 0.02, M = 1, for t = 4: the cell shrinks by 16 % at most and the disks
+    stay inside it (no crossing of the boundary) and apart (no contact).  Returns the times,
+    the strain rates (x, y), the total peculiar momentum, the initial and final positions and
+    the final cell lengths."""
+    grid = [(14.0 + 2.0 * i + 0.3 * (j % 2), 15.0 + 2.0 * j) for i in range(6) for j in range(10)]
+    atoms = "\n".join(f"create_atoms 1 single {x} {y} 0" for x, y in grid)
+    script = HEAD_2D + f"""
+region box block 0 {FALL_SIDE} 0 {FALL_SIDE} -0.5 0.5
+create_box 1 box
+{atoms}
+set atom * diameter 0.5
+set atom * mass {FALL_DISK_MASS}
+neighbor 0.2 bin
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0.5 f0 1 d0 1e-3
+fix int all nve/sphere disc
+fix 2d all enforce2d
+fix baro all pr/baro aniso {FALL_P} mass {FALL_M} {keywords}
+timestep {FALL_DT}
+variable px equal vcm(all,x)
+variable py equal vcm(all,y)
+fix series all ave/time 10 1 10 f_baro[1] f_baro[2] v_px v_py file series.txt format " %.17g"
+write_dump all custom initial.dump id x y vx vy omegaz modify sort id format float %.16g
+run {FALL_STEPS}
+print "CELL $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"
+""" + DUMP_FINAL
+    run = run_lammps(script, tmp_path)
+    series = np.loadtxt(run.path("series.txt"))
+    _, initial = final_state(run, "initial.dump")
+    _, final = final_state(run)
+    return (series[:, 0] * FALL_DT, series[:, 1:3], series[:, 3:5], initial, final,
+            run.printed("CELL")[0])
+
+
+def from_centre_of_mass(state, axis):
+    return state[axis] - state[axis].mean()  # equal masses
+
+
+@pytest.mark.parametrize("keywords", ["", "inertia pr", "kinetic no", "inertia remap strain "
+                                      "engineering kinetic yes"])
+def test_free_fall_peak_rate_is_sigma_t_over_M(tmp_path, keywords):
+    """Disks at rest never touch, the kinetic and contact stresses stay zero: eps_dot = P t/M
+    exactly (velocity Verlet is exact under a constant force), L = L0 (1 - P t^2/2M), and the
+    disks follow the homogeneous remap: their distances scale with L/L0."""
+    t, rates, momentum, initial, final, cell = free_fall(tmp_path, keywords)
+    np.testing.assert_allclose(rates, np.outer(FALL_P * t / FALL_M, [1, 1]), rtol=1e-12)
+    assert rates.max() == pytest.approx(FALL_P * t[-1] / FALL_M, rel=1e-12)  # the peak
+    expected_length = FALL_SIDE * (1 - FALL_P * t[-1] ** 2 / (2 * FALL_M))
+    np.testing.assert_allclose(cell, expected_length, rtol=1e-12)
+    for axis in ("x", "y"):
+        np.testing.assert_allclose(from_centre_of_mass(final, axis),
+                                   from_centre_of_mass(initial, axis) * expected_length / FALL_SIDE,
+                                   rtol=1e-10)
+
+
+def test_free_fall_true_strain(tmp_path):
+    """strain true: eps_dot = -Ldot/L = P t/M exactly, so L = L0 exp(-P t^2/2M) (to the
+    first-order error of L_{n+1} = L_n (1 - dt eps_dot), ~dt eps_dot^2 t/2 = 1.3e-5)."""
+    t, rates, _, _, _, cell = free_fall(tmp_path, "strain true")
+    np.testing.assert_allclose(rates, np.outer(FALL_P * t / FALL_M, [1, 1]), rtol=1e-12)
+    np.testing.assert_allclose(cell, FALL_SIDE * math.exp(-FALL_P * t[-1] ** 2 / (2 * FALL_M)),
+                               rtol=3e-5)
+    # the same rates shrink the cell less than in engineering strain (exp(-e) > 1 - e)
+    assert cell[0] > FALL_SIDE * (1 - FALL_P * t[-1] ** 2 / (2 * FALL_M)) * (1 + 1e-2)
+
+
+def lab_free_fall_rates(initial, t_end, times):
+    """The free fall of inertia lab integrated independently (scipy): the disks stay at rest in
+    the lab, so their peculiar velocities are u_a = -(Ldot_a/L_a)(x_a - c_a), their kinetic
+    stress is (eps_dot_a/(1 - eps_a))^2 I_a / A with I_a = sum m (x_a - c_a)^2 constant and
+    A = A0 (1 - eps_x)(1 - eps_y), and M eps_a'' = P - that stress."""
+    from scipy.integrate import solve_ivp
+    inertia = [FALL_DISK_MASS * (from_centre_of_mass(initial, a) ** 2).sum() for a in ("x", "y")]
+    area0 = FALL_SIDE ** 2
+
+    def rhs(_, y):
+        eps, rate = y[:2], y[2:]
+        area = area0 * (1 - eps[0]) * (1 - eps[1])
+        kinetic = (rate / (1 - eps)) ** 2 * np.array(inertia) / area
+        return np.concatenate([rate, (FALL_P - kinetic) / FALL_M])
+
+    sol = solve_ivp(rhs, (0, t_end), [0, 0, 0, 0], t_eval=times, rtol=1e-11, atol=1e-13)
+    return sol.y[2:].T
+
+
+@pytest.mark.parametrize("kinetic", ["yes", "no"])
+def test_free_fall_lab_inertia_keeps_the_disks_at_rest(tmp_path, kinetic):
+    """inertia lab: Newton's law in the lab for disks at rest with no force: they do not move
+    while the cell shrinks around them (their distances stay, to the first-order error of the
+    frame term: Lddot one step old, u at the half step), the total peculiar momentum stays zero (the frame's fixed point is the
+    centre of mass), and the cell obeys M eps'' = P - (kinetic stress of the disks' peculiar
+    velocities), integrated independently: the strain rate saturates below P t/M.  With
+    'kinetic no' the cell falls as P t/M."""
+    t, rates, momentum, initial, final, cell = free_fall(tmp_path, f"inertia lab kinetic {kinetic}")
+    assert cell[0] < 0.9 * FALL_SIDE
+    for axis in ("x", "y"):  # measured drift 4e-5 of the distance at dt = 1e-3 ('kinetic yes')
+        np.testing.assert_allclose(from_centre_of_mass(final, axis),
+                                   from_centre_of_mass(initial, axis), rtol=1e-4)
+    assert np.abs(momentum).max() < 1e-12
+    if kinetic == "no":
+        np.testing.assert_allclose(rates, np.outer(FALL_P * t / FALL_M, [1, 1]), rtol=1e-12)
+        return
+    expected = lab_free_fall_rates(initial, t[-1], t)
+    np.testing.assert_allclose(rates[10:], expected[10:], rtol=2e-3)
+    # the peak, well below the remap's P t/M: the kinetic stress of the swept disks brakes it
+    assert rates[-1].max() == pytest.approx(expected[-1].max(), rel=2e-3)
+    assert rates.max() < 0.8 * FALL_P * t[-1] / FALL_M
+
+
+def test_reading_keywords_at_their_defaults_are_bit_for_bit_the_default(tmp_path, packing_data):
+    cell, state = compaction(tmp_path / "default", packing_data)
+    cell_k, state_k = compaction(tmp_path / "keywords", packing_data,
+                                 baro="aniso 0.1 strain engineering inertia remap kinetic yes")
+    np.testing.assert_array_equal(cell_k, cell)
+    assert_same_state(state_k, state, rtol=0.0)
+
+
+@pytest.mark.parametrize("keywords", ["inertia pr", "inertia lab", "strain true", "kinetic no",
+                                      "inertia lab strain true erate 0.05"])
+def test_every_reading_compacts_a_packing_on_one_or_two_ranks(tmp_path, packing_data, keywords):
+    """Each reading runs into the contacts (the cell shrinks, compaction() checks), and the same
+    on 2 ranks (the centre of mass of 'lab' is reduced over ranks)."""
+    # lab: the kinetic stress of the disks the images sweep brakes the cell (L/L0 = 0.91 here)
+    cell1, state1 = compaction(tmp_path / "np1", packing_data, baro=f"aniso 0.1 {keywords}",
+                               shrunk_below=0.95)
+    cell2, state2 = compaction(tmp_path / "np2", packing_data, nprocs=2,
+                               baro=f"aniso 0.1 {keywords}", shrunk_below=0.95)
+    np.testing.assert_allclose(cell2, cell1, rtol=1e-10, atol=1e-12)
+    assert_same_state(state2, state1, rtol=1e-10)
