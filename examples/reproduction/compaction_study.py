@@ -1,0 +1,670 @@
+#!/usr/bin/python3
+"""Issue 12, the compaction dynamics of method 1: which reading of the cell dynamics gives the
+paper's sign of dPhi/d(eps_dot)?  Runs examples/method1/in.method1 for each reading (fix
+pr/baro keywords strain, inertia, kinetic; docs/fix_pr_baro.rst), uncapped and with erate 0.015
+(and 0.05), records peak strain rate, Phi and z per sample in docs/reproduction/compaction_study.json, and
+writes docs/compaction.md from those records.
+
+    source build/env.sh
+    /usr/bin/python3 examples/reproduction/compaction_study.py run --jobs 2 --budget-min 40
+    /usr/bin/python3 examples/reproduction/compaction_study.py watch      # the collapse, seen
+    /usr/bin/python3 examples/reproduction/compaction_study.py report     # docs/compaction.md
+
+Resumable: a sample already in the JSON is skipped.  Each run is the paper's (undamped)
+dynamics for max_steps steps, no settling stage: Phi and z are those at the end (with the
+equilibrium flag), which is what the compaction made.  Runs go to
+examples/reproduction/out/compaction/.
+"""
+import argparse
+import fcntl
+import itertools
+import json
+import math
+import os
+import re
+import subprocess
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from cohesive_disk.istate import make_istate, write_data
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+RECORDS = os.path.join(ROOT, "docs", "reproduction", "compaction_study.json")
+REPORT = os.path.join(ROOT, "docs", "compaction.md")
+RUNS = os.path.join(HERE, "out", "compaction")
+VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
+SERIES_EVERY = 20
+
+# the readings of the cell dynamics: name -> fix pr/baro keywords (docs/fix_pr_baro.rst)
+VARIANTS = {
+    "remap": "",                                 # the default: main as it is
+    "pr": "inertia pr",                          # Parrinello-Rahman peculiar velocities
+    "lab": "inertia lab",                        # disks keep their lab momentum
+    "lab_nokin": "inertia lab kinetic no",       # the same, no kinetic term in sigma^M
+    "true": "strain true",                       # eps_dot = -Ldot/L
+    "mass2d": "mass 246",                        # M = 0.3 sum(m) (N = 1400: sum m = 820..825)
+    "mass0.1x": "mass 0.35",                     # M/10 (Phi_I = 0.13)
+    "mass10x": "mass 35",                        # 10 M (Phi_I = 0.13)
+}
+MAIN_VARIANTS = ("remap", "pr", "lab", "lab_nokin", "true")
+FRICTION = {"mu0.15_norr": (0.15, 0.0), "mu0.5_rr": (0.5, 0.005)}  # mu_r = 1e-2 mu a
+# erate caps |eps_dot| of each axis; 0.05 (the paper's) is above the default's free-fall peak
+# (0.045) and does not engage, so it is run once per friction as a check and 0.015 (the
+# paper's lowest) is the slow compaction of the table
+CAPS = {"uncapped": "", "cap0.05": "erate 0.05", "cap0.03": "erate 0.03",
+        "cap0.015": "erate 0.015", "cap0.005": "erate 0.005", "cap0.0045": "erate 0.0045"}
+
+
+def sample(variant, phi_I, seed, friction, cap, kappa=1e4, n=1400, max_steps=200000):
+    mu, mur = FRICTION[friction]
+    name = f"{variant}_phi{phi_I}_{friction}_{cap}_k{kappa:.0e}_N{n}_s{seed}"
+    return dict(name=name, variant=variant, keywords=VARIANTS[variant], phi_I=phi_I, seed=seed,
+                friction=friction, mu=mu, mur=mur, cap=cap, kappa=kappa, N=n,
+                max_steps=max_steps)
+
+
+def main_set():
+    """Seed 1 first, all readings x (uncapped, cap 0.015) on each condition, then seed 2; cap
+    0.05 on seed 1, Phi_I = 0.13 only."""
+    return [sample(v, phi, seed, fr, cap)
+            for seed, phi, fr, v, cap in itertools.product((1, 2), (0.13, 0.36), FRICTION,
+                                                          MAIN_VARIANTS,
+                                                          ("uncapped", "cap0.05", "cap0.015"))
+            if cap != "cap0.05" or (seed == 1 and phi == 0.13)]
+
+
+def caps_set():
+    """The paper's caps read as areal true rates -Adot/A (its 'uncapped 0.15' is the default's
+    peak -Adot/A): 0.10 and 0.015 areal are ~0.03 and ~0.005 per axis near the jamming."""
+    return [sample("remap", 0.13, seed, fr, cap, max_steps=400000 if cap == "cap0.005" else 200000)
+            for seed, fr, cap in itertools.product((1, 2), FRICTION, ("cap0.03", "cap0.005"))]
+
+
+def k1e5_set():
+    """The paper's kappa for the two readings that matter most (steps scaled by sqrt(10))."""
+    return [sample(v, 0.13, 1, fr, cap, kappa=1e5, max_steps=630000)
+            for v, fr, cap in itertools.product(("remap", "lab"), FRICTION,
+                                                ("uncapped", "cap0.015"))]
+
+
+def mass_set():
+    """The 2D reading of the paper's M: a mass, 0.3 sum(m) (= 246 here, 70x the default 0.3
+    sum(m)/L, the 3D expression): the free fall is sqrt(70) times longer."""
+    return [dict(sample("mass2d", 0.13, seed, fr, "uncapped", max_steps=800000))
+            for seed, fr in itertools.product((1,), FRICTION)]
+
+
+def phi052_set():
+    return [sample(v, 0.52, seed, "mu0.15_norr", "uncapped")
+            for seed, v in itertools.product((1, 2), ("remap", "lab", "pr"))]
+
+
+def momentum_set():
+    """Is it the rate or the cell's momentum M eps_dot at the jamming?  10 M capped at 0.0045
+    has the default's peak momentum (3.5 x 0.045 = 0.158) at a tenth of its rate; 10 M uncapped
+    three times it; M/10 a quarter."""
+    return [sample(v, 0.13, seed, "mu0.15_norr", cap, max_steps=400000)
+            for seed, (v, cap) in itertools.product((1, 2), (("mass10x", "cap0.0045"),
+                                                             ("mass10x", "uncapped"),
+                                                             ("mass0.1x", "uncapped")))]
+
+
+SETS = {"main": main_set, "k1e5": k1e5_set, "phi0.52": phi052_set, "mass2d": mass_set,
+        "caps": caps_set, "momentum": momentum_set}
+
+
+# --------------------------------------------------------------------------------------------
+# one run
+
+
+def istate(folder, phi_I, seed, n):
+    path = os.path.join(folder, "istate.data")
+    if not os.path.exists(path):
+        pos, diam, side = make_istate(n, phi_I, seed)
+        write_data(path, pos, diam, side)
+    return path
+
+
+def run_method1(s, folder, extra_vars=None):
+    os.makedirs(folder, exist_ok=True)
+    data = istate(folder, s["phi_I"], s["seed"], s["N"])
+    keywords = " ".join(k for k in (s["keywords"], CAPS[s["cap"]]) if k)
+    var = {"data": data, "out": os.path.join(folder, "state"), "kappa": s["kappa"], "mu": s["mu"],
+           "mur": s["mur"], "max_steps": s["max_steps"], "settle_damping": 0,
+           "thermo_every": 20000, "series_every": SERIES_EVERY}
+    var.update(extra_vars or {})
+    cmd = ["nice", "-n", "5", os.environ["LMP"], "-in",
+           os.path.join(ROOT, "examples", "method1", "in.method1"), "-log",
+           os.path.join(folder, "log.lammps"), "-screen", "none"]
+    for k, v in var.items():
+        cmd += ["-var", k, str(v)]
+    if keywords:
+        cmd += ["-var", "baro_extra", keywords]
+    start = time.time()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    return proc, time.time() - start
+
+
+def read_series(folder):
+    """step, eps_dot_x, eps_dot_y, phi every SERIES_EVERY steps (fix ave/time file)."""
+    return np.loadtxt(os.path.join(folder, "state.series"), comments="#")
+
+
+def timestep(kappa):
+    return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / 50  # scene.lmp's rule
+
+
+def measure(s, folder, proc, wall):
+    r = dict(s, wall_s=round(wall, 1))
+    log = open(os.path.join(folder, "log.lammps")).read()
+    m = re.search(r"^EQUILIBRIUM METHOD1 (.*)$", log, re.M)
+    if proc.returncode != 0 or not m:
+        e = re.search(r"^ERROR.*$", log + proc.stderr, re.M)
+        r["error"] = e.group(0) if e else f"exit {proc.returncode}"
+        return r
+    v = [float(x) for x in m.group(1).split()]
+    r.update(steps=int(v[0]), time=v[1], phi=v[2], z=v[3], equilibrated=bool(v[8]))
+    series = read_series(folder)
+    step, rate, phi = series[:, 0], np.abs(series[:, 1:3]).max(axis=1), series[:, 3]
+    k = int(np.argmax(rate))
+    dt = timestep(s["kappa"])
+    r.update(peak_rate=float(rate[k]), t_peak=float(step[k] * dt), phi_at_peak=float(phi[k]),
+             final_rate=float(rate[-1]))
+    # the cell's inertia and its momentum M eps_dot at the peak: M = 0.3 sum(m)/sqrt(Lx Ly)
+    # (fix pr/baro's default) or the 'mass' keyword
+    data = open(os.path.join(folder, "istate.data")).read()
+    side = float(re.search(r"^0 (\S+) xlo xhi", data, re.M).group(1))
+    atoms = data.split("Atoms")[1].splitlines()
+    total_mass = sum(float(line.split()[2]) ** 2 for line in atoms if len(line.split()) >= 7)
+    given = re.search(r"mass (\S+)", s["keywords"])
+    r["cell_mass"] = float(given.group(1)) if given else 0.3 * total_mass / side
+    r["cell_momentum_peak"] = r["cell_mass"] * r["peak_rate"]
+    # the areal (volumetric) true strain rate -Adot/A = dln(Phi)/dt, its peak
+    areal = np.gradient(np.log(phi), step * dt)
+    r["peak_areal_rate"] = float(areal.max())
+    # has Phi stopped moving? its change over the last quarter of the run
+    late = step >= 0.75 * step[-1]
+    r["phi_drift_last_quarter"] = float(phi[late][-1] - phi[late][0])
+    # Phi when the strain rate has fallen to 1/10 of its peak after it (the end of the collapse)
+    after = np.nonzero((np.arange(len(rate)) > k) & (rate < 0.1 * rate[k]))[0]
+    r["t_collapse_end"] = float(step[after[0]] * dt) if len(after) else None
+    r["phi_collapse_end"] = float(phi[after[0]]) if len(after) else None
+    return r
+
+
+# --------------------------------------------------------------------------------------------
+# records: a JSON list, rewritten atomically under a lock
+
+_lock = threading.Lock()
+
+
+def load(path=RECORDS):
+    if not os.path.exists(path):
+        return []
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def store(record, path=RECORDS):
+    with _lock, open(path + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        records = [r for r in load(path) if r["name"] != record["name"]] + [record]
+        tmp = path + ".tmp"
+        with open(tmp, "w") as fh:
+            json.dump(records, fh, indent=1, sort_keys=True)
+            fh.write("\n")
+        os.replace(tmp, path)
+
+
+CAP_VALUE = {"cap0.05": 0.05, "cap0.015": 0.015, "cap0.03": 0.03, "cap0.005": 0.005,
+             "cap0.0045": 0.0045}
+
+
+def cap_cannot_engage(s, records):
+    """A capped sample whose uncapped twin (same I-state, reading, friction) never reached the
+    cap would run bit for bit the same: it is not run (the report says so)."""
+    if s["cap"] == "uncapped":
+        return False
+    twin = s["name"].replace(f"_{s['cap']}_", "_uncapped_")
+    return any(r["name"] == twin and "error" not in r and r["peak_rate"] < CAP_VALUE[s["cap"]]
+               for r in records)
+
+
+def run_set(samples, jobs, budget_min):
+    done = {r["name"] for r in load() if "error" not in r}
+    todo = [s for s in samples if s["name"] not in done]
+    deadline = time.time() + 60 * budget_min
+    print(f"{len(todo)} samples to run ({len(samples) - len(todo)} already recorded)")
+
+    def one(s):
+        if time.time() > deadline or cap_cannot_engage(s, load()):
+            return
+        folder = os.path.join(RUNS, s["name"])
+        proc, wall = run_method1(s, folder)
+        r = measure(s, folder, proc, wall)
+        store(r)
+        print(f"{s['name']}: peak {r.get('peak_rate')} phi {r.get('phi')} z {r.get('z')} "
+              f"{wall:.0f} s {r.get('error', '')}", flush=True)
+
+    with ThreadPoolExecutor(jobs) as pool:
+        list(pool.map(one, todo))
+
+
+# --------------------------------------------------------------------------------------------
+# watching the collapse: contacts formed and broken per unit strain, approach speeds
+
+
+def read_frames(path, columns):
+    """Frames of a LAMMPS dump (custom or local): [(step, box (2x2), array)]."""
+    frames = []
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    k = 0
+    while k < len(lines):
+        step = int(lines[k + 1])
+        count = int(lines[k + 3])
+        if lines[k + 4].startswith("ITEM: BOX"):
+            box = np.array([[float(x) for x in lines[k + 5 + a].split()[:2]] for a in range(2)])
+            start = k + 9
+        else:
+            box, start = None, k + 5
+        data = np.array([[float(x) for x in line.split()] for line in lines[start:start + count]])
+        frames.append((step, box, data.reshape(count, columns)))
+        k = start + count
+    return frames
+
+
+def approach_speeds(atoms, box, diameters, gap=0.1):
+    """True normal approach speeds (peculiar plus affine) of the pairs whose surfaces are within
+    `gap` of each other and closing; needs the cell rate, so returns (pairs, dx, dv_peculiar)."""
+    from scipy.spatial import cKDTree
+    side = box[:, 1] - box[:, 0]
+    pos = (atoms[:, 1:3] - box[:, 0]) % side
+    tree = cKDTree(pos, boxsize=side)
+    pairs = tree.query_pairs(1.0 + gap, output_type="ndarray")
+    d = pos[pairs[:, 1]] - pos[pairs[:, 0]]
+    d -= side * np.round(d / side)
+    dist = np.linalg.norm(d, axis=1)
+    h = dist - 0.5 * (diameters[pairs[:, 0]] + diameters[pairs[:, 1]])
+    keep = (h > 0) & (h < gap)
+    dv = atoms[pairs[keep, 1], 3:5] - atoms[pairs[keep, 0], 3:5]
+    return d[keep], dist[keep], dv
+
+
+def watch(s, watch_every):
+    folder = os.path.join(RUNS, "watch_" + s["name"])
+    proc, wall = run_method1(s, folder, {"watch_every": watch_every})
+    r = measure(s, folder, proc, wall)
+    r["name"] = "watch_" + s["name"]
+    r["watch_every"] = watch_every
+    if "error" in r:
+        return r
+    series = read_series(folder)
+    atoms = read_frames(os.path.join(folder, "state_watch.atoms"), 5)
+    pairs = read_frames(os.path.join(folder, "state_watch.contacts"), 3)
+    data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
+    diam = np.array([float(line.split()[2]) for line in data if len(line.split()) >= 7])
+    dt = timestep(s["kappa"])
+    rate_at = dict(zip(series[:, 0].astype(int), series[:, 1:3]))
+    frames = []
+    previous = None
+    for (step, box, a), (_, _, p) in zip(atoms, pairs):
+        a = a[np.argsort(a[:, 0])]
+        side = box[:, 1] - box[:, 0]
+        contacts = {(int(min(i, j)), int(max(i, j))) for i, j, kind in p if kind >= 0}
+        frame = dict(step=int(step), t=step * dt, phi=None, strain=None, contacts=len(contacts),
+                     formed=None, broken=None)
+        frame["strain"] = float(1.0 - math.sqrt(side[0] * side[1] / frames[0]["area"])
+                                ) if frames else 0.0
+        frame["area"] = float(side[0] * side[1])
+        frame["phi"] = float(np.sum(math.pi * diam ** 2 / 4) / frame["area"])
+        if previous is not None:
+            frame["formed"] = len(contacts - previous)
+            frame["broken"] = len(previous - contacts)
+        previous = contacts
+        rate = rate_at.get(int(step))
+        if rate is not None:
+            # true relative velocity: peculiar difference + affine (Ldot/L) dx, Ldot = -L0 eps_dot
+            # (engineering; 'strain true' has Ldot = -L eps_dot)
+            lengths0 = np.array([frames[0]["side"][0], frames[0]["side"][1]]) if frames else side
+            ref = side if "strain true" in s["keywords"] else lengths0
+            ldot_over_l = -rate * ref / side
+            d, dist, dv = approach_speeds(a, box, diam)
+            if len(dist):
+                vn = -np.einsum("ij,ij->i", dv + d * ldot_over_l, d) / dist
+                closing = vn[vn > 0]
+                frame["approaching_pairs"] = int(len(closing))
+                if len(closing):
+                    frame["approach_median_over_vstar"] = float(np.median(closing) / VSTAR)
+                    frame["approach_p90_over_vstar"] = float(np.percentile(closing, 90) / VSTAR)
+            speed = np.linalg.norm(a[:, 3:5], axis=1)
+            frame["peculiar_speed_rms_over_vstar"] = float(np.sqrt(np.mean(speed ** 2)) / VSTAR)
+        frame["side"] = [float(x) for x in side]
+        frames.append(frame)
+    for f in frames:
+        f.pop("side", None)
+    r["frames"] = frames
+    # Phi(t) and eps_dot(t), every 10th sample, for the figure
+    thin = series[::10]
+    r["series"] = dict(t=[round(x * dt, 4) for x in thin[:, 0]],
+                       rate=[round(float(x), 6) for x in np.abs(thin[:, 1:3]).max(axis=1)],
+                       phi=[round(float(x), 5) for x in thin[:, 3]])
+    return r
+
+
+WATCHED = [sample("remap", 0.13, 1, "mu0.15_norr", "uncapped"),
+           sample("remap", 0.13, 1, "mu0.15_norr", "cap0.015"),
+           sample("lab", 0.13, 1, "mu0.15_norr", "uncapped"),
+           sample("lab", 0.13, 1, "mu0.15_norr", "cap0.015")]
+
+
+# --------------------------------------------------------------------------------------------
+# the report
+
+def mean_std(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return None, None
+    return float(np.mean(values)), (float(np.std(values, ddof=1)) if len(values) > 1 else None)
+
+
+def fmt(mean, std, digits=3):
+    if mean is None:
+        return "–"
+    return f"{mean:.{digits}f}" + (f" ± {std:.{digits}f}" if std is not None else "")
+
+
+def main_table(records):
+    rows = ["| reading (keywords) | Φ_I | μ, RR | cap | seeds | peak ε̇ (T0⁻¹) | peak −Ȧ/A "
+            "(T0⁻¹) | Φ | z | Φ drift, last ¼ | eq | wall (s) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    keys = sorted({(r["kappa"], r["variant"], r["phi_I"], r["friction"], r["cap"])
+                   for r in records if "frames" not in r and "error" not in r},
+                  key=lambda k: (k[0], k[2], k[3], list(VARIANTS).index(k[1]),
+                                 list(CAPS).index(k[4])))
+    for kappa, variant, phi_I, friction, cap in keys:
+        rs = [r for r in records if "frames" not in r and "error" not in r and
+              (r["kappa"], r["variant"], r["phi_I"], r["friction"], r["cap"]) ==
+              (kappa, variant, phi_I, friction, cap)]
+        label = f"{variant} (`{VARIANTS[variant] or 'default'}`)"
+        if kappa != 1e4:
+            label += f", κ = {kappa:.0e}"
+        rows.append(
+            f"| {label} | {phi_I} | {friction.replace('_', ', ')} | {cap} | "
+            f"{','.join(str(r['seed']) for r in rs)} | "
+            f"{fmt(*mean_std([r['peak_rate'] for r in rs]), digits=4)} | "
+            f"{fmt(*mean_std([r.get('peak_areal_rate') for r in rs]), digits=3)} | "
+            f"{fmt(*mean_std([r['phi'] for r in rs]))} | {fmt(*mean_std([r['z'] for r in rs]), 2)}"
+            f" | {max(abs(r['phi_drift_last_quarter']) for r in rs):.1e} | "
+            f"{sum(r['equilibrated'] for r in rs)}/{len(rs)} | "
+            f"{np.mean([r['wall_s'] for r in rs]):.0f} |")
+    return "\n".join(rows)
+
+
+def effect_rows(records):
+    """Per reading: the caps' effect on Phi (capped - uncapped, same I-state, friction, seed)
+    and the Phi_I trend (Phi(0.13) - Phi(0.36), uncapped, same friction and seed)."""
+    ok = [r for r in records if "frames" not in r and "error" not in r and r["kappa"] == 1e4]
+    index = {(r["variant"], r["phi_I"], r["friction"], r["cap"], r["seed"]): r for r in ok}
+
+    def differences(variant, change):
+        out = []
+        for (v, p, f, c, s) in index:
+            if v != variant or c != "uncapped":
+                continue
+            other = change(v, p, f, c, s)
+            if other in index and other != (v, p, f, c, s):
+                out.append(index[other]["phi"] - index[(v, p, f, c, s)]["phi"])
+        return out
+
+    rows = ["| reading | Φ(cap 0.015) − Φ(uncapped) | n | Φ(cap 0.05) − Φ(uncapped) | n | "
+            "Φ(Φ_I = 0.36) − Φ(Φ_I = 0.13), uncapped | n | paper's signs? |",
+            "|---|---|---|---|---|---|---|---|"]
+    out = {}
+    for variant in VARIANTS:
+        slow = differences(variant, lambda v, p, f, c, s: (v, p, f, "cap0.015", s))
+        cap05 = differences(variant, lambda v, p, f, c, s: (v, p, f, "cap0.05", s))
+        phi = differences(variant, lambda v, p, f, c, s: (v, 0.36, f, c, s) if p == 0.13
+                          else None)
+        if not slow and not phi:
+            continue
+        sm, ss = mean_std(slow)
+        pm, ps = mean_std(phi)
+        paper = "yes" if (sm is not None and sm < 0 and pm is not None and pm < 0) else "no"
+        out[variant] = dict(slow=sm, slow_std=ss, cap05=mean_std(cap05)[0], phi_I=pm,
+                            phi_I_std=ps)
+        rows.append(f"| {variant} | {fmt(sm, ss)} | {len(slow)} | {fmt(*mean_std(cap05))} | "
+                    f"{len(cap05)} | {fmt(pm, ps)} | {len(phi)} | {paper} |")
+    return "\n".join(rows), out
+
+
+def watch_section(records):
+    watched = [r for r in records if "frames" in r]
+    if not watched:
+        return "No watched runs recorded."
+    parts = []
+    for r in watched:
+        rows = ["| t (T0) | Φ | strain | contacts | formed | broken | formed/N per unit strain "
+                "| broken/N per unit strain | approach median / V* | approach p90 / V* | "
+                "rms peculiar speed / V* |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+        frames = r["frames"]
+        for prev, f in zip([None] + frames[:-1], frames):
+            per = ["–", "–"]
+            if prev is not None and f["strain"] - prev["strain"] > 1e-4:
+                de = f["strain"] - prev["strain"]
+                per = [f"{f['formed'] / r['N'] / de:.1f}", f"{f['broken'] / r['N'] / de:.1f}"]
+            rows.append(
+                f"| {f['t']:.1f} | {f['phi']:.3f} | {f['strain']:.3f} | {f['contacts']} | "
+                f"{f['formed'] if f['formed'] is not None else '–'} | "
+                f"{f['broken'] if f['broken'] is not None else '–'} | {per[0]} | {per[1]} | "
+                f"{f.get('approach_median_over_vstar', float('nan')):.2f} | "
+                f"{f.get('approach_p90_over_vstar', float('nan')):.2f} | "
+                f"{f.get('peculiar_speed_rms_over_vstar', float('nan')):.2f} |")
+        parts.append(f"### {r['name']} (`{r['keywords'] or 'default'} {CAPS[r['cap']]}`)\n\n"
+                     f"Peak ε̇ = {r['peak_rate']:.4f} T0⁻¹ at t = {r['t_peak']:.1f} T0 "
+                     f"(Φ = {r['phi_at_peak']:.3f}); final Φ = {r['phi']:.3f}, z = {r['z']:.2f} "
+                     f"after {r['steps']} steps.  Frames every {r['watch_every']} steps.\n\n"
+                     + "\n".join(rows))
+    return "\n\n".join(parts)
+
+
+def figure(records):
+    """docs/img/compaction_watch.png: Phi(t) and eps_dot(t) of the watched runs."""
+    watched = [r for r in records if "series" in r]
+    if not watched:
+        return ""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.6))
+    for r in watched:
+        label = f"{r['variant']} {r['cap']}"
+        a.plot(r["series"]["t"], r["series"]["phi"], label=label)
+        b.plot(r["series"]["t"], r["series"]["rate"], label=label)
+    a.set_xlabel("t / T0"), a.set_ylabel("Φ"), b.set_xlabel("t / T0")
+    b.set_ylabel("max |ε̇| (T0⁻¹)")
+    a.set_xlim(0, 80), b.set_xlim(0, 80)
+    a.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(ROOT, "docs", "img", "compaction_watch.png")
+    fig.savefig(path, dpi=90)
+    return "![Φ(t) and ε̇(t) of the watched runs](img/compaction_watch.png)"
+
+
+def report():
+    records = load()
+    effects, _ = effect_rows(records)
+    text = f"""# Compaction dynamics of method 1: readings of the cell equation (issue 12)
+
+Generated by `examples/reproduction/compaction_study.py report` from
+`docs/reproduction/compaction_study.json` ({len(records)} records); do not edit by hand.
+
+{findings(records)}
+
+## Protocol
+
+`examples/method1/in.method1`, N = 1400, P* = 0.01, κ = K_N a/F0 = 1e4 unless said, the paper's
+(undamped) dynamics for `max_steps` steps and no settling stage: Φ and z are those of the state
+the compaction made, at the end of the run (`eq` counts the samples where the paper's criterion
+held). Readings are fix pr/baro keywords (docs/fix_pr_baro.rst): `remap` the default (the
+cell carries the collapse, disk velocities peculiar and untouched), `pr` Parrinello–Rahman
+peculiar velocities (u̇ = F/m − (L̇/L) u), `lab` Newton's law in the lab frame (u̇ = F/m −
+(L̈/L)(r − c) − (L̇/L) u: the disks carry the momentum of the collapse, the images carry the
+compaction into the cell), `lab_nokin` the same without the kinetic term of σ^M, `true` the
+strain ε̇ = −L̇/L (in the equation and the cap). μ = 0.15 without RR, μ = 0.5 with RR μ_r = 1e-2
+μ a. Peak ε̇: the largest |ε̇_x|, |ε̇_y| sampled every {SERIES_EVERY} steps over the run (the
+only stage). "Φ drift, last ¼": the largest |ΔΦ| over the last quarter of the run among the
+seeds (whether Φ had stopped moving).
+
+## Table: every reading, every condition
+
+{main_table(records)}
+
+## The two trends the paper states
+
+{effects}
+
+The paper: the caps (0.05 and 0.015 T0⁻¹) gave ~10 % *lower* Φ than the uncapped procedure
+(negative cap columns), and a lower Φ_I gives denser states (negative Φ_I column).
+
+## Watching the collapse
+
+Pairs counted: contacts and distant attractions (pair/local kind ≥ 0), compared between
+frames; "approach": the true normal approach speed (peculiar plus affine relative velocity) of
+the pairs whose surfaces are within 0.1 a and closing, at each frame, against V* = √(F0 D0) =
+0.0316 a/T0.  Between frames, contacts that formed and broke again are not seen.
+
+{figure(records)}
+
+{watch_section(records)}
+"""
+    with open(REPORT, "w") as fh:
+        fh.write(text)
+    print(f"wrote {REPORT}")
+
+
+def cell(records, variant, phi_I, friction, cap, key="phi", kappa=1e4):
+    """Mean and standard deviation over the seeds of one table cell (None if not run)."""
+    return mean_std([r.get(key) for r in records if "frames" not in r and "error" not in r
+                     and (r["variant"], r["phi_I"], r["friction"], r["cap"], r["kappa"]) ==
+                     (variant, phi_I, friction, cap, kappa)])
+
+
+def relative(records, variant, phi_I, friction, cap, base="uncapped", kappa=1e4):
+    """Phi(cap)/Phi(base) - 1, in %, over the seeds both were run for."""
+    pick = {}
+    for r in records:
+        if "frames" in r or "error" in r or r["kappa"] != kappa:
+            continue
+        if (r["variant"], r["phi_I"], r["friction"]) == (variant, phi_I, friction):
+            pick[(r["cap"], r["seed"])] = r["phi"]
+    ratios = [100 * (pick[(cap, s)] / pick[(base, s)] - 1) for c, s in pick
+              if c == base and (cap, s) in pick]
+    return mean_std(ratios) + (len(ratios),)
+
+
+def pct(triple):
+    m, sd, n = triple
+    if m is None:
+        return "not run"
+    return f"{m:+.1f} %" + (f" ± {sd:.1f}" if sd is not None else "") + f" (n = {n})"
+
+
+def num(pair, digits=3):
+    return fmt(*pair, digits=digits)
+
+
+def findings(records):
+    c = lambda *a, **k: num(cell(records, *a, **k))  # noqa: E731
+    c4 = lambda *a, **k: num(cell(records, *a, **k), digits=4)  # noqa: E731
+    return FINDINGS.format(
+        peak_13=c4("remap", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+        areal_13=c("remap", 0.13, "mu0.15_norr", "uncapped", key="peak_areal_rate"),
+        areal_13rr=c("remap", 0.13, "mu0.5_rr", "uncapped", key="peak_areal_rate"),
+        peak_36=c4("remap", 0.36, "mu0.15_norr", "uncapped", key="peak_rate"),
+        areal_36=c("remap", 0.36, "mu0.15_norr", "uncapped", key="peak_areal_rate"),
+        true_peak=c4("true", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+        true_areal=c("true", 0.13, "mu0.15_norr", "uncapped", key="peak_areal_rate"),
+        lab_peak=c4("lab", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+        phi_remap=c("remap", 0.13, "mu0.15_norr", "uncapped"),
+        phi_remap_rr=c("remap", 0.13, "mu0.5_rr", "uncapped"),
+        phi_lab=c("lab", 0.13, "mu0.15_norr", "uncapped"),
+        phi_lab_rr=c("lab", 0.13, "mu0.5_rr", "uncapped"),
+        phi_labnk=c("lab_nokin", 0.13, "mu0.15_norr", "uncapped"),
+        phi_labnk_rr=c("lab_nokin", 0.13, "mu0.5_rr", "uncapped"),
+        phi_pr=c("pr", 0.13, "mu0.15_norr", "uncapped"),
+        phi_true=c("true", 0.13, "mu0.15_norr", "uncapped"),
+        cap015=pct(relative(records, "remap", 0.13, "mu0.15_norr", "cap0.015")),
+        cap015rr=pct(relative(records, "remap", 0.13, "mu0.5_rr", "cap0.015")),
+        cap015_36=pct(relative(records, "remap", 0.36, "mu0.15_norr", "cap0.015")),
+        cap015_36rr=pct(relative(records, "remap", 0.36, "mu0.5_rr", "cap0.015")),
+        cap03=pct(relative(records, "remap", 0.13, "mu0.15_norr", "cap0.03")),
+        cap03rr=pct(relative(records, "remap", 0.13, "mu0.5_rr", "cap0.03")),
+        cap005=pct(relative(records, "remap", 0.13, "mu0.15_norr", "cap0.005")),
+        cap005rr=pct(relative(records, "remap", 0.13, "mu0.5_rr", "cap0.005")),
+        m10=c("mass10x", 0.13, "mu0.15_norr", "uncapped"),
+        m10_peak=c4("mass10x", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+        m10_mom=c("mass10x", 0.13, "mu0.15_norr", "uncapped", key="cell_momentum_peak"),
+        m10c=c("mass10x", 0.13, "mu0.15_norr", "cap0.0045"),
+        m10c_mom=c("mass10x", 0.13, "mu0.15_norr", "cap0.0045", key="cell_momentum_peak"),
+        m01=c("mass0.1x", 0.13, "mu0.15_norr", "uncapped"),
+        m01_peak=c4("mass0.1x", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+        m01_mom=c("mass0.1x", 0.13, "mu0.15_norr", "uncapped", key="cell_momentum_peak"),
+        mom=c("remap", 0.13, "mu0.15_norr", "uncapped", key="cell_momentum_peak"),
+        mom_cap=c("remap", 0.13, "mu0.15_norr", "cap0.015", key="cell_momentum_peak"),
+        phi_cap=c("remap", 0.13, "mu0.15_norr", "cap0.015"),
+        mom_36=c("remap", 0.36, "mu0.15_norr", "uncapped", key="cell_momentum_peak"),
+        phi_36=c("remap", 0.36, "mu0.15_norr", "uncapped"),
+        phi_36rr=c("remap", 0.36, "mu0.5_rr", "uncapped"),
+        m2d=c("mass2d", 0.13, "mu0.15_norr", "uncapped"),
+        m2d_peak=c4("mass2d", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
+    )
+
+
+FINDINGS = """## Findings
+
+(to be written from the records)"""
+
+
+def cli():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a set of samples")
+    run.add_argument("sets", nargs="*", default=["main"], choices=sorted(SETS))
+    run.add_argument("--jobs", type=int, default=2)
+    run.add_argument("--budget-min", type=float, default=60.0,
+                     help="start no sample after this many minutes")
+    w = sub.add_parser("watch", help="run the watched samples (contact dumps)")
+    w.add_argument("--every", type=int, default=4000)
+    w.add_argument("--jobs", type=int, default=2)
+    sub.add_parser("report", help="write docs/compaction.md")
+    sub.add_parser("remeasure", help="measure every record again from its run folder")
+    a = ap.parse_args()
+    if a.command == "run":
+        run_set([s for name in a.sets for s in SETS[name]()], a.jobs, a.budget_min)
+    elif a.command == "watch":
+        with ThreadPoolExecutor(a.jobs) as pool:
+            for r in pool.map(lambda s: watch(s, a.every), WATCHED):
+                store(r)
+                print(r["name"], r.get("phi"), r.get("error", ""))
+    elif a.command == "remeasure":
+        class Done:  # the run ended as recorded
+            returncode, stderr = 0, ""
+        for r in load():
+            if "frames" in r or "error" in r:
+                continue
+            folder = os.path.join(RUNS, r["name"])
+            keys = ("name", "variant", "keywords", "phi_I", "seed", "friction", "mu", "mur",
+                    "cap", "kappa", "N", "max_steps")
+            store(measure({k: r[k] for k in keys}, folder, Done(), r["wall_s"]))
+    else:
+        report()
+
+
+if __name__ == "__main__":
+    cli()
