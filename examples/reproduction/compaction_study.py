@@ -6,8 +6,11 @@ pr/baro keywords strain, inertia, kinetic; docs/fix_pr_baro.rst), uncapped and w
 writes docs/compaction.md from those records.
 
     source build/env.sh
-    /usr/bin/python3 examples/reproduction/compaction_study.py run --jobs 2 --budget-min 40
+    /usr/bin/python3 examples/reproduction/compaction_study.py run main --jobs 2 --budget-min 40
     /usr/bin/python3 examples/reproduction/compaction_study.py watch      # the collapse, seen
+    /usr/bin/python3 examples/reproduction/compaction_study.py run momentum caps seed2_0.36 \
+        phi0.52 mass2d k1e5                                                # further sets
+    /usr/bin/python3 examples/reproduction/compaction_study.py remeasure  # records from runs
     /usr/bin/python3 examples/reproduction/compaction_study.py report     # docs/compaction.md
 
 Resumable: a sample already in the JSON is skipped.  Each run is the paper's (undamped)
@@ -98,6 +101,12 @@ def mass_set():
             for seed, fr in itertools.product((1,), FRICTION)]
 
 
+def seed2_036_set():
+    """The second seed of Phi_I = 0.36 for the default (the main set's budget ended before)."""
+    return [sample("remap", 0.36, 2, fr, cap) for fr in FRICTION for cap in ("uncapped",
+                                                                            "cap0.015")]
+
+
 def phi052_set():
     return [sample(v, 0.52, seed, "mu0.15_norr", "uncapped")
             for seed, v in itertools.product((1, 2), ("remap", "lab", "pr"))]
@@ -114,7 +123,7 @@ def momentum_set():
 
 
 SETS = {"main": main_set, "k1e5": k1e5_set, "phi0.52": phi052_set, "mass2d": mass_set,
-        "caps": caps_set, "momentum": momentum_set}
+        "caps": caps_set, "momentum": momentum_set, "seed2_0.36": seed2_036_set}
 
 
 # --------------------------------------------------------------------------------------------
@@ -295,9 +304,26 @@ def approach_speeds(atoms, box, diameters, gap=0.1):
     return d[keep], dist[keep], dv
 
 
-def watch(s, watch_every):
+def centre_and_border_fractions(atoms, box, diameters):
+    """Solid fraction of the disks whose centres are in the central square (half the cell's
+    sides, a quarter of its area) and of the rest: a homogeneous packing has both equal; a lab
+    frame compaction, which the images carry in from the cell's boundary, does not."""
+    side = box[:, 1] - box[:, 0]
+    f = ((atoms[:, 1:3] - box[:, 0]) % side) / side
+    centre = np.all(np.abs(f - 0.5) < 0.25, axis=1)
+    area = math.pi * diameters ** 2 / 4
+    cell_area = side[0] * side[1]
+    return (float(area[centre].sum() / (0.25 * cell_area)),
+            float(area[~centre].sum() / (0.75 * cell_area)))
+
+
+def watch(s, watch_every, run=True):
     folder = os.path.join(RUNS, "watch_" + s["name"])
-    proc, wall = run_method1(s, folder, {"watch_every": watch_every})
+    if run:
+        proc, wall = run_method1(s, folder, {"watch_every": watch_every})
+    else:  # analyse the run already in the folder again
+        proc = type("Done", (), {"returncode": 0, "stderr": ""})()
+        wall = next((r["wall_s"] for r in load() if r["name"] == "watch_" + s["name"]), None)
     r = measure(s, folder, proc, wall)
     r["name"] = "watch_" + s["name"]
     r["watch_every"] = watch_every
@@ -348,6 +374,8 @@ def watch(s, watch_every):
     for f in frames:
         f.pop("side", None)
     r["frames"] = frames
+    last = atoms[-1][2][np.argsort(atoms[-1][2][:, 0])]
+    r["phi_centre"], r["phi_border"] = centre_and_border_fractions(last, atoms[-1][1], diam)
     # Phi(t) and eps_dot(t), every 10th sample, for the figure
     thin = series[::10]
     r["series"] = dict(t=[round(x * dt, 4) for x in thin[:, 0]],
@@ -405,6 +433,17 @@ def main_table(records):
     return "\n".join(rows)
 
 
+def verdict(differences):
+    """The paper's sign (negative: capped or higher Phi_I less dense) resolved when the mean
+    is beyond two standard errors of zero."""
+    m, sd = mean_std(differences)
+    if m is None or sd is None:
+        return "not resolved (n < 2)"
+    if abs(m) <= 2 * sd / math.sqrt(len(differences)):
+        return "not resolved"
+    return "paper's sign" if m < 0 else "opposite"
+
+
 def effect_rows(records):
     """Per reading: the caps' effect on Phi (capped - uncapped, same I-state, friction, seed)
     and the Phi_I trend (Phi(0.13) - Phi(0.36), uncapped, same friction and seed)."""
@@ -434,7 +473,7 @@ def effect_rows(records):
             continue
         sm, ss = mean_std(slow)
         pm, ps = mean_std(phi)
-        paper = "yes" if (sm is not None and sm < 0 and pm is not None and pm < 0) else "no"
+        paper = f"cap: {verdict(slow)}; Φ_I: {verdict(phi)}"
         out[variant] = dict(slow=sm, slow_std=ss, cap05=mean_std(cap05)[0], phi_I=pm,
                             phi_I_std=ps)
         rows.append(f"| {variant} | {fmt(sm, ss)} | {len(slow)} | {fmt(*mean_std(cap05))} | "
@@ -452,7 +491,9 @@ def watch_section(records):
                 "| broken/N per unit strain | approach median / V* | approach p90 / V* | "
                 "rms peculiar speed / V* |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         frames = r["frames"]
-        for prev, f in zip([None] + frames[:-1], frames):
+        settled = [k for k, f in enumerate(frames) if abs(f["phi"] - frames[-1]["phi"]) < 1e-3]
+        shown = frames[:min(len(frames), (settled[0] if settled else len(frames)) + 3)]
+        for prev, f in zip([None] + shown[:-1], shown):
             per = ["–", "–"]
             if prev is not None and f["strain"] - prev["strain"] > 1e-4:
                 de = f["strain"] - prev["strain"]
@@ -467,7 +508,10 @@ def watch_section(records):
         parts.append(f"### {r['name']} (`{r['keywords'] or 'default'} {CAPS[r['cap']]}`)\n\n"
                      f"Peak ε̇ = {r['peak_rate']:.4f} T0⁻¹ at t = {r['t_peak']:.1f} T0 "
                      f"(Φ = {r['phi_at_peak']:.3f}); final Φ = {r['phi']:.3f}, z = {r['z']:.2f} "
-                     f"after {r['steps']} steps.  Frames every {r['watch_every']} steps.\n\n"
+                     f"after {r['steps']} steps.  Frames every {r['watch_every']} steps, shown "
+                     f"until Φ is within 1e-3 of its final value.  Final solid fraction of "
+                     f"the central quarter of the cell {r.get('phi_centre', float('nan')):.3f}, "
+                     f"of the rest {r.get('phi_border', float('nan')):.3f}.\n\n"
                      + "\n".join(rows))
     return "\n\n".join(parts)
 
@@ -493,6 +537,24 @@ def figure(records):
     path = os.path.join(ROOT, "docs", "img", "compaction_watch.png")
     fig.savefig(path, dpi=90)
     return "![Φ(t) and ε̇(t) of the watched runs](img/compaction_watch.png)"
+
+
+def not_run_section(records):
+    """The samples of each set that have no record: not run for the budget, or capped samples
+    whose uncapped twin never reached the cap (they would repeat it bit for bit)."""
+    names = {r["name"] for r in records if "error" not in r}
+    lines = []
+    for set_name, make in SETS.items():
+        missing = [x for x in make() if x["name"] not in names]
+        if not missing:
+            continue
+        twins = [x for x in missing if cap_cannot_engage(x, records)]
+        budget = [x["name"] for x in missing if x not in twins]
+        lines.append(f"- set `{set_name}`: {len(missing)} of {len(make())} samples without a "
+                     f"record; {len(twins)} of them capped below their uncapped twin's peak (the "
+                     f"cap cannot engage: the run would be the twin's)" +
+                     (f"; not run for the time budget: {', '.join(budget)}" if budget else ""))
+    return "\n".join(lines) or "Every sample of every set has a record."
 
 
 def report():
@@ -524,12 +586,22 @@ seeds (whether Φ had stopped moving).
 
 {main_table(records)}
 
+## What sets Φ under the remap: the cell's kinetic energy at the jamming
+
+{energy_table(records)}
+
 ## The two trends the paper states
 
 {effects}
 
 The paper: the caps (0.05 and 0.015 T0⁻¹) gave ~10 % *lower* Φ than the uncapped procedure
 (negative cap columns), and a lower Φ_I gives denser states (negative Φ_I column).
+
+## What was not run
+
+{not_run_section(records)}
+
+Errors: {sum('error' in r for r in records)} records.
 
 ## Watching the collapse
 
@@ -578,10 +650,60 @@ def num(pair, digits=3):
     return fmt(*pair, digits=digits)
 
 
+def energy_table(records):
+    """Phi_I = 0.13, mu = 0.15 without RR: the cell's kinetic energy at the peak, M eps_dot^2/2
+    (per unit area, F0/a), against Phi, every reading with the cell's remap (remap, pr, true,
+    the masses), every cap."""
+    rows = ["| reading | cap | seeds | M | peak ε̇ | M ε̇ (peak) | ½ M ε̇² (peak) | Φ | z |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    keys = {(r["variant"], r["cap"]) for r in records if "frames" not in r and "error" not in r
+            and r["phi_I"] == 0.13 and r["friction"] == "mu0.15_norr" and r["kappa"] == 1e4
+            and not r["variant"].startswith("lab")}
+    table = []
+    for variant, cap in keys:
+        rs = [r for r in records if "frames" not in r and "error" not in r
+              and (r["variant"], r["cap"], r["phi_I"], r["friction"], r["kappa"]) ==
+              (variant, cap, 0.13, "mu0.15_norr", 1e4)]
+        energy = [0.5 * r["cell_mass"] * r["peak_rate"] ** 2 for r in rs]
+        table.append((np.mean(energy), variant, cap, rs, energy))
+    for e, variant, cap, rs, energy in sorted(table, key=lambda row: row[0]):
+        rows.append(f"| {variant} | {cap} | {','.join(str(r['seed']) for r in rs)} | "
+                    f"{np.mean([r['cell_mass'] for r in rs]):.2f} | "
+                    f"{fmt(*mean_std([r['peak_rate'] for r in rs]), digits=4)} | "
+                    f"{fmt(*mean_std([r['cell_momentum_peak'] for r in rs]), digits=3)} | "
+                    f"{np.mean(energy):.2e} | {fmt(*mean_std([r['phi'] for r in rs]))} | "
+                    f"{fmt(*mean_std([r['z'] for r in rs]), digits=2)} |")
+    return "\n".join(rows)
+
+
+def watched(records, variant, cap):
+    """Summary of a watched run: largest median and 90th-percentile approach speed over V*,
+    contacts broken over the run, final contacts, centre and border solid fractions."""
+    r = next((r for r in records if "frames" in r and r["variant"] == variant
+              and r["cap"] == cap), None)
+    if r is None:
+        return dict(median="–", p90="–", broken="–", contacts="–", centre="–", border="–")
+    frames = r["frames"]
+    return dict(median=f"{max(f.get('approach_median_over_vstar', 0) for f in frames):.1f}",
+                p90=f"{max(f.get('approach_p90_over_vstar', 0) for f in frames):.1f}",
+                broken=str(sum(f["broken"] or 0 for f in frames)),
+                contacts=str(frames[-1]["contacts"]), centre=f"{r['phi_centre']:.3f}",
+                border=f"{r['phi_border']:.3f}")
+
+
 def findings(records):
+    w = {f"{v}_{c}": watched(records, v, c) for v in ("remap", "lab")
+         for c in ("uncapped", "cap0.015")}
+    flat = {f"w_{k.replace('.', '')}_{q}": x for k, d in w.items() for q, x in d.items()}
     c = lambda *a, **k: num(cell(records, *a, **k))  # noqa: E731
     c4 = lambda *a, **k: num(cell(records, *a, **k), digits=4)  # noqa: E731
     return FINDINGS.format(
+        **flat,
+        phi_lab36=c("lab", 0.36, "mu0.15_norr", "uncapped"),
+        phi_lab36rr=c("lab", 0.36, "mu0.5_rr", "uncapped"),
+        phi_labnk36=c("lab_nokin", 0.36, "mu0.15_norr", "uncapped"),
+        phi_pr_rr=c("pr", 0.13, "mu0.5_rr", "uncapped"),
+        phi_true_rr=c("true", 0.13, "mu0.5_rr", "uncapped"),
         peak_13=c4("remap", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
         areal_13=c("remap", 0.13, "mu0.15_norr", "uncapped", key="peak_areal_rate"),
         areal_13rr=c("remap", 0.13, "mu0.5_rr", "uncapped", key="peak_areal_rate"),
@@ -620,6 +742,7 @@ def findings(records):
         mom_36=c("remap", 0.36, "mu0.15_norr", "uncapped", key="cell_momentum_peak"),
         phi_36=c("remap", 0.36, "mu0.15_norr", "uncapped"),
         phi_36rr=c("remap", 0.36, "mu0.5_rr", "uncapped"),
+        phi_52=c("remap", 0.52, "mu0.15_norr", "uncapped"),
         m2d=c("mass2d", 0.13, "mu0.15_norr", "uncapped"),
         m2d_peak=c4("mass2d", 0.13, "mu0.15_norr", "uncapped", key="peak_rate"),
     )
@@ -627,7 +750,95 @@ def findings(records):
 
 FINDINGS = """## Findings
 
-(to be written from the records)"""
+Numbers below are means ± standard deviations over the seeds (and frictions where said) of
+the records of the tables further down; "Φ_I = 0.13" means μ = 0.15 without RR unless said.
+
+**1. The paper's "uncapped ε̇ ≃ 0.15 T0⁻¹" is our default's peak rate of change of the
+area.** Per axis, ε̇ = −L̇/L0 (the paper's definition, ours) peaks at {peak_13} T0⁻¹ for Φ_I =
+0.13 ({peak_36} at Φ_I = 0.36): the cell falls freely at ε̇ = P t/M until the disks resist. No
+reading of the cell equation with the paper's M gets this near 0.15: `lab` brakes the fall
+({lab_peak}), `strain true` gives {true_peak}. But the areal true rate −Ȧ/A = d ln Φ/dt of the
+same runs peaks at {areal_13} T0⁻¹ ({areal_13rr} with μ = 0.5 and RR): the paper's value. This
+is a reading of the number the paper *reports*, not of its dynamics; it needs no change to the
+model and it is the only one of the readings tried that gives 0.15.
+
+**2. `erate 0.05` per axis never engages in our method 1.** The free-fall peak (0.045) is below
+it: every `cap0.05` record of the remap readings is the uncapped run, bit for bit (Φ
+difference 0.000 in the trend table). The cap that does act is 0.015 per axis, which near the
+jamming (1 − ε ≈ 0.6–0.7) is −Ȧ/A ≈ 0.05: the paper's 0.05 read as in finding 1. It
+*lowers* Φ, the paper's sign: by {cap015} at Φ_I = 0.13 and {cap015rr} with μ = 0.5 and RR;
+{cap015_36} and {cap015_36rr} at Φ_I = 0.36. Cap 0.03 per axis (≈ the paper's 0.10 read
+areally): {cap03} and {cap03rr}; cap 0.005 (≈ its 0.015): {cap005} and {cap005rr}. The paper
+reports "close to the original" for 0.10 and about −10 % for both 0.05 and 0.015; ours has the
+same sign, grows steadily as the cap is lowered (no plateau between the two lower caps) and
+stays below 10 %: up to 7 % with μ = 0.5 and RR at the lowest cap.
+
+**3. Why a faster collapse gives denser packings under the remap, and why a heavier cell does
+too.** Watched (Φ_I = 0.13, seed 1, tables at the end): uncapped, the pairs about to touch
+approach at up to {w_remap_uncapped_median} V* (median of a frame) and {w_remap_uncapped_p90}
+V* (90th percentile) when the structure jams (Φ 0.42 → 0.63), and {w_remap_uncapped_broken}
+bonds break in the jam (of {w_remap_uncapped_contacts} at the end); with the 0.015 cap the
+approach stays below {w_remap_cap0015_median} V* (median) and {w_remap_cap0015_p90} V*
+(p90), and {w_remap_cap0015_broken} bonds break. Impacts faster than V* = √(F0 D0) break
+bonds and let the aggregates rearrange into a denser packing; slower ones stick where they
+touch: this is the paper's mechanism, and it is present in ours. Under the remap the disks do
+not carry the collapse: the cell (mass M = 0.3 Σm/L ≈ 3.5, 0.4 % of the disks' 820) does, and
+the impacts last as long as the cell can keep pushing. Hence the table "What sets Φ": Φ
+follows the cell's kinetic energy at the jamming ½ M ε̇² far better than ε̇ itself. The
+issue's "slower is denser" was the 10× heavier cell: peak ε̇ {m10_peak}, Φ = {m10},
+the most energetic collapse; the same heavy cell held at 0.0045 (the default's momentum M ε̇
+= 0.158, a tenth of its energy) gives Φ = {m10c}, as loose as the capped default ({phi_cap});
+M/10 (peak {m01_peak}, energy 2/3 of the default's) gives {m01}. Neither the rate nor the
+momentum alone orders the records; the energy does, to about the seed spread (±0.01), with one
+exception (`strain true` uncapped, {phi_true}). M = 0.3 Σm, the 2D-consistent reading of the
+paper's "dimensionally correct" mass (finding 6), gives {m2d} (peak {m2d_peak}).
+
+**4. The Φ_I trend is not the cell's.** In every reading that compacts the whole cell, Φ
+rises with Φ_I (remap: {phi_remap} at Φ_I = 0.13, {phi_36} at 0.36, {phi_52} at 0.52; with μ =
+0.5 and RR {phi_remap_rr} and {phi_36rr}), the opposite of the paper. At Φ_I = 0.36 the peak rate is
+lower (M = 0.3 Σm/L0 is 5.8 instead of 3.5 because L0 is smaller, and the fall shorter), and so
+is the cell's energy: by finding 3 Φ should be lower, and it is higher. What the I-state does
+here is structural: from Φ_I = 0.13 the disks aggregate for ~15 T0 at approach speeds below V*
+before the jam (watched table: contacts grow from 0 to 660 by Φ = 0.32 with none broken), and
+those tenuous aggregates are what the jam has to crush. No reading of the cell dynamics
+tried changes this sign.
+
+**5. The lab frame is not the paper's homogeneous shrinking.** With `inertia lab` the disks
+keep their lab momentum and the compaction enters from the periodic images: the periodic
+boundary becomes a place, a wall that sweeps in. The watched run ends with the central quarter
+of the cell at its initial solid fraction ({w_lab_uncapped_centre}) and the rest at
+{w_lab_uncapped_border}: a dense frame around an untouched core, which holds P* = 0.01 with Φ
+= {phi_lab} (μ = 0.5, RR: {phi_lab_rr}; Φ_I = 0.36: {phi_lab36}, {phi_lab36rr}). The impacts are
+fast from the start (p90 {w_lab_uncapped_p90} V*, {w_lab_uncapped_broken} bonds broken), and
+the kinetic stress of the swept disks brakes the cell to ε̇ ≈ {lab_peak}. Without the kinetic
+term (`lab_nokin`) the frame is denser but the packing still loose ({phi_labnk}; RR
+{phi_labnk_rr}; Φ_I = 0.36 {phi_labnk36}). Both contradict statement 1 of the issue (cohesion
+costs < 10 % of Φ) by a factor 4–5, and the paper's text ("causing the cell to shrink
+homogeneously"). Its "paper's sign" for Φ_I in the trend table is within its seed spread.
+
+**6. The other readings change nothing that matters.** Parrinello–Rahman peculiar velocities
+(`pr`): Φ = {phi_pr} (RR {phi_pr_rr}) against the remap's {phi_remap} ({phi_remap_rr}): during
+the collapse the peculiar velocities are small against the affine ones, so their 1/L scaling
+is not felt. True strain (`strain true`): {phi_true} (RR {phi_true_rr}); its peak is 20 %
+higher and its cap acts on −L̇/L. The mass: in 2D a stress is a force per length, so M in M ε̈
+= σ is a mass; the paper's 0.3 Σm/L is a mass per length, "dimensionally correct" for a 3D
+stress. Its argument (the time scale of strain fluctuations of a thermodynamic system,
+Andersen's: the cell period ≈ the sound crossing time, M ≈ ρ L² with ρ = Σm/A) gives M ≈
+0.3 Σm in 2D (70 times ours), a slower and more energetic collapse (finding 3), not the
+paper's faster one.
+
+**Conclusion and recommendation.** No reading of the cell dynamics reconciles the paper's
+statements: the remap (today's default) already has the paper's mechanism and the paper's
+sign for the cap once a cap engages, and its peak areal rate is the paper's 0.15, but its cap
+effect is a few percent, not 10 %, and its Φ_I trend is reversed; the lab frame is wrong for
+a periodic cell; Parrinello–Rahman and true strain are indistinguishable from the remap in
+what matters. I recommend keeping `inertia remap strain engineering kinetic yes` as the
+default (the paper's "shrink homogeneously", the only reading consistent with periodicity,
+and the one consistent with statement 3 read as −Ȧ/A), and, for the lead to decide: (a)
+read the paper's caps as caps on −Ȧ/A (per axis ≈ 0.015 for its 0.05): our method-1 records
+"with erate 0.05" are uncapped runs; (b) look for the Φ_I trend and the size of the cohesion
+effect outside the cell equation (I-state, κ = 1e5, the contact law): finding 4 shows the
+I-state's aggregation, not the collapse speed, sets our Φ_I trend."""
 
 
 def cli():
@@ -642,6 +853,8 @@ def cli():
     w = sub.add_parser("watch", help="run the watched samples (contact dumps)")
     w.add_argument("--every", type=int, default=4000)
     w.add_argument("--jobs", type=int, default=2)
+    w.add_argument("--analyse-only", action="store_true",
+                   help="analyse the watched runs already made again")
     sub.add_parser("report", help="write docs/compaction.md")
     sub.add_parser("remeasure", help="measure every record again from its run folder")
     a = ap.parse_args()
@@ -649,7 +862,7 @@ def cli():
         run_set([s for name in a.sets for s in SETS[name]()], a.jobs, a.budget_min)
     elif a.command == "watch":
         with ThreadPoolExecutor(a.jobs) as pool:
-            for r in pool.map(lambda s: watch(s, a.every), WATCHED):
+            for r in pool.map(lambda s: watch(s, a.every, not a.analyse_only), WATCHED):
                 store(r)
                 print(r["name"], r.get("phi"), r.get("error", ""))
     elif a.command == "remeasure":
