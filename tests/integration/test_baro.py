@@ -615,7 +615,8 @@ def test_reading_keywords_at_their_defaults_are_bit_for_bit_the_default(tmp_path
     cell_k, state_k = compaction(tmp_path / "keywords", packing_data,
                                  baro="aniso 0.1 strain engineering inertia remap kinetic yes")
     np.testing.assert_array_equal(cell_k, cell)
-    assert_same_state(state_k, state, rtol=0.0)
+    for k in ("x", "y", "vx", "vy", "omegaz"):
+        np.testing.assert_array_equal(state_k[1][k], state[1][k])
 
 
 @pytest.mark.parametrize("keywords", ["inertia pr", "inertia lab", "strain true", "kinetic no",
