@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: the equation of motion of the periodic cell under diagonal stress control
-   (Gilabert, Roux & Castellanos 2006, eq. cell), one function per term.
+   (Gilabert, Roux & Castellanos, Phys. Rev. E 75, 011303 (2007), eq. (cell)), one function per term.
 
    Conventions (the paper's): compressive stresses and strains are positive. The strain of
    axis alpha is eps_alpha with eps_dot_alpha = -Ldot_alpha / L0_alpha (engineering strain, the
@@ -21,14 +21,14 @@
 
 namespace CohesiveDisk {
 
-// sigma^M_aa = (1/A) [sum_i m_i v_ia^2 + sum_pairs F_ij^a r_ij^a] (eq. cell): the kinetic
+// sigma^M_aa = (1/A) [sum_i m_i v_ia^2 + sum_pairs F_ij^a r_ij^a] (eq. (cell)): the kinetic
 // (ballistic) sum, in mass*velocity^2, plus the contact virial already divided by the area
 inline double measured_stress(double kinetic_sum, double area, double virial_stress)
 {
   return kinetic_sum / area + virial_stress;
 }
 
-// M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa (eq. cell)
+// M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa (eq. (cell))
 inline double strain_acceleration(double imposed_stress, double measured_stress, double cell_mass)
 {
   return (imposed_stress - measured_stress) / cell_mass;

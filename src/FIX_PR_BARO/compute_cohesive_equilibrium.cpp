@@ -15,7 +15,10 @@
 
 #include "compute_cohesive_equilibrium.h"
 
+#include "cohesive_disk_citation.h"
+
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
@@ -47,6 +50,7 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
     Compute(lmp, narg, arg), force_unit(0.0), length_unit(0.0), baro(nullptr),
     exclude_rattlers(false), list(nullptr), range(nullptr), nmax(0), in_contact(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   int iarg = 3;
   while (iarg < narg) {
     const std::string keyword = arg[iarg];

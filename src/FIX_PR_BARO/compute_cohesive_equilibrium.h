@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: compute cohesive/equilibrium, the paper's equilibrium criterion
-   (Gilabert, Roux & Castellanos 2006, section II.D) with F1 = max(F0, P a):
+   (Gilabert, Roux & Castellanos, Phys. Rev. E 75, 011303 (2007), section II.D) with F1 = max(F0, P a):
    max |F_i| < 1e-4 F1, max |Gamma_i| < 1e-4 F1 a, |P_I - P_M| < 1e-4 F1/a,
    kinetic energy per disk < 5e-8 F1 a (disk inertia m d^2/8).
    A NaN in any of them fails its criterion; contact-free disks (rattlers) may be left out.

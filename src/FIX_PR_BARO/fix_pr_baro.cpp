@@ -7,7 +7,7 @@
    fix ID all pr/baro iso P [...]
 
    Per-axis control (x, y, aniso = x P y P): each stress-controlled axis a obeys
-   M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with eps_dot_a = -Ldot_a / L0_a (paper eq. cell).
+   M d^2 eps_a/dt^2 = sigma^I_aa - sigma^M_aa with eps_dot_a = -Ldot_a / L0_a (paper eq. (cell)).
    Coupled control (iso): one strain for both axes, M d^2 eps/dt^2 = P - (sigma^M_xx +
    sigma^M_yy)/2, both lengths scaled by the same factor.
 
@@ -28,9 +28,12 @@
 
 #include "fix_pr_baro.h"
 
+#include "cohesive_disk_citation.h"
+
 #include "cell_equation_of_motion.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
@@ -69,6 +72,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
     strain_measure(StrainMeasure::ENGINEERING), inertia(Inertia::REMAP), kinetic_term(true),
     imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   if (domain->dimension != 2)
     error->all(FLERR, "Fix pr/baro requires 'dimension 2' (it controls the stress of a 2D cell)");
   if (domain->triclinic)
@@ -347,7 +351,7 @@ void FixPRBaro::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   sigma^M_aa (eq. cell), over every disk, in pressure units
+   sigma^M_aa (eq. (cell)), over every disk, in pressure units
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::measure_stress()

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell after
-   Parrinello-Rahman (Gilabert, Roux & Castellanos 2006, section II.A, eq. cell).
+   Parrinello-Rahman (Gilabert, Roux & Castellanos, Phys. Rev. E 75, 011303 (2007), section II.A, eq. (cell)).
    The cell lengths are dynamic variables with inertia M, integrated by velocity Verlet around
    the particle integrator; the equation itself is in cell_equation_of_motion.h.
    Per-axis control (x, y, aniso: the paper's) gives each axis its own strain; iso couples

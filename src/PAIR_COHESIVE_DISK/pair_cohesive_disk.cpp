@@ -5,6 +5,8 @@
 
 #include "pair_cohesive_disk.h"
 
+#include "cohesive_disk_citation.h"
+
 #include "atom.h"
 #include "citeme.h"
 #include "comm.h"
@@ -67,25 +69,13 @@ PairCohesiveDisk::kernels(std::index_sequence<I...>)
   return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, (I >= 16)>...};
 }
 
-static const char cite_pair_cohesive_disk[] =
-    "pair cohesive/disk command: doi:10.1103/PhysRevE.75.011303\n\n"
-    "@Article{Gilabert2007,\n"
-    " author = {F. A. Gilabert and J.-N. Roux and A. Castellanos},\n"
-    " title = {Computer simulation of model cohesive powders: Influence of assembling procedure "
-    "and contact laws on low consolidation states},\n"
-    " journal = {Phys.\\ Rev.\\ E},\n"
-    " year = 2007,\n"
-    " volume = 75,\n"
-    " pages = {011303}\n"
-    "}\n\n";
-
 /* ---------------------------------------------------------------------- */
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
     history(history_layout(false, false)), fix_history(nullptr)
 {
-  if (lmp->citeme) lmp->citeme->add(cite_pair_cohesive_disk);
+  if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;

@@ -49,8 +49,9 @@ def test_autoload_from_plugin_path(tmp_path):
     assert "cohesive/disk" in out.stdout
 
 
-def test_pair_style_cites_the_paper(tmp_path):
-    """Like LAMMPS's own models, the style registers its reference with citeme."""
+@pytest.mark.parametrize("styles", ["pair", "fix", "compute", "pair fix compute"])
+def test_every_style_cites_the_paper_once(tmp_path, styles):
+    """Like LAMMPS's own models, each style registers the paper with citeme (listed once)."""
     script = """plugin load ${plugin}
 units lj
 dimension 2
@@ -58,10 +59,15 @@ atom_style sphere
 comm_modify vel yes
 region b block 0 2 0 2 -0.5 0.5
 create_box 1 b
-pair_style cohesive/disk
+create_atoms 1 single 1 1 0
+set type 1 diameter 0.5
+""" + ("""pair_style cohesive/disk
 pair_coeff * * kn 1e4 kt 1e4 zeta 0 mu 0 f0 0 d0 0
-run 0
-"""
+""" if "pair" in styles else "") + ("fix nve all nve/sphere disc\nfix b all pr/baro aniso 0.01\n"
+                                    if "fix" in styles else "") + (
+        "compute eq all cohesive/equilibrium f1 1\n" if "compute" in styles else "") + "run 0\n"
     run = run_lammps(script, tmp_path)
-    assert "pair cohesive/disk command: doi:10.1103/PhysRevE.75.011303" in run.output
+    assert run.output.count("doi:10.1103/PhysRevE.75.011303") == 1
+    assert "cohesive-disk (pair cohesive/disk, fix pr/baro, compute cohesive/equilibrium): " \
+        "doi:10.1103/PhysRevE.75.011303" in run.output
     assert "Gilabert2007" in open(run.path("log.lammps")).read()
