@@ -7,8 +7,9 @@ tangential 3 K_T / m_eff, rolling K_r (1/I_i + 1/I_j), on the lightest disks), a
   the energy E = kinetic (translations, disk rotations m R^2/4 omega^2) + pe to 1e-4 of the
   largest kinetic energy of the run over --steps steps, and
 - a dissipative packing (the setting's zeta, mu = 0.5, its mu_r), compacted from a gas by
-  fix pr/baro at the setting's P*, loses no atom, stays finite, keeps overlaps below a tenth
-  of the smallest diameter and (at P* = 0, fixed cell) never gains energy beyond 1 % of the
+  fix pr/baro at the setting's P*, loses no atom, stays finite, lets no disk reach the centre of
+  another (overlap below half the smallest diameter: at P* = 100, kappa = K_N/P = 100, overlaps of
+  0.07 a are the physics, not a blow-up) and (at P* = 0, fixed cell) never gains energy beyond 1 % of the
   largest kinetic energy (velocity Verlet's own error in the sticky contacts reaches a few
   1e-5 of it at tau/50: a blow-up is what this looks for).
 
@@ -138,7 +139,7 @@ def run(folder, text):
 def passes(th, n, dmin, conservative, fixed_cell):
     if th is None or not np.all(np.isfinite(np.concatenate(list(th.values())))):
         return False
-    if np.any(th["Atoms"] != n) or np.min(th["c_hmin"]) < -0.1 * dmin:
+    if np.any(th["Atoms"] != n) or np.min(th["c_hmin"]) < -0.5 * dmin:
         return False
     # the energy scale: the largest kinetic energy of the run (a cohesive gas that condenses
     # turns attraction energy into kinetic energy: its initial value would be too small)
@@ -213,8 +214,10 @@ def write_markdown(path, results, steps, n):
                      f"{cell(r.get('packing'))}{tau(r.get('tau_packing'))} |")
     with open(path, "w") as fh:
         fh.write("\n".join(lines) + "\n")
-        fh.write(f"\n{n} disks, {steps} steps; largest dt = τ/k that passed with every "
-                 "smaller one; '-' = failed even at τ/100 (or not applicable).\n")
+        fh.write(f"\n{n} disks, {steps} steps each; the largest dt = τ/k that passed with every "
+                 "smaller one; '-': failed even at τ/500, or not applicable (the conservative "
+                 "gas has no damping, friction, rolling resistance or pressure).  τ is the "
+                 "shortest period the pair style computes for the law of the test.\n")
 
 
 if __name__ == "__main__":
