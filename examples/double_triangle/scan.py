@@ -9,7 +9,8 @@ Runs in.double_triangle for every (speed, delta), reads the final pair forces of
 state and writes DIR/forces.csv (one row per run: speed/V*, delta/a, balanced (forces and moments < 1e-4 F0 with
 5 contacts), settled (always false here),
 number of contacts, N of pairs 1-2 (common base), 1-3, 2-3, 1-4, 2-4 in units of F0) and
-DIR/forces.png (N versus speed, one panel per pair, a line per delta).
+DIR/forces.png (N versus speed, one panel per pair, a line per delta; runs stopped by the
+step cap drawn as open squares: cohesive_disk.plot.double_triangle_forces).
 """
 import argparse
 import csv
@@ -17,7 +18,7 @@ import os
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
-from cohesive_disk import log, read_state
+from cohesive_disk import log, plot, read_state
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -66,22 +67,7 @@ def main():
     for r in recs:
         print(" ".join(f"{k}={r.get(k)}" if not isinstance(r.get(k), float) else f"{k}={r[k]:.4g}"
                        for k in keys if k in r))
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(PAIRS), figsize=(3 * len(PAIRS), 3), sharey=True)
-    for ax, (i, j) in zip(axes, PAIRS):
-        for d in a.deltas:
-            rs = [r for r in recs if r["delta"] == d and not r.get("error")]
-            ax.plot([max(r["speed"], 0.03) for r in rs], [r[f"N{i}{j}"] for r in rs], "o-",
-                    label=f"δ={d:g}a")
-        ax.set_xscale("log")
-        ax.set_title(f"pair {i}-{j}", fontsize=9)
-        ax.set_xlabel("V/V* (0 plotted at 0.03)")
-    axes[0].set_ylabel("final N / F0")
-    axes[-1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "forces.png"), dpi=90)
+    plot.save(plot.double_triangle_forces(recs, PAIRS), os.path.join(a.out, "forces.png"), dpi=90)
     print(f"wrote {os.path.join(a.out, 'forces.csv')} and forces.png")
 
 

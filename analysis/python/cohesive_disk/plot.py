@@ -1,5 +1,12 @@
 """Pictures of states and of the post-processors' outputs (matplotlib, imported on use).
 
+The helpers never choose a backend (no ``matplotlib.use``): matplotlib's own choice, or the
+user's ``MPLBACKEND``, stays in force; without a display matplotlib falls back to Agg, so the
+scripts that write PNG files work headless.  Every helper takes ``ax=None``: the Axes to draw
+on (a new figure when None).  Single-panel helpers return their Axes; multi-panel ones
+(``force_distributions``, ``double_triangle_forces``) take a sequence of Axes and return the
+Figure.  Forces are drawn in units of F0 (``f0``, the attraction of the pair law).
+
 Force network conventions (the paper's figures): a line joins the centres of every interacting
 pair, its width proportional to the total force |F| = |N n + T t|; red for a compressive
 contact (N > 0), green for a tensile contact (N <= 0), blue for a distant attraction
@@ -15,9 +22,7 @@ RED, GREEN, BLUE = (0.85, 0.1, 0.1), (0.1, 0.65, 0.1), (0.1, 0.3, 0.9)
 
 
 def pyplot():
-    """matplotlib.pyplot on the file-only Agg backend."""
-    import matplotlib
-    matplotlib.use("Agg")
+    """matplotlib.pyplot, imported on first use, with the backend matplotlib or the user chose."""
     import matplotlib.pyplot as plt
     return plt
 
@@ -29,13 +34,28 @@ def save(fig, path, dpi):
     pyplot().close(fig)
 
 
-def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0):
-    """Draw the force network of `state` on `ax` (a new figure if None); returns the axes.
-    Colours as in the module docstring. threshold: force (absolute) below which a pair is
+def _panels(ax, count, figsize):
+    """(figure, list of `count` Axes): new ones when `ax` is None, else the given ones."""
+    if ax is None:
+        fig, axes = pyplot().subplots(1, count, figsize=figsize)
+        return fig, list(np.atleast_1d(axes))
+    axes = list(np.atleast_1d(ax))
+    if len(axes) != count:
+        raise ValueError(f"ax: {count} Axes needed, got {len(axes)}")
+    return axes[0].figure, axes
+
+
+def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0, key=True):
+    """Draw the force network of `state` on `ax` (a new figure if None); returns the Axes.
+
+    Colours as in the module docstring.  threshold: force (absolute) below which a pair is
     'stress free' (its disks shaded when all their pairs are); max_width: line width in points
-    of the largest force (default: a disk radius on the figure scale, like the paper)."""
+    of the largest force drawn (default: a disk radius on the figure scale, like the paper);
+    f0: the force unit F0; the full width is drawn for max(largest |F|, f0).  key: a legend
+    with the colours and the line widths of three forces in units of F0 (the force scale)."""
     plt = pyplot()
     from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.lines import Line2D
     from matplotlib.patches import Circle
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 8 * state.box.lengths[1] / state.box.lengths[0]))
@@ -70,6 +90,14 @@ def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0):
     widths = np.maximum(max_width * force / scale, 0.4)
     ax.add_collection(LineCollection(np.concatenate(segments), colors=colours, linewidths=widths,
                                      capstyle="round"))
+    if key:
+        unit = f0 if f0 else 1.0
+        handles = [Line2D([], [], color=c, lw=2, label=name) for c, name in
+                   ((RED, "compressive"), (GREEN, "tensile"), (BLUE, "distant"))]
+        handles += [Line2D([], [], color="k", lw=max(max_width * s, 0.4),
+                           label=f"|F| = {scale * s / unit:.2g} F0") for s in (1.0, 0.5, 0.1)]
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7,
+                  frameon=False, title="force scale", title_fontsize=7)
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")
@@ -84,44 +112,47 @@ def read_csv(path):
     return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
 
 
-def force_distributions(prefix, unit="F0"):
-    """p(N), the N-T scatter and the theta histogram from cd-forces --csv-prefix PREFIX."""
-    plt = pyplot()
+def force_distributions(prefix, ax=None, f0=1.0):
+    """p(N), the N-T scatter and the histogram of the angle between n and F, from the CSV
+    files of ``cd-forces --csv-prefix PREFIX``; returns the Figure.
+
+    ax: None (a new 1 x 3 figure) or three Axes; f0: the force unit F0 of the N-T scatter
+    (its axes follow the data, with the paper's |T/N| = sqrt(3) cross)."""
     pdf = read_csv(f"{prefix}_pdf_N.csv")
     nt = read_csv(f"{prefix}_NT.csv")
     theta = read_csv(f"{prefix}_theta.csv")
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig, axes = _panels(ax, 3, (13, 4))
     variable = [n for n in pdf if n.startswith("N_over_") and not n.endswith(("_lo", "_hi"))][0]
     axes[0].step(pdf[variable], pdf["pdf"], where="mid", color="k")
     axes[0].set_yscale("log")
     axes[0].set_xlabel(f"N / {variable[len('N_over_'):]}")
     axes[0].set_ylabel("p(N)")
-    axes[1].plot(nt["N"], nt["T"], ".", ms=2, color="k")
-    axes[1].set_xlabel("N")
-    axes[1].set_ylabel("T")
-    lim = np.max(np.abs(nt["N"]), initial=1.0)
+    n, t = nt["N"] / f0, nt["T"] / f0
+    axes[1].plot(n, t, ".", ms=2, color="k")
+    axes[1].set_xlabel("N / F0")
+    axes[1].set_ylabel("T / F0")
+    n_lim = max(np.max(np.abs(n), initial=0.0), 1e-12) * 1.1
+    t_lim = max(np.max(np.abs(t), initial=0.0), 1e-12) * 1.1
     for slope in (np.sqrt(3), -np.sqrt(3)):  # the paper's |T/N| = sqrt(3) cross
-        axes[1].plot([-lim, lim], [-slope * lim, slope * lim], "--", lw=0.6, color="0.5")
-    axes[1].set_xlim(-1.1 * lim, 1.1 * lim)
-    axes[1].set_ylim(np.array([-1, 1]) * np.max(np.abs(nt["T"]), initial=1.0) * 1.1)
+        axes[1].plot([-n_lim, n_lim], [-slope * n_lim, slope * n_lim], "--", lw=0.6, color="0.5")
+    axes[1].set_xlim(-n_lim, n_lim)
+    axes[1].set_ylim(-t_lim, t_lim)
     axes[2].bar(theta["theta_deg"], theta["pdf"], width=theta["theta_deg_hi"] - theta["theta_deg_lo"],
                 color="0.7", edgecolor="k")
     axes[2].set_xlabel("angle between n and F (degrees)")
     axes[2].set_ylabel("p(theta)")
     axes[2].set_xlim(0, 180)
-    fig.tight_layout()
+    if ax is None:
+        fig.tight_layout()
     return fig
 
 
 def scattering(results, labels=None, ax=None, k_max=None):
     """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s);
-    on `ax` (a new figure if None), data up to k_max (all if None).  Returns the figure."""
-    plt = pyplot()
+    on `ax` (a new figure if None), data up to k_max (all if None).  Returns the Axes."""
     results = [results] if isinstance(results, dict) else list(results)
     if ax is None:
-        fig, ax = plt.subplots(figsize=(6, 4.5))
-    else:
-        fig = ax.figure
+        _, ax = pyplot().subplots(figsize=(6, 4.5), layout="tight")
     for n, res in enumerate(results):
         label = labels[n] if labels else None
         k, i, err = (np.asarray(res[key]) for key in ("k", "I", "I_err"))
@@ -142,8 +173,46 @@ def scattering(results, labels=None, ax=None, k_max=None):
                           f"$\\xi$ = {fit['xi']:.2g} ± {err('xi_err')}")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("k")
+    ax.set_xlabel("k a")
     ax.set_ylabel("I(k)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
+    return ax
+
+
+def double_triangle_forces(records, pairs, ax=None, zero_speed=0.03):
+    """Final normal forces of the double-triangle scan versus impact speed, one panel per pair,
+    a line per impact parameter; returns the Figure.
+
+    records: dicts with speed (V/V*), delta (delta/a), equilibrated (forces balanced with 5
+    contacts), error (non-empty: no state) and N<i><j> (in units of F0), as
+    examples/double_triangle/scan.py writes them; pairs: [(i, j), ...]; ax: None or one Axes
+    per pair.  Balanced runs are filled circles; runs stopped by the step cap (not
+    equilibrated) are open squares, so a capped force is never read as a final one.
+    Speed 0 is drawn at `zero_speed` on the logarithmic axis."""
+    fig, axes = _panels(ax, len(pairs), (3 * len(pairs), 3))
+    deltas = sorted({r["delta"] for r in records})
+    for panel, (i, j) in zip(axes, pairs):
+        for d in deltas:
+            rs = sorted((r for r in records if r["delta"] == d and not r.get("error")),
+                        key=lambda r: r["speed"])
+            if not rs:
+                continue
+            v = np.array([max(r["speed"], zero_speed) for r in rs])
+            n = np.array([r[f"N{i}{j}"] for r in rs], dtype=float)
+            balanced = np.array([bool(r["equilibrated"]) for r in rs], dtype=bool)
+            (line,) = panel.plot(v, n, "-", lw=0.8, label=f"δ = {d:g} a")
+            panel.plot(v[balanced], n[balanced], "o", ms=4, color=line.get_color())
+            panel.plot(v[~balanced], n[~balanced], "s", ms=5, mfc="none", color=line.get_color())
+        panel.set_xscale("log")
+        panel.set_title(f"pair {i}-{j}", fontsize=9)
+        panel.set_xlabel(f"V/V* (0 drawn at {zero_speed:g})")
+    axes[0].set_ylabel("final N / F0")
+    from matplotlib.lines import Line2D
+    handles, _ = axes[-1].get_legend_handles_labels()
+    handles += [Line2D([], [], ls="none", marker="o", color="k", label="balanced"),
+                Line2D([], [], ls="none", marker="s", mfc="none", color="k",
+                       label="step cap (not balanced)")]
+    axes[-1].legend(handles=handles, fontsize=7)
+    if ax is None:
+        fig.tight_layout()
     return fig
