@@ -200,6 +200,9 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
         index = _check_atoms(ids, types, radius, atoms_path, line_of_atom)
     state = State(timestep, atoms["box"], ids.astype(np.int64), types.astype(int),
                   np.column_stack([x, y]), radius.copy(), mass)
+    for field, (cx, cy) in (("v", ("vx", "vy")), ("f", ("fx", "fy"))):
+        if cx in atoms["columns"] and cy in atoms["columns"]:
+            setattr(state, field, np.column_stack([_column(atoms, c, atoms_path) for c in (cx, cy)]))
     if not _same_box(atoms["box"], pairs["box"]):
         raise DumpError(contacts_path, pairs["box_line"],
                         f"box {_box_text(pairs['box'])} differs from the box "

@@ -58,6 +58,8 @@ class State:
     # what the state was made with: write_state.lmp's PREFIX.json (coefficients, units, cell,
     # pressure, pstar), None without one; coefficients given to the reader override its own
     description: dict = None
+    v: np.ndarray = None                 # (N, 2) velocities (vx vy of the dump) or None
+    f: np.ndarray = None                 # (N, 2) forces on the disks (fx fy of the dump) or None
 
     @property
     def coefficients(self):
