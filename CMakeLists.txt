@@ -1,6 +1,10 @@
 # cohesive-disk: a LAMMPS plugin package for 2D cohesive powders, and its post-processors.
 cmake_minimum_required(VERSION 3.16)
-project(cohesive_disk VERSION 0.1 LANGUAGES CXX)
+# the version is kept in one place, the Python package's _version.py
+file(STRINGS analysis/python/cohesive_disk/_version.py cohesive_disk_version_line
+     REGEX "^__version__ = \"[0-9.]+\"$")
+string(REGEX MATCH "[0-9.]+" cohesive_disk_version "${cohesive_disk_version_line}")
+project(cohesive_disk VERSION ${cohesive_disk_version} LANGUAGES CXX)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
   message(FATAL_ERROR "Build out of source: cmake -S . -B build")

@@ -5,7 +5,7 @@ A state is the pair of LAMMPS text dumps PREFIX.atoms (``dump custom``: id type 
 the column ``contact`` holds a PairKind (CONTACT 1, DISTANT 0, NONE -1).  PREFIX.json, when
 write_state.lmp wrote it, describes the state (``State.description``, ``State.coefficients``).  Modules: dump (the
 reader), state, compare, plot, istate (I-states), aggregates, log (LAMMPS logs),
-lammps_input (script heads), reproduction (the paper's reproduction: cases, runs, records).
+lammps_input (script heads), extxyz (export for viewers), reproduction (the paper's reproduction: cases, runs, records).
 
 >>> from cohesive_disk import read_state, compare_states
 >>> a = read_state("out/final")               # PREFIX, or (atoms_path, contacts_path)
@@ -13,10 +13,11 @@ lammps_input (script heads), reproduction (the paper's reproduction: cases, runs
 >>> assert report.ok, report.message
 """
 
+from ._version import __version__
 from .state import Box, PairKind, State
 from .dump import (DumpError, Frame, read_description, read_frames, read_state, read_states,
                    write_state)
 from .compare import Report, compare_states, assert_states_close
 
-__all__ = ["Box", "PairKind", "State", "DumpError", "Frame", "read_description", "read_frames",
+__all__ = ["__version__", "Box", "PairKind", "State", "DumpError", "Frame", "read_description", "read_frames",
            "read_state", "read_states", "write_state", "Report", "compare_states", "assert_states_close"]

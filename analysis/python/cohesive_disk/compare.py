@@ -18,11 +18,13 @@ class Report:
     pairs_only_in_b: list = field(default_factory=list)
 
     def fail(self, text):
+        """Record the problem `text` and mark the comparison failed."""
         self.ok = False
         self.problems.append(text)
 
     @property
     def message(self):
+        """One line when the states agree (the largest differences), else the list of problems."""
         if self.ok:
             return (f"states agree (max position difference {self.max_position_difference:.3g}, "
                     f"max force difference {self.max_force_difference:.3g})")

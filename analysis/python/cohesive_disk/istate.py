@@ -18,10 +18,12 @@ import numpy as np
 
 
 def random_diameters(n, rng):
+    """`n` diameters uniform in [a/2, a] (a = 1) drawn from the numpy Generator `rng`."""
     return rng.uniform(0.5, 1.0, n)
 
 
 def cell_side(diameters, phi):
+    """Side of the square cell in which disks of these diameters have solid fraction `phi`."""
     return math.sqrt(np.sum(math.pi * diameters ** 2 / 4.0) / phi)
 
 
@@ -34,12 +36,15 @@ class CellList:
         self.bins = {}
 
     def key(self, p):
+        """The bin (ix, iy) of point `p`."""
         return (int(p[0] / self.side * self.nb) % self.nb, int(p[1] / self.side * self.nb) % self.nb)
 
     def add(self, k, p):
+        """File disk `k` at point `p`."""
         self.bins.setdefault(self.key(p), []).append(k)
 
     def near(self, p):
+        """Indices of the disks filed in the bin of `p` and its eight neighbours (periodic)."""
         bx, by = self.key(p)
         for dx in (-1, 0, 1):
             for dy in (-1, 0, 1):
@@ -47,10 +52,13 @@ class CellList:
 
 
 def minimum_image(d, side):
+    """Separations `d` brought to their minimum image in the periodic square cell of `side`."""
     return d - side * np.round(d / side)
 
 
 def place(diameters, side, rng, tries=2000):
+    """Random sequential addition, largest disk first: positions (N, 2); a disk with no free
+    spot in `tries` attempts keeps its last try, overlapping (relax() then removes it)."""
     order = np.argsort(-diameters)
     pos = np.full((len(diameters), 2), np.nan)
     cells = CellList(side, 1.0)
@@ -84,6 +92,8 @@ def overlaps(pos, diameters, side):
 
 
 def relax(pos, diameters, side, sweeps=500):
+    """Push overlapping disks apart (half the overlap each, along the centre line) for at most
+    `sweeps` sweeps; returns `pos`, modified in place."""
     for _ in range(sweeps):
         pairs = overlaps(pos, diameters, side)
         if not pairs:
@@ -97,6 +107,8 @@ def relax(pos, diameters, side, sweeps=500):
 
 
 def make_istate(n, phi, seed):
+    """An I-state of `n` disks at solid fraction `phi` from `seed`: (positions (N, 2),
+    diameters (N,), cell side), without overlaps."""
     rng = np.random.default_rng(seed)
     diameters = random_diameters(n, rng)
     side = cell_side(diameters, phi)
@@ -116,10 +128,13 @@ def maxwell_velocities(diameters, v0, rng):
 
 
 def solid_fraction(diameters, side):
+    """Area fraction of disks of these diameters in the square cell of `side`."""
     return float(np.sum(math.pi * diameters ** 2 / 4.0) / side ** 2)
 
 
 def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk I-state"):
+    """Write a LAMMPS data file (atom_style sphere, masses d^2 through the density column) of
+    the disks; velocities (N, 2) optional."""
     n = len(diameters)
     mass = diameters ** 2
     density = mass / (4.0 / 3.0 * math.pi * (diameters / 2.0) ** 3)

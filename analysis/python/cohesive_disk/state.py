@@ -29,10 +29,12 @@ class Box:
 
     @property
     def lengths(self):
+        """Edge lengths (Lx, Ly)."""
         return self.hi - self.lo
 
     @property
     def area(self):
+        """Cell area Lx Ly."""
         return float(np.prod(self.lengths))
 
     def minimum_image(self, d):
@@ -68,10 +70,12 @@ class State:
 
     @property
     def n_disks(self):
+        """Number of disks."""
         return len(self.ids)
 
     @property
     def n_pairs(self):
+        """Number of interacting pairs."""
         return len(self.pairs.get("id1", ()))
 
     def index_of(self, ids):
@@ -80,6 +84,7 @@ class State:
         return np.array([lookup[int(i)] for i in np.ravel(ids)], dtype=int)
 
     def pair_indices(self):
+        """Row indices (i, j) of the two disks of every pair."""
         return self.index_of(self.pairs["id1"]), self.index_of(self.pairs["id2"])
 
     def branch_vectors(self):
@@ -105,7 +110,9 @@ class State:
         return net
 
     def solid_fraction(self):
+        """Solid fraction: the disks' area over the cell's."""
         return float(np.sum(np.pi * self.radius ** 2) / self.box.area)
 
     def largest_diameter(self):
+        """Largest diameter present."""
         return float(2.0 * self.radius.max())

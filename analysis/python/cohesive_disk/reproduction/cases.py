@@ -24,6 +24,7 @@ def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4
 
 
 def rr(mu):
+    """The paper's small rolling resistance mu_r / a = 1e-2 mu."""
     return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
 
 
@@ -51,23 +52,27 @@ def undamped_set(max_steps=3000000):
 
 
 def series_b_set(n=1400, seeds=(1, 2), max_steps=1000000):
+    """Method-2 series B cases (Phi_I = 0.26, kappa 1e2 -> 1e4), with and without RR."""
     return [case(f"m2B_phi0.26_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.26, 0.5,
                  rr(0.5) if r else 0.0, series="B", kappa_agg=1e2, n=n, seeds=seeds,
                  max_steps=max_steps) for r in (False, True)]
 
 
 def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
+    """Method-2 series A cases (Phi_I = 0.36, kappa 1e4 throughout), with and without RR."""
     return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.36, 0.5,
                  rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps)
             for r in (False, True)]
 
 
 def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000):
+    """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36."""
     return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
                  n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
 
 
 def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
+    """Method-2 series-B cases at the extremes: frictionless cohesive, and mu_r = 0.5 a."""
     return [case(f"m2B_frictionless_N{n}", 2, 0.26, 0.0, 0.0, series="B-frictionless",
                  kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps),
             case(f"m2B_largeRR_N{n}", 2, 0.26, 0.5, 0.5, series="B-largeRR", kappa_agg=1e2,

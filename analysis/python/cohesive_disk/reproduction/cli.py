@@ -42,6 +42,7 @@ from .schedule import run_sets
 
 
 def parser(prog):
+    """The driver's argparse parser (commands list, run, reanalyse, report, ...), named `prog`."""
     ap = argparse.ArgumentParser(prog=prog, description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     files = argparse.ArgumentParser(add_help=False)
@@ -77,6 +78,7 @@ def parser(prog):
 
 
 def main(argv=None, prog="driver.py"):
+    """Run the driver's command line `argv` (sys.argv if None); a bad records file exits 1."""
     a = parser(prog).parse_args(argv)
     try:
         command(a)
@@ -85,6 +87,7 @@ def main(argv=None, prog="driver.py"):
 
 
 def command(a):
+    """Carry out the parsed command `a` (argparse Namespace from parser())."""
     if a.cmd == "list":
         for name, make in CASE_SETS.items():
             cs = make()

@@ -19,7 +19,9 @@ class RunFolders:
         self.root = os.path.abspath(root)
 
     def sample(self, case, seed):
+        """The run folder of one sample: <root>/<case>/s<seed>."""
         return os.path.join(self.root, case, f"s{seed}")
 
     def state_prefix(self, case, seed, stage):
+        """The state PREFIX written by a sample's stage (state, state_p0, ...)."""
         return os.path.join(self.sample(case, seed), "state" + STATE_SUFFIX[stage])

@@ -13,6 +13,8 @@ FORCE_TOLERANCE = 1e-4
 
 
 def run_json(cmd):
+    """Run a post-processor command `cmd` (with --json FILE) and return the parsed FILE;
+    RuntimeError naming the program when it fails."""
     returncode, _, stderr = CHILDREN.run(cmd)
     if returncode != 0:
         raise RuntimeError(f"{os.path.basename(cmd[0])} failed: {stderr.strip()[-300:]}")

@@ -18,6 +18,7 @@ class ResultsError(Exception):
 
 
 def json_type(value):
+    """The JSON name of the type of `value` (for error messages)."""
     return {dict: "an object", list: "an array", str: "a string", bool: "a boolean",
             int: "a number", float: "a number", type(None): "null"}[type(value)]
 
@@ -80,6 +81,7 @@ class Records:
             os.replace(tmp, self.path)
 
     def append(self, records):
+        """Add `records` (a list of dicts) to the store, under its lock, atomically."""
         self.rewrite(lambda old: old + records)
 
     def replace(self, updated):

@@ -24,6 +24,7 @@ FIGURES = os.path.join(DOCS, "figures")
 
 
 def mean_std(values, digits=3):
+    """'mean ± std (count)' of the values that are not None or NaN; '—' when none."""
     v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
     if not v:
         return "—"
@@ -35,18 +36,21 @@ def mean_std(values, digits=3):
 
 
 def rr_label(r):
+    """'no RR' or 'RR μr=...a' for a record."""
     if not r["rolling"]:
         return "no RR"
     return f"RR μr={r['rolling']:g}a"
 
 
 def table(rows, header):
+    """A Markdown table of `rows` under `header`."""
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
     return "\n".join(out)
 
 
 def group(records, key):
+    """Records grouped by `key(record)`, as a dict sorted by key."""
     g = defaultdict(list)
     for r in records:
         g[key(r)].append(r)
@@ -54,6 +58,8 @@ def group(records, key):
 
 
 def stat_columns(rs, fields, digits=3):
+    """Table cells: equilibrated/total, then mean ± std of `fields` over the equilibrated
+    records, then of the first two fields over all records."""
     eq = [r for r in rs if r.get("equilibrated")]
     cols = [f"{len(eq)}/{len(rs)}"]
     cols += [mean_std([r.get(f) for r in eq], digits) for f in fields]
@@ -62,10 +68,12 @@ def stat_columns(rs, fields, digits=3):
 
 
 def settled_count(rs):
+    """How many equilibrated records needed the damped settling."""
     return sum(1 for r in rs if r.get("equilibrated") and r.get("settled"))
 
 
 def method1_tables(records):
+    """The Markdown tables of the method-1 records (cohesionless and cohesive)."""
     parts = []
     for cohesive in (False, True):
         rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive
@@ -111,6 +119,7 @@ def undamped_table(records):
 
 
 def method2_tables(records):
+    """The Markdown table of the method-2 series A and B records."""
     rs = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B", "A0")]
     if not rs:
         return "No method-2 series A/B records."
@@ -125,6 +134,7 @@ def method2_tables(records):
 
 
 def special_tables(records):
+    """The Markdown table of the V0-scan and extreme-parameter records."""
     rs = [r for r in records if r["method"] == 2 and r.get("series") not in ("A", "B", "A0")]
     if not rs:
         return "No V0-scan or extreme-parameter records."
@@ -141,6 +151,7 @@ def special_tables(records):
 
 
 def fractal_table(records):
+    """The Markdown table of the fractal fits (d_F, xi) of the method-2 records."""
     rs = [r for r in records if r["method"] == 2]
     if not rs:
         return "No method-2 records."
@@ -168,6 +179,7 @@ def resolved_xi(fits):
 
 
 def rigidity_table(records):
+    """The Markdown table of the rigidity measurements (h, k) and the Rumpf ratio."""
     rows = []
     for (method, series, coh, mu, rr, pstar, kappa, n), g in group(
             [r for r in records if not r.get("undamped")],
@@ -187,6 +199,7 @@ def rigidity_table(records):
 
 
 def cost_table(records):
+    """The Markdown table of the wall time per sample and per disk-step."""
     rows = []
     per_disk_step = []
     for (method, series, kappa, undamped, n), g in group(records, lambda r: (
@@ -219,6 +232,7 @@ def settling_summary(records):
 
 
 def balance_summary(records):
+    """The span of the max pair force balance of equilibrated records and of the others."""
     def span(rs):
         v = [r["max_pair_force_balance"] for r in rs if r.get("max_pair_force_balance") is not None]
         return f"{min(v):.2g} to {max(v):.2g} ({len(v)} records)" if v else "not measured"
@@ -228,6 +242,7 @@ def balance_summary(records):
 
 
 def status_lines(records):
+    """The report's status lines: records, samples, equilibrated, settled, failed."""
     samples = {(r["case"], r["seed"]) for r in records}
     failed = [r for r in records if r.get("error")]
     eq = [r for r in records if r.get("equilibrated")]
@@ -246,6 +261,8 @@ def status_lines(records):
 
 
 def figures(records):
+    """Write the report's figures (docs/reproduction/figures/*.png) from the records;
+    returns the names of the files made."""
     plt = plot.pyplot()
     os.makedirs(FIGURES, exist_ok=True)
     made = []

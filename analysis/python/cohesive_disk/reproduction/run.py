@@ -16,6 +16,8 @@ from .processes import CHILDREN
 
 
 def lammps_command(c, data, out, nprocs=1):
+    """The LAMMPS command line running case `c` on data file `data` with state prefix
+    `out` (in.method1 or in.method2 with the case's variables), on `nprocs` ranks."""
     lmp = os.environ["LMP"]
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
@@ -102,7 +104,7 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
 
 
 class SampleLocked(Exception):
-    pass
+    """Raised when another process holds the lock of a sample's run folder."""
 
 
 def lock_sample(folder):

@@ -18,6 +18,7 @@ from .. import plot, read_state
 
 
 def state_prefix(r, runs):
+    """The state PREFIX of record `r` under the RunFolders `runs`."""
     return runs.state_prefix(r["case"], r["seed"], r["stage"])
 
 
