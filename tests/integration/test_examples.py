@@ -322,8 +322,25 @@ def run_flagship(out, **env):
 def test_flagship_pipeline_runs_to_its_summary_on_a_tiny_packing(tmp_path):
     """README's main job end to end in seconds (N = 60, stages capped at 2e4 steps, so they
     need not equilibrate): every stage, the three post-processors, the summary and pictures.
-    (It once crashed in the summary on a quantity that is null at P* = 0.)"""
-    run_flagship(tmp_path, N="60", MAX_STEPS="20000")
+    (It once crashed in the summary on a quantity that is null at P* = 0.)  Capped, the
+    aggregation leaves several aggregates: ALLOW_SEVERAL_AGGREGATES=1 carries on."""
+    run_flagship(tmp_path, N="60", MAX_STEPS="20000", ALLOW_SEVERAL_AGGREGATES="1")
+
+
+@requires_lammps
+def test_flagship_stops_when_aggregation_is_capped_with_several_aggregates(tmp_path):
+    """N = 40 gas capped at 2000 steps is far from one aggregate: the flagship stops after the
+    aggregation stage (exit 3, a message naming MAX_STEPS and the way to carry on), writes
+    the aggregation state, which holds more than one aggregate by the exact count of its
+    interacting pairs, and runs none of the later stages."""
+    proc = subprocess.run(["bash", os.path.join(EXAMPLES, "flagship", "run.sh"), str(tmp_path)],
+                          env=dict(ENV, N="40", MAX_STEPS="2000"), capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 3, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "MAX_STEPS=2000" in proc.stderr and "ALLOW_SEVERAL_AGGREGATES=1" in proc.stderr
+    assert count_aggregates(read_state(str(tmp_path / "state_agg"))) > 1
+    assert not (tmp_path / "state_p0.atoms").exists()
+    assert "flagship summary" not in proc.stdout
 
 
 @requires_lammps
