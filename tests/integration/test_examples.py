@@ -371,3 +371,22 @@ def test_restart_example_keeps_the_contact_history_and_the_cell_state(tmp_path):
     log = open(tmp_path / "in.continue.log").read()
     first_row = re.findall(r"^\s*Step.*\n\s*(\d+.*)$", log, re.M)[-1].split()
     assert int(first_row[0]) == 4000 and float(first_row[4]) > 0  # f_baro[1]: eps_dot restored
+
+
+@requires_lammps
+def test_a_state_prefix_in_a_missing_folder_stops_the_run_at_its_start(tmp_path):
+    """out/m1 with no out/ folder: the run stops before its first step (it used to fail at the
+    end, after 3e6 steps); -var out_dir out creates the folder and the states are written."""
+    pos, diam, side = make_istate(60, 0.36, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method1", "in.method1"), "-var", "data",
+           "istate.data", "-var", "out", "out/m1", "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    assert "Cannot open print file out/m1.probe" in proc.stdout + proc.stderr
+    assert "-var out_dir" in proc.stdout
+    assert "Step" not in proc.stdout  # no thermo header: nothing was run
+    proc = subprocess.run(cmd + ["-var", "out_dir", "out", "-var", "max_steps", "100"],
+                          cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    assert sorted(os.listdir(tmp_path / "out")) == ["m1.atoms", "m1.contacts", "m1.json"]
