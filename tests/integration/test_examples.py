@@ -10,6 +10,7 @@ the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example
 import json
 import math
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -390,3 +391,19 @@ def test_a_state_prefix_in_a_missing_folder_stops_the_run_at_its_start(tmp_path)
                           cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout[-2000:]
     assert sorted(os.listdir(tmp_path / "out")) == ["m1.atoms", "m1.contacts", "m1.json"]
+
+
+@requires_lammps
+def test_examples_load_the_plugin_without_lammps_plugin_path(tmp_path):
+    """Without LAMMPS_PLUGIN_PATH (no autoload) the examples load the plugin themselves (the
+    guard `is_available(pair, cohesive/disk)` they had is an error when the style is absent),
+    and with it the second load is ignored."""
+    pos, diam, side = make_istate(40, 0.36, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method1", "in.method1"), "-var", "data",
+           "istate.data", "-var", "out", "m1", "-var", "max_steps", "10", "-log", "none"]
+    for env in ({k: v for k, v in ENV.items() if k != "LAMMPS_PLUGIN_PATH"}, ENV):
+        proc = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True,
+                              timeout=120)
+        assert proc.returncode == 0, proc.stdout[-2000:]
+        assert "EQUILIBRIUM METHOD1" in proc.stdout
