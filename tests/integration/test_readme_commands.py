@@ -20,7 +20,8 @@ source build/env.sh").  What differs from the README, and only to keep the run s
 - ``driver.py report`` gets ``--help`` (parsed, not run): it writes the committed
   docs/reproduction/README.md and figures, which a test must not rewrite.
 
-Measured: about 70 s for all READMEs on 2 shared cores.
+Measured: 57 s for all READMEs on 2 shared cores (alone); the reproduction driver (20 s),
+the double triangle (25 runs, 13 s) and the V0 scan (12 s) take most of it.
 """
 import os
 import re
