@@ -11,6 +11,7 @@ import json
 import re
 import math
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -320,8 +321,25 @@ def run_flagship(out, **env):
 def test_flagship_pipeline_runs_to_its_summary_on_a_tiny_packing(tmp_path):
     """README's main job end to end in seconds (N = 60, stages capped at 2e4 steps, so they
     need not equilibrate): every stage, the three post-processors, the summary and pictures.
-    (It once crashed in the summary on a quantity that is null at P* = 0.)"""
-    run_flagship(tmp_path, N="60", MAX_STEPS="20000")
+    (It once crashed in the summary on a quantity that is null at P* = 0.)  Capped, the
+    aggregation leaves several aggregates: ALLOW_SEVERAL_AGGREGATES=1 carries on."""
+    run_flagship(tmp_path, N="60", MAX_STEPS="20000", ALLOW_SEVERAL_AGGREGATES="1")
+
+
+@requires_lammps
+def test_flagship_stops_when_aggregation_is_capped_with_several_aggregates(tmp_path):
+    """N = 40 gas capped at 2000 steps is far from one aggregate: the flagship stops after the
+    aggregation stage (exit 3, a message naming MAX_STEPS and the way to carry on), writes
+    the aggregation state, which holds more than one aggregate by the exact count of its
+    interacting pairs, and runs none of the later stages."""
+    proc = subprocess.run(["bash", os.path.join(EXAMPLES, "flagship", "run.sh"), str(tmp_path)],
+                          env=dict(ENV, N="40", MAX_STEPS="2000"), capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 3, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "MAX_STEPS=2000" in proc.stderr and "ALLOW_SEVERAL_AGGREGATES=1" in proc.stderr
+    assert count_aggregates(read_state(str(tmp_path / "state_agg"))) > 1
+    assert not (tmp_path / "state_p0.atoms").exists()
+    assert "flagship summary" not in proc.stdout
 
 
 @requires_lammps
@@ -352,3 +370,38 @@ def test_restart_example_keeps_the_contact_history_and_the_cell_state(tmp_path):
     log = open(tmp_path / "in.continue.log").read()
     first_row = re.findall(r"^\s*Step.*\n\s*(\d+.*)$", log, re.M)[-1].split()
     assert int(first_row[0]) == 4000 and float(first_row[4]) > 0  # f_baro[1]: eps_dot restored
+
+
+@requires_lammps
+def test_a_state_prefix_in_a_missing_folder_stops_the_run_at_its_start(tmp_path):
+    """out/m1 with no out/ folder: the run stops before its first step (it used to fail at the
+    end, after 3e6 steps); -var out_dir out creates the folder and the states are written."""
+    pos, diam, side = make_istate(60, 0.36, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method1", "in.method1"), "-var", "data",
+           "istate.data", "-var", "out", "out/m1", "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    assert "Cannot open print file out/m1.probe" in proc.stdout + proc.stderr
+    assert "-var out_dir" in proc.stdout
+    assert "Step" not in proc.stdout  # no thermo header: nothing was run
+    proc = subprocess.run(cmd + ["-var", "out_dir", "out", "-var", "max_steps", "100"],
+                          cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    assert sorted(os.listdir(tmp_path / "out")) == ["m1.atoms", "m1.contacts", "m1.json"]
+
+
+@requires_lammps
+def test_examples_load_the_plugin_without_lammps_plugin_path(tmp_path):
+    """Without LAMMPS_PLUGIN_PATH (no autoload) the examples load the plugin themselves (the
+    guard `is_available(pair, cohesive/disk)` they had is an error when the style is absent),
+    and with it the second load is ignored."""
+    pos, diam, side = make_istate(40, 0.36, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method1", "in.method1"), "-var", "data",
+           "istate.data", "-var", "out", "m1", "-var", "max_steps", "10", "-log", "none"]
+    for env in ({k: v for k, v in ENV.items() if k != "LAMMPS_PLUGIN_PATH"}, ENV):
+        proc = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True,
+                              timeout=120)
+        assert proc.returncode == 0, proc.stdout[-2000:]
+        assert "EQUILIBRIUM METHOD1" in proc.stdout
