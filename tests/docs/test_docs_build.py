@@ -1,10 +1,8 @@
 """The RST pages build with Sphinx (Debian's python3-sphinx) without a warning: every LAMMPS
 page is linked by URL, every :doc: link names a page of docs/, every page is in the toctree.
 
-Sphinx's -W would fail on any page; docs/fix_pr_baro.rst and docs/analysis.rst are being
-rewritten elsewhere (their LAMMPS links are still :doc: links), so the build collects the
-warnings (-w FILE) and fails on those of every other page.  Skipped without Sphinx
-(apt-get install python3-sphinx)."""
+The build collects the warnings (-w FILE) and fails on any.  tools/setup.sh installs Sphinx;
+skipped without it (apt-get install python3-sphinx)."""
 
 import subprocess
 import sys
@@ -14,7 +12,6 @@ import pytest
 
 pytest.importorskip("sphinx")
 DOCS = Path(__file__).resolve().parents[2] / "docs"
-NOT_CHECKED = ("fix_pr_baro.rst", "analysis.rst")
 
 
 def test_docs_build_without_warnings(tmp_path):
@@ -24,7 +21,6 @@ def test_docs_build_without_warnings(tmp_path):
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     lines = [line for line in warnings.read_text().splitlines() if line.strip()]
-    checked = [line for line in lines if not any(f"{name}:" in line for name in NOT_CHECKED)]
-    assert not checked, "\n".join(checked)
+    assert not lines, "\n".join(lines)
     for page in sorted(p.stem for p in DOCS.glob("*.rst")):
         assert (tmp_path / "html" / f"{page}.html").exists(), page

@@ -8,7 +8,6 @@ own printed verdicts alone.  Runtime 42 s on 2 idle cores, 3.5 min on loaded one
 the Rumpf relation, two N = 150 runs); CD_SLOW_TESTS=1 adds the flagship example (minutes).
 """
 import json
-import re
 import math
 import os
 import re
