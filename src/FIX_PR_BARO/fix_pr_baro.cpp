@@ -39,10 +39,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,7 +109,18 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
-    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    // a stress may be an equal-style variable, v_name, evaluated every step (a ramp like fix
+    // npt's Pstart Pstop: variable p equal ramp(0.01,0.1))
+    const bool stress_keyword =
+        keyword == "x" || keyword == "y" || keyword == "aniso" || keyword == "iso";
+    const std::string text = arg[iarg + 1];
+    const bool variable_stress = stress_keyword && utils::strmatch(text, "^v_");
+    const double value = variable_stress ? 0.0 : utils::numeric(FLERR, text, false, lmp);
+    if (variable_stress) {
+      for (int a = 0; a < NAXES; a++)
+        if (keyword == AXIS_NAME[a] || keyword == "aniso" || keyword == "iso")
+          stress_variable[a] = text.substr(2);
+    }
     if (keyword == "x" || keyword == "y") {
       const int a = keyword == "x" ? 0 : 1;
       if (controlled[a])
@@ -141,13 +154,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
                "'iso P'");
   check_periodic_axes();
 
-  int ncontrolled = 0;
-  for (int a = 0; a < NAXES; a++)
-    if (controlled[a]) {
-      imposed_mean += imposed[a];
-      ncontrolled++;
-    }
-  imposed_mean /= ncontrolled;
+  update_imposed_mean();
 
   initial_length[0] = domain->xprd;
   initial_length[1] = domain->yprd;
@@ -174,7 +181,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   no_change_box = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
 
@@ -231,6 +238,19 @@ int FixPRBaro::setmask()
 void FixPRBaro::init()
 {
   check_periodic_axes();    // change_box may have changed the boundaries since the constructor
+  for (int a = 0; a < NAXES; a++) {
+    stress_variable_index[a] = -1;
+    if (stress_variable[a].empty()) continue;
+    const int ivar = input->variable->find(stress_variable[a].c_str());
+    if (ivar < 0)
+      error->all(FLERR, "Fix pr/baro: variable {} for the {} stress does not exist",
+                 stress_variable[a], AXIS_NAME[a]);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "Fix pr/baro: variable {} for the {} stress must be equal-style",
+                 stress_variable[a], AXIS_NAME[a]);
+    stress_variable_index[a] = ivar;
+  }
+  update_imposed();
   publish_cell_rate();
   virial = modify->get_compute_by_id(id_virial);
   if (!virial) error->all(FLERR, "Fix pr/baro: its virial compute {} was deleted", id_virial);
@@ -290,6 +310,7 @@ void FixPRBaro::setup(int vflag)
 
 void FixPRBaro::initial_integrate(int /*vflag*/)
 {
+  update_imposed();
   half_kick();
   deform_cell();
 }
@@ -346,6 +367,7 @@ void FixPRBaro::post_force(int /*vflag*/)
 void FixPRBaro::final_integrate()
 {
   measure_stress();
+  update_imposed();
   half_kick();
   virial->addstep(update->ntimestep + 1);
 }
@@ -509,7 +531,41 @@ void FixPRBaro::restart(char *buf)
 }
 
 /* ----------------------------------------------------------------------
-   [1..6] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y
+   the imposed stresses given as v_name: their values now (equal-style variables may use
+   computes, hence the clear/add of their invocation steps, as fix adapt does)
+------------------------------------------------------------------------- */
+
+void FixPRBaro::update_imposed()
+{
+  bool any = false;
+  for (int a = 0; a < NAXES; a++) any |= stress_variable_index[a] >= 0;
+  if (!any) return;
+  modify->clearstep_compute();
+  for (int a = 0; a < NAXES; a++) {
+    if (stress_variable_index[a] < 0) continue;
+    imposed[a] = input->variable->compute_equal(stress_variable_index[a]);
+    if (!std::isfinite(imposed[a]))
+      error->all(FLERR, "Fix pr/baro: variable {} gave the {} stress {}", stress_variable[a],
+                 AXIS_NAME[a], imposed[a]);
+  }
+  modify->addstep_compute(update->ntimestep + 1);
+  update_imposed_mean();
+}
+
+void FixPRBaro::update_imposed_mean()
+{
+  int ncontrolled = 0;
+  double sum = 0.0;
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a]) {
+      sum += imposed[a];
+      ncontrolled++;
+    }
+  imposed_mean = sum / ncontrolled;
+}
+
+/* ----------------------------------------------------------------------
+   [1..7] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y, the imposed mean stress
 ------------------------------------------------------------------------- */
 
 double FixPRBaro::compute_vector(int n)
@@ -523,8 +579,10 @@ double FixPRBaro::compute_vector(int n)
       return measured[n - 2];
     case 4:
       return domain->xprd;
-    default:
+    case 5:
       return domain->yprd;
+    default:
+      return imposed_mean;
   }
 }
 

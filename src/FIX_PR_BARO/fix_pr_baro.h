@@ -55,6 +55,8 @@ class FixPRBaro : public Fix {
   CohesiveDisk::Inertia inertia;                 // inertia remap (default) | pr | lab
   bool kinetic_term;                             // kinetic yes (default) | no: in sigma^M
   double imposed_mean, measured_mean;    // over the controlled axes, for extract()
+  std::string stress_variable[NAXES];    // v_name of an imposed stress, empty for a number
+  int stress_variable_index[NAXES] = {-1, -1};
 
   char *id_virial;
   class Compute *virial;    // compute pressure NULL virial: the contact part of sigma^M
@@ -62,6 +64,8 @@ class FixPRBaro : public Fix {
   void check_periodic_axes() const;
   void measure_stress();
   void half_kick();
+  void update_imposed();
+  void update_imposed_mean();
   void parse_choice(const std::string &, const std::string &);
   void deform_cell();
   void publish_cell_rate();

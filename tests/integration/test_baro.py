@@ -394,6 +394,12 @@ BAD_INPUT = {
         "the y axis is stress controlled but not periodic (boundary ss)"),
     "another fix changes x": ("fix baro all pr/baro x 1.0\nfix squeeze all deform 1 x scale 0.9",
                               "Must not have multiple fixes change box parameter x"),
+    "missing stress variable": ("fix baro all pr/baro aniso v_nothere",
+                                "variable nothere for the x stress does not exist"),
+    "atom-style stress variable": ("variable q atom x\nfix baro all pr/baro y v_q",
+                                   "variable q for the y stress must be equal-style"),
+    "stress variable not finite": ("variable q equal 1/0.0\nfix baro all pr/baro aniso v_q",
+                                   "Divide by 0"),
     "defined before the integrator": (
         "unfix int\nfix baro all pr/baro aniso 1.0\nfix int all nve/sphere disc",
         "Fix pr/baro must be defined after the time integration fix int"),
@@ -633,3 +639,35 @@ def test_every_reading_compacts_a_packing_on_one_or_two_ranks(tmp_path, packing_
                                baro=f"aniso 0.1 {keywords}", shrunk_below=0.95)
     np.testing.assert_allclose(cell2, cell1, rtol=1e-10, atol=1e-12)
     assert_same_state(state2, state1, rtol=1e-10)
+
+
+def test_a_stress_given_as_a_variable_is_that_number(tmp_path, packing_data):
+    """'aniso v_p' with an equal-style variable p = 0.1 is the trajectory of 'aniso 0.1', bit for
+    bit; vector element 7 is the imposed mean stress."""
+    finals = []
+    for label, baro in (("number", "aniso 0.1"), ("variable", "aniso v_p")):
+        script = "variable p equal 0.1\n" + packing_scene(packing_data, COHESIONLESS, baro) + \
+            "thermo_style custom step f_baro[7]\nthermo 500\nrun 2000\n" + DUMP_FINAL
+        run = run_lammps(script, tmp_path / label)
+        assert np.all(run.thermo()["f_baro[7]"] == 0.1)
+        finals.append(final_state(run))
+    for k in finals[0][1]:
+        assert np.array_equal(finals[0][1][k], finals[1][1][k]), k
+
+
+@pytest.mark.parametrize("coupling", ["aniso", "iso", "x"])
+def test_a_stress_ramp_is_imposed_step_by_step(tmp_path, packing_data, coupling):
+    """variable p equal ramp(0.01,0.05) (fix npt's Pstart Pstop): the imposed stress the fix
+    uses (element 7, and the criterion's P_I) is the ramp's value at every step."""
+    baro = f"{coupling} v_p" + (" y 0.01" if coupling == "x" else "")
+    script = "variable p equal ramp(0.01,0.05)\n" + packing_scene(
+        packing_data, COHESIONLESS, baro) + """variable expected equal ramp(0.01,0.05)
+thermo_style custom step f_baro[7] v_expected
+thermo_modify format float %.15g
+thermo 100
+run 2000
+"""
+    th = run_lammps(script, tmp_path).thermo()
+    expected = th["v_expected"] if coupling != "x" else (th["v_expected"] + 0.01) / 2
+    assert np.allclose(th["f_baro[7]"], expected, rtol=1e-12, atol=1e-15)
+    assert th["f_baro[7]"][-1] == pytest.approx(0.05 if coupling != "x" else 0.03)
