@@ -253,6 +253,12 @@ def test_method1_obeys_the_exact_rumpf_relation_at_N150(method1):
     assert pressure == pytest.approx(0.01, rel=5e-3)
 
 
+def contact_stiffness(state):
+    """K_N measured on the written state: N^e = -K_N h on the contacts (eq. (totalforce))."""
+    contact = state.pairs["contact"] == PairKind.CONTACT
+    return np.median(-state.pairs["Ne"][contact] / state.pairs["h"][contact])
+
+
 @requires_lammps
 def test_written_states_describe_their_coefficients_cell_and_pressure(method1, method2):
     """write_state.lmp's PREFIX.json says what made the state: the pair coefficients in force
