@@ -12,7 +12,7 @@ run_example=1
 log() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ make pkg-config xz-utils ca-certificates openmpi-bin libopenmpi-dev
-  libfftw3-dev libeigen3-dev libsuitesparse-dev nlohmann-json3-dev libgtest-dev
+  libfftw3-dev libeigen3-dev libspectra-dev libsuitesparse-dev nlohmann-json3-dev libgtest-dev
   python3-numpy python3-scipy python3-matplotlib python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
