@@ -168,7 +168,7 @@ ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &o
   double largest = 0.0, asym = 0.0;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
-      largest = std::max(largest, std::abs(out.C[a][b]));
+      largest = std::max(largest, std::abs(out.C_affine[a][b]));
       asym = std::max(asym, std::abs(out.C[a][b] - out.C[b][a]));
     }
   out.asymmetry = largest > 0.0 ? asym / largest : 0.0;

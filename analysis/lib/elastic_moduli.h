@@ -60,7 +60,7 @@ struct ElasticModuli {
   long negative_pivots = 0;   // negative eigenvalues of the reduced K: unstable if > 0
   double rcond = 0;           // of the reduced matrix
   double residual = 0;        // max over the three strains, relative (see above)
-  double asymmetry = 0;       // max |C_ab - C_ba| / max |C_ab|: a round-off check
+  double asymmetry = 0;       // max |C_ab - C_ba| / max |C_affine_ab|: a round-off check
   double area = 0;
   double seconds_assemble = 0, seconds_factorize = 0, seconds_solve = 0;
 };
