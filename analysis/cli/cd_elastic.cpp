@@ -117,6 +117,7 @@ static void analyse(const Arguments &args)
   mopt.dense_limit = args.integer("dense-limit", 2000);
   mopt.vectors = args.integer("vectors", 6);
   mopt.zero_tolerance = args.number("zero-tolerance", 1e-8);
+  mopt.pivot_tolerance = eopt.zero_pivot_tolerance;
   const long bins = args.integer("dos-bins", 40);
   if (mopt.modes < 1) throw std::invalid_argument("--modes must be >= 1");
   if (mopt.vectors < 0) throw std::invalid_argument("--vectors must be >= 0");

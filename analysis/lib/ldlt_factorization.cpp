@@ -71,9 +71,23 @@ LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOption
   std::vector<double> diag(n_, 0.0);
   for (const Triplet &e : upper.entries)
     if (e.row == e.col) diag[e.row] += e.value;
-  kept_.resize(n_);
+  // Unknowns that no entry touches (a disk's rotation with distant pairs only, say) are pinned
+  // at once: each would stop a factorisation.
+  std::vector<char> touched(n_, 0);
+  for (const Triplet &e : upper.entries)
+    if (e.value != 0.0) touched[e.row] = touched[e.col] = 1;
   for (long c = 0; c < n_; ++c)
-    kept_[c] = c;
+    if (touched[c] || !opt.pin_zero_pivots)
+      kept_.push_back(c);
+    else
+      pinned_.push_back(c);
+  // While looking for zero pivots, CHOLMOD replaces |D_j| < dbound by dbound and goes on
+  // instead of stopping at the first exact zero (common where a disk has a single pair); a
+  // dbound at round-off level keeps the columns after it at round-off level too.
+  double largest_diagonal = 0.0;
+  for (double x : diag)
+    largest_diagonal = std::max(largest_diagonal, std::abs(x));
+  const double dbound = opt.pin_zero_pivots ? 1e-13 * largest_diagonal : 0.0;
   std::vector<SuiteSparse_long> order;    // elimination order of the previous round (new indices)
   for (int round = 0;; ++round) {
     cm_->release();
@@ -86,6 +100,7 @@ LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOption
       column[kept_[c]] = c;
     cholmod_common *cc = &cm_->common;
     cm_->matrix = reduced_matrix(upper_, column, n, cc);
+    cc->dbound = dbound;
     cc->nmethods = 1;
     cc->method[0].ordering = order.empty() ? CHOLMOD_AMD : CHOLMOD_GIVEN;
     cm_->factor = cholmod_l_analyze_p(cm_->matrix, order.empty() ? nullptr : order.data(),
@@ -107,7 +122,7 @@ LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOption
     for (long j = 0; j < factorised; ++j) {
       const double d = lx[lp[j]];
       const double scale = std::abs(diag[kept_[perm[j]]]);
-      if (!(std::abs(d) > opt.zero_pivot_tolerance * scale)) {
+      if (!(std::abs(d) > std::max(opt.zero_pivot_tolerance * scale, 1.000001 * dbound))) {
         zero.push_back(perm[j]);
         continue;
       }

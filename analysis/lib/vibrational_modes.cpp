@@ -67,11 +67,53 @@ long negative_eigenvalues_below(const SparseMatrix &k, const std::vector<double>
   return f.negative_pivots();
 }
 
-// y = M^1/2 (K - sigma M)^-1 M^1/2 x = (M^-1/2 K M^-1/2 - sigma)^-1 x, for Spectra.
+// Mass-weighted orthonormal basis of the null space of K found by the pinned factorisation: for
+// a pinned unknown p, z = e_p - K_rr^-1 K_rp (r: the unknowns kept) solves K z = 0 exactly when
+// the pivot was a true zero; each z is checked, |K z| <= tolerance max K_jj |z|.
+Eigen::MatrixXd mass_weighted_null_space(const SparseMatrix &k, const std::vector<double> &mass,
+                                         double pivot_tolerance, double tolerance)
+{
+  LdltOptions lopt;
+  lopt.zero_pivot_tolerance = pivot_tolerance;
+  lopt.pin_zero_pivots = true;
+  const LdltFactorization f(k, lopt);
+  const long n = k.rows;
+  double largest = 0.0;
+  for (const Triplet &e : k.entries)
+    if (e.row == e.col) largest = std::max(largest, std::abs(e.value));
+  std::vector<Eigen::VectorXd> found;
+  for (long p : f.pinned()) {
+    std::vector<double> unit(n, 0.0);
+    unit[p] = 1.0;
+    std::vector<double> b = f.multiply(unit);
+    for (double &x : b)
+      x = -x;
+    std::vector<double> z = f.solve(b);
+    z[p] = 1.0;
+    const std::vector<double> kz = f.multiply(z);
+    Eigen::Map<const Eigen::VectorXd> zv(z.data(), n), kzv(kz.data(), n);
+    if (kzv.norm() > tolerance * largest * zv.norm()) continue;
+    Eigen::VectorXd w(n);
+    for (long c = 0; c < n; ++c)
+      w[c] = std::sqrt(mass[c]) * z[c];
+    found.push_back(w);
+  }
+  Eigen::MatrixXd w(n, static_cast<long>(found.size()));
+  for (std::size_t c = 0; c < found.size(); ++c)
+    w.col(c) = found[c];
+  if (found.empty()) return w;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(w);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(n, w.cols());
+}
+
+// y = P (M^-1/2 K M^-1/2 - sigma)^-1 P x = P M^1/2 (K - sigma M)^-1 M^1/2 P x for Spectra, with P
+// the projection out of the null space found beforehand (so that a degenerate zero eigenvalue,
+// hard for Lanczos, needs no iterations).
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix &k, const std::vector<double> &mass) : k_(k), mass_(mass)
+  ShiftInvert(const SparseMatrix &k, const std::vector<double> &mass, const Eigen::MatrixXd &null)
+      : k_(k), mass_(mass), null_(null)
   {
     for (double m : mass)
       root_mass_.push_back(std::sqrt(m));
@@ -84,19 +126,28 @@ class ShiftInvert {
     if (factor_->zero_pivots() > 0)
       throw std::runtime_error("shift-invert: K - sigma M is singular");
   }
+  void project(double *v) const
+  {
+    if (null_.cols() == 0) return;
+    Eigen::Map<Eigen::VectorXd> x(v, k_.rows);
+    x -= null_ * (null_.transpose() * x);
+  }
   void perform_op(const double *x, double *y) const
   {
-    std::vector<double> b(k_.rows);
+    std::vector<double> b(x, x + k_.rows);
+    project(b.data());
     for (long c = 0; c < k_.rows; ++c)
-      b[c] = root_mass_[c] * x[c];
+      b[c] *= root_mass_[c];
     const std::vector<double> s = factor_->solve(b);
     for (long c = 0; c < k_.rows; ++c)
       y[c] = root_mass_[c] * s[c];
+    project(y);
   }
 
  private:
   const SparseMatrix &k_;
   const std::vector<double> &mass_;
+  const Eigen::MatrixXd &null_;
   std::vector<double> root_mass_;
   std::unique_ptr<LdltFactorization> factor_;
 };
@@ -149,16 +200,24 @@ ModeSpectrum compute_vibrational_modes(const State &state, const ModeOptions &op
     out.method = "dense";
     out.complete = true;
   } else {
-    ShiftInvert op(k, mass);
-    const long ncv = std::min(n, std::max(2 * wanted + 1, wanted + 20));
-    Spectra::SymEigsShiftSolver<ShiftInvert> solver(op, wanted, ncv, -delta);
-    solver.init();
+    const Eigen::MatrixXd null =
+        mass_weighted_null_space(k, mass, opt.pivot_tolerance, opt.zero_tolerance);
+    ShiftInvert op(k, mass, null);
+    const long nev = std::max(1L, wanted - null.cols());
+    const long ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+    Spectra::SymEigsShiftSolver<ShiftInvert> solver(op, nev, ncv, -delta);
+    Eigen::VectorXd start_vector = Eigen::VectorXd::Ones(n) + Eigen::VectorXd::Random(n);
+    op.project(start_vector.data());
+    solver.init(start_vector.data());
     solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
     if (solver.info() != Spectra::CompInfo::Successful)
       throw std::runtime_error("shift-invert eigensolver did not converge (" +
                                std::to_string(solver.num_iterations()) + " iterations)");
-    values = solver.eigenvalues();
-    psi = solver.eigenvectors();
+    // the null space first, with omega^2 = 0, then the modes found
+    values = Eigen::VectorXd::Zero(null.cols() + nev);
+    values.tail(nev) = solver.eigenvalues();
+    psi.resize(n, null.cols() + nev);
+    psi << null, solver.eigenvectors();
     out.iterations = solver.num_iterations();
     out.method = "shift-invert";
   }

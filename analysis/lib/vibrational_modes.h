@@ -8,7 +8,10 @@
 //
 // All modes by a dense eigensolver for small systems, otherwise the lowest ones by Spectra's
 // shift-invert Lanczos iteration with a sparse LDL^T of K - sigma M (sigma slightly below 0, so
-// that the zero modes converge first). Independently of the eigensolver, Sylvester's law of
+// that the zero modes converge first). The null space of K is found beforehand from its pinned
+// LDL^T factorisation (ldlt_factorization.h) and projected out of the iteration: a zero
+// eigenvalue of high multiplicity (rattlers, mechanisms) is what Lanczos finds worst and
+// slowest. Independently of the eigensolver, Sylvester's law of
 // inertia counts the zero modes: the negative pivots of K - s M for s = +delta and s = -delta
 // differ by the number of eigenvalues in (-delta, delta).
 #pragma once
@@ -27,6 +30,7 @@ struct ModeOptions {
   long modes = 20;                    // non-zero modes wanted beyond the zero and negative ones
   long dense_limit = 2000;            // every mode by a dense solver when the DOFs are fewer
   double zero_tolerance = 1e-8;       // |omega^2| / (largest diagonal of M^-1/2 K M^-1/2)
+  double pivot_tolerance = 1e-10;     // zero pivots of K (shift-invert: the null space)
   long vectors = 6;                   // displacement fields kept: the lowest non-zero modes
 };
 
