@@ -217,3 +217,30 @@ TEST(ElasticModuli, PrestressTermSoftensACompressedLattice)
   EXPECT_NEAR(m.bulk, kSqrt3 / 2 * 1e4, 1e-6);
   EXPECT_NEAR(m.shear, kSqrt3 / 4 * (1e4 - n), 1e-6);
 }
+
+TEST(ElasticModuli, DanglingDisksAreMechanismsAndLeaveTheModuliUnchanged)
+{
+  // 20 disks hung from the lattice by one contact each, along (0.6, 0.8): a disk with a single
+  // pair gives a zero pivot, here exactly zero (0.64 K - 0.48^2 K / 0.36), which must not stop
+  // the factorisation; each adds one mechanism (sliding across its pair without friction,
+  // rolling round it with friction) and no stiffness
+  for (RigidityModel model : {RigidityModel::frictionless, RigidityModel::friction}) {
+    State s = triangular_lattice(6, 6);
+    const long lattice = static_cast<long>(s.disks.size());
+    for (int k = 0; k < 20; ++k) {
+      Disk d = s.disks[k];
+      d.id = lattice + k + 1;
+      d.r = {d.r.x + 0.3, d.r.y + 0.4};
+      s.disks.push_back(d);
+      Pair p;
+      p.i = k, p.j = static_cast<int>(lattice + k), p.contact = true;
+      s.pairs.push_back(p);
+    }
+    const ElasticModuli m = compute_elastic_moduli(s, options(model, 1e4, 1e4));
+    ASSERT_TRUE(m.solved) << m.failure;
+    EXPECT_EQ(m.mechanisms, 20);
+    const double g = model == RigidityModel::friction ? kSqrt3 / 2 : kSqrt3 / 4;
+    EXPECT_NEAR(m.bulk / 1e4, kSqrt3 / 2, 1e-9);
+    EXPECT_NEAR(m.shear / 1e4, g, 1e-9);
+  }
+}
