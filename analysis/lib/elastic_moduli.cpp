@@ -123,7 +123,7 @@ ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &o
   const LdltFactorization ldlt(k, lopt);
   out.seconds_factorize = seconds_since(start);
   out.zero_pivots = static_cast<long>(ldlt.pinned().size());
-  out.mechanisms = out.zero_pivots - 2;
+  out.mechanisms = std::max(0L, out.zero_pivots - 2);    // 0 when every disk is a rattler
   out.negative_pivots = ldlt.negative_pivots();
   out.rcond = ldlt.rcond();
   if (out.rcond < opt.min_rcond) {

@@ -56,7 +56,7 @@ struct ElasticModuli {
   long rattlers = 0;          // disks without any pair, removed
   long dofs = 0;              // unknowns of K after the removal of the rattlers
   long zero_pivots = 0;       // pinned unknowns: mechanisms + the 2 global translations
-  long mechanisms = 0;        // zero_pivots - 2
+  long mechanisms = 0;        // zero_pivots - 2 (0 if nothing is left)
   long negative_pivots = 0;   // negative eigenvalues of the reduced K: unstable if > 0
   double rcond = 0;           // of the reduced matrix
   double residual = 0;        // max over the three strains, relative (see above)
