@@ -39,7 +39,9 @@ static nlohmann::json to_json(const VoigtMatrix &c)
 
 static nlohmann::json to_json(const ElasticModuli &m)
 {
-  const auto given = [&](double x) { return m.solved ? nlohmann::json(x) : nlohmann::json(); };
+  const auto given = [&](double x) {
+    return m.solved ? nlohmann::json(x) : nlohmann::json();
+  };
   return {{"solved", m.solved},
           {"failure", m.failure},
           {"C", m.solved ? to_json(m.C) : nlohmann::json()},
@@ -130,12 +132,9 @@ static void analyse(const Arguments &args)
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states) {
     const ElasticModuli m = compute_elastic_moduli(s, eopt);
-    nlohmann::json one = {{"timestep", s.timestep},
-                          {"model", to_string(rig.model)},
-                          {"prestress", eopt.prestress},
-                          {"N", m.N},
-                          {"n_contacts", m.n_contacts},
-                          {"n_distant", m.n_distant},
+    nlohmann::json one = {{"timestep", s.timestep},      {"model", to_string(rig.model)},
+                          {"prestress", eopt.prestress}, {"N", m.N},
+                          {"n_contacts", m.n_contacts},  {"n_distant", m.n_distant},
                           {"moduli", to_json(m)}};
     if (modes) {
       const ModeSpectrum spectrum = compute_vibrational_modes(s, mopt);

@@ -62,8 +62,7 @@ ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &o
     (p.contact ? out.n_contacts : out.n_distant)++;
   out.area = state.box.area();
   long dpd = 0;
-  const std::vector<StiffnessRows> rows =
-      stiffness_rows(state, opt.rigidity, opt.prestress, &dpd);
+  const std::vector<StiffnessRows> rows = stiffness_rows(state, opt.rigidity, opt.prestress, &dpd);
   const long columns = dpd * out.N;
 
   // Rattlers: no pair, no stiffness.

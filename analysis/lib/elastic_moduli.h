@@ -48,19 +48,19 @@ struct ElasticOptions {
 
 struct ElasticModuli {
   bool solved = false;
-  std::string failure;       // why the moduli are not given (solved = false)
+  std::string failure;    // why the moduli are not given (solved = false)
   VoigtMatrix C{}, C_affine{};
   double bulk = 0, shear = 0, pure_shear = 0;    // from C
   double bulk_affine = 0, shear_affine = 0, pure_shear_affine = 0;
   long N = 0, n_contacts = 0, n_distant = 0;
-  long rattlers = 0;          // disks without any pair, removed
-  long dofs = 0;              // unknowns of K after the removal of the rattlers
-  long zero_pivots = 0;       // pinned unknowns: mechanisms + the 2 global translations
-  long mechanisms = 0;        // zero_pivots - 2 (0 if nothing is left)
-  long negative_pivots = 0;   // negative eigenvalues of the reduced K: unstable if > 0
-  double rcond = 0;           // of the reduced matrix
-  double residual = 0;        // max over the three strains, relative (see above)
-  double asymmetry = 0;       // max |C_ab - C_ba| / max |C_affine_ab|: a round-off check
+  long rattlers = 0;           // disks without any pair, removed
+  long dofs = 0;               // unknowns of K after the removal of the rattlers
+  long zero_pivots = 0;        // pinned unknowns: mechanisms + the 2 global translations
+  long mechanisms = 0;         // zero_pivots - 2 (0 if nothing is left)
+  long negative_pivots = 0;    // negative eigenvalues of the reduced K: unstable if > 0
+  double rcond = 0;            // of the reduced matrix
+  double residual = 0;         // max over the three strains, relative (see above)
+  double asymmetry = 0;        // max |C_ab - C_ba| / max |C_affine_ab|: a round-off check
   double area = 0;
   double seconds_assemble = 0, seconds_factorize = 0, seconds_solve = 0;
 };

@@ -37,8 +37,8 @@ struct LdltFactorization::Cholmod {
 namespace {
 
 // Upper triangle restricted to the kept unknowns (column[c] = new index or -1).
-cholmod_sparse *reduced_matrix(const SparseMatrix &upper, const std::vector<long> &column,
-                               long n, cholmod_common *cc)
+cholmod_sparse *reduced_matrix(const SparseMatrix &upper, const std::vector<long> &column, long n,
+                               cholmod_common *cc)
 {
   cholmod_triplet *t = cholmod_l_allocate_triplet(
       n, n, std::max<std::size_t>(1, upper.entries.size()), 1, CHOLMOD_REAL, cc);
@@ -64,8 +64,8 @@ cholmod_sparse *reduced_matrix(const SparseMatrix &upper, const std::vector<long
 
 }    // namespace
 
-LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOptions &opt)
-    : cm_(std::make_unique<Cholmod>()), upper_(upper), n_(upper.rows)
+LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOptions &opt) :
+    cm_(std::make_unique<Cholmod>()), upper_(upper), n_(upper.rows)
 {
   if (upper.rows != upper.cols) throw std::invalid_argument("LDL^T of a non-square matrix");
   std::vector<double> diag(n_, 0.0);
@@ -103,8 +103,8 @@ LdltFactorization::LdltFactorization(const SparseMatrix &upper, const LdltOption
     cc->dbound = dbound;
     cc->nmethods = 1;
     cc->method[0].ordering = order.empty() ? CHOLMOD_AMD : CHOLMOD_GIVEN;
-    cm_->factor = cholmod_l_analyze_p(cm_->matrix, order.empty() ? nullptr : order.data(),
-                                      nullptr, 0, cc);
+    cm_->factor =
+        cholmod_l_analyze_p(cm_->matrix, order.empty() ? nullptr : order.data(), nullptr, 0, cc);
     if (!cm_->factor) throw std::runtime_error("CHOLMOD analyze failed");
     cholmod_l_factorize(cm_->matrix, cm_->factor, cc);
     if (cc->status < 0)

@@ -31,8 +31,8 @@ void write_modes_csv(const std::string &path, const ModeSpectrum &s)
   for (std::size_t m = 0; m < s.omega2.size(); ++m) {
     const double w2 = s.omega2[m];
     const bool zero = std::abs(w2) < s.zero_threshold;
-    file << m << "," << w2 << "," << (w2 > 0.0 ? std::sqrt(w2) : 0.0) << ","
-         << s.participation[m] << "," << zero << "," << (!zero && w2 < 0.0) << "\n";
+    file << m << "," << w2 << "," << (w2 > 0.0 ? std::sqrt(w2) : 0.0) << "," << s.participation[m]
+         << "," << zero << "," << (!zero && w2 < 0.0) << "\n";
   }
   close_csv(file, path);
 }
@@ -57,8 +57,7 @@ void write_mode_vectors_csv(const std::string &path, const State &state, const M
       const Disk &disk = state.disks[d];
       const double *u = &s.vectors[v][dpd * d];
       file << mode << "," << omega << "," << disk.id << "," << disk.r.x << "," << disk.r.y << ","
-           << disk.radius << "," << u[0] << "," << u[1] << "," << (dpd == 3 ? u[2] : 0.0)
-           << "\n";
+           << disk.radius << "," << u[0] << "," << u[1] << "," << (dpd == 3 ? u[2] : 0.0) << "\n";
     }
   }
   close_csv(file, path);

@@ -17,8 +17,8 @@
 namespace cohesive_disk {
 
 struct StiffnessRows {
-  SparseMatrix g;               // one relative displacement per row, columns = disk DOFs
-  std::vector<double> k;        // stiffness of every row
+  SparseMatrix g;           // one relative displacement per row, columns = disk DOFs
+  std::vector<double> k;    // stiffness of every row
 };
 
 // The rows of G (fixed cell: disk DOFs only) with their stiffnesses, and with `prestress` the

@@ -112,8 +112,8 @@ Eigen::MatrixXd mass_weighted_null_space(const SparseMatrix &k, const std::vecto
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix &k, const std::vector<double> &mass, const Eigen::MatrixXd &null)
-      : k_(k), mass_(mass), null_(null)
+  ShiftInvert(const SparseMatrix &k, const std::vector<double> &mass, const Eigen::MatrixXd &null) :
+      k_(k), mass_(mass), null_(null)
   {
     for (double m : mass)
       root_mass_.push_back(std::sqrt(m));
@@ -161,8 +161,7 @@ ModeSpectrum compute_vibrational_modes(const State &state, const ModeOptions &op
   out.N = static_cast<long>(state.disks.size());
   out.mass_source = state.has_mass ? "dump" : "d^2/a^2";
   long dpd = 0;
-  const std::vector<StiffnessRows> rows =
-      stiffness_rows(state, opt.rigidity, opt.prestress, &dpd);
+  const std::vector<StiffnessRows> rows = stiffness_rows(state, opt.rigidity, opt.prestress, &dpd);
   out.dofs_per_disk = dpd;
   out.dofs = dpd * out.N;
   const long n = out.dofs;
@@ -223,11 +222,14 @@ ModeSpectrum compute_vibrational_modes(const State &state, const ModeOptions &op
   }
   std::vector<long> order(values.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](long p, long q) { return values[p] < values[q]; });
+  std::sort(order.begin(), order.end(), [&](long p, long q) {
+    return values[p] < values[q];
+  });
   for (long m : order) {
     out.omega2.push_back(values[m]);
     const Eigen::VectorXd col = psi.col(m);
-    out.participation.push_back(participation_ratio(std::vector<double>(col.data(), col.data() + n), dpd));
+    out.participation.push_back(
+        participation_ratio(std::vector<double>(col.data(), col.data() + n), dpd));
     if (std::abs(values[m]) < delta)
       ++out.zero_modes;
     else if (values[m] < 0.0)
@@ -251,7 +253,9 @@ ModeSpectrum compute_vibrational_modes(const State &state, const ModeOptions &op
 
 DensityOfStates density_of_states(const ModeSpectrum &s, long bins)
 {
-  if (bins < 1) throw std::invalid_argument("density of states: bins must be >= 1, got " + std::to_string(bins));
+  if (bins < 1)
+    throw std::invalid_argument("density of states: bins must be >= 1, got " +
+                                std::to_string(bins));
   DensityOfStates out;
   std::vector<double> omega;
   for (double w2 : s.omega2)

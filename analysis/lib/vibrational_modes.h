@@ -25,28 +25,28 @@
 namespace cohesive_disk {
 
 struct ModeOptions {
-  RigidityOptions rigidity;           // model, length unit, stiffnesses (the cell is fixed)
+  RigidityOptions rigidity;    // model, length unit, stiffnesses (the cell is fixed)
   bool prestress = false;
-  long modes = 20;                    // non-zero modes wanted beyond the zero and negative ones
-  long dense_limit = 2000;            // every mode by a dense solver when the DOFs are fewer
-  double zero_tolerance = 1e-8;       // |omega^2| / (largest diagonal of M^-1/2 K M^-1/2)
-  double pivot_tolerance = 1e-10;     // zero pivots of K (shift-invert: the null space)
-  long vectors = 6;                   // displacement fields kept: the lowest non-zero modes
+  long modes = 20;                   // non-zero modes wanted beyond the zero and negative ones
+  long dense_limit = 2000;           // every mode by a dense solver when the DOFs are fewer
+  double zero_tolerance = 1e-8;      // |omega^2| / (largest diagonal of M^-1/2 K M^-1/2)
+  double pivot_tolerance = 1e-10;    // zero pivots of K (shift-invert: the null space)
+  long vectors = 6;                  // displacement fields kept: the lowest non-zero modes
 };
 
 struct ModeSpectrum {
-  std::string method;                 // "dense" or "shift-invert"
-  std::string mass_source;            // "dump" or "d^2/a^2"
-  bool complete = false;              // every mode computed
+  std::string method;         // "dense" or "shift-invert"
+  std::string mass_source;    // "dump" or "d^2/a^2"
+  bool complete = false;      // every mode computed
   long N = 0, dofs = 0, dofs_per_disk = 0;
-  std::vector<double> omega2;         // ascending
-  std::vector<double> participation;  // participation ratio of every mode
-  double scale = 0;                   // largest diagonal of M^-1/2 K M^-1/2
-  double zero_threshold = 0;          // zero modes: |omega^2| below it (zero_tolerance scale)
+  std::vector<double> omega2;           // ascending
+  std::vector<double> participation;    // participation ratio of every mode
+  double scale = 0;                     // largest diagonal of M^-1/2 K M^-1/2
+  double zero_threshold = 0;            // zero modes: |omega^2| below it (zero_tolerance scale)
   long zero_modes = 0, negative_modes = 0;                    // among the computed eigenvalues
   long zero_modes_inertia = 0, negative_modes_inertia = 0;    // Sylvester's counts
-  std::vector<long> vector_modes;                 // index in omega2 of every kept vector
-  std::vector<std::vector<double>> vectors;       // displacements M^-1/2 psi, max |u_disk| = 1
+  std::vector<long> vector_modes;              // index in omega2 of every kept vector
+  std::vector<std::vector<double>> vectors;    // displacements M^-1/2 psi, max |u_disk| = 1
   long iterations = 0;
   double seconds = 0;
 };

@@ -58,7 +58,8 @@ ModeOptions options(RigidityModel model, double kn, double kt)
 
 TEST(VibrationalModes, DimerNormalModeIsKnTimesInverseReducedMass)
 {
-  const ModeSpectrum s = compute_vibrational_modes(dimer(), options(RigidityModel::frictionless, 1e4, 1e4));
+  const ModeSpectrum s =
+      compute_vibrational_modes(dimer(), options(RigidityModel::frictionless, 1e4, 1e4));
   ASSERT_EQ(s.omega2.size(), 4u);
   EXPECT_EQ(s.zero_modes, 3);
   EXPECT_EQ(s.zero_modes_inertia, 3);
@@ -69,7 +70,8 @@ TEST(VibrationalModes, DimerNormalModeIsKnTimesInverseReducedMass)
 TEST(VibrationalModes, DimerTangentialModeIsThreeKtTimesInverseReducedMass)
 {
   const double kn = 1e4, kt = 2.5e3;
-  const ModeSpectrum s = compute_vibrational_modes(dimer(), options(RigidityModel::friction, kn, kt));
+  const ModeSpectrum s =
+      compute_vibrational_modes(dimer(), options(RigidityModel::friction, kn, kt));
   ASSERT_EQ(s.omega2.size(), 6u);
   EXPECT_EQ(s.zero_modes, 4);
   EXPECT_EQ(s.zero_modes_inertia, 4);
@@ -142,7 +144,8 @@ TEST(VibrationalModes, ShiftInvertFindsTheLowestModesOfTheDenseSpectrum)
 
 TEST(VibrationalModes, DensityOfStatesOfACompleteSpectrumCountsTheNonZeroModes)
 {
-  const ModeSpectrum s = compute_vibrational_modes(dimer(), options(RigidityModel::friction, 1e4, 1e4));
+  const ModeSpectrum s =
+      compute_vibrational_modes(dimer(), options(RigidityModel::friction, 1e4, 1e4));
   const DensityOfStates dos = density_of_states(s, 10);
   double integral = 0.0;
   for (std::size_t b = 0; b < dos.density.size(); ++b)

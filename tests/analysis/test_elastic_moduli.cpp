@@ -93,8 +93,8 @@ ElasticOptions options(RigidityModel model, double kn, double kt)
 TEST(ElasticModuli, TriangularLatticeWithNormalSpringsHasBulkSqrt3Over2AndShearSqrt3Over4Kn)
 {
   const double kn = 1e4;
-  const ElasticModuli m =
-      compute_elastic_moduli(triangular_lattice(6, 6), options(RigidityModel::frictionless, kn, kn));
+  const ElasticModuli m = compute_elastic_moduli(triangular_lattice(6, 6),
+                                                 options(RigidityModel::frictionless, kn, kn));
   ASSERT_TRUE(m.solved) << m.failure;
   EXPECT_NEAR(m.bulk / kn, kSqrt3 / 2, 1e-9);
   EXPECT_NEAR(m.shear / kn, kSqrt3 / 4, 1e-9);
