@@ -62,6 +62,7 @@ static nlohmann::json to_json(const ElasticModuli &m)
           {"mechanisms", m.mechanisms},
           {"negative_pivots", m.negative_pivots},
           {"stable", m.negative_pivots == 0},
+          {"pivot_tolerance", m.pivot_tolerance},
           {"rcond", m.rcond},
           {"residual", m.residual},
           {"asymmetry", m.asymmetry},

@@ -51,6 +51,92 @@ double norm(const std::vector<double> &v)
   return std::sqrt(s);
 }
 
+// What the condensation needs besides K: the rows, their affine values d[strain][set][row],
+// the forces F[strain] on the kept unknowns and their scales, the column map.
+struct Condensation {
+  const std::vector<StiffnessRows> &rows;
+  const std::array<std::vector<std::vector<double>>, 3> &d;
+  const std::array<std::vector<double>, 3> &force;
+  const std::array<double, 3> &force_scale;
+  const std::vector<long> &column;
+  long kept;
+  double area;
+};
+
+// One attempt: factorise K with the pivots below `tolerance` pinned, solve K U = F for the three
+// strains and fill C; false (and out->failure) when the solve is not accepted.
+bool condense(const SparseMatrix &k, const Condensation &p, double tolerance,
+              const ElasticOptions &opt, ElasticModuli *out)
+{
+  auto start = clock_type::now();
+  LdltOptions lopt;
+  lopt.zero_pivot_tolerance = tolerance;
+  lopt.pin_zero_pivots = true;
+  const LdltFactorization ldlt(k, lopt);
+  out->seconds_factorize += seconds_since(start);
+  out->pivot_tolerance = tolerance;
+  out->zero_pivots = static_cast<long>(ldlt.pinned().size());
+  out->mechanisms = std::max(0L, out->zero_pivots - 2);    // 0 when every disk is a rattler
+  out->negative_pivots = ldlt.negative_pivots();
+  out->rcond = ldlt.rcond();
+  out->residual = 0.0;
+  if (out->rcond < opt.min_rcond) {
+    std::ostringstream why;
+    why << "ill-conditioned reduced stiffness matrix: rcond " << out->rcond << " < "
+        << opt.min_rcond;
+    out->failure = why.str();
+    return false;
+  }
+  start = clock_type::now();
+  const long kept = p.kept, columns = static_cast<long>(p.column.size());
+  for (int b = 0; b < 3; ++b) {
+    // Solve, one step of iterative refinement, then the residual of the full system.
+    std::vector<double> u = ldlt.solve(p.force[b]);
+    std::vector<double> ku = ldlt.multiply(u);
+    std::vector<double> rest(kept);
+    for (long c = 0; c < kept; ++c)
+      rest[c] = p.force[b][c] - ku[c];
+    const std::vector<double> du = ldlt.solve(rest);
+    for (long c = 0; c < kept; ++c)
+      u[c] += du[c];
+    ku = ldlt.multiply(u);
+    for (long c = 0; c < kept; ++c)
+      rest[c] = p.force[b][c] - ku[c];
+    out->residual = std::max(out->residual, norm(rest) / p.force_scale[b]);
+    // Force increments Kc (G U + d_b) and the stress they give for every strain a.
+    std::vector<double> u_full(columns, 0.0);
+    for (long c = 0; c < columns; ++c)
+      if (p.column[c] >= 0) u_full[c] = u[p.column[c]];
+    for (int a = 0; a < 3; ++a)
+      out->C[a][b] = 0.0;
+    for (std::size_t s = 0; s < p.rows.size(); ++s) {
+      const std::vector<double> gu = apply_rows(p.rows[s], u_full);
+      for (long r = 0; r < p.rows[s].g.rows; ++r) {
+        const double df = p.rows[s].k[r] * (gu[r] + p.d[b][s][r]);
+        for (int a = 0; a < 3; ++a)
+          out->C[a][b] += p.d[a][s][r] * df / p.area;
+      }
+    }
+  }
+  out->seconds_solve += seconds_since(start);
+  double largest = 0.0, asym = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      largest = std::max(largest, std::abs(out->C_affine[a][b]));
+      asym = std::max(asym, std::abs(out->C[a][b] - out->C[b][a]));
+    }
+  out->asymmetry = largest > 0.0 ? asym / largest : 0.0;
+  if (out->residual > opt.max_residual) {
+    std::ostringstream why;
+    why << "K U = F not solved: relative residual " << out->residual << " > " << opt.max_residual
+        << " (the strain loads a zero mode of K)";
+    out->failure = why.str();
+    return false;
+  }
+  out->failure.clear();
+  return true;
+}
+
 }    // namespace
 
 ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &opt)
@@ -114,69 +200,13 @@ ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &o
   out.shear_affine = shear_modulus(out.C_affine);
   out.pure_shear_affine = pure_shear_modulus(out.C_affine);
   out.seconds_assemble = seconds_since(start);
+  const Condensation problem{rows, d, force, force_scale, column, kept, out.area};
 
-  start = clock_type::now();
-  LdltOptions lopt;
-  lopt.zero_pivot_tolerance = opt.zero_pivot_tolerance;
-  lopt.pin_zero_pivots = true;
-  const LdltFactorization ldlt(k, lopt);
-  out.seconds_factorize = seconds_since(start);
-  out.zero_pivots = static_cast<long>(ldlt.pinned().size());
-  out.mechanisms = std::max(0L, out.zero_pivots - 2);    // 0 when every disk is a rattler
-  out.negative_pivots = ldlt.negative_pivots();
-  out.rcond = ldlt.rcond();
-  if (out.rcond < opt.min_rcond) {
-    std::ostringstream why;
-    why << "ill-conditioned reduced stiffness matrix: rcond " << out.rcond << " < "
-        << opt.min_rcond;
-    out.failure = why.str();
-    return out;
-  }
-
-  start = clock_type::now();
-  for (int b = 0; b < 3; ++b) {
-    // Solve, one step of iterative refinement, then the residual of the full system.
-    std::vector<double> u = ldlt.solve(force[b]);
-    std::vector<double> ku = ldlt.multiply(u);
-    std::vector<double> rest(kept);
-    for (long c = 0; c < kept; ++c)
-      rest[c] = force[b][c] - ku[c];
-    const std::vector<double> du = ldlt.solve(rest);
-    for (long c = 0; c < kept; ++c)
-      u[c] += du[c];
-    ku = ldlt.multiply(u);
-    for (long c = 0; c < kept; ++c)
-      rest[c] = force[b][c] - ku[c];
-    out.residual = std::max(out.residual, norm(rest) / force_scale[b]);
-    // Force increments Kc (G U + d_b) and the stress they give for every strain a.
-    std::vector<double> u_full(columns, 0.0);
-    for (long c = 0; c < columns; ++c)
-      if (column[c] >= 0) u_full[c] = u[column[c]];
-    for (int a = 0; a < 3; ++a)
-      out.C[a][b] = 0.0;
-    for (std::size_t s = 0; s < rows.size(); ++s) {
-      const std::vector<double> gu = apply_rows(rows[s], u_full);
-      for (long r = 0; r < rows[s].g.rows; ++r) {
-        const double df = rows[s].k[r] * (gu[r] + d[b][s][r]);
-        for (int a = 0; a < 3; ++a)
-          out.C[a][b] += d[a][s][r] * df / out.area;
-      }
-    }
-  }
-  out.seconds_solve = seconds_since(start);
-  double largest = 0.0, asym = 0.0;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      largest = std::max(largest, std::abs(out.C_affine[a][b]));
-      asym = std::max(asym, std::abs(out.C[a][b] - out.C[b][a]));
-    }
-  out.asymmetry = largest > 0.0 ? asym / largest : 0.0;
-  if (out.residual > opt.max_residual) {
-    std::ostringstream why;
-    why << "K U = F not solved: relative residual " << out.residual << " > " << opt.max_residual
-        << " (the strain loads a zero mode of K)";
-    out.failure = why.str();
-    return out;
+  // Pinning soft but non-zero pivots leaves a residual: retry with smaller tolerances (the
+  // rcond check still guards the conditioning).
+  for (double tolerance = opt.zero_pivot_tolerance;; tolerance *= 1e-2) {
+    if (condense(k, problem, tolerance, opt, &out)) break;
+    if (tolerance * 1e-2 < opt.smallest_pivot_tolerance) return out;
   }
   out.solved = true;
   out.bulk = bulk_modulus(out.C);

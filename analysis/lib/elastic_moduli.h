@@ -13,7 +13,9 @@
 // Singular K. Rattlers (disks without any pair) are removed first. The mechanisms left (and the
 // two global translations of the periodic cell) show up as zero pivots of the LDL^T
 // factorisation; their unknowns are pinned, which leaves the exact solution whenever F is in the
-// range of K (always when every stiffness is positive, since then range K = range G^T). The
+// range of K (always when every stiffness is positive, since then range K = range G^T). A soft
+// but non-zero mode with a pivot below the tolerance, once pinned, leaves a residual: the
+// factorisation is then tried again with tolerances 100 times smaller, down to 1e-14. The
 // moduli are reported only when the residual of the full system, |K U - F| over the norm of the
 // summed magnitudes of the terms of F, is small and the pivots of the reduced matrix are well
 // separated from zero (rcond); otherwise `solved` is false, the moduli are not given and
@@ -39,11 +41,12 @@ double pure_shear_modulus(const VoigtMatrix &c);
 double shear_modulus(const VoigtMatrix &c);
 
 struct ElasticOptions {
-  RigidityOptions rigidity;               // model, length unit, stiffnesses (the cell is fixed)
-  bool prestress = false;                 // add the geometric term -N/l (prestress_stiffness.h)
-  double zero_pivot_tolerance = 1e-10;    // |D_j| / K_jj
-  double max_residual = 1e-8;             // accepted relative residual of K U = F
-  double min_rcond = 1e-13;               // accepted min |D| / max |D| of the reduced matrix
+  RigidityOptions rigidity;                   // model, length unit, stiffnesses (the cell is fixed)
+  bool prestress = false;                     // add the geometric term -N/l (prestress_stiffness.h)
+  double zero_pivot_tolerance = 1e-10;        // |D_j| / K_jj, first try
+  double smallest_pivot_tolerance = 1e-14;    // retries down to it, by factors of 100
+  double max_residual = 1e-8;                 // accepted relative residual of K U = F
+  double min_rcond = 1e-13;                   // accepted min |D| / max |D| of the reduced matrix
 };
 
 struct ElasticModuli {
@@ -53,14 +56,15 @@ struct ElasticModuli {
   double bulk = 0, shear = 0, pure_shear = 0;    // from C
   double bulk_affine = 0, shear_affine = 0, pure_shear_affine = 0;
   long N = 0, n_contacts = 0, n_distant = 0;
-  long rattlers = 0;           // disks without any pair, removed
-  long dofs = 0;               // unknowns of K after the removal of the rattlers
-  long zero_pivots = 0;        // pinned unknowns: mechanisms + the 2 global translations
-  long mechanisms = 0;         // zero_pivots - 2 (0 if nothing is left)
-  long negative_pivots = 0;    // negative eigenvalues of the reduced K: unstable if > 0
-  double rcond = 0;            // of the reduced matrix
-  double residual = 0;         // max over the three strains, relative (see above)
-  double asymmetry = 0;        // max |C_ab - C_ba| / max |C_affine_ab|: a round-off check
+  long rattlers = 0;             // disks without any pair, removed
+  long dofs = 0;                 // unknowns of K after the removal of the rattlers
+  long zero_pivots = 0;          // pinned unknowns: mechanisms + the 2 global translations
+  long mechanisms = 0;           // zero_pivots - 2 (0 if nothing is left)
+  long negative_pivots = 0;      // negative eigenvalues of the reduced K: unstable if > 0
+  double pivot_tolerance = 0;    // of the accepted (or last) attempt
+  double rcond = 0;              // of the reduced matrix
+  double residual = 0;           // max over the three strains, relative (see above)
+  double asymmetry = 0;          // max |C_ab - C_ba| / max |C_affine_ab|: a round-off check
   double area = 0;
   double seconds_assemble = 0, seconds_factorize = 0, seconds_solve = 0;
 };

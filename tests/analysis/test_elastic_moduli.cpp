@@ -244,3 +244,42 @@ TEST(ElasticModuli, DanglingDisksAreMechanismsAndLeaveTheModuliUnchanged)
     EXPECT_NEAR(m.shear / 1e4, g, 1e-9);
   }
 }
+
+TEST(ElasticModuli, NearlyStraightBridgeIsRelaxedNotPinned)
+{
+  // A disk bridging two lattice disks A and B two spacings apart, its two bonds at angle
+  // 3e-6 off the line A-B: its displacement across the line is soft (stiffness ~ 2 K_N 1e-11,
+  // a pivot below the first tolerance) but not a mechanism. The bridge is locally isostatic, so
+  // it relaxes any stretching of A-B at no energy: the moduli stay those of the lattice. Pinning
+  // its soft unknown would add K_N-sized energy; the residual shows it and the retry with a
+  // smaller tolerance solves it.
+  State s = triangular_lattice(6, 6);
+  const Vec2 n{0.5, kSqrt3 / 2}, t{-kSqrt3 / 2, 0.5};
+  const int a = 7;
+  int b = -1;
+  for (std::size_t k = 0; k < s.disks.size(); ++k) {
+    const Vec2 r = s.box.minimum_image(s.disks[a].r, s.disks[k].r);
+    if (std::hypot(r.x - 2 * n.x, r.y - 2 * n.y) < 1e-9) b = static_cast<int>(k);
+  }
+  ASSERT_GE(b, 0);
+  const double angle = 3e-6;
+  Disk bridge = s.disks[a];
+  bridge.id = static_cast<std::int64_t>(s.disks.size() + 1);
+  bridge.r = {s.disks[a].r.x + n.x + angle * t.x, s.disks[a].r.y + n.y + angle * t.y};
+  s.disks.push_back(bridge);
+  const int c = static_cast<int>(s.disks.size() - 1);
+  for (int end : {a, b}) {
+    Pair p;
+    p.i = end, p.j = c, p.contact = true;
+    s.pairs.push_back(p);
+  }
+  const ElasticModuli m =
+      compute_elastic_moduli(s, options(RigidityModel::frictionless, 1e4, 1e4));
+  ASSERT_TRUE(m.solved) << m.failure;
+  EXPECT_LT(m.pivot_tolerance, 1e-10);    // the first attempt was refused
+  EXPECT_EQ(m.mechanisms, 0);
+  // (the soft unknown moves by ~ strain / angle: round-off costs digits, 4e-8 measured;
+  // pinned, it would add ~ 1e-2)
+  EXPECT_NEAR(m.bulk / 1e4, kSqrt3 / 2, 1e-6);
+  EXPECT_NEAR(m.shear / 1e4, kSqrt3 / 4, 1e-6);
+}
