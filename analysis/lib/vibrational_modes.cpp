@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -58,13 +59,25 @@ SparseMatrix shifted(const SparseMatrix &k, const std::vector<double> &mass, dou
   return out;
 }
 
+// LDL^T of K - s M for the inertia and the shift-invert: only an exactly zero pivot is one (the
+// shift keeps the others away from round-off).
+std::unique_ptr<LdltFactorization> shifted_factorization(const SparseMatrix &k,
+                                                         const std::vector<double> &mass, double s)
+{
+  LdltOptions exact;
+  exact.zero_pivot_tolerance = 0.0;
+  auto f = std::make_unique<LdltFactorization>(shifted(k, mass, s), exact);
+  if (f->zero_pivots() > 0) {
+    std::ostringstream why;
+    why << "K - s M is singular at s = " << s << ": change --zero-tolerance";
+    throw std::runtime_error(why.str());
+  }
+  return f;
+}
+
 long negative_eigenvalues_below(const SparseMatrix &k, const std::vector<double> &mass, double s)
 {
-  const LdltFactorization f(shifted(k, mass, s));
-  if (f.zero_pivots() > 0)
-    throw std::runtime_error("K - s M is singular at s = " + std::to_string(s) +
-                             ": change --zero-tolerance");
-  return f.negative_pivots();
+  return shifted_factorization(k, mass, s)->negative_pivots();
 }
 
 // Mass-weighted orthonormal basis of the null space of K found by the pinned factorisation: for
@@ -120,12 +133,7 @@ class ShiftInvert {
   }
   Eigen::Index rows() const { return k_.rows; }
   Eigen::Index cols() const { return k_.rows; }
-  void set_shift(double sigma)
-  {
-    factor_ = std::make_unique<LdltFactorization>(shifted(k_, mass_, sigma));
-    if (factor_->zero_pivots() > 0)
-      throw std::runtime_error("shift-invert: K - sigma M is singular");
-  }
+  void set_shift(double sigma) { factor_ = shifted_factorization(k_, mass_, sigma); }
   void project(double *v) const
   {
     if (null_.cols() == 0) return;
