@@ -10,6 +10,7 @@ import pytest
 from analysis_builders import chain, cluster_state, double_triangle, make_state, neighbour_pairs, ring, save, triangle
 from analysis_programs import run, run_json
 from cohesive_disk import Box
+from test_bad_input import CORPUS, paths
 
 MODELS = ("friction", "rolling", "frictionless")
 KN, KT, KR, F0, D0 = 1e5, 1e5, 10.0, 1.0, 1e-3
@@ -193,3 +194,14 @@ def test_bad_options_name_the_option(tmp_path, option, value):
                option, value, check=False)
     assert proc.returncode == 2
     assert proc.stderr.startswith("cd-elastic: error:") and option.lstrip("-") in proc.stderr
+
+
+@pytest.mark.parametrize("atoms,contacts,file,line,problem", CORPUS)
+def test_bad_dumps_are_rejected_like_by_the_other_programs(atoms, contacts, file, line, problem):
+    a, c = paths(atoms, contacts)
+    proc = run("cd-elastic", "--atoms", a, "--contacts", c, check=False)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stdout == ""
+    message = proc.stderr.strip()
+    assert message.startswith("cd-elastic: error: ") and "\n" not in message
+    assert f"{file}:{line}: " in message and problem.lower() in message.lower(), message

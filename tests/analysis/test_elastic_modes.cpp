@@ -153,3 +153,14 @@ TEST(VibrationalModes, DensityOfStatesOfACompleteSpectrumCountsTheNonZeroModes)
   EXPECT_NEAR(integral, 2.0 / 6.0, 1e-12);
   EXPECT_EQ(dos.modes, 2);
 }
+
+TEST(VibrationalModes, ZeroModesAreCountedWithATightTolerance)
+{
+  // with s = 1e-13 max K_ii/m_i the pivots of K +- s M are small but not zero: they must not be
+  // taken for singular shifts
+  ModeOptions opt = options(RigidityModel::frictionless, 1e4, 1e4);
+  opt.zero_tolerance = 1e-13;
+  const ModeSpectrum s = compute_vibrational_modes(dimer(), opt);
+  EXPECT_EQ(s.zero_modes_inertia, 3);
+  EXPECT_EQ(s.zero_modes, 3);
+}
