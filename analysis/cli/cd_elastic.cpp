@@ -20,7 +20,7 @@ static const char *kUsage =
   --dense-limit L  every mode by a dense eigensolver when 3N (2N) <= L (default 2000)
   --vectors V      displacement fields written for the V lowest non-zero modes (default 6)
   --dos-bins B     bins of the density of states (default 40)
-  --zero-tolerance Z   zero mode: |omega^2| < Z max_i K_ii/m_i (default 1e-8)
+  --zero-tolerance Z   zero mode: |omega^2| < Z max_i K_ii/m_i (default 1e-10)
   --pivot-tolerance P  zero pivot of K: |D_j| < P K_jj (default 1e-10)
   --csv-prefix P   write P_modes.csv, P_dos.csv, P_mode_vectors.csv (last state)
   --timestep T     analyse this timestep only (default: every state; top-level keys = last)
@@ -119,7 +119,7 @@ static void analyse(const Arguments &args)
   mopt.modes = args.integer("modes", 20);
   mopt.dense_limit = args.integer("dense-limit", 2000);
   mopt.vectors = args.integer("vectors", 6);
-  mopt.zero_tolerance = args.number("zero-tolerance", 1e-8);
+  mopt.zero_tolerance = args.number("zero-tolerance", 1e-10);
   mopt.pivot_tolerance = eopt.zero_pivot_tolerance;
   const long bins = args.integer("dos-bins", 40);
   if (mopt.modes < 1) throw std::invalid_argument("--modes must be >= 1");

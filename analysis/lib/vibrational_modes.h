@@ -29,7 +29,7 @@ struct ModeOptions {
   bool prestress = false;
   long modes = 20;                   // non-zero modes wanted beyond the zero and negative ones
   long dense_limit = 2000;           // every mode by a dense solver when the DOFs are fewer
-  double zero_tolerance = 1e-8;      // |omega^2| / (largest diagonal of M^-1/2 K M^-1/2)
+  double zero_tolerance = 1e-10;     // |omega^2| / (largest diagonal of M^-1/2 K M^-1/2)
   double pivot_tolerance = 1e-10;    // zero pivots of K (shift-invert: the null space)
   long vectors = 6;                  // displacement fields kept: the lowest non-zero modes
 };
