@@ -94,41 +94,33 @@ static nlohmann::json to_json(const ModeSpectrum &s, const DensityOfStates &dos)
           {"seconds", s.seconds}};
 }
 
-// Reads the states, computes, writes the JSON (and the CSV files of the last state).
+// Reads the options and the states, computes, writes the JSON (and the CSV files of the last
+// state).
 static void analyse(const Arguments &args)
 {
-  const std::vector<State> states = read_states(args);
   RigidityOptions rig;
   rig.model = parse_rigidity_model(args.text("model", "friction"));
-  rig.length_unit = length_unit(args, states);
   ContactStiffness &k = rig.stiffness;
-  k.kn = args.number("kn", 1e5);
-  k.kt = args.number("kt", k.kn);
-  k.kr = args.number("kr", 1e-4 * k.kn * rig.length_unit * rig.length_unit);
-  k.f0 = args.number("f0", 1.0);
-  k.d0 = args.number("d0", 1e-3);
-  if (!(k.kn > 0 && k.kt > 0 && k.kr > 0 && k.f0 >= 0 && k.d0 > 0))
-    throw std::invalid_argument("need --kn, --kt, --kr, --d0 > 0 and --f0 >= 0");
+  k.kn = args.number("kn", 1e5, above(0.0));
+  k.kt = args.number("kt", k.kn, above(0.0));
+  if (args.has("kr")) k.kr = args.number("kr", 0.0, above(0.0));
+  k.f0 = args.number("f0", 1.0, at_least(0.0));
+  k.d0 = args.number("d0", 1e-3, above(0.0));
   ElasticOptions eopt;
-  eopt.rigidity = rig;
   eopt.prestress = args.has("prestress");
-  eopt.zero_pivot_tolerance = args.number("pivot-tolerance", 1e-10);
+  eopt.zero_pivot_tolerance = args.number("pivot-tolerance", 1e-10, between(0, 1, false, false));
   ModeOptions mopt;
-  mopt.rigidity = rig;
   mopt.prestress = eopt.prestress;
-  mopt.modes = args.integer("modes", 20);
-  mopt.dense_limit = args.integer("dense-limit", 2000);
-  mopt.vectors = args.integer("vectors", 6);
-  mopt.zero_tolerance = args.number("zero-tolerance", 1e-10);
+  mopt.modes = args.integer("modes", 20, at_least(1));
+  mopt.dense_limit = args.integer("dense-limit", 2000, at_least(0));
+  mopt.vectors = args.integer("vectors", 6, at_least(0));
+  mopt.zero_tolerance = args.number("zero-tolerance", 1e-10, between(0, 1, false, false));
   mopt.pivot_tolerance = eopt.zero_pivot_tolerance;
-  const long bins = args.integer("dos-bins", 40);
-  if (mopt.modes < 1) throw std::invalid_argument("--modes must be >= 1");
-  if (mopt.vectors < 0) throw std::invalid_argument("--vectors must be >= 0");
-  if (bins < 1) throw std::invalid_argument("--dos-bins must be >= 1");
-  if (!(eopt.zero_pivot_tolerance > 0 && eopt.zero_pivot_tolerance < 1))
-    throw std::invalid_argument("--pivot-tolerance must be in (0, 1)");
-  if (!(mopt.zero_tolerance > 0 && mopt.zero_tolerance < 1))
-    throw std::invalid_argument("--zero-tolerance must be in (0, 1)");
+  const long bins = args.integer("dos-bins", 40, at_least(1));
+  const std::vector<State> states = read_states(args);
+  rig.length_unit = length_unit(args, states);
+  if (!args.has("kr")) k.kr = 1e-4 * k.kn * rig.length_unit * rig.length_unit;
+  eopt.rigidity = mopt.rigidity = rig;
   const bool modes = !args.has("no-modes");
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states) {

@@ -26,9 +26,28 @@ def rigidity_k(tmp_path, state, model, name="s"):
     return run_json("cd-rigidity", prefix, "--model", model, "--fixed-cell", "--a", 1.0)["k"]
 
 
+def contact_point_distance(d, ri, rj):
+    """Distance from the centre of i to the centroid of the lens where the disks overlap: the
+    two circular segments beyond the common chord, each of area R^2 acos(c/R) - c sqrt(R^2 - c^2)
+    (c: distance from its centre to the chord) and centroid at 2 (R^2 - c^2)^(3/2) / (3 area)
+    from its centre; ri + gap/2 when they do not overlap.  (An independent form of
+    cd-rigidity's contact_point_distance.)"""
+    gap = d - ri - rj
+    if gap >= 0:
+        return ri + gap / 2
+    if d <= abs(ri - rj):  # one disk inside the other: the centroid is the smaller one's centre
+        return 0.0 if ri <= rj else d
+    ci = (d * d + ri * ri - rj * rj) / (2 * d)
+    cj = d - ci
+    area = [r * r * np.arccos(c / r) - c * np.sqrt(r * r - c * c) for r, c in ((ri, ci), (rj, cj))]
+    centroid = [2 * (r * r - c * c) ** 1.5 / (3 * a) for r, c, a in ((ri, ci, area[0]), (rj, cj, area[1]))]
+    return (area[0] * centroid[0] + area[1] * (d - centroid[1])) / (area[0] + area[1])
+
+
 def numpy_stiffness(state, model, prestress=False):
     """Rows of relative displacements g (fixed cell), their stiffnesses k and the affine values
-    d (rows x 3 Voigt strains), straight from the definitions; a = 1."""
+    d (rows x 3 Voigt strains), straight from the definitions (lever arms to the contact point,
+    the centroid of the overlap); a = 1."""
     i, j = state.pair_indices()
     r = state.branch_vectors()
     rot = model != "frictionless"
@@ -52,8 +71,9 @@ def numpy_stiffness(state, model, prestress=False):
             row[per * j[p]:per * j[p] + 2] += e
             row[per * i[p]:per * i[p] + 2] -= e
             if rot and lever:
-                row[per * i[p] + 2] -= state.radius[i[p]]
-                row[per * j[p] + 2] -= state.radius[j[p]]
+                li = contact_point_distance(length, state.radius[i[p]], state.radius[j[p]])
+                row[per * i[p] + 2] -= li
+                row[per * j[p] + 2] -= length - li
             g.append(row)
             k.append(stiff)
             d.append([e @ eps @ r[p] for eps in strains])
