@@ -61,12 +61,14 @@ def moduli(results, labels=None, ax=None, unit=None):
     else:
         fig = ax.figure
     width = 0.2
+    heights = []
     for n, res in enumerate(results):
         m = res["moduli"]
         scale = unit if unit else res.get("parameters", {}).get("kn", 1.0)
         values = [(m["bulk"] or 0.0), (m["shear"] or 0.0), m["bulk_affine"], m["shear_affine"]]
         colours = ["tab:blue", "tab:orange", "tab:blue", "tab:orange"]
         hatches = ["", "", "//", "//"]
+        heights += [v / scale for v in values]
         for q, (v, c, h) in enumerate(zip(values, colours, hatches)):
             ax.bar(n + (q - 1.5) * width, v / scale, width, color=c if not h else "none",
                    edgecolor=c, hatch=h,
@@ -76,7 +78,8 @@ def moduli(results, labels=None, ax=None, unit=None):
     ax.set_xticks(range(len(results)))
     ax.set_xticklabels(labels if labels else [str(n) for n in range(len(results))])
     ax.set_ylabel("modulus / " + ("unit" if unit else r"$K_N$"))
-    ax.set_yscale("log")
+    if heights and min(heights) > 0:  # a log scale shows condensed and affine together
+        ax.set_yscale("log")
     ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
