@@ -206,7 +206,7 @@ ElasticModuli compute_elastic_moduli(const State &state, const ElasticOptions &o
   // rcond check still guards the conditioning).
   for (double tolerance = opt.zero_pivot_tolerance;; tolerance *= 1e-2) {
     if (condense(k, problem, tolerance, opt, &out)) break;
-    if (tolerance * 1e-2 < opt.smallest_pivot_tolerance) return out;
+    if (tolerance * 1e-2 < 0.5 * opt.smallest_pivot_tolerance) return out;    // 1e-14 tried
   }
   out.solved = true;
   out.bulk = bulk_modulus(out.C);
