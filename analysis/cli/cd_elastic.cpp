@@ -1,5 +1,5 @@
 // cd-elastic: elastic moduli of a dumped state by static condensation of the stiffness matrix
-// K = G^T Kc G (eq. defstiff) and its vibrational modes (eigenmodes of M^-1/2 K M^-1/2).
+// K = G^T Kc G (eq. (defstiff)) and its vibrational modes (eigenmodes of M^-1/2 K M^-1/2).
 #include <cmath>
 
 #include "command_line.h"
@@ -12,8 +12,9 @@ using namespace cohesive_disk;
 static const char *kUsage =
     R"(usage: cd-elastic --atoms FILE --contacts FILE [--json OUT] [options]
   --model M        friction (default), rolling, frictionless: the rows of G, as in cd-rigidity
-  --kn K --kt K --kr K --f0 F --d0 D   contact stiffnesses (defaults as cd-rigidity: kn 1e5,
-                   kt = kn, kr = 1e-4 kn a^2, f0 1, d0 1e-3; a distant pair has -f0/d0)
+  --kn K --kt K --kr K --f0 F --d0 D   contact stiffnesses (defaults as cd-rigidity: the
+                   state's description PREFIX.json if any, else kn 1e5, kt = kn,
+                   kr = 1e-4 kn a^2, f0 1, d0 1e-3; a distant pair has -f0/d0)
   --prestress      add the geometric term -N/l of the pair forces to K
   --modes N        non-zero modes wanted beyond the zero and negative ones (default 20)
   --no-modes       moduli only
@@ -101,11 +102,12 @@ static void analyse(const Arguments &args)
   RigidityOptions rig;
   rig.model = parse_rigidity_model(args.text("model", "friction"));
   ContactStiffness &k = rig.stiffness;
-  k.kn = args.number("kn", 1e5, above(0.0));
-  k.kt = args.number("kt", k.kn, above(0.0));
-  if (args.has("kr")) k.kr = args.number("kr", 0.0, above(0.0));
-  k.f0 = args.number("f0", 1.0, at_least(0.0));
-  k.d0 = args.number("d0", 1e-3, above(0.0));
+  const StateDescription description = read_description(args);
+  k.kn = coefficient(args, description, "kn", 1e5, above(0.0));
+  k.kt = coefficient(args, description, "kt", k.kn, above(0.0));
+  k.kr = coefficient(args, description, "kr", 0.0, above(0.0), true);    // 0: from a below
+  k.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
+  k.d0 = coefficient(args, description, "d0", 1e-3, above(0.0), true);
   ElasticOptions eopt;
   eopt.prestress = args.has("prestress");
   eopt.zero_pivot_tolerance = args.number("pivot-tolerance", 1e-10, between(0, 1, false, false));
@@ -119,7 +121,7 @@ static void analyse(const Arguments &args)
   const long bins = args.integer("dos-bins", 40, at_least(1));
   const std::vector<State> states = read_states(args);
   rig.length_unit = length_unit(args, states);
-  if (!args.has("kr")) k.kr = 1e-4 * k.kn * rig.length_unit * rig.length_unit;
+  if (k.kr == 0.0) k.kr = 1e-4 * k.kn * rig.length_unit * rig.length_unit;
   eopt.rigidity = mopt.rigidity = rig;
   const bool modes = !args.has("no-modes");
   nlohmann::json per_state = nlohmann::json::array();
@@ -146,6 +148,8 @@ static void analyse(const Arguments &args)
   out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr},
                        {"f0", k.f0}, {"d0", k.d0}, {"a", rig.length_unit}};
   out["atoms"] = args.text("atoms");
+  out["description"] =
+      description.path.empty() ? nlohmann::json() : nlohmann::json(description.path);
   out["contacts"] = args.text("contacts");
   if (states.size() > 1) out["states"] = per_state;
   write_json(args, out);

@@ -1,5 +1,5 @@
 // Macroscopic elastic moduli of a state in its periodic cell by static condensation of the
-// stiffness matrix (eq. defstiff). A homogeneous strain eps imposes the relative displacements
+// stiffness matrix (eq. (defstiff)). A homogeneous strain eps imposes the relative displacements
 // d(eps) on the rows of G; the disks relax by U, the solution of K U = F with
 // F = -G^T Kc d(eps); the stress increment is the virtual work of the force increments,
 // A dsigma_a = d_a^T Kc (G U_b + d_b), so that the elastic energy per unit area is

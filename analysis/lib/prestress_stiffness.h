@@ -1,5 +1,5 @@
 // The prestress (geometric) term of the full stiffness matrix (appendix: "a small correction
-// to eq. defstiff due to the contact forces prior to the load increment"): a pair whose centres
+// to eq. (defstiff) due to the contact forces prior to the load increment"): a pair whose centres
 // are l apart and which carries the normal force N (repulsion positive) resists a relative
 // displacement of the centres across the line of centres, t . (u_j - u_i), with the stiffness
 // -N / l, the transverse second derivative of a pair energy. Compressed pairs soften, pairs in

@@ -1,5 +1,5 @@
 // The stiffness matrix as a sum over rows of relative displacements, K = sum_r k_r g_r g_r^T
-// (eq. defstiff: the rows of G with the diagonal of Kc, and the prestress rows), and the
+// (eq. (defstiff): the rows of G with the diagonal of Kc, and the prestress rows), and the
 // relative displacements that a homogeneous strain imposes on those rows.
 //
 // Strain convention (elasticity's, used for the moduli): eps is the symmetric displacement

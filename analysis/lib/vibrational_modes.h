@@ -1,5 +1,5 @@
 // Vibrational eigenmodes of a state in a fixed periodic cell: K phi = omega^2 M phi with K the
-// stiffness matrix (eq. defstiff, optionally with the prestress term) and M the diagonal mass
+// stiffness matrix (eq. (defstiff), optionally with the prestress term) and M the diagonal mass
 // matrix, solved as the symmetric problem M^-1/2 K M^-1/2 psi = omega^2 psi.
 //
 // Degrees of freedom as in G: (u_x, u_y) with the mass m of the disk, and a dtheta (a = length

@@ -1,5 +1,5 @@
 """cd-elastic end to end: moduli against a dense numpy static condensation written here from the
-definitions (eq. deprel1, defstiff), zero modes against cd-rigidity's k, spectra against numpy,
+definitions (eqs. (deprel1), (defstiff)), zero modes against cd-rigidity's k, spectra against numpy,
 the CSV files, the plotting helpers and bad options."""
 
 import json
@@ -225,3 +225,18 @@ def test_bad_dumps_are_rejected_like_by_the_other_programs(atoms, contacts, file
     message = proc.stderr.strip()
     assert message.startswith("cd-elastic: error: ") and "\n" not in message
     assert f"{file}:{line}: " in message and problem.lower() in message.lower(), message
+
+
+def test_described_stiffness_is_the_default_and_options_win(tmp_path):
+    x, box = triangular_lattice(4, 4)
+    state = make_state(x, 0.5 - 1e-7, neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6), box)
+    prefix = save(tmp_path, "described", state)
+    with open(f"{prefix}.json", "w") as f:
+        json.dump({"format": "cohesive-disk state 1", "units": "lj", "a": 1, "pressure": None,
+                   "pstar": None, "coefficients": dict(kn=2e4, kt=2e4, zeta=0.8, mu=0.0, f0=1.0,
+                                                       d0=1e-3, kr=0.0, mur=0.0)}, f)
+    out = run_json("cd-elastic", prefix, "--model", "frictionless", "--no-modes")
+    assert out["parameters"]["kn"] == 2e4 and out["description"].endswith("described.json")
+    assert out["moduli"]["bulk"] == pytest.approx(np.sqrt(3) / 2 * 2e4, rel=1e-9)
+    out = run_json("cd-elastic", prefix, "--model", "frictionless", "--no-modes", "--kn", 1e4)
+    assert out["moduli"]["bulk"] == pytest.approx(np.sqrt(3) / 2 * 1e4, rel=1e-9)

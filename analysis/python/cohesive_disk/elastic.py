@@ -10,7 +10,7 @@ import json
 
 import numpy as np
 
-from .plot import _pyplot, read_csv
+from .plot import pyplot, read_csv
 
 
 def _result(res):
@@ -23,7 +23,7 @@ def _result(res):
 def density_of_states(prefixes, labels=None, ax=None, participation=True):
     """D(omega) (modes per degree of freedom per unit omega) from P_dos.csv for each prefix,
     with, on a second axis, the participation ratio of every mode from P_modes.csv."""
-    plt = _pyplot()
+    plt = pyplot()
     prefixes = [prefixes] if isinstance(prefixes, (str, bytes)) or hasattr(prefixes, "__fspath__") \
         else list(prefixes)
     if ax is None:
@@ -54,7 +54,7 @@ def density_of_states(prefixes, labels=None, ax=None, participation=True):
 def moduli(results, labels=None, ax=None, unit=None):
     """Bulk and shear moduli (condensed, filled; affine estimate, hatched) of cd-elastic JSON
     results (dicts or file names), divided by `unit` (default: each result's kn)."""
-    plt = _pyplot()
+    plt = pyplot()
     results = [_result(r) for r in ([results] if isinstance(results, dict) else results)]
     if ax is None:
         fig, ax = plt.subplots(figsize=(1.6 + 1.4 * len(results), 4))
@@ -89,7 +89,7 @@ def mode_picture(prefix, mode=None, ax=None, scale=None):
     """The displacement field of one mode from P_mode_vectors.csv (the lowest non-zero mode
     written if `mode` is None): an arrow per disk (longest = `scale`, default the mean
     diameter), disks coloured by their rotation a dtheta (red / blue)."""
-    plt = _pyplot()
+    plt = pyplot()
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
     v = read_csv(f"{prefix}_mode_vectors.csv")
