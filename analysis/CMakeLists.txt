@@ -18,7 +18,7 @@ add_library(cohesive_disk_analysis STATIC
   lib/hypergeometric.cpp lib/fractal_fit.cpp lib/holes.cpp lib/result_json.cpp
   lib/spectrum_csv.cpp lib/structure_analysis.cpp lib/command_line.cpp
   lib/ldlt_factorization.cpp lib/stiffness_rows.cpp lib/prestress_stiffness.cpp
-  lib/elastic_moduli.cpp lib/vibrational_modes.cpp lib/mode_csv.cpp)
+  lib/elastic_moduli.cpp lib/vibrational_modes.cpp lib/mode_csv.cpp lib/stiffness_options.cpp)
 target_include_directories(cohesive_disk_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 target_include_directories(cohesive_disk_analysis SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(cohesive_disk_analysis

@@ -32,6 +32,7 @@ import time
 import numpy as np
 
 from cohesive_disk.istate import place, relax, write_data
+from cohesive_disk.lammps_input import HEAD_2D
 
 LMP = os.environ.get("LMP")
 PLUGIN = os.environ.get("COHESIVE_DISK_PLUGIN")
@@ -87,14 +88,7 @@ def script(data, s, dt, steps, conservative):
     baro = ""
     if not conservative and s["pstar"] > 0:
         baro = f"fix baro all pr/baro x {s['pstar']} y {s['pstar']}\n"
-    return f"""plugin load {PLUGIN}
-units lj
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-read_data {data}
+    return HEAD_2D + f"""read_data {data}
 neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
 pair_style cohesive/disk
@@ -118,7 +112,8 @@ def run(folder, text):
     with open(os.path.join(folder, "in.map"), "w") as fh:
         fh.write(text)
     try:
-        proc = subprocess.run([LMP, "-in", "in.map", "-log", "log.lammps", "-screen", "none"],
+        proc = subprocess.run([LMP, "-in", "in.map", "-log", "log.lammps", "-screen", "none",
+                               "-var", "plugin", PLUGIN],
                               cwd=folder, capture_output=True, text=True, timeout=RUN_TIMEOUT)
     except subprocess.TimeoutExpired:  # a cell that collapsed or exploded crawls: unstable
         return None

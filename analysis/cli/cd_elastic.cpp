@@ -5,6 +5,7 @@
 #include "command_line.h"
 #include "elastic_moduli.h"
 #include "mode_csv.h"
+#include "stiffness_options.h"
 #include "vibrational_modes.h"
 
 using namespace cohesive_disk;
@@ -99,15 +100,8 @@ static nlohmann::json to_json(const ModeSpectrum &s, const DensityOfStates &dos)
 // state).
 static void analyse(const Arguments &args)
 {
-  RigidityOptions rig;
-  rig.model = parse_rigidity_model(args.text("model", "friction"));
-  ContactStiffness &k = rig.stiffness;
   const StateDescription description = read_description(args);
-  k.kn = coefficient(args, description, "kn", 1e5, above(0.0));
-  k.kt = coefficient(args, description, "kt", k.kn, above(0.0));
-  k.kr = coefficient(args, description, "kr", 0.0, above(0.0), true);    // 0: from a below
-  k.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
-  k.d0 = coefficient(args, description, "d0", 1e-3, above(0.0), true);
+  RigidityOptions rig = read_stiffness_options(args, description);
   ElasticOptions eopt;
   eopt.prestress = args.has("prestress");
   eopt.zero_pivot_tolerance = args.number("pivot-tolerance", 1e-10, between(0, 1, false, false));
@@ -120,8 +114,7 @@ static void analyse(const Arguments &args)
   mopt.pivot_tolerance = eopt.zero_pivot_tolerance;
   const long bins = args.integer("dos-bins", 40, at_least(1));
   const std::vector<State> states = read_states(args);
-  rig.length_unit = length_unit(args, states);
-  if (k.kr == 0.0) k.kr = 1e-4 * k.kn * rig.length_unit * rig.length_unit;
+  complete_stiffness_options(args, states, rig);
   eopt.rigidity = mopt.rigidity = rig;
   const bool modes = !args.has("no-modes");
   nlohmann::json per_state = nlohmann::json::array();
@@ -144,15 +137,7 @@ static void analyse(const Arguments &args)
     }
     per_state.push_back(one);
   }
-  nlohmann::json out = per_state.back();
-  out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr},
-                       {"f0", k.f0}, {"d0", k.d0}, {"a", rig.length_unit}};
-  out["atoms"] = args.text("atoms");
-  out["description"] =
-      description.path.empty() ? nlohmann::json() : nlohmann::json(description.path);
-  out["contacts"] = args.text("contacts");
-  if (states.size() > 1) out["states"] = per_state;
-  write_json(args, out);
+  write_json(args, run_output(per_state, rig, args, description));
 }
 
 int main(int argc, char **argv)

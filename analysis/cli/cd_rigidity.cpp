@@ -2,6 +2,7 @@
 // (appendix of the paper), N_f + h = M + k, and positive definiteness of K = G^T Kc G.
 #include "command_line.h"
 #include "rigidity_matrix.h"
+#include "stiffness_options.h"
 
 using namespace cohesive_disk;
 
@@ -53,32 +54,16 @@ static nlohmann::json to_json(const RigidityResult &r, std::int64_t timestep)
 // Reads the options and the states, computes, writes the JSON.
 static void analyse(const Arguments &args)
 {
-  RigidityOptions opt;
-  opt.model = parse_rigidity_model(args.text("model", "friction"));
+  const StateDescription description = read_description(args);
+  RigidityOptions opt = read_stiffness_options(args, description);
   opt.fixed_cell = args.has("fixed-cell");
   opt.svd_limit = args.integer("svd-limit", 1500, at_least(-1));
-  ContactStiffness &k = opt.stiffness;
-  const StateDescription description = read_description(args);
-  k.kn = coefficient(args, description, "kn", 1e5, above(0.0));
-  k.kt = coefficient(args, description, "kt", k.kn, above(0.0));
-  k.kr = coefficient(args, description, "kr", 0.0, above(0.0), true);    // 0: from a below
-  k.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
-  k.d0 = coefficient(args, description, "d0", 1e-3, above(0.0), true);
   const std::vector<State> states = read_states(args);
-  opt.length_unit = length_unit(args, states);
-  if (k.kr == 0.0) k.kr = 1e-4 * k.kn * opt.length_unit * opt.length_unit;
+  complete_stiffness_options(args, states, opt);
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states)
     per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));
-  nlohmann::json out = per_state.back();
-  out["parameters"] = {{"kn", k.kn}, {"kt", k.kt}, {"kr", k.kr},
-                       {"f0", k.f0}, {"d0", k.d0}, {"a", opt.length_unit}};
-  out["atoms"] = args.text("atoms");
-  out["description"] =
-      description.path.empty() ? nlohmann::json() : nlohmann::json(description.path);
-  out["contacts"] = args.text("contacts");
-  if (states.size() > 1) out["states"] = per_state;
-  write_json(args, out);
+  write_json(args, run_output(per_state, opt, args, description));
 }
 
 int main(int argc, char **argv)
