@@ -124,10 +124,8 @@ def test_too_few_points_for_the_fit_is_reported_not_fatal(tmp_path):
     assert len(out["k"]) > 0
 
 
-def test_fit_of_an_increasing_spectrum_is_not_converged(tmp_path):
-    """I(k) rising with k is not a fractal blob: the optimiser stops (it reported converged with
-    chi2 = 1e4), but a fit whose residuals are far beyond the errors does not describe the
-    data: reduced chi2 > 10 is not converged, and the reason is given."""
+def rising_spectrum(tmp_path):
+    """I(k) = 1e-3 (1 + k^2) with 1 % errors, as a --fit-input CSV: not a fractal blob."""
     k = np.geomspace(0.03, 6.0, 50)
     intensity = 1e-3 * (1 + k ** 2)
     path = tmp_path / "rising.csv"
@@ -135,6 +133,14 @@ def test_fit_of_an_increasing_spectrum_is_not_converged(tmp_path):
         f.write("k,I,I_err\n")
         for row in zip(k, intensity, 0.01 * intensity):
             f.write(",".join(f"{v:.12g}" for v in row) + "\n")
+    return path
+
+
+def test_fit_of_an_increasing_spectrum_is_not_converged(tmp_path):
+    """I(k) rising with k is not a fractal blob: the optimiser stops (it reported converged with
+    chi2 = 1e4), but a fit whose residuals are far beyond the errors does not describe the
+    data: reduced chi2 > 10 is not converged, and the reason is given."""
+    path = rising_spectrum(tmp_path)
     out = run_json_fit(tmp_path, path, 0.3)
     fit = out["fit"]
     assert fit["reduced_chi2"] == pytest.approx(fit["chi2"] / (fit["n_points"] - 4))
@@ -295,13 +301,7 @@ def test_rising_spectrum_is_not_called_a_minimum(tmp_path):
     took no step and returned its start dF = 1.3, xi = 0.5 / k_lo = 16.67 as "minimised". The
     model decreases with k: the optimiser now runs off to the edge (xi k_lo -> 1e6) and says it
     found no minimum there (the gradient of chi2 does not vanish)."""
-    k = np.geomspace(0.03, 6.0, 50)
-    intensity = 1e-3 * (1 + k ** 2)
-    path = tmp_path / "rising.csv"
-    with open(path, "w") as f:
-        f.write("k,I,I_err\n")
-        for row in zip(k, intensity, 0.01 * intensity):
-            f.write(",".join(f"{v:.12g}" for v in row) + "\n")
+    path = rising_spectrum(tmp_path)
     fit = run_json_fit(tmp_path, path, 0.3)["fit"]
     assert fit["iterations"] > 0
     assert (fit["dF"], fit["xi"]) != pytest.approx((1.3, 0.5 / 0.03))
