@@ -373,22 +373,16 @@ def write(_args):
     for r in data.get("records", []):
         lines.append(f"| {r['source']} | {r['case']} | {r['seed']} | {r['N']} | {r['stage']} | "
                      f"{fmt(r['phi'])} | {fmt(r['dF'])} | {fmt(r['xi'])} | {fmt(r['Rw'])} |")
-    lines += ["", "### Fit against the upper end of the range (k_min = 0)", "",
-              "| state | k_max a | dF ± err | xi ± err | reduced chi2 | reason |",
-              "|---|---|---|---|---|---|"]
-    for tag, rec in data["states"].items():
-        for s in rec["k_max_scan"]:
-            lines.append(f"| {tag} | {s['k_max']:.2f} | {s['dF']:.3f} ± {s['dF_err']:.2g} | "
-                         f"{s['xi']:.3g} ± {s['xi_err']:.2g} | {s['reduced_chi2']:.2f} | "
-                         f"{s['reason'] or ''} |")
-    lines += ["", "### Fit against the lower end of the range (k_max = 2π/a)", "",
-              "| state | k_min a | dF ± err | xi ± err | reduced chi2 | reason |",
-              "|---|---|---|---|---|---|"]
-    for tag, rec in data["states"].items():
-        for s in rec["k_min_scan"]:
-            lines.append(f"| {tag} | {s['k_min']:.2f} | {s['dF']:.3f} ± {s['dF_err']:.2g} | "
-                         f"{s['xi']:.3g} ± {s['xi_err']:.2g} | {s['reduced_chi2']:.2f} | "
-                         f"{s['reason'] or ''} |")
+    for end, title in (("k_max", "the upper end of the range (k_min = 0)"),
+                       ("k_min", "the lower end of the range (k_max = 2π/a)")):
+        lines += ["", f"### Fit against {title}", "",
+                  f"| state | {end} a | dF ± err | xi ± err | reduced chi2 | reason |",
+                  "|---|---|---|---|---|---|"]
+        for tag, rec in data["states"].items():
+            for s in rec[f"{end}_scan"]:
+                lines.append(f"| {tag} | {s[end]:.2f} | {s['dF']:.3f} ± {s['dF_err']:.2g} | "
+                             f"{s['xi']:.3g} ± {s['xi_err']:.2g} | {s['reduced_chi2']:.2f} | "
+                             f"{s['reason'] or ''} |")
     lines += ["", "### Holes: resolution and connectivity", "",
               "| state | spacing | neighbours | count | <R>_w | percolating | wrapping fraction |",
               "|---|---|---|---|---|---|---|"]

@@ -9,7 +9,6 @@ import pytest
 
 from analysis_builders import chain, cluster_state, double_triangle, make_state, neighbour_pairs, ring, save, triangle
 from analysis_programs import run, run_json
-from cohesive_disk import Box
 from test_bad_input import CORPUS, paths
 
 MODELS = ("friction", "rolling", "frictionless")
@@ -100,15 +99,7 @@ def random_packing(seed, n=70, box=(5.0, 5.0)):
     rng = np.random.default_rng(seed)
     x = rng.uniform(0, box[0], size=(n, 2))
     radius = rng.uniform(0.3, 0.5, size=n)
-    b = Box(np.zeros(2), np.array(box))
-    pairs = []
-    for p in range(n):
-        for q in range(p + 1, n):
-            gap = np.linalg.norm(b.minimum_image(x[q] - x[p])) - radius[p] - radius[q]
-            if gap < 0.0:
-                pairs.append((p, q, 1))
-            elif gap < 0.05:
-                pairs.append((p, q, 0))
+    pairs = neighbour_pairs(x, radius, box, 0.0, 0.05)
     normal = rng.uniform(-1.0, 3.0, size=len(pairs))
     return make_state(x, radius, pairs, box, forces={"N": normal})
 

@@ -158,17 +158,7 @@ def random_packing(seed, n=24, box=(4.5, 4.5)):
     rng = np.random.default_rng(seed)
     x = rng.uniform(0, box[0], size=(n, 2))
     radius = rng.uniform(0.25, 0.5, size=n)
-    pairs = []
-    from cohesive_disk import Box
-    b = Box(np.zeros(2), np.array(box))
-    for p in range(n):
-        for q in range(p + 1, n):
-            gap = np.linalg.norm(b.minimum_image(x[q] - x[p])) - radius[p] - radius[q]
-            if gap < 0.0:
-                pairs.append((p, q, 1))
-            elif gap < 0.08:
-                pairs.append((p, q, 0))
-    return make_state(x, radius, pairs, box)
+    return make_state(x, radius, neighbour_pairs(x, radius, box, 0.0, 0.08), box)
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
