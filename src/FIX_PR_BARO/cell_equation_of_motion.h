@@ -47,6 +47,27 @@ inline double capped_strain_rate(double strain_rate, double cap)
   return std::copysign(cap, strain_rate);
 }
 
+// what the cap limits: each axis's |eps_dot_a| (AXIS, the paper's definition of eps_dot), or
+// the areal rate |Adot/A| = |sum_a Ldot_a/L_a| (AREA: the reading of the paper's reported
+// rates adopted in docs/compaction.md, under which its uncapped 0.15 T0^-1 is ours)
+enum class CapMeasure { AXIS, AREA };
+
+// the compaction rate of the area, -Adot/A = -sum_a Ldot_a/L_a (positive when it shrinks)
+inline double areal_strain_rate(const double *ldot, const double *length, int naxes)
+{
+  double rate = 0.0;
+  for (int a = 0; a < naxes; a++) rate -= ldot[a] / length[a];
+  return rate;
+}
+
+// the factor that scales every axis's strain rate so that |Adot/A| <= cap (1 below the cap);
+// Ldot_a is linear in eps_dot_a in both strain measures, so the scaled rates meet it exactly
+inline double areal_cap_factor(double areal_rate, double cap)
+{
+  if (cap <= 0.0 || std::fabs(areal_rate) <= cap) return 1.0;
+  return cap / std::fabs(areal_rate);
+}
+
 // the strain measure: engineering eps_dot = -Ldot/L0 (the paper's), true eps_dot = -Ldot/L
 enum class StrainMeasure { ENGINEERING, TRUE_STRAIN };
 

@@ -1,8 +1,8 @@
 /* ----------------------------------------------------------------------
    cohesive-disk: fix pr/baro, diagonal stress control of a periodic 2D cell.
 
-   fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX] [strain engineering|true]
-                      [inertia remap|pr|lab] [kinetic yes|no]
+   fix ID all pr/baro x SXX y SYY [mass M] [erate EMAX] [cap axis|area]
+                      [strain engineering|true] [inertia remap|pr|lab] [kinetic yes|no]
    fix ID all pr/baro aniso P [...]
    fix ID all pr/baro iso P [...]
 
@@ -23,7 +23,9 @@
    The readings of the cell dynamics (issue 12), all defaulting to the above: 'strain true'
    uses eps_dot = -Ldot/L in the equation and the cap; 'inertia pr' and 'inertia lab' add the
    frame term of the peculiar velocities (frame_acceleration) as a force in post_force; 'kinetic
-   no' leaves the kinetic sum out of sigma^M.
+   no' leaves the kinetic sum out of sigma^M. 'cap area' applies erate to the areal rate
+   |Adot/A| instead of each axis's |eps_dot_a| (the reading of the paper's reported rates
+   adopted in docs/compaction.md).
 ------------------------------------------------------------------------- */
 
 #include "fix_pr_baro.h"
@@ -53,6 +55,7 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using CohesiveDisk::CapMeasure;
 using CohesiveDisk::capped_strain_rate;
 using CohesiveDisk::effective_strain_acceleration;
 using CohesiveDisk::Inertia;
@@ -70,7 +73,8 @@ static const char *const AXIS_NAME[2] = {"x", "y"};
 /* ---------------------------------------------------------------------- */
 
 FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0), mass_given(false),
+    Fix(lmp, narg, arg), coupled(false), cell_mass(0.0), strain_rate_cap(0.0),
+    cap_measure(CapMeasure::AXIS), mass_given(false),
     strain_measure(StrainMeasure::ENGINEERING), inertia(Inertia::REMAP), kinetic_term(true),
     imposed_mean(0.0), measured_mean(0.0), id_virial(nullptr), virial(nullptr)
 {
@@ -98,13 +102,14 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
                  "Fix pr/baro: keyword 'z' sets a z stress, which a 2D simulation does not have");
     if (keyword != "x" && keyword != "y" && keyword != "aniso" && keyword != "iso" &&
         keyword != "mass" && keyword != "erate" && keyword != "strain" && keyword != "inertia" &&
-        keyword != "kinetic")
+        keyword != "kinetic" && keyword != "cap")
       error->all(FLERR,
                  "Fix pr/baro: unknown keyword '{}' (expected x, y, aniso, iso, mass, erate, "
-                 "strain, inertia or kinetic)",
+                 "cap, strain, inertia or kinetic)",
                  keyword);
     if (iarg + 1 >= narg) error->all(FLERR, "Fix pr/baro: keyword '{}' needs a value", keyword);
-    if (keyword == "strain" || keyword == "inertia" || keyword == "kinetic") {
+    if (keyword == "strain" || keyword == "inertia" || keyword == "kinetic" ||
+        keyword == "cap") {
       parse_choice(keyword, arg[iarg + 1]);
       iarg += 2;
       continue;
@@ -181,7 +186,7 @@ FixPRBaro::FixPRBaro(LAMMPS *lmp, int narg, char **arg) :
   no_change_box = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 10;
   global_freq = 1;
   extvector = 0;
 
@@ -203,7 +208,7 @@ FixPRBaro::~FixPRBaro()
 }
 
 /* ----------------------------------------------------------------------
-   strain engineering|true, inertia remap|pr|lab, kinetic yes|no
+   strain engineering|true, inertia remap|pr|lab, kinetic yes|no, cap axis|area
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::parse_choice(const std::string &keyword, const std::string &value)
@@ -217,6 +222,10 @@ void FixPRBaro::parse_choice(const std::string &keyword, const std::string &valu
       error->all(FLERR, "Fix pr/baro: inertia must be 'remap', 'pr' or 'lab', got '{}'", value);
     inertia = value == "pr" ? Inertia::PARRINELLO_RAHMAN
                             : (value == "lab" ? Inertia::LAB : Inertia::REMAP);
+  } else if (keyword == "cap") {
+    if (value != "axis" && value != "area")
+      error->all(FLERR, "Fix pr/baro: cap must be 'axis' or 'area', got '{}'", value);
+    cap_measure = value == "area" ? CapMeasure::AREA : CapMeasure::AXIS;
   } else {
     if (value != "yes" && value != "no")
       error->all(FLERR, "Fix pr/baro: kinetic must be 'yes' or 'no', got '{}'", value);
@@ -302,7 +311,8 @@ void FixPRBaro::setup(int vflag)
           to_strain_acceleration *
               CohesiveDisk::strain_acceleration(coupled ? imposed_mean : imposed[a],
                                                 coupled ? measured_mean : measured[a], cell_mass),
-          strain_rate[a], strain_rate_cap);
+          strain_rate[a], cap_measure == CapMeasure::AXIS ? strain_rate_cap : 0.0);
+  if (cap_measure == CapMeasure::AREA) cap_areal_rate();
   post_force(vflag);
 }
 
@@ -418,26 +428,56 @@ void FixPRBaro::half_kick()
   // stress/M in pressure units per mass -> strain per time^2
   const double to_strain_acceleration = force->ftm2v / force->nktv2p;
   const double half_dt = 0.5 * update->dt;
-  if (coupled) {
-    const double stress_over_mass =
-        CohesiveDisk::strain_acceleration(imposed_mean, measured_mean, cell_mass);
-    const double rate = strain_rate[0] + half_dt * to_strain_acceleration * stress_over_mass;
-    const double acceleration = to_strain_acceleration * stress_over_mass;
-    strain_rate[0] = strain_rate[1] = capped_strain_rate(rate, strain_rate_cap);
-    strain_acceleration[0] = strain_acceleration[1] =
-        effective_strain_acceleration(acceleration, strain_rate[0], strain_rate_cap);
-    return;
-  }
+  const double axis_cap = cap_measure == CapMeasure::AXIS ? strain_rate_cap : 0.0;
   for (int a = 0; a < NAXES; a++) {
     if (!controlled[a]) continue;
+    if (coupled && a > 0) {
+      strain_rate[a] = strain_rate[0];
+      strain_acceleration[a] = strain_acceleration[0];
+      continue;
+    }
     const double stress_over_mass =
-        CohesiveDisk::strain_acceleration(imposed[a], measured[a], cell_mass);
-    strain_rate[a] += half_dt * to_strain_acceleration * stress_over_mass;
+        CohesiveDisk::strain_acceleration(coupled ? imposed_mean : imposed[a],
+                                          coupled ? measured_mean : measured[a], cell_mass);
     const double acceleration = to_strain_acceleration * stress_over_mass;
-    strain_rate[a] = capped_strain_rate(strain_rate[a], strain_rate_cap);
-    strain_acceleration[a] =
-        effective_strain_acceleration(acceleration, strain_rate[a], strain_rate_cap);
+    strain_rate[a] = capped_strain_rate(
+        strain_rate[a] + half_dt * to_strain_acceleration * stress_over_mass, axis_cap);
+    strain_acceleration[a] = effective_strain_acceleration(acceleration, strain_rate[a], axis_cap);
   }
+  if (cap_measure == CapMeasure::AREA) cap_areal_rate();
+  for (int a = 0; a < NAXES; a++)
+    if (controlled[a]) peak_axis_rate = std::max(peak_axis_rate, std::fabs(strain_rate[a]));
+  peak_areal_rate = std::max(peak_areal_rate, std::fabs(areal_rate()));
+}
+
+/* ----------------------------------------------------------------------
+   cap area: every axis's strain rate scaled by one factor so that |Adot/A| <= erate; while
+   the cap holds, an axis whose acceleration pushes its rate further has none
+------------------------------------------------------------------------- */
+
+void FixPRBaro::cap_areal_rate()
+{
+  const double factor = CohesiveDisk::areal_cap_factor(areal_rate(), strain_rate_cap);
+  if (factor >= 1.0) return;
+  for (int a = 0; a < NAXES; a++) {
+    if (!controlled[a]) continue;
+    strain_rate[a] *= factor;
+    if (strain_acceleration[a] * strain_rate[a] > 0.0) strain_acceleration[a] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   -Adot/A = -sum_a Ldot_a/L_a of the cell now
+------------------------------------------------------------------------- */
+
+double FixPRBaro::areal_rate() const
+{
+  double ldot[NAXES], length[NAXES];
+  for (int a = 0; a < NAXES; a++) {
+    ldot[a] = controlled[a] ? cell_length_rate(a) : 0.0;
+    length[a] = domain->prd[a];
+  }
+  return CohesiveDisk::areal_strain_rate(ldot, length, NAXES);
 }
 
 /* ----------------------------------------------------------------------
@@ -565,7 +605,8 @@ void FixPRBaro::update_imposed_mean()
 }
 
 /* ----------------------------------------------------------------------
-   [1..7] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y, the imposed mean stress
+   [1..10] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y, the imposed mean stress,
+   the areal rate -Adot/A, the peaks of |eps_dot_a| and |Adot/A| since the fix was defined
 ------------------------------------------------------------------------- */
 
 double FixPRBaro::compute_vector(int n)
@@ -581,8 +622,14 @@ double FixPRBaro::compute_vector(int n)
       return domain->xprd;
     case 5:
       return domain->yprd;
-    default:
+    case 6:
       return imposed_mean;
+    case 7:
+      return areal_rate();
+    case 8:
+      return peak_axis_rate;
+    default:
+      return peak_areal_rate;
   }
 }
 

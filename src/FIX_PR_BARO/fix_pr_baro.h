@@ -50,6 +50,9 @@ class FixPRBaro : public Fix {
   double initial_length[NAXES];      // L0_a
   double cell_mass;                  // M
   double strain_rate_cap;            // eps_dot_max, <= 0: no cap
+  CohesiveDisk::CapMeasure cap_measure;          // cap axis (default) | area
+  double peak_axis_rate = 0.0;     // the largest |eps_dot_a| since the fix was defined
+  double peak_areal_rate = 0.0;    // the largest |Adot/A| since the fix was defined
   bool mass_given;
   CohesiveDisk::StrainMeasure strain_measure;    // strain engineering (default) | true
   CohesiveDisk::Inertia inertia;                 // inertia remap (default) | pr | lab
@@ -64,6 +67,8 @@ class FixPRBaro : public Fix {
   void check_periodic_axes() const;
   void measure_stress();
   void half_kick();
+  void cap_areal_rate();
+  double areal_rate() const;
   void update_imposed();
   void update_imposed_mean();
   void parse_choice(const std::string &, const std::string &);

@@ -224,6 +224,63 @@ run 15000
         assert rates.max() > 0.1
 
 
+def areal_rate_from_lengths(rates, lengths, initial):
+    """-Adot/A = sum_a eps_dot_a L0_a / L_a (engineering strain: Ldot_a = -L0_a eps_dot_a),
+    computed here from the fix's strain rates and lengths, not from its element 8."""
+    return (rates * initial / lengths).sum(axis=1)
+
+
+@pytest.mark.parametrize("coupling", ["aniso", "iso"])
+def test_area_cap_holds_the_areal_rate(tmp_path, packing_data, coupling):
+    """cap area: the same compaction as above, erate 0.05 now limits -Adot/A (element 8, equal
+    to the rate computed from the strain rates and lengths), not each axis: the areal rate is
+    held at the cap for a long stretch while each axis runs near 0.025 L/L0."""
+    cap = 0.05
+    script = packing_scene(packing_data, COHESIONLESS, f"{coupling} 0.1 erate {cap} cap area") + """
+print "L0 $(lx:%.17g) $(ly:%.17g)"
+fix series all ave/time 1 1 1 f_baro[1] f_baro[2] f_baro[5] f_baro[6] f_baro[8] &
+    file series.txt format " %.17g"
+run 15000
+"""
+    run = run_lammps(script, tmp_path)
+    series = np.loadtxt(run.path("series.txt"))
+    initial = np.array(run.printed("L0")[0])
+    areal = series[:, 5]
+    # element 8 is the rate of the lengths after this step's remap, from the rates of its kick
+    np.testing.assert_allclose(areal, areal_rate_from_lengths(series[:, 1:3], series[:, 3:5],
+                                                              initial), rtol=1e-9, atol=1e-15)
+    assert np.abs(areal).max() <= cap * (1 + 1e-12)
+    held = np.abs(areal) >= cap * (1 - 1e-9)
+    assert held.sum() > 1000
+    # each axis carries about half of it (an isotropic packing), below what an axis cap of
+    # 0.05 would hold
+    share = series[held, 1:3] * initial / series[held, 3:5] / cap
+    assert 0.35 < share.mean() < 0.65
+    assert np.abs(series[held, 1:3]).max() < cap
+
+
+def test_free_fall_under_an_area_cap(tmp_path):
+    """Disks at rest never touch: eps_dot_a = P t/M until -Adot/A = 2 eps_dot L0/L reaches the
+    cap R, then the cell shrinks at exactly R: eps_dot_a = (R/2) L_a/L0 (engineering strain).
+    The areal rate is the kinematic -d ln A/dt of the lengths (finite differences)."""
+    cap = 0.02
+    t, rates, _, _, _, _ = free_fall(tmp_path, f"erate {cap} cap area")
+    series = np.loadtxt(os.path.join(tmp_path, "series.txt"))
+    lengths, areal = series[:, 5:7], series[:, 7]
+    free = 2 * FALL_P * t / FALL_M * FALL_SIDE / lengths[:, 0] < cap * (1 - 1e-9)
+    assert 10 < free.sum() < len(t) - 10    # both regimes are seen
+    np.testing.assert_allclose(rates[free], np.outer(FALL_P * t[free] / FALL_M, [1, 1]),
+                               rtol=1e-12)
+    np.testing.assert_allclose(rates[~free], np.outer(0.5 * cap * lengths[~free, 0] / FALL_SIDE,
+                                                      [1, 1]), rtol=1e-6)
+    np.testing.assert_allclose(areal[~free], cap, rtol=1e-12)
+    # -d ln A/dt from the lengths every 10 steps, against the cap where it holds throughout
+    ln_area = np.log(lengths.prod(axis=1))
+    kinematic = -np.diff(ln_area) / np.diff(t)
+    both_held = ~free[1:] & ~free[:-1]
+    np.testing.assert_allclose(kinematic[both_held], cap, rtol=1e-4)
+
+
 # ---------------------------------------------------------------------------------------------
 # ranks and restarts
 
@@ -379,6 +436,8 @@ BAD_INPUT = {
                    "strain must be 'engineering' or 'true', got 'log'"),
     "bad inertia": ("fix baro all pr/baro aniso 1.0 inertia andersen",
                     "inertia must be 'remap', 'pr' or 'lab', got 'andersen'"),
+    "bad cap measure": ("fix baro all pr/baro aniso 1.0 erate 0.05 cap volume",
+                        "cap must be 'axis' or 'area', got 'volume'"),
     "bad kinetic": ("fix baro all pr/baro aniso 1.0 kinetic 0",
                     "kinetic must be 'yes' or 'no', got '0'"),
     "missing inertia": ("fix baro all pr/baro aniso 1.0 inertia", "keyword 'inertia' needs a value"),
@@ -530,7 +589,8 @@ fix baro all pr/baro aniso {FALL_P} mass {FALL_M} {keywords}
 timestep {FALL_DT}
 variable px equal vcm(all,x)
 variable py equal vcm(all,y)
-fix series all ave/time 10 1 10 f_baro[1] f_baro[2] v_px v_py file series.txt format " %.17g"
+fix series all ave/time 10 1 10 f_baro[1] f_baro[2] v_px v_py f_baro[5] f_baro[6] f_baro[8] &
+    file series.txt format " %.17g"
 write_dump all custom initial.dump id x y vx vy omegaz modify sort id format float %.16g
 run {FALL_STEPS}
 print "CELL $(f_baro[5]:%.17g) $(f_baro[6]:%.17g)"

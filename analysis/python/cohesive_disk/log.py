@@ -7,6 +7,11 @@ An EQUILIBRIUM line (examples/common/equilibrate.lmp) reads
 
 with the four criteria of compute cohesive/equilibrium in units of F1 (force, moment/a,
 stress a/F1, kinetic/(F1 a)), eq and settled 1 or 0, aggregates the cluster count of method 2.
+Where the cell is controlled it is followed by
+
+    CELLRATE STAGE max|eps_dot_a| max|Adot/A|
+
+the peak strain rates (per axis, and of the area) since the stage's fix pr/baro was defined.
 """
 
 import re
@@ -14,6 +19,7 @@ import re
 import numpy as np
 
 _EQUILIBRIUM = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
+_CELLRATE = re.compile(r"^CELLRATE (\S+) (\S+) (\S+)\s*$", re.M)
 _THERMO = re.compile(r"^\s*Step(.*?)\n(.*?)^Loop time", re.M | re.S)
 
 
@@ -27,6 +33,13 @@ def equilibrium_lines(log_text):
                           eq=bool(v[8]), settled=bool(v[9]) if len(v) > 9 else None,
                           aggregates=int(v[10]) if len(v) > 10 else None)
     return out
+
+
+def cell_rate_lines(log_text):
+    """{stage: dict(axis=max|eps_dot_a|, area=max|Adot/A|)} of every CELLRATE line (the last
+    one of a stage), in 1/time units."""
+    return {stage: dict(axis=float(axis), area=float(area))
+            for stage, axis, area in _CELLRATE.findall(log_text)}
 
 
 def _is_number(word):

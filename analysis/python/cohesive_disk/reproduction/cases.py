@@ -28,10 +28,10 @@ def rr(mu):
     return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
 
 
-def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4):
+def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4, cohesion=(True, False)):
     """Every Phi_I x mu x RR x cohesion; kappa != 1e4 is named in the case ("_k1e+05")."""
     out = []
-    for cohesive, phi, mu, with_rr in itertools.product((True, False), (0.13, 0.36, 0.52),
+    for cohesive, phi, mu, with_rr in itertools.product(cohesion, (0.13, 0.36, 0.52),
                                                       (0.15, 0.5), (False, True)):
         name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
                 f"_N{n}" + ("" if kappa == 1e4 else f"_k{kappa:.0e}"))
@@ -58,17 +58,23 @@ def series_b_set(n=1400, seeds=(1, 2), max_steps=1000000):
                  max_steps=max_steps) for r in (False, True)]
 
 
-def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
-    """Method-2 series A cases (Phi_I = 0.36, kappa 1e4 throughout), with and without RR."""
-    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.36, 0.5,
-                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps)
-            for r in (False, True)]
+def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000, kappa=1e4):
+    """Method-2 series A cases (Phi_I = 0.36, one kappa throughout), with and without RR;
+    kappa != 1e4 is named in the case ("_k1e+05")."""
+    suffix = "" if kappa == 1e4 else f"_k{kappa:.0e}"
+    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}{suffix}", 2, 0.36, 0.5,
+                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps,
+                 kappa=kappa) for r in (False, True)]
 
 
-def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000):
-    """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36."""
-    return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
-                 n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
+def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4, series="V0"):
+    """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36 (series "V0":
+    series B's soft aggregation, kappa_agg = 1e2; series "V0A": series A's conditions, one
+    kappa throughout, as the paper varies V0 around its most used value)."""
+    tag = "" if series == "V0" else f"A_k{kappa:.0e}"
+    return [case(f"v0scan{tag}_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series=series,
+                 kappa_agg=kappa_agg, kappa=kappa, v0=v0, n=n, seeds=seeds, max_steps=max_steps)
+            for v0 in (0.095, 0.95, 9.5, 95.0)]
 
 
 def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
@@ -87,6 +93,14 @@ CASE_SETS = {
     # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
     # unless scaled: the caps (and the settling steps, see run.lammps_command) scale with 1/dt
     "method1_k1e5": lambda: method1_set(seeds=(1,), max_steps=630000, kappa=1e5),
+    # issue 12: every cohesive combination at the paper's kappa, two seeds
+    "method1_k1e5_cohesive": lambda: method1_set(seeds=(1, 2), max_steps=630000, kappa=1e5,
+                                                 cohesion=(True,)),
+    # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
+    "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2), max_steps=4700000, kappa=1e5),
+    # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
+    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=6000000, kappa_agg=1e5,
+                                        kappa=1e5, series="V0A"),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),

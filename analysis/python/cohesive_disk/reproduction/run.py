@@ -58,6 +58,7 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
     log_text = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
         os.path.join(folder, "log.lammps")) else ""
     stages = log.equilibrium_lines(log_text)
+    cell_rates = log.cell_rate_lines(log_text)
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
                                   "rolling", "kappa", "N", "undamped")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
@@ -95,6 +96,10 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
         if s:
             r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
                      settled=s["settled"])
+        rates = cell_rates.get(stage)
+        # the peak strain rates of the stage's cell (P0 of series B includes its stiffness ramp)
+        r["peak_rate_axis"] = rates["axis"] if rates else None
+        r["peak_rate_area"] = rates["area"] if rates else None
         if s and os.path.exists(prefix + ".contacts"):
             measure_state(r, prefix)
         elif error is None:
