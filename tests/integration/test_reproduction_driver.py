@@ -157,6 +157,19 @@ def test_equilibrated_means_the_criterion_and_the_written_force_balance(smoke):
 
 
 @requires_lammps
+def test_records_carry_the_peak_strain_rates_of_their_stage(smoke):
+    """Every stage under the cell records its peak rates (CELLRATE): method 1 and P* = 0.01
+    compact (both axes: -Adot/A = sum eps_dot_a L0_a/L_a exceeds either axis's rate), and
+    method 2's P* = 0.01 stage holds -Adot/A under its cap on the area, 0.05."""
+    for r in smoke["records"]:
+        assert r["peak_rate_axis"] > 0 and r["peak_rate_area"] > 0, r
+        if r["stage"] in ("METHOD1", "P001"):
+            assert r["peak_rate_area"] > r["peak_rate_axis"], r
+        if r["stage"] == "P001":
+            assert r["peak_rate_area"] <= 0.05 * (1 + 1e-5), r
+
+
+@requires_lammps
 def test_second_call_resumes_with_nothing_to_run(smoke):
     """The run named its files with --results/--runs, this call with CD_REPRO_*: the same
     files, and the variables the run was given instead were not used."""

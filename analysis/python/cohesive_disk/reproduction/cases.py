@@ -15,12 +15,16 @@ VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
-         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False):
+         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
+         erate=None):
     """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
-    paper's dynamics only, up to max_steps)."""
+    paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
+    |Adot/A| (fix pr/baro erate ... cap area, the reading adopted in docs/compaction.md);
+    None: uncapped (the paper's original method 1)."""
     return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
-                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped)
+                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
+                erate=erate)
 
 
 def rr(mu):
@@ -38,6 +42,16 @@ def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4, cohesion=(Tru
         out.append(case(name, 1, phi, mu, rr(mu) if with_rr else 0.0, cohesive, n=n, seeds=seeds,
                         max_steps=max_steps, kappa=kappa))
     return out
+
+
+def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05, 0.015)):
+    """The paper's test of the cap (section III.C): method 1 from Phi_I = 0.13 at kappa = 1e5
+    with erate 0.10, 0.05 and 0.015 on the areal rate; the uncapped samples are those of
+    method1_k1e5_cohesive (same I-states)."""
+    return [case(f"m1_coh_phi0.13_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_k{kappa:.0e}"
+                 f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
+                 max_steps=max_steps, kappa=kappa, erate=cap)
+            for cap in caps for mu, with_rr in ((0.15, False), (0.5, True))]
 
 
 def undamped_set(max_steps=3000000):
@@ -96,6 +110,7 @@ CASE_SETS = {
     # issue 12: every cohesive combination at the paper's kappa, two seeds
     "method1_k1e5_cohesive": lambda: method1_set(seeds=(1, 2), max_steps=630000, kappa=1e5,
                                                  cohesion=(True,)),
+    "method1_caps_k1e5": method1_caps_set,
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2), max_steps=4700000, kappa=1e5),
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)

@@ -17,7 +17,7 @@ from collections import defaultdict
 import numpy as np
 
 from .. import plot
-from . import state_figures
+from . import state_figures, statements
 from .folders import DOCS, ROOT
 
 FIGURES = os.path.join(DOCS, "figures")
@@ -77,7 +77,7 @@ def method1_tables(records):
     parts = []
     for cohesive in (False, True):
         rs = [r for r in records if r["method"] == 1 and bool(r["cohesive"]) == cohesive
-              and not r.get("undamped")]
+              and not r.get("undamped") and not r.get("erate")]
         if not rs:
             continue
         rows = []
@@ -91,6 +91,41 @@ def method1_tables(records):
             "Φ_I", "μ", "RR", "κ", "N", "n eq/n", "Φ", "z", "z*", "Φ (all, at end)",
             "z (all, at end)", "eq. after settling"]))
     return "\n\n".join(parts)
+
+
+def cap_table(records):
+    """Method 1 under a cap on the areal rate (the paper's test of section III.C) beside the
+    uncapped records of the same case, with the peak rates of every record."""
+    rs = [r for r in records if r["method"] == 1 and r.get("phi_I") == 0.13 and r["cohesive"]
+          and not r.get("undamped") and r.get("peak_rate_area") is not None]
+    if not rs:
+        return "No method-1 records with their peak rates."
+    rows = []
+    for (kappa, mu, rr, erate), g in group(rs, lambda r: (
+            r["kappa"], r["mu"], rr_label(r), r.get("erate") or 0.0)).items():
+        rows.append([f"{kappa:.0e}", mu, rr, f"{erate:g}" if erate else "uncapped"]
+                    + stat_columns(g, ["phi", "z", "peak_rate_axis", "peak_rate_area"])
+                    + [settled_count(g)])
+    return table(rows, ["κ", "μ", "RR", "cap on −Ȧ/A (T0⁻¹)", "n eq/n", "Φ", "z",
+                        "peak ε̇ per axis", "peak −Ȧ/A", "Φ (all, at end)", "z (all, at end)",
+                        "eq. after settling"])
+
+
+def peak_rate_table(records):
+    """The peak strain rates (per axis and of the area) of every stage, by case group."""
+    rs = [r for r in records if r.get("peak_rate_area") is not None]
+    if not rs:
+        return "No records with their peak rates (recorded since the CELLRATE lines)."
+    rows = []
+    for (method, series, stage, kappa, rr, erate), g in group(rs, lambda r: (
+            r["method"], r.get("series") or "—", r["stage"], r["kappa"], rr_label(r),
+            r.get("erate") or 0.0)).items():
+        rows.append([method, series, stage, f"{kappa:.0e}", rr,
+                     f"{erate:g}" if erate else "—", len(g),
+                     mean_std([r["peak_rate_axis"] for r in g], 4),
+                     mean_std([r["peak_rate_area"] for r in g], 4)])
+    return table(rows, ["method", "series", "stage", "κ", "RR", "method-1 cap", "records",
+                        "peak ε̇ per axis (T0⁻¹)", "peak −Ȧ/A (T0⁻¹)"])
 
 
 def undamped_table(records):
@@ -448,9 +483,29 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 - Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
   they are not results in the paper's sense.
 
+## The paper's statements, checked
+
+Every statement of sections III–V that a record can measure, with our value, the criterion
+applied and the verdict (`cohesive_disk/reproduction/statements.py`).  The adopted reading of
+the paper's strain rates: they are areal rates −Ȧ/A (docs/compaction.md), so method 1 is run
+uncapped and method 2's P* = 0.01 stage is capped at −Ȧ/A ≤ 0.05 T0⁻¹ (`cap area`).
+
+{statements.statements_section(records)}
+
 ## Method 1 (paper tables method1-nocoh and method1-coh)
 
 {method1_tables(records) or "No method-1 records."}
+
+### The strain-rate cap (section III.C)
+
+Φ_I = 0.13: uncapped runs and runs with erate on the areal rate (`driver.py run
+method1_caps_k1e5`), with the peak rates each reached.
+
+{cap_table(records)}
+
+### Peak strain rates of every stage
+
+{peak_rate_table(records)}
 
 ### The settling stage against the paper's dynamics alone
 

@@ -32,6 +32,8 @@ def lammps_command(c, data, out, nprocs=1):
         var["settle_damping"] = 0
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
+    if c.get("erate"):
+        var["baro_extra"] = f"erate {c['erate']:g} cap area"
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
     for k, v in var.items():
         cmd += ["-var", k, str(v)]
@@ -60,7 +62,7 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
     stages = log.equilibrium_lines(log_text)
     cell_rates = log.cell_rate_lines(log_text)
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
-                                  "rolling", "kappa", "N", "undamped")}
+                                  "rolling", "kappa", "N", "undamped", "erate")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,
