@@ -844,13 +844,19 @@ statements: the remap (today's default) already has the paper's mechanism and th
 sign for the cap once a cap engages, and its peak areal rate is the paper's 0.15, but its cap
 effect is a few percent, not 10 %, and its Φ_I trend is reversed; the lab frame is wrong for
 a periodic cell; Parrinello–Rahman and true strain are indistinguishable from the remap in
-what matters. I recommend keeping `inertia remap strain engineering kinetic yes` as the
-default (the paper's "shrink homogeneously", the only reading consistent with periodicity,
-and the one consistent with statement 3 read as −Ȧ/A), and, for the lead to decide: (a)
-read the paper's caps as caps on −Ȧ/A (per axis ≈ 0.015 for its 0.05): our method-1 records
-"with erate 0.05" are uncapped runs; (b) look for the Φ_I trend and the size of the cohesion
-effect outside the cell equation (I-state, κ = 1e5, the contact law): finding 4 shows the
-I-state's aggregation, not the collapse speed, sets our Φ_I trend."""
+what matters.
+
+**Adopted.** `inertia remap strain engineering kinetic yes` stays the default (the paper's
+"shrink homogeneously", the only reading consistent with periodicity). The paper's strain
+rates are read as areal rates −Ȧ/A: its "uncapped 0.15" is then what our cell does (finding 1),
+and its caps are caps on −Ȧ/A, `fix pr/baro ... erate 0.05 cap area`, the default of
+examples/method2/in.method2's P* = 0.01 stage (`-var cap axis` restores the literal per-axis
+cap, which never engages in method 1). Method 1 is run uncapped, the paper's "original
+procedure". The paper's own test of the caps (Φ_I = 0.13, κ = 1e5, areal caps 0.10, 0.05,
+0.015) is in docs/reproduction/README.md ("The strain-rate cap"), with the other readings
+reachable by keyword (docs/fix_pr_baro.rst). The Φ_I trend and the size of the cohesion
+effect are not the cell's (finding 4); the report's "paper's statements, checked" says where
+they stand at κ = 1e5."""
 
 
 def cli():
