@@ -64,6 +64,9 @@ def store(record, path=RECORDS):
 def run_sample(case, seed, runs):
     folder = os.path.join(runs, case["name"], f"s{seed}")
     os.makedirs(folder, exist_ok=True)
+    for ext in (".atoms", ".contacts", ".json"):   # the watch appends: start afresh
+        if os.path.exists(os.path.join(folder, "w_watch" + ext)):
+            os.remove(os.path.join(folder, "w_watch" + ext))
     pos, diam, side = make_istate(case["n"], case["phi_I"], seed)
     write_data(os.path.join(folder, "istate.data"), pos, diam, side)
     cmd = [os.environ["LMP"], "-in", SCRIPT, "-log", "log.lammps", "-screen", "none",
@@ -155,7 +158,7 @@ def measure(case, seed, folder, wall):
     series = np.array(lines, dtype=float) if lines else np.zeros((0, 7))
     table = thermo_tables(log)[0]
     return dict(sample=f"{case['name']}_s{seed}", **case, seed=seed, wall_s=round(wall, 1),
-                dt=dt, run_time=run_time, frames=analysed,
+                dt=dt, run_time=run_time, analysed_frames=analysed,
                 criteria_series=dict(step=series[:, 0].tolist(),
                                      force=series[:, 1].tolist(), moment=series[:, 2].tolist(),
                                      stress=series[:, 3].tolist(),
@@ -185,7 +188,7 @@ def report(_args):
     records = load()
     rows, modes_rows = [], []
     for r in records:
-        for f in r["frames"]:
+        for f in r["analysed_frames"]:
             rows.append(f"| {r['sample']} | {f['step']} | {f['max_force']:.1e} | "
                         f"{f['disks_over_force_tol']}/{sum(f['disks_by_interactions'])} | "
                         f"{f['ke_per_disk']:.1e} ({f['ke_per_disk'] / KE_TOL:.0f}×) | "
@@ -196,7 +199,7 @@ def report(_args):
                         f"{100 * f['ke_share_zero_modes']:.0f} % | "
                         f"{100 * f['ke_share_slower_than_run']:.0f} % | "
                         f"{f['slowest_decay']:.0f} |")
-        last = r["frames"][-1]
+        last = r["analysed_frames"][-1]
         modes_rows += [f"| {r['sample']} | {m['omega']:.2f} | "
                        f"{'—' if m['zeta'] is None else format(m['zeta'], '.4f')} | "
                        f"{'∞' if m['decay'] is None else format(m['decay'], '.0f')} | "
@@ -204,7 +207,7 @@ def report(_args):
     if not records:
         text = "No records: run `examples/reproduction/undamped_study.py run`.\n"
     else:
-        all_frames = [f for r in records for f in r["frames"]]
+        all_frames = [f for r in records for f in r["analysed_frames"]]
         zero = [f["ke_share_zero_modes"] for f in all_frames]
         slow = [f["ke_share_slower_than_run"] for f in all_frames]
         both = [a + b for a, b in zip(zero, slow)]

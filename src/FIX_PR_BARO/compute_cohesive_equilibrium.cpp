@@ -2,7 +2,7 @@
    cohesive-disk: compute cohesive/equilibrium, the paper's equilibrium criterion.
 
    compute ID group cohesive/equilibrium [f1 F1] [length A] [baro FIXID]
-                                         [rattlers include|exclude]
+                                         [rattlers include|exclude] [tolerance T]
 
    vector [1..4] = max_i |F_i|/F1, max_i |Gamma_i|/(F1 a), |P_I - P_M|/(F1/a),
    kinetic energy per disk/(F1 a); [5], [6] = the units F1 and a used; [7] = the number of
@@ -11,6 +11,8 @@
    stresses of the fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
    A NaN in a disk's force, torque, velocity or spin, or in the pressure, makes its element NaN,
    which fails the criterion (a NaN compares false with everything).
+   tolerance T replaces the paper's 1e-4 of the force, moment and stress criteria by T and its
+   5e-8 of the kinetic energy by 5e-8 (T/1e-4)^2 (an energy goes as a force squared).
 ------------------------------------------------------------------------- */
 
 #include "compute_cohesive_equilibrium.h"
@@ -51,13 +53,15 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
     exclude_rattlers(false), list(nullptr), range(nullptr), nmax(0), in_contact(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
+  for (int k = 0; k < NCRITERIA; k++) tolerance[k] = TOLERANCE[k];
   int iarg = 3;
   while (iarg < narg) {
     const std::string keyword = arg[iarg];
-    if (keyword != "f1" && keyword != "length" && keyword != "baro" && keyword != "rattlers")
+    if (keyword != "f1" && keyword != "length" && keyword != "baro" && keyword != "rattlers" &&
+        keyword != "tolerance")
       error->all(FLERR,
-                 "compute cohesive/equilibrium: unknown keyword '{}' (expected f1, length, baro "
-                 "or rattlers)",
+                 "compute cohesive/equilibrium: unknown keyword '{}' (expected f1, length, baro, "
+                 "rattlers or tolerance)",
                  keyword);
     if (iarg + 1 >= narg)
       error->all(FLERR, "compute cohesive/equilibrium: keyword '{}' needs a value", keyword);
@@ -75,7 +79,13 @@ ComputeCohesiveEquilibrium::ComputeCohesiveEquilibrium(LAMMPS *lmp, int narg, ch
       const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (value <= 0.0)
         error->all(FLERR, "compute cohesive/equilibrium: {} must be > 0, got {}", keyword, value);
-      (keyword == "f1" ? force_unit : length_unit) = value;
+      if (keyword == "tolerance") {
+        const double scale = value / TOLERANCE[0];
+        for (int k = 0; k < NCRITERIA - 1; k++) tolerance[k] = TOLERANCE[k] * scale;
+        tolerance[NCRITERIA - 1] = TOLERANCE[NCRITERIA - 1] * scale * scale;
+      } else {
+        (keyword == "f1" ? force_unit : length_unit) = value;
+      }
     }
     iarg += 2;
   }
@@ -298,6 +308,6 @@ double ComputeCohesiveEquilibrium::compute_scalar()
   if (invoked_vector != update->ntimestep) compute_vector();
   scalar = 1.0;
   for (int k = 0; k < NCRITERIA; k++)
-    if (!(vector[k] < TOLERANCE[k])) scalar = 0.0;
+    if (!(vector[k] < tolerance[k])) scalar = 0.0;
   return scalar;
 }

@@ -40,6 +40,7 @@ class ComputeCohesiveEquilibrium : public Compute {
   std::string baro_id;
   class Fix *baro;
   bool exclude_rattlers;     // rattlers exclude: contact-free disks are not judged
+  double tolerance[NCRITERIA];    // TOLERANCE, or scaled by the tolerance keyword
   class NeighList *list;     // occasional full size list, to find the contact-free disks
   double **range;            // [itype][jtype] largest gap with a force, from the pair style
   int nmax;

@@ -92,6 +92,10 @@ def test_frictionless_floppy():
         return record(method=2, series="B-frictionless", pstar=0.0, mu=0.0, z=z, k=k)
     assert verdict(statements.frictionless_floppy, [f(3.6, 40)]) == AGREES
     assert verdict(statements.frictionless_floppy, [f(4.0, 0)]) == CONTRADICTS
+    # the state of the paper's dynamics is judged when there is one, the settled one listed
+    paper = dict(f(3.7, 30), series="B-frictionless-undamped", equilibrated=False)
+    verdict_, value, _ = statements.frictionless_floppy([f(4.0, 0), paper])
+    assert verdict_ == AGREES and "settled" in value and "paper's dynamics" in value
 
 
 def test_fractal_dimension_kept_within_the_spread():

@@ -143,6 +143,34 @@ print "UNITS $(c_unit[5]:%.17g) $(c_unit[6]:%.17g) $(c_scaled[5]:%.17g) $(c_scal
     np.testing.assert_allclose(run.printed("UNITS")[0], [1.0, 1.0, 2.0, 0.25], rtol=1e-15)
 
 
+def test_tolerance_scales_the_force_criteria_and_the_kinetic_one_squared(tmp_path):
+    """The lattice's disk 1 moved by 6e-9 (net force ~1.2e-4 F1) and spinning with kinetic
+    energy 1e-7 per disk: fails the paper's criterion; tolerance T holds when 1.2e-4 < T and
+    1e-7 < 5e-8 (T/1e-4)^2: 1.8e-4 holds (a linear scaling of the kinetic one would not),
+    1.3e-4 does not (kinetic), 1e-3 does.  The ratios themselves do not depend on T."""
+    omega = math.sqrt(2 * 1e-7 * 100 / 0.125)   # (1/2)(m r^2/2) w^2 = 1e-5 over 100 disks
+    tolerances = [None, 1.3e-4, 1.8e-4, 1e-3]
+    computes = "\n".join(f"compute t{k} all cohesive/equilibrium f1 1.0"
+                          + (f" tolerance {t}" if t else "") for k, t in enumerate(tolerances))
+    prints = "\n".join(f'print "T{k} $(c_t{k}[1]:%.17g) $(c_t{k}[4]:%.17g) $(c_t{k})"'
+                       for k in range(len(tolerances)))
+    script = LATTICE + f"""set atom 1 x 6e-9
+set atom 1 omega 0 0 {omega:.17g}
+{computes}
+thermo_style custom step c_t0 c_t1 c_t2 c_t3
+run 0
+{prints}
+"""
+    run = run_lammps(script, tmp_path)
+    rows = [run.printed(f"T{k}")[0] for k in range(len(tolerances))]
+    force, kinetic = rows[0][0], rows[0][1]
+    assert 1e-4 < force < 1.3e-4 and kinetic == pytest.approx(1e-7, rel=1e-9)
+    for row in rows:
+        assert row[:2] == pytest.approx([force, kinetic], rel=1e-15)
+    assert [row[2] for row in rows] == [0.0, 0.0, 1.0, 1.0]
+    assert kinetic > 5e-8 * 1.8   # a linear scaling of the kinetic tolerance would fail T2
+
+
 @pytest.mark.parametrize("fix", ["viscous 1.0", "langevin 0.0 0.0 1.0 123 omega yes"])
 def test_a_damping_fix_is_named_in_a_warning(tmp_path, fix):
     """The criterion counts every per-atom force: with a damping fix defined, a disk creeping
@@ -307,8 +335,10 @@ print "GAS $(c_eq) $(c_eq[4]) $(c_eq[7])"
 
 
 COMPUTE_BAD_INPUT = {
-    "unknown keyword": ("compute eq all cohesive/equilibrium tolerance 1e-3",
-                        "unknown keyword 'tolerance'"),
+    "unknown keyword": ("compute eq all cohesive/equilibrium tol 1e-3",
+                        "unknown keyword 'tol'"),
+    "zero tolerance": ("compute eq all cohesive/equilibrium f1 1.0 tolerance 0",
+                       "tolerance must be > 0, got 0"),
     "negative f1": ("compute eq all cohesive/equilibrium f1 -1", "f1 must be > 0, got -1"),
     "zero length": ("compute eq all cohesive/equilibrium length 0", "length must be > 0, got 0"),
     "missing value": ("compute eq all cohesive/equilibrium baro", "keyword 'baro' needs a value"),

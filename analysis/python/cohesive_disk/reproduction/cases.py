@@ -112,7 +112,7 @@ CASE_SETS = {
                                                  cohesion=(True,)),
     "method1_caps_k1e5": method1_caps_set,
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
-    "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2), max_steps=4700000, kappa=1e5),
+    "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
     "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=6000000, kappa_agg=1e5,
                                         kappa=1e5, series="V0A"),
@@ -123,6 +123,11 @@ CASE_SETS = {
     "v0scan": v0_scan_set,
     "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
     "extremes": extremes_set,
+    # issue 12: the frictionless aggregate as the paper describes it, on its dynamics alone
+    # (no settling stage: the state at the step cap, floppy modes counted by cd-rigidity)
+    "frictionless_undamped": lambda: [case("m2B_frictionless_N1400_undamped", 2, 0.26, 0.0, 0.0,
+                                           series="B-frictionless-undamped", kappa_agg=1e2,
+                                           seeds=(1,), max_steps=2000000, undamped=True)],
     "extremes_small": lambda: extremes_set(n=400, max_steps=300000),
 }
 

@@ -450,10 +450,16 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 - Units a = 1 (largest diameter), F0 = 1, m(d = a) = 1; ζ = 0.8, K_T = K_N, D0 = 1e-3 a,
   K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
   k = max(K_N, F0/D0).
-- **κ = 1e4 unless the κ column or the case name (`_k1e+05`) says otherwise** (the paper uses
-  1e5 for method 1 and series A; the time step at 1e5 is √10 smaller, so only one sample per
-  method-1 combination was run at 1e5, `driver.py run method1_k1e5`, with step caps and
-  settling scaled by √10).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **κ as in the κ column and the case name (`_k1e+05`)**: the paper uses 1e5 for method 1 and
+  series A (`driver.py run method1_k1e5_cohesive seriesA_k1e5`, step caps and settling scaled
+  by √10 with the time step); κ = 1e4 records are kept as a measured variant (and cohesionless
+  method 1 at 1e5 has one seed, `method1_k1e5`: at P = 1e-5 K_N its state does not depend on
+  κ in reduced units).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **Strain rates** are read as areal rates −Ȧ/A (docs/compaction.md): method 1 runs
+  uncapped (the paper's "original procedure"), method 2's P* = 0.01 stage is capped at
+  −Ȧ/A ≤ 0.05 T0⁻¹ (`fix pr/baro ... erate 0.05 cap area`; records made before this carry the
+  per-axis cap, which hardly engages); every record since has the peak rates of its stage
+  (`peak_rate_axis`, `peak_rate_area`).
 - **Contact kinematics under the barostat**: the relative velocity of a pair includes the
   affine part of the cell's deformation, (L̇/L)(x_j − x_i) (`domain->h_rate`, see
   docs/pair_cohesive_disk.rst), so the contact damping acts on the cell's motion too.  (A
@@ -478,8 +484,10 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
   aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
   recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
-  criterion.  V0 scan and extreme cases use the series-B protocol (κ = 1e2 while aggregating,
-  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N as in the tables.
+  criterion.  Extreme cases use the series-B protocol (κ = 1e2 while aggregating, Φ_I =
+  0.26); the V0 scan is run under series A's conditions (series `V0A`: Φ_I = 0.36, κ = 1e5
+  throughout, as the paper varies V0 around its most used value), and, as a variant, under
+  series B's soft aggregation (series `V0`, κ = 1e2 while aggregating, κ = 1e4).
 - Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
   they are not results in the paper's sense.
 

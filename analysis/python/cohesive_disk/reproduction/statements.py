@@ -203,19 +203,24 @@ def coordination_with_v0(records):
 
 def frictionless_floppy(records):
     """III.B: the frictionless cohesive aggregate at P* = 0 is 'obviously floppy' (z < 4, floppy
-    modes), its rigidification 'too slow to be efficiently followed in our simulations'."""
-    rs = [r for r in records if r.get("series") == "B-frictionless" and r.get("pstar") == 0.0
-          and r.get("z") is not None]
+    modes), its rigidification 'too slow to be efficiently followed in our simulations'.  The
+    verdict is on the state the paper describes, the paper's dynamics alone at its step cap
+    (series B-frictionless-undamped); the settled state is listed beside it."""
+    rs = [r for r in records if r.get("pstar") == 0.0 and r.get("z") is not None
+          and r.get("series") in ("B-frictionless", "B-frictionless-undamped")]
     if not rs:
         return NOT_MEASURED, "no frictionless record at P* = 0", None
     parts, floppy = [], []
-    for r in rs:
+    for r in sorted(rs, key=lambda r: (r["series"], r["N"], r["seed"])):
         k = r.get("k")
-        floppy.append(r["z"] < 4.0 and (k or 0) > 0)
-        parts.append(f"N = {r['N']}, seed {r['seed']}: z = {r['z']:.2f}, k = {k}, "
+        dynamics = "paper's dynamics" if r["series"].endswith("undamped") else "settled"
+        if dynamics == "paper's dynamics" or not any(x["series"].endswith("undamped") for x in rs):
+            floppy.append(r["z"] < 4.0 and (k or 0) > 0)
+        parts.append(f"{dynamics}, N = {r['N']}, seed {r['seed']}: z = {r['z']:.2f}, k = {k}, "
                      f"{'equilibrated' if r.get('equilibrated') else 'not equilibrated'}"
                      f"{' after settling' if r.get('settled') else ''}")
-    return (AGREES if all(floppy) else CONTRADICTS), "; ".join(parts), "z < 4 and k > 0"
+    return (AGREES if all(floppy) else CONTRADICTS), "; ".join(parts), \
+        "z < 4 and k > 0 in the state of the paper's dynamics (the settled one if there is none)"
 
 
 def fractal_dimension_kept(records):
