@@ -16,15 +16,19 @@ VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
          v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
-         erate=None):
+         erate=None, dt_divisor=None, tolerance=None, mass_scale=None):
     """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
     paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
     |Adot/A| (fix pr/baro erate ... cap area, the reading adopted in docs/compaction.md);
-    None: uncapped (the paper's original method 1)."""
+    None: uncapped (the paper's original method 1).  The knobs of the speed-accuracy study
+    (issue 14), None = the examples' default: dt_divisor (dt = tau/dt_divisor, default 50; the
+    step caps and the settling scale with it), tolerance (the criterion's, default the paper's
+    1e-4, the kinetic one as its square), mass_scale (the cell mass in units of fix pr/baro's
+    default 0.3 sum(m) a/L)."""
     return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
                 seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
-                erate=erate)
+                erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale)
 
 
 def rr(mu):
@@ -52,6 +56,39 @@ def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05
                  f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
                  max_steps=max_steps, kappa=kappa, erate=cap)
             for cap in caps for mu, with_rr in ((0.15, False), (0.5, True))]
+
+
+# the speed-accuracy study (issue 14): a reference setting and one knob changed at a time
+TRADE_REFERENCE = dict(kappa=1e5, dt_divisor=100, tolerance=1e-5, mass_scale=None, erate=None,
+                       n=1400)
+TRADE_KNOBS = {"kappa": (1e3, 1e4, 1e6), "dt_divisor": (20, 50), "tolerance": (1e-3, 1e-4),
+               "mass_scale": (0.1, 10.0), "erate": (0.10, 0.05, 0.015), "n": (400, 5600)}
+
+
+def trade_settings():
+    """(label, settings) of the study: the reference, each knob's other values, and the
+    reference at N = 400 (kappa = 1e6 is run at N = 400 and compared with it)."""
+    out = [("reference", dict(TRADE_REFERENCE))]
+    for knob, values in TRADE_KNOBS.items():
+        for v in values:
+            settings = dict(TRADE_REFERENCE, **{knob: v})
+            if knob == "kappa" and v >= 1e6:
+                settings["n"] = 400
+            out.append((f"{knob}{v:g}", settings))
+    return out
+
+
+def trade_method1_set(seeds=(1, 2, 3), phis=(0.13, 0.36)):
+    """Method 1 cohesive (mu = 0.5, RR) for every setting of trade_settings()."""
+    out = []
+    for phi in phis:
+        for label, st in trade_settings():
+            steps = int(round(200000 * math.sqrt(max(st["kappa"], 1e3) / 1e4)))
+            out.append(case(f"trade_m1_phi{phi}_{label}_N{st['n']}", 1, phi, 0.5, rr(0.5),
+                            seeds=seeds, max_steps=steps, kappa=st["kappa"], n=st["n"],
+                            erate=st["erate"], dt_divisor=st["dt_divisor"],
+                            tolerance=st["tolerance"], mass_scale=st["mass_scale"]))
+    return out
 
 
 def undamped_set(max_steps=3000000):
@@ -111,6 +148,7 @@ CASE_SETS = {
     "method1_k1e5_cohesive": lambda: method1_set(seeds=(1, 2), max_steps=630000, kappa=1e5,
                                                  cohesion=(True,)),
     "method1_caps_k1e5": method1_caps_set,
+    "trade_method1": trade_method1_set,
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)

@@ -67,8 +67,8 @@ def measure_state(r, prefix):
     state = read_state(prefix)
     net = state.net_forces()
     r["max_pair_force_balance"] = float(np.linalg.norm(net, axis=1).max() / force_unit(state, r))
-    r["equilibrated"] = bool(r["equilibrated"]
-                             and r["max_pair_force_balance"] < FORCE_TOLERANCE)
+    r["equilibrated"] = bool(r["equilibrated"] and r["max_pair_force_balance"]
+                             < (r.get("tolerance") or FORCE_TOLERANCE))
     forces, rigidity, structure, failures = analyse(r, prefix, state.description is not None)
     r.pop("analysis_errors", None)
     if failures:

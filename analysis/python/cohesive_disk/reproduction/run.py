@@ -15,9 +15,17 @@ from .measure import measure_state
 from .processes import CHILDREN
 
 
-def lammps_command(c, data, out, nprocs=1):
+def default_cell_mass(diameters, side):
+    """fix pr/baro's default M = 0.3 sum(m) a/L of an I-state (m = d^2, a = the largest d,
+    L = the side of the square cell)."""
+    diameters = np.asarray(diameters, float)
+    return 0.3 * float(np.sum(diameters ** 2)) * float(diameters.max()) / float(side)
+
+
+def lammps_command(c, data, out, nprocs=1, cell_mass=None):
     """The LAMMPS command line running case `c` on data file `data` with state prefix
-    `out` (in.method1 or in.method2 with the case's variables), on `nprocs` ranks."""
+    `out` (in.method1 or in.method2 with the case's variables), on `nprocs` ranks;
+    cell_mass: the default M of the I-state, for the case's mass_scale."""
     lmp = os.environ["LMP"]
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
@@ -25,15 +33,27 @@ def lammps_command(c, data, out, nprocs=1):
            "thermo_every": 20000}
     # the settling stage lasts as long in time units whatever the time step (dt ~ 1/sqrt(k),
     # k = max(K_N, F0/D0) = K_N for kappa >= 1e3)
-    steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4)
+    steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4) * (c.get("dt_divisor") or 50) / 50
+    var["max_steps"] = int(round(c["max_steps"] * (c.get("dt_divisor") or 50) / 50))
     var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
                 for k, v in SETTLE.items()})
     if c.get("undamped"):
         var["settle_damping"] = 0
     if c["method"] == 2:
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
-    if c.get("erate"):
-        var["baro_extra"] = f"erate {c['erate']:g} cap area"
+    extra = []
+    if c.get("erate") and c["method"] == 2:
+        var["erate"] = c["erate"]       # the P* = 0.01 stage's cap (on the area)
+    elif c.get("erate"):
+        extra.append(f"erate {c['erate']:g} cap area")
+    if c.get("mass_scale"):
+        extra.append(f"mass {c['mass_scale'] * cell_mass:.10g}")
+    if extra:
+        var["baro_extra"] = " ".join(extra)
+    if c.get("dt_divisor"):
+        var["dt_divisor"] = c["dt_divisor"]
+    if c.get("tolerance"):
+        var["eq_tolerance"] = c["tolerance"]
     cmd = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none"]
     for k, v in var.items():
         cmd += ["-var", k, str(v)]
@@ -54,7 +74,8 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
     istate.write_data(data, pos, diam, side, velocities=vel)
     out = os.path.join(folder, "state")
     start = time.time()
-    returncode, stdout, stderr = CHILDREN.run(lammps_command(c, data, out, nprocs), cwd=folder,
+    command = lammps_command(c, data, out, nprocs, cell_mass=default_cell_mass(diam, side))
+    returncode, stdout, stderr = CHILDREN.run(command, cwd=folder,
                                               pass_fds=() if lock is None else (lock,))
     wall = time.time() - start
     log_text = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
@@ -62,7 +83,8 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
     stages = log.equilibrium_lines(log_text)
     cell_rates = log.cell_rate_lines(log_text)
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
-                                  "rolling", "kappa", "N", "undamped", "erate")}
+                                  "rolling", "kappa", "N", "undamped", "erate", "dt_divisor",
+                                  "tolerance", "mass_scale")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,
