@@ -162,7 +162,8 @@ def measure(case, seed, folder, wall):
                 criteria_series=dict(step=series[:, 0].tolist(),
                                      force=series[:, 1].tolist(), moment=series[:, 2].tolist(),
                                      stress=series[:, 3].tolist(),
-                                     kinetic=series[:, 4].tolist()),
+                                     kinetic=series[:, 4].tolist(),
+                                     cell_rate=np.abs(series[:, 5:7]).max(axis=1).tolist()),
                 thermo=dict(step=table["Step"].tolist(), eq_force=table["eq_force"].tolist(),
                             eq_kinetic=table["eq_kinetic"].tolist(), phi=table["phi"].tolist()))
 
@@ -178,6 +179,15 @@ def run(args):
             folder, wall = run_sample(case, seed, args.runs)
             store(measure(case, seed, folder, wall))
             print(f"{name}: {wall:.0f} s")
+
+
+def remeasure(args):
+    """Measure the recorded samples again from their run folders (no LAMMPS run)."""
+    for r in load():
+        case = next(c for c in CASES if c["name"] == r["name"])
+        folder = os.path.join(args.runs, case["name"], f"s{r['seed']}")
+        store(measure(case, r["seed"], folder, r["wall_s"]))
+        print(f"{r['sample']}: measured again")
 
 
 def fmt_share(values):
@@ -218,6 +228,15 @@ def report(_args):
         decay = [f["slowest_decay"] for f in all_frames]
         run_time = records[0]["run_time"]
         dt = records[0]["dt"]
+        # the modes that hold the energy: positive modes with >= 5 % of a frame's energy
+        holding = [m for f in all_frames for m in f["top_modes"]
+                   if m["zeta"] is not None and m["share"] >= 0.05]
+        omegas = [m["omega"] for m in holding] or [float("nan")]
+        zetas = [m["zeta"] for m in holding] or [float("nan")]
+        computed = min(f["ke_share_computed"] for f in all_frames)
+        cell_rate = max(max(r["criteria_series"].get("cell_rate") or [float("nan")])
+                        for r in records)
+        events = sum(f["max_force"] > 1e-2 for f in all_frames)
         text = f"""## Findings
 
 Every number below is read from the records (min–max over the {len(all_frames)} analysed
@@ -229,27 +248,35 @@ frames of {len(records)} samples).
    energy per disk is {min(ke):.0f}–{max(ke):.0f} times the criterion's 5e-8 F1 a.  Almost no
    contact slides ({min(coulomb)}–{max(coulomb)} at the Coulomb limit): friction dissipates
    nothing; only the normal viscous force can.
-2. **The contact law damps only normal relative motion, and most directions of motion stretch
-   no normal.**  The contacts' normal rows span 3N minus {100 * min(undamped):.0f}–
-   {100 * max(undamped):.0f} % of the 3N degrees of freedom: at z ≈ 3 about half of all
-   motions (tangential, rotational, rolling) have no damping at all in the linearised
-   dynamics.  Vibrational modes mix both, so their damping ratios ζ_k = φᵀCφ/(2ω) range from
-   the paper's ζ = 0.8 (normal-dominated modes) down to a few 1e-3 for the softest ones.
+   In {events} of the {len(all_frames)} frames the largest force exceeds 1e-2 F1: contacts
+   still open and close (rearrangements) at this stage.
+2. **The contact law damps only normal relative motion, and half the directions of motion
+   stretch no normal.**  The motions that change no contact's normal gap span
+   {100 * min(undamped):.0f}–{100 * max(undamped):.0f} % of the 3N degrees of freedom
+   (translations and spins; 3N minus the rank of the contacts' normal rows): they have no
+   damping at all in the linearised dynamics.  Vibrational modes mix both kinds of motion,
+   so their damping ratios ζ_k = φᵀCφ/(2ω) lie between the paper's ζ = 0.8 (normal-dominated
+   modes) and nearly 0.
 3. **The residual kinetic energy sits in the softest modes and in the floppy mechanisms.**
    {100 * min(both):.0f}–{100 * max(both):.0f} % of it is in zero modes (floppy
    mechanisms and free rattlers: {100 * min(zero):.0f}–{100 * max(zero):.0f} %, never
    damped in the linear dynamics: they drift until they run into contacts) or in modes whose
    energy decay time 1/(2ζω) exceeds the {run_time:.0f} T0 of the run
-   ({100 * min(slow):.0f}–{100 * max(slow):.0f} %): a handful of soft modes, ω ≈ 0.5–2.5
-   T0⁻¹ (periods of several T0, two orders above the contact period), with ζ of a few 1e-3.
-   The slowest computed decay time is {min(decay):.0f}–{max(decay):.0f} T0, i.e.
+   ({100 * min(slow):.0f}–{100 * max(slow):.0f} %): a handful of the softest modes (those
+   holding ≥ 5 % of a frame's energy: ω = {min(omegas):.2f}–{max(omegas):.2f} T0⁻¹, periods
+   of {2 * math.pi / max(omegas):.0f}–{2 * math.pi / min(omegas):.0f} T0 against the contact
+   period 2π√(m/2K_N) ≈ {2 * math.pi * math.sqrt(0.5 / records[0]['kappa']):.3f} T0 of unit
+   disks), with ζ_k = {min(zetas):.4f}–{max(zetas):.4f}.
+   The slowest computed decay time is {min(decay):.3g}–{max(decay):.3g} T0, i.e.
    {min(decay) / dt:.1e}–{max(decay) / dt:.1e} steps at dt = {dt:.2e}: that is why the paper's
    dynamics needs more than 1e6 steps, and why the damped settling (which damps every
    direction) is fast.
-4. **What it means for the paper's dynamics.** The steps these modes need do not depend on κ
-   (ω ∝ √K_N and dt ∝ 1/√K_N; ζ_k is a ratio of the contact geometry), so κ = 1e5 needs as
-   many steps, each √10 shorter in time; a heavier or lighter cell does not enter (the cell is
-   not in this linearisation, its rate is ~1e-5 T0⁻¹ in these frames).  Reaching the criterion
+4. **What it means for the paper's dynamics.** By scaling (not measured here), the steps
+   these modes need do not depend on κ (ω ∝ √K_N and dt ∝ 1/√K_N; ζ_k depends on the contact
+   geometry only), so κ = 1e5 needs as many steps, each √10 shorter in time.  The cell is
+   not where the energy is: it is held fixed in the linearisation, and its strain rate stays
+   below {cell_rate:.1e} T0⁻¹ over the watched frames, so another cell mass or reading of the
+   cell equation would not change this.  Reaching the criterion
    without help means integrating the slowest of these modes for a few decay times, several
    1e6 steps per sample; the main tables use the settling stage instead and show the
    difference on the same I-states (docs/reproduction/README.md, "The settling stage against
@@ -264,11 +291,12 @@ the criterion); its rotational share; its share (%) carried by disks with 0 / 1 
 interactions; contacts at the Coulomb limit; dimension of the motions that stretch no contact
 normal (undamped directions) over 3N; zero modes; the kinetic energy in the zero modes and in
 the modes slower than the run; the slowest decay time 1/(2ζω) (T0) among the computed modes
-(the {MODES} softest, which carry more than 99.9 % of the kinetic energy).
+(the {MODES} softest, which carry at least {COMPUTED} % of the kinetic energy).
 
 | sample | step | max F | disks > tol | KE/disk | rot. | KE share by interactions (%) | at Coulomb | undamped dirs | zero modes | KE in zero modes | KE in modes slower than the run | slowest decay (T0) |
 |---|---|---|---|---|---|---|---|---|---|---|---|---|
-""".replace("{MODES}", str(MODES)) + "\n".join(rows) + """
+""".replace("{MODES}", str(MODES)).replace("{COMPUTED}", f"{100 * computed:.2f}") + \
+            "\n".join(rows) + """
 
 ## The modes that hold the kinetic energy (last frame of each sample)
 
@@ -295,6 +323,9 @@ def main():
     r = sub.add_parser("run", help="run and analyse the samples not yet recorded")
     r.add_argument("--runs", default=RUNS, help=f"run folders (default {RUNS})")
     r.set_defaults(func=run)
+    m = sub.add_parser("remeasure", help="measure the recorded samples again from their runs")
+    m.add_argument("--runs", default=RUNS, help=f"run folders (default {RUNS})")
+    m.set_defaults(func=remeasure)
     sub.add_parser("report", help=f"write {REPORT}").set_defaults(func=report)
     args = p.parse_args()
     args.func(args)
