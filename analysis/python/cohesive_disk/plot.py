@@ -147,35 +147,103 @@ def force_distributions(prefix, ax=None, f0=1.0):
     return fig
 
 
-def scattering(results, labels=None, ax=None, k_max=None):
-    """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s);
-    on `ax` (a new figure if None), data up to k_max (all if None).  Returns the Axes."""
+def error_bar_column(result):
+    """The errors of I(k) that the fit of `result` was weighted with (fit.weights: I_err_modes
+    or I_err), else I_err."""
+    name = (result.get("fit") or {}).get("weights")
+    return np.asarray(result[name if name in result else "I_err"], dtype=float)
+
+
+def clipped_error_bars(i, err, floor=0.1):
+    """(lower, upper) error bars of I on a log axis: the lower one stops at floor * I, so that
+    an error as large as I (a bin of few modes) does not run to zero and set the axis range."""
+    i, err = np.asarray(i, float), np.asarray(err, float)
+    return np.minimum(err, (1.0 - floor) * i), err
+
+
+def fitted_range(k, fit):
+    """The points of `k` inside the fitted range [min, max] of fit.k_fitted (relative
+    tolerance 1e-9: k_fitted went through a CSV and a JSON)."""
+    k = np.asarray(k, float)
+    fitted = np.asarray(fit.get("k_fitted") or [], float)
+    if fitted.size == 0:
+        return np.zeros(k.size, bool)
+    return (k >= fitted.min() * (1 - 1e-9)) & (k <= fitted.max() * (1 + 1e-9))
+
+
+def scattering(results, labels=None, ax=None, k_max=None, marks=None):
+    """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s) or
+    sample averages of them (scattering_average, with a "fit" from cd-structure --fit-input), on
+    `ax` (a new figure if None); returns the Axes.
+
+    Data up to k_max (all if None); the error bars are the errors the fit was weighted with
+    (error_bar_column), the lower ones clipped at I/10 (clipped_error_bars); the fit is drawn
+    over the fitted points only (fit.k_fitted), in the colour of its data; marks: one k per
+    result (or None) drawn as a dotted vertical line (e.g. the bump of I(k)).  Both log axes are
+    bounded by the drawn data and bars, so that no single point sets the range; the legend sits
+    below the axes, outside the data.  I = abs(chi_hat)^2 / A is an area: in units of a^2."""
     results = [results] if isinstance(results, dict) else list(results)
     if ax is None:
-        _, ax = pyplot().subplots(figsize=(6, 4.5), layout="tight")
+        _, ax = pyplot().subplots(figsize=(6, 5.5), layout="tight")
+    low, high, ks, handles = [], [], [], []
     for n, res in enumerate(results):
-        label = labels[n] if labels else None
-        k, i, err = (np.asarray(res[key]) for key in ("k", "I", "I_err"))
-        if k_max is not None:
-            keep = k <= k_max
-            k, i, err = k[keep], i[keep], err[keep]
-            if res.get("fit") and "I_model" in res["fit"]:  # one model value per k
-                model = np.asarray(res["fit"]["I_model"], dtype=float)[keep]
-                res = dict(res, fit=dict(res["fit"], I_model=model))
-        lines = ax.errorbar(k, i, yerr=err, fmt="o", ms=3, label=label)
-        fit = res.get("fit")
-        if fit and "I_model" in fit:
-            sel = (k >= fit["k_min"]) & (k <= fit["k_max"])
-            err = lambda key: "?" if fit.get(key) is None else f"{fit[key]:.2g}"  # noqa: E731
-            ax.plot(k[sel], np.asarray(fit["I_model"], dtype=float)[sel], "-",
-                    color=lines[0].get_color(),
-                    label=f"eq. (sk-exp): $d_F$ = {fit['dF']:.2f} ± {err('dF_err')}, "
-                          f"$\\xi$ = {fit['xi']:.2g} ± {err('xi_err')}")
+        k, i = np.asarray(res["k"], float), np.asarray(res["I"], float)
+        err = error_bar_column(res)
+        shown = (i > 0) & (k <= k_max if k_max is not None else True)
+        lower, upper = clipped_error_bars(i[shown], err[shown])
+        lines = ax.errorbar(k[shown], i[shown], yerr=[lower, upper], fmt="o", ms=3, lw=0.8,
+                            label=labels[n] if labels else None)
+        colour = lines[0].get_color()
+        handles.append(lines)
+        low.append(i[shown] - lower)
+        high.append(i[shown] + upper)
+        ks.append(k[shown])
+        fit = res.get("fit") or {}
+        if fit.get("I_model") is not None and fit.get("dF") is not None:
+            sel = fitted_range(k, fit) & shown
+            err_text = lambda key: "?" if fit.get(key) is None else f"{fit[key]:.2g}"  # noqa: E731
+            label = (f"fit: $d_F$ = {fit['dF']:.2f} ± {err_text('dF_err')}, "
+                     f"$\\xi$ = {fit['xi']:.2g} ± {err_text('xi_err')} a")
+            handles += ax.plot(k[sel], np.asarray(fit["I_model"], dtype=float)[sel], "-",
+                               color=colour, label=label)
+        if marks is not None and marks[n] is not None:
+            ax.axvline(marks[n], ls=":", lw=1.0, color=colour)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    if ks and np.concatenate(ks).size:
+        k_all = np.concatenate(ks)
+        ax.set_xlim(k_all.min() / 1.15, k_all.max() * 1.15)
+        ax.set_ylim(np.concatenate(low).min() / 1.5, np.concatenate(high).max() * 1.5)
     ax.set_xlabel("k a")
-    ax.set_ylabel("I(k)")
-    ax.legend(fontsize=8)
+    ax.set_ylabel("I(k) / a$^2$")
+    if labels:
+        # each data set followed by its fit, below the axes
+        ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14),
+                  frameon=False)
+    return ax
+
+
+def fit_residuals(result, ax=None, label=None):
+    """The residuals (ln model - ln I) / (sigma / I) of the fit of a cd-structure result at its
+    fitted points (fit.k_fitted, fit.residuals), with the lines 0 and +-2; on `ax` (a new
+    figure if None); returns the Axes."""
+    if ax is None:
+        _, ax = pyplot().subplots(figsize=(5, 2.5), layout="tight")
+    fit = result.get("fit") or {}
+    k = np.asarray(fit.get("k_fitted") or [], float)
+    r = np.asarray(fit.get("residuals") or [], float)
+    ax.axhline(0.0, color="0.5", lw=0.8)
+    for level in (-2.0, 2.0):
+        ax.axhline(level, color="0.5", lw=0.6, ls="--")
+    ax.plot(k, r, "o", ms=3, color="k")
+    ax.set_xscale("log")
+    ax.set_xlabel("k a")
+    ax.set_ylabel("(ln model − ln I) / (σ/I)", fontsize=7)
+    chi2 = fit.get("reduced_chi2")
+    title = label or ""
+    if chi2 is not None:
+        title += f"{', ' if title else ''}reduced χ² = {chi2:.2f}"
+    ax.set_title(title, fontsize=7)
     return ax
 
 

@@ -12,49 +12,15 @@ vibrations exceed the tolerance still tells something (see "Equilibration" in th
 import math
 import os
 import tempfile
-from collections import defaultdict
 
 import numpy as np
 
 from .. import plot
-from . import state_figures
+from . import state_figures, structure_section
 from .folders import DOCS, ROOT
+from .tables import group, mean_std, rr_label, table
 
 FIGURES = os.path.join(DOCS, "figures")
-
-
-def mean_std(values, digits=3):
-    """'mean ± std (count)' of the values that are not None or NaN; '—' when none."""
-    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
-    if not v:
-        return "—"
-    def fmt(x):
-        return f"{x:.{digits}f}" if abs(x) < 1e4 else f"{x:.2e}"
-    if len(v) == 1:
-        return f"{fmt(v[0])} (1)"
-    return f"{fmt(np.mean(v))} ± {fmt(np.std(v, ddof=1))}"
-
-
-def rr_label(r):
-    """'no RR' or 'RR μr=...a' for a record."""
-    if not r["rolling"]:
-        return "no RR"
-    return f"RR μr={r['rolling']:g}a"
-
-
-def table(rows, header):
-    """A Markdown table of `rows` under `header`."""
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(out)
-
-
-def group(records, key):
-    """Records grouped by `key(record)`, as a dict sorted by key."""
-    g = defaultdict(list)
-    for r in records:
-        g[key(r)].append(r)
-    return dict(sorted(g.items(), key=lambda kv: tuple(str(x) for x in kv[0])))
 
 
 def stat_columns(rs, fields, digits=3):
@@ -369,22 +335,24 @@ def unique(records):
     return list(chosen.values())
 
 
-def averaged_fits(records, runs):
-    """Table and figures from the written states (state_figures.py); needs the run folders
-    `runs` (a folders.RunFolders)."""
-    eq = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B")
-          and r.get("equilibrated")]
-    groups = {f"{series} {rr} P*={pstar} N={n}": g for (series, rr, pstar, n), g in group(
-        eq, lambda r: (r["series"], rr_label(r), r["pstar"], r["N"])).items()}
+def structure_figures(records, runs):
+    """The sample-averaged spectra of the series A/B groups (structure_section.group_key) with
+    their fits, from the written states (state_figures.averaged_spectra), their two figures
+    and the force networks; needs the run folders `runs` (a folders.RunFolders).  Returns
+    (averages, figures made, note: why the averages are missing, or "")."""
+    eq = [r for r in structure_section.structure_records(records) if r.get("equilibrated")]
+    groups = group(eq, structure_section.group_key)
     try:
         with tempfile.TemporaryDirectory() as scratch:
-            rows, made = state_figures.averaged_scattering(groups, runs, FIGURES, scratch)
+            averages = state_figures.averaged_spectra(groups, runs, scratch)
+        made = state_figures.scattering_figures(averages, FIGURES)
         made += state_figures.force_networks(records, runs, FIGURES)
     except (OSError, RuntimeError) as e:
-        return f"Not made: {e}", []
-    if not rows:
-        return "Not made: no run folders with the states (examples/reproduction/out).", made
-    return table(rows, ["group", "samples", "Φ", "fit converged", "d_F", "ξ/a"]), made
+        return {}, [], f"Averaged fits not made: {e}."
+    if not averages:
+        return {}, made, ("Averaged fits not made: no run folders with the states "
+                          f"({runs.root}).")
+    return averages, made, ""
 
 
 def write_report(records, runs):
@@ -394,7 +362,7 @@ def write_report(records, runs):
     records = unique(records)
     os.makedirs(DOCS, exist_ok=True)
     made = figures(records) if records else []
-    averaged, more = averaged_fits(records, runs)
+    averages, more, note = structure_figures(records, runs)
     made += more
     cost, per_disk_step = cost_table(records) if records else ("No records.", [])
     text = f"""# Reproduction of the paper's assembling results
@@ -476,14 +444,9 @@ method-2 fits rough.
 
 {fractal_table(records)}
 
-### Fits of the sample-averaged I(k)
+## Structure: ξ and ⟨R⟩_w (paper section V)
 
-The paper fits I(k) averaged over the samples of a series; here the equilibrated samples of
-each series and pressure, I(k) on the k bins of the first sample (log-log interpolation),
-standard errors of the mean, fitted by `cd-structure --fit-input` over k ≤ 2π/a (ξ "not
-resolved" when the smallest k is above 1/ξ).
-
-{averaged}
+{structure_section.structure_section(records, averages, note)}
 
 ## Rigidity and the Rumpf relation
 

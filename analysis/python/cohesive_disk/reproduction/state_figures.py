@@ -1,13 +1,12 @@
 """Figures and fits of the reproduction report that need the written states, not only the
 records: the scattering function I(k) averaged over the samples of a series with the fit of
-eq. (sk-exp) to the average (the paper's fig. s(k) and table fractal are of averaged I(k)), and
-force networks of one sample (the paper's force-network figures).
+eq. (sk-exp) to the average (the paper's fig. s(k) and table fractal are of averaged I(k)), the
+residuals of those fits, and force networks of one sample (the paper's force-network figures).
 
 They read the run folders (<runs>/<case>/s<seed>/state*_structure.json and
 state*.atoms/.contacts): a clone without the runs keeps the committed pictures and the report
 says the averaged fits were not made.
 """
-import csv
 import json
 import os
 import subprocess
@@ -15,6 +14,9 @@ import subprocess
 import numpy as np
 
 from .. import plot, read_state
+from ..scattering_average import average_spectra, write_fit_input
+from ..spectrum_peak import spectrum_peak
+from .tables import rr_order
 
 
 def state_prefix(r, runs):
@@ -22,46 +24,25 @@ def state_prefix(r, runs):
     return runs.state_prefix(r["case"], r["seed"], r["stage"])
 
 
-def measured_curves(records, runs):
-    """(k, I, I_err, phi) of every record whose structure JSON is there and belongs to the
-    record's run (same last timestep)."""
-    curves = []
+def measured_spectra(records, runs):
+    """The cd-structure outputs (<state>_structure.json: k, I, I_err, I_err_modes, phi, fit,
+    holes) of the records whose file is in the run folders."""
+    spectra = []
     for r in records:
         path = state_prefix(r, runs) + "_structure.json"
-        if not os.path.exists(path):
-            continue
-        with open(path) as fh:
-            res = json.load(fh)
-        curves.append((np.asarray(res["k"]), np.asarray(res["I"]), np.asarray(res["I_err"]),
-                       res.get("phi", r.get("phi"))))
-    return curves
+        if os.path.exists(path):
+            with open(path) as fh:
+                spectra.append(json.load(fh))
+    return spectra
 
 
-def average_curve(curves):
-    """I(k) of several samples on the k bins of the first (log-log interpolation), over the k
-    range all samples cover: mean and standard error of the mean (a single sample keeps its
-    own error bars)."""
-    k0 = curves[0][0]
-    lo = max(c[0].min() for c in curves)
-    hi = min(c[0].max() for c in curves)
-    k = k0[(k0 >= lo) & (k0 <= hi)]
-    table = np.array([np.exp(np.interp(np.log(k), np.log(c[0]), np.log(np.maximum(c[1], 1e-300))))
-                      for c in curves])
-    if len(curves) == 1:
-        err = np.interp(np.log(k), np.log(curves[0][0]), curves[0][2])
-    else:
-        err = table.std(axis=0, ddof=1) / np.sqrt(len(curves))
-    return k, table.mean(axis=0), err, float(np.mean([c[3] for c in curves]))
-
-
-def fit_average(k, i, err, phi, path):
-    """cd-structure --fit-input on the averaged I(k) (k <= 2 pi / a): its JSON result."""
-    with open(path + ".csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["k", "I", "I_err"])
-        w.writerows(zip(k, i, err))
-    cmd = ["cd-structure", "--fit-input", path + ".csv", "--phi", repr(phi), "--json",
-           path + ".json", "--fit-kmax", repr(2 * np.pi)]
+def fit_average(average, path):
+    """cd-structure --fit-input on a sample average (scattering_average.average_spectra, written
+    to path.csv): weighted with its I_err_modes over cd-structure's default k range, as the
+    records' fits of single states are.  Returns the JSON output (its "fit")."""
+    write_fit_input(path + ".csv", average)
+    cmd = ["cd-structure", "--fit-input", path + ".csv", "--phi", repr(average["phi"]), "--json",
+           path + ".json"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"cd-structure --fit-input failed: {proc.stderr.strip()[-300:]}")
@@ -69,44 +50,101 @@ def fit_average(k, i, err, phi, path):
         return json.load(fh)
 
 
-def averaged_scattering(groups, runs, figures, scratch):
-    """groups: {label: [equilibrated records]}, their states in the run folders `runs`.
-    Returns (table rows, figure names made)."""
-    rows, results, labels = [], [], []
-    for label, rs in groups.items():
-        curves = measured_curves(rs, runs)
-        if not curves:
+def averaged_spectra(groups, runs, scratch):
+    """groups: {(series, kappa, rr, pstar, N): [equilibrated records]}, their states in the run
+    folders `runs`.  Returns {key: average} for the groups with spectra, each average a dict of
+    scattering_average.average_spectra (k, I, I_err, I_err_modes, n_samples, phi) with the fit
+    of eq. (sk-exp) to it ("fit", cd-structure's JSON fit) and the bump of I(k) ("peak",
+    spectrum_peak over the bins below pi / a)."""
+    averages = {}
+    for n, (key, rs) in enumerate(groups.items()):
+        spectra = measured_spectra(rs, runs)
+        if not spectra:
             continue
-        k, i, err, phi = average_curve(curves)
-        res = fit_average(k, i, err, phi, os.path.join(scratch, "avg_" + label.replace(" ", "_")
-                                                      .replace("*", "").replace("=", "")))
-        fit = res.get("fit") or {}
-        resolved = bool(fit.get("xi") and fit["xi"] * k.min() < 1.0)
-        rows.append([label, len(curves), f"{phi:.3f}",
-                     "yes" if fit.get("converged") else "no",
-                     f"{fit['dF']:.2f} ± {fit.get('dF_err') or float('nan'):.2f}"
-                     if fit.get("dF") is not None else "—",
-                     (f"{fit['xi']:.2g} ± {fit.get('xi_err') or float('nan'):.2g}"
-                      + ("" if resolved else " (not resolved)"))
-                     if fit.get("xi") is not None else "—"])
-        results.append(dict(res, k=list(k), I=list(i), I_err=list(err)))
-        labels.append(f"{label} ({len(curves)} samples)")
-    made = []
-    if results:
-        plt = plot.pyplot()
-        # one panel per rolling-resistance case (the paper's fig. s(k) a and b), both pressures
-        panels = sorted({label.split(" P*=")[0].split(" ", 1)[1] for label in labels})
-        fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4.5), squeeze=False)
-        for ax, panel in zip(axes[0], panels):
-            chosen = [n for n, label in enumerate(labels) if f" {panel} P*=" in label]
-            plot.scattering([results[n] for n in chosen], [labels[n] for n in chosen], ax=ax,
-                            k_max=4 * np.pi)
-            ax.set_title(panel, fontsize=10)
-        plot.save(fig, os.path.join(figures, "scattering_averaged.png"), dpi=110)
-        made.append(("scattering_averaged.png",
-                     "I(k) averaged over the equilibrated samples of each series, with the fit "
-                     "of eq. (sk-exp) to the average (paper's fig. s(k))"))
-    return rows, made
+        average = average_spectra(spectra)
+        average["fit"] = fit_average(average, os.path.join(scratch, f"average{n}"))["fit"]
+        average["peak"] = spectrum_peak(average["k"], average["I"], average["I_err_modes"])
+        averages[key] = average
+    return averages
+
+
+def panel_layout(averages):
+    """Rows (series, kappa, N) and columns (RR cases) of the averaged-I(k) figure: one panel per
+    RR case of a series and N, the pressures together in it (the paper's fig. s(k))."""
+    rows = sorted({(s, kappa, n) for s, kappa, _, _, n in averages},
+                  key=lambda row: (str(row[0]), row[1], row[2]))
+    columns = sorted({rr for _, _, rr, _, _ in averages}, key=rr_order)
+    return rows, columns
+
+
+def row_title(row):
+    """'series A, κ = 1e+04, N = 1400' for a row (series, kappa, N)."""
+    series, kappa, n = row
+    return f"series {series}, κ = {kappa:.0e}, N = {n}"
+
+
+def scattering_panels(averages, k_max=4 * np.pi):
+    """The figure of the averaged I(k): a row per (series, kappa, N), a panel per RR case with
+    every pressure in it (plot.scattering: the data, their fit over the fitted range, the bump
+    marked by a dotted line where it is an interior maximum).  Returns the Figure."""
+    plt = plot.pyplot()
+    rows, columns = panel_layout(averages)
+    fig, axes = plt.subplots(len(rows), len(columns), figsize=(5.2 * len(columns),
+                                                               5.6 * len(rows)), squeeze=False)
+    for row, line in zip(rows, axes):
+        for rr, ax in zip(columns, line):
+            keys = sorted((key for key in averages if (key[0], key[1], key[4]) == row
+                           and key[2] == rr), key=lambda key: key[3])
+            if not keys:
+                ax.set_axis_off()
+                continue
+            chosen = [averages[key] for key in keys]
+            marks = [a["peak"]["k"] if a.get("peak") and a["peak"]["interior"] else None
+                     for a in chosen]
+            plot.scattering(chosen, [f"P* = {key[3]:g} ({a['n_samples']} samples, "
+                                     f"Φ = {a['phi']:.3f})" for key, a in zip(keys, chosen)],
+                            ax=ax, k_max=k_max, marks=marks)
+            ax.set_title(f"{row_title(row)}: {rr}", fontsize=9)
+    return fig
+
+
+def residual_panels(averages):
+    """The residuals of every averaged fit: a row per (series, kappa, N, RR case), a panel per
+    pressure.  Returns the Figure."""
+    plt = plot.pyplot()
+    rows = sorted({(key[0], key[1], key[4], key[2]) for key in averages},
+                  key=lambda row: (str(row[0]), row[1], row[2], rr_order(row[3])))
+    pressures = sorted({key[3] for key in averages})
+    fig, axes = plt.subplots(len(rows), len(pressures), figsize=(4.5 * len(pressures),
+                                                                 2.6 * len(rows)), squeeze=False)
+    for (series, kappa, n, rr), line in zip(rows, axes):
+        for pstar, ax in zip(pressures, line):
+            average = averages.get((series, kappa, rr, pstar, n))
+            if average is None:
+                ax.set_axis_off()
+                continue
+            plot.fit_residuals(average, ax=ax, label=f"{row_title((series, kappa, n))}: {rr}, "
+                                                     f"P* = {pstar:g}")
+    return fig
+
+
+def scattering_figures(averages, figures):
+    """Write the averaged-I(k) figure and the residual figure of its fits into the folder
+    `figures`; returns [(file name, caption)]."""
+    if not averages:
+        return []
+    plot.save(scattering_panels(averages), os.path.join(figures, "scattering_averaged.png"),
+              dpi=100)
+    plot.save(residual_panels(averages), os.path.join(figures, "scattering_residuals.png"),
+              dpi=90)
+    return [("scattering_averaged.png",
+             "I(k) averaged over the equilibrated samples of each series and pressure, with the "
+             "fit of eq. (sk-exp) to the average over its fitted range (paper's fig. s(k)); "
+             "error bars: the speckle errors the fit is weighted with, lower bars clipped at "
+             "I/10; dotted: the bump of I(k) (table \"Bump of I(k)\")"),
+            ("scattering_residuals.png",
+             "Residuals (ln model − ln I)/(σ/I) of the fits of the averaged I(k), at the fitted "
+             "points")]
 
 
 def force_networks(records, runs, figures):
