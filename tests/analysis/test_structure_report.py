@@ -144,7 +144,8 @@ def test_bump_of_aggregates_is_located_and_a_decreasing_spectrum_has_none():
     flat = spectrum_peak(k, base, 0.05 * base)
     assert not flat["interior"] and flat["k"] == pytest.approx(k[0])
     # the disks' contact peak near 2 pi / a is above the searched range
-    contact = base * (1 + 50 * np.exp(-0.5 * ((k - 2 * np.pi) / 0.3) ** 2))
+    contact = 0.1 + 50 * np.exp(-0.5 * ((k - 2 * np.pi) / 0.3) ** 2)
+    assert np.argmax(contact) > np.searchsorted(k, np.pi)
     assert spectrum_peak(k, contact, 0.05 * contact)["k"] <= np.pi
 
 

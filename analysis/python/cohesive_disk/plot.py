@@ -216,7 +216,8 @@ def scattering(results, labels=None, ax=None, k_max=None, marks=None):
         ax.set_ylim(np.concatenate(low).min() / 1.5, np.concatenate(high).max() * 1.5)
     ax.set_xlabel("k a")
     ax.set_ylabel("I(k) / a$^2$")
-    if labels:
+    handles = [h for h in handles if h.get_label() and not str(h.get_label()).startswith("_")]
+    if handles:
         # each data set followed by its fit, below the axes
         ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14),
                   frameon=False)

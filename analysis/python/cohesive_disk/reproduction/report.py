@@ -346,13 +346,17 @@ def structure_figures(records, runs):
         with tempfile.TemporaryDirectory() as scratch:
             averages = state_figures.averaged_spectra(groups, runs, scratch)
         made = state_figures.scattering_figures(averages, FIGURES)
-        made += state_figures.force_networks(records, runs, FIGURES)
     except (OSError, RuntimeError) as e:
-        return {}, [], f"Averaged fits not made: {e}."
-    if not averages:
-        return {}, made, ("Averaged fits not made: no run folders with the states "
-                          f"({runs.root}).")
-    return averages, made, ""
+        averages, made = {}, []
+        note = f"Averaged fits not made: {e}."
+    else:
+        note = "" if averages else ("Averaged fits not made: no run folders with the states "
+                                    f"({runs.root}).")
+    try:
+        made += state_figures.force_networks(records, runs, FIGURES)
+    except OSError:
+        pass  # the states are not there: the committed pictures stay
+    return averages, made, note
 
 
 def write_report(records, runs):

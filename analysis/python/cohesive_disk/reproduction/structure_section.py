@@ -80,30 +80,41 @@ def structure_rows(records, averages):
 
 
 def length_ratio(row):
-    """ratio = <R>_w / xi, its error (standard error of the mean <R>_w and the error of xi),
-    the xi it uses ("averaged fit" when that fit converged and resolves xi, else "samples":
-    the mean of the per-sample xi) and agrees (within AGREEMENT_FACTOR), all None when either
-    length is missing."""
+    """ratio = <R>_w / xi, its error (standard error of the mean <R>_w and the error of xi; None
+    when neither can be estimated: one sample and no fit error), the xi it uses ("averaged fit"
+    when that fit converged and resolves xi, else "samples": the mean of the per-sample xi) and
+    agrees (within AGREEMENT_FACTOR), all None when either length is missing."""
     none = dict(ratio=None, ratio_err=None, xi_source=None, agrees=None)
     rw = row["Rw_samples"]
     average = row["average"]
     if average and average["converged"] and average["resolved"]:
-        xi, xi_err, source = average["xi"], average["xi_err"] or 0.0, "averaged fit"
+        xi, xi_err, source = average["xi"], average["xi_err"], "averaged fit"
     elif row["xi_samples"]:
         xs = row["xi_samples"]
         xi = float(np.mean(xs))
-        xi_err = float(np.std(xs, ddof=1) / np.sqrt(len(xs))) if len(xs) > 1 else 0.0
+        xi_err = float(np.std(xs, ddof=1) / np.sqrt(len(xs))) if len(xs) > 1 else None
         source = "samples"
     else:
         return none
     if not rw or xi <= 0:
         return none
     mean_rw = float(np.mean(rw))
-    rw_err = float(np.std(rw, ddof=1) / np.sqrt(len(rw))) if len(rw) > 1 else 0.0
+    rw_err = float(np.std(rw, ddof=1) / np.sqrt(len(rw))) if len(rw) > 1 else None
     ratio = mean_rw / xi
-    ratio_err = ratio * math.hypot(rw_err / mean_rw, xi_err / xi)
+    ratio_err = None if rw_err is None and xi_err is None else ratio * math.hypot(
+        (rw_err or 0.0) / mean_rw, (xi_err or 0.0) / xi)
     agrees = 1.0 / AGREEMENT_FACTOR <= ratio <= AGREEMENT_FACTOR
     return dict(ratio=ratio, ratio_err=ratio_err, xi_source=source, agrees=agrees)
+
+
+def xi_cell(row):
+    """The xi of a row's ratio: the averaged fit's (xi ± err), else the samples' mean ± sd
+    marked '(samples)'; '—' without one."""
+    if row["xi_source"] == "averaged fit" or (row["average"] and not row["xi_samples"]):
+        return averaged_cells(row)[1]
+    if row["xi_samples"]:
+        return mean_std(row["xi_samples"], 2) + " (samples)"
+    return "—"
 
 
 def plus_minus(value, err, digits=2):
@@ -159,7 +170,7 @@ def n_dependence_table(rows):
     cells = []
     for (series, kappa, rr, pstar), rs in several.items():
         by_n = {r["N"]: r for r in rs}
-        xi = [averaged_cells(by_n[n])[1] if n in by_n else "—" for n in sizes]
+        xi = [xi_cell(by_n[n]) if n in by_n else "—" for n in sizes]
         rw = [mean_std(by_n[n]["Rw_samples"], 2) if n in by_n else "—" for n in sizes]
         samples = [f"{by_n[n]['n_eq']}" if n in by_n else "0" for n in sizes]
         cells.append([series, f"{kappa:.0e}", rr, f"{pstar:g}"] + samples + xi + rw)
@@ -189,8 +200,12 @@ def agreement_sentence(rows, factor=AGREEMENT_FACTOR, pstar=PSTAR_COMPARED):
     """One sentence: do xi and <R>_w agree at P* = pstar as the paper says, by the criterion
     1/factor <= <R>_w / xi <= factor in every group where both are measured."""
     judged = [r for r in rows if abs(r["pstar"] - pstar) < 1e-12 and r["ratio"] is not None]
-    criterion = (f"criterion: 1/{factor:g} ≤ ⟨R⟩_w/ξ ≤ {factor:g} in every group, ξ from the "
-                 "fit of the averaged I(k) where it converged and resolves ξ")
+    from_average = sum(1 for r in judged if r["xi_source"] == "averaged fit")
+    source = ("ξ from the fit of the averaged I(k)" if from_average == len(judged) else
+              "ξ the mean of the per-sample fits" if from_average == 0 else
+              f"ξ from the fit of the averaged I(k) in {from_average} groups, else the mean of "
+              "the per-sample fits")
+    criterion = f"criterion: 1/{factor:g} ≤ ⟨R⟩_w/ξ ≤ {factor:g} in every group, {source}"
     if not judged:
         return (f"At P* = {pstar:g} no group has both ξ and ⟨R⟩_w, so whether they agree as the "
                 f"paper says is not measured ({criterion}).")
