@@ -10,6 +10,8 @@ examples/reproduction/driver.py and the committed docs/reproduction/results.json
     records     the record store (results.json) and its format (KEYS)
     schedule    running case sets (threads, budget, locks, progress)
     report      docs/reproduction/README.md and its figures from the records alone
-    state_figures  the report's figures that need the written states
+    tables      the report's Markdown tables (mean ± std cells, grouping, RR labels)
+    structure_section  the report's section on xi and <R>_w (issue 13)
+    state_figures  the report's figures and averaged fits that need the written states
     cli         the command line (python3 -m cohesive_disk.reproduction)
 """
