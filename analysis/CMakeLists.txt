@@ -15,7 +15,7 @@ find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(cohesive_disk_analysis STATIC
   lib/state.cpp lib/dump_reader.cpp lib/sparse_linear_algebra.cpp lib/rigidity_matrix.cpp
   lib/force_statistics.cpp lib/histogram.cpp lib/solid_indicator.cpp lib/scattering_function.cpp
-  lib/hypergeometric.cpp lib/fractal_fit.cpp lib/holes.cpp lib/result_json.cpp
+  lib/hypergeometric.cpp lib/fractal_fit.cpp lib/disk_self_scattering.cpp lib/holes.cpp lib/result_json.cpp
   lib/spectrum_csv.cpp lib/structure_analysis.cpp lib/command_line.cpp
   lib/ldlt_factorization.cpp lib/stiffness_rows.cpp lib/prestress_stiffness.cpp
   lib/elastic_moduli.cpp lib/vibrational_modes.cpp lib/mode_csv.cpp lib/stiffness_options.cpp)

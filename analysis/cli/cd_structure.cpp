@@ -21,13 +21,16 @@ static const char *kUsage =
   --spacing D        grid spacing, in (0, a/2] (default a/100)
   --nbins B          number of logarithmic |k| bins (default 60); --linear-bins for linear ones
   --fit-kmin K --fit-kmax K   k range of the fit (default: all k <= 2 pi / a)
+  --fit-background B flat (default: the constant Cst of eq. (sk-exp)) or self (Cst times the
+                     shape of the disks' self term I_self(k), from the states or the CSV)
   --no-fit           skip the fit of eq. (sk-exp)
   --min-hole-nodes N smallest hole counted (default 1 node)
   --hole-connectivity C   4 (default) or 8 neighbours of an empty node
-  --csv-prefix P     write P_Ik.csv (k, I, I_err) and P_holes.csv (nodes, R_H, wraps)
-  --fit-input CSV    fit a given I(k) (columns k, I and optionally I_err) instead of a state,
+  --csv-prefix P     write P_Ik.csv (k, I, I_err, ..., I_self) and P_holes.csv (nodes, R_H, wraps)
+  --fit-input CSV    fit a given I(k) (columns k, I and optionally I_err, I_err_modes, I_self)
+                     instead of a state,
                      with --phi PHI in (0, 1); converged = minimised and reduced chi2 <= 10
-JSON: k, I, I_err, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, percolating, ...}
+JSON: k, I, I_err, I_self, fit{dF, xi, ell, cst, dF_err, xi_err, ...}, holes{count, Rw, ...}
 )";
 
 // Options that describe the states, meaningless with --fit-input.
@@ -101,14 +104,23 @@ static void analyse(const Arguments &args)
   // the weights of the fit: the speckle errors of the mode counts when known
   const bool modes_known = curve.I_err_modes.size() == curve.I.size();
   if (modes_known) out["I_err_modes"] = curve.I_err_modes;
+  const bool self_known = curve.I_self.size() == curve.I.size();
+  if (self_known) out["I_self"] = curve.I_self;
+  const std::string background = args.choice("fit-background", "flat", {"flat", "self"});
+  if (background == "self" && !self_known)
+    throw std::invalid_argument("option --fit-background self needs the column I_self in " +
+                                args.text("fit-input") + " (cd-structure --csv-prefix writes it)");
   if (args.has("csv-prefix")) write_spectrum_csv(args.text("csv-prefix") + "_Ik.csv", curve);
   if (!args.has("no-fit")) {
     const double k_hi = args.number("fit-kmax", 2 * M_PI / a, above(k_lo));
     try {
+      const std::vector<double> shape =
+          background == "self" ? curve.I_self : std::vector<double>(curve.k.size(), 1.0);
       const FractalFit fit = fit_fractal_blob(
-          curve.k, curve.I, modes_known ? curve.I_err_modes : curve.I_err, phi, k_lo, k_hi);
+          curve.k, curve.I, modes_known ? curve.I_err_modes : curve.I_err, phi, k_lo, k_hi, shape);
       out["fit"] = to_json(fit);
       out["fit"]["weights"] = modes_known ? "I_err_modes" : "I_err";
+      out["fit"]["background"] = background;
       out["fit"]["amplitude"] = fit.amplitude;
       out["fit"]["amplitude_err"] = fit.amplitude_error;
       std::vector<double> fitted_k;    // the points of the fit, where `residuals` are
@@ -118,8 +130,8 @@ static void analyse(const Arguments &args)
       out["fit"]["k_fitted"] = fitted_k;
       out["fit"]["residuals"] = fit.residuals;
       std::vector<double> model;    // eq. (sk-exp) at every k, for the pictures
-      for (double k : curve.k)
-        model.push_back(fractal_blob_intensity(k, fit.value, phi));
+      for (std::size_t i = 0; i < curve.k.size(); ++i)
+        model.push_back(fractal_blob_model(curve.k[i], fit, phi, shape[i]));
       out["fit"]["I_model"] = model;
     } catch (const std::runtime_error &e) {    // too few points: the rest is still useful
       out["fit"] = {{"converged", false}, {"error", e.what()}};
@@ -133,6 +145,6 @@ int main(int argc, char **argv)
 {
   return run_program("cd-structure", kUsage, argc, argv,
                      {"spacing", "nbins", "fit-kmin", "fit-kmax", "min-hole-nodes", "csv-prefix",
-                      "fit-input", "phi", "hole-connectivity"},
+                      "fit-input", "phi", "hole-connectivity", "fit-background"},
                      {"linear-bins", "no-fit"}, analyse);
 }

@@ -33,18 +33,25 @@ double fractal_blob_intensity(double k, const FractalParameters &p, double phi)
   return p.cst + fractal_blob_amplitude(p, phi) * fractal_blob_shape(k, p.dF, p.xi);
 }
 
+double fractal_blob_model(double k, const FractalFit &fit, double phi, double background)
+{
+  return fractal_blob_intensity(k, fit.value, phi) +
+         fit.value.cst * (background / fit.background_norm - 1.0);
+}
+
 namespace {
 
 using Vector4 = Eigen::Vector4d;
 
 // Fit parameters q = (dF, ln xi, ln amplitude, Cst / amplitude): the model is
-// amplitude (shape(k; dF, xi) + Cst / amplitude), so ln I_model = q[2] + ln(shape + q[3]).
+// amplitude (shape(k; dF, xi) + b(k) Cst / amplitude), so ln I_model = q[2] + ln(shape + q[3] b)
+// with b the normalised background (1: the paper's flat Cst).
 struct Problem {
-  std::vector<double> k, log_I, sigma_log;
+  std::vector<double> k, log_I, sigma_log, background;
   double k_lo = 0;
-  double log_model(double k_i, const Vector4 &q) const
+  double log_model(std::size_t i, const Vector4 &q) const
   {
-    return q[2] + std::log(fractal_blob_shape(k_i, q[0], std::exp(q[1])) + q[3]);
+    return q[2] + std::log(fractal_blob_shape(k[i], q[0], std::exp(q[1])) + q[3] * background[i]);
   }
   // The region where the model is defined and positive: 0 < dF < 3 (dF > 2 is refused by the
   // verdict, not by the optimiser, so that a minimum there is found and reported), xi between
@@ -54,15 +61,16 @@ struct Problem {
     if (!q.allFinite() || !(q[0] > 0.05 && q[0] < 3.0)) return false;
     const double xi_k = std::exp(q[1]) * k_lo;
     if (!(xi_k > 1e-4 && xi_k < 1e6)) return false;
-    for (double k_i : k)
-      if (!(fractal_blob_shape(k_i, q[0], std::exp(q[1])) + q[3] > 0.0)) return false;
+    for (std::size_t i = 0; i < k.size(); ++i)
+      if (!(fractal_blob_shape(k[i], q[0], std::exp(q[1])) + q[3] * background[i] > 0.0))
+        return false;
     return true;
   }
   Eigen::VectorXd residuals(const Vector4 &q) const
   {
     Eigen::VectorXd r(k.size());
     for (std::size_t i = 0; i < k.size(); ++i)
-      r[i] = (log_model(k[i], q) - log_I[i]) / sigma_log[i];
+      r[i] = (log_model(i, q) - log_I[i]) / sigma_log[i];
     return r;
   }
   Eigen::MatrixXd jacobian(const Vector4 &q) const
@@ -150,12 +158,17 @@ Minimum levenberg_marquardt(const Problem &pb, Vector4 q)
 
 FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<double> &I,
                             const std::vector<double> &sigma, double phi, double k_min,
-                            double k_max)
+                            double k_max, const std::vector<double> &background)
 {
+  if (!background.empty() && background.size() != k.size())
+    throw std::invalid_argument("fractal fit: one background value per k needed");
   Problem pb;
   for (std::size_t i = 0; i < k.size(); ++i) {
     if (k[i] < k_min || k[i] > k_max || !(I[i] > 0.0)) continue;
+    if (!background.empty() && !(background[i] > 0.0))
+      throw std::invalid_argument("fractal fit: the background must be > 0 in the k range");
     pb.k.push_back(k[i]);
+    pb.background.push_back(background.empty() ? 1.0 : background[i]);
     pb.log_I.push_back(std::log(I[i]));
     // relative error, with a floor of 1 %: eq. (sk-exp) is not exact to better than that, and
     // a bin of 10^5 modes must not outweigh the rest of the curve
@@ -164,6 +177,9 @@ FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<doub
   }
   if (pb.k.size() < 5) throw std::runtime_error("fractal fit: fewer than 5 points in the k range");
   pb.k_lo = pb.k.front();
+  const double background_norm = pb.background.front();
+  for (double &b : pb.background)
+    b /= background_norm;
   Minimum best;
   best.chi2 = std::numeric_limits<double>::infinity();
   for (double dF : {1.3, 1.6, 1.9}) {
@@ -179,6 +195,7 @@ FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<doub
     }
   }
   FractalFit fit;
+  fit.background_norm = background_norm;
   const Vector4 &q = best.q;
   fit.n_points = static_cast<int>(pb.k.size());
   fit.iterations = best.iterations;

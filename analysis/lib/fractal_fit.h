@@ -45,15 +45,26 @@ struct FractalFit {
   std::string reason;        // why not converged (empty when converged)
   double k_min = 0, k_max = 0;
   std::vector<double> residuals;    // (ln I_model - ln I) / (sigma / I) at the fitted points
+  // Cst multiplies background(k) / background_norm (1 for the paper's flat Cst; see below)
+  double background_norm = 1.0;
 };
+
+// eq. (sk-exp) with the constant Cst replaced by Cst background / background_norm when a
+// background shape is given (empty: the paper's flat Cst).
+double fractal_blob_model(double k, const FractalFit &fit, double phi, double background);
 
 // Weighted least squares of ln I over the points with k_min <= k <= k_max and I > 0, with
 // sigma_ln I = sigma_i / I_i (fitting ln I treats an overshoot and an undershoot by the same
 // factor alike, as the errors are relative: speckle). Parameters dF, ln xi, ln amplitude and
 // Cst / amplitude; starts on a grid of dF and xi k_lo, best chi^2 kept. Uncertainties from the
 // covariance (J^T J)^-1 scaled by chi^2 / (n - 4) when that exceeds 1.
+// background (optional, one value > 0 per k): the k dependence of the Cst term, normalised at
+// the first fitted point (background_norm), e.g. the self term of the disks I_self(k): Cst is
+// then the amplitude of a background of uncorrelated disks instead of a constant, and the
+// disks' form factor at large k is not read as a bend of the fractal term. Empty: the paper's
+// flat Cst.
 FractalFit fit_fractal_blob(const std::vector<double> &k, const std::vector<double> &I,
                             const std::vector<double> &sigma, double phi, double k_min,
-                            double k_max);
+                            double k_max, const std::vector<double> &background = {});
 
 }    // namespace cohesive_disk

@@ -32,6 +32,9 @@ struct ScatteringCurve {
   std::vector<double> k, I, I_err, k_lo, k_hi, n_modes;
   // standard error from the mode counts alone (speckle), the weights of the fit
   std::vector<double> I_err_modes;
+  // the self term of the disks at k (disk_self_scattering.h), mean over the states; empty
+  // when unknown (a CSV without the column)
+  std::vector<double> I_self;
   std::vector<int> n_states;
 };
 

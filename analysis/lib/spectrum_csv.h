@@ -9,7 +9,8 @@
 
 namespace cohesive_disk {
 
-// Columns k, I and optionally I_err and I_err_modes (the weights of the fit when present),
+// Columns k, I and optionally I_err, I_err_modes (the weights of the fit when present) and
+// I_self (the disks' self term, the background shape of --fit-background self),
 // found by name in the header line.
 ScatteringCurve read_spectrum_csv(const std::string &path);
 void write_spectrum_csv(const std::string &path, const ScatteringCurve &curve);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "disk_self_scattering.h"
+
 namespace cohesive_disk {
 
 StructureResult analyse_structure(const std::vector<State> &states, const StructureOptions &opt)
@@ -29,6 +31,12 @@ StructureResult analyse_structure(const std::vector<State> &states, const Struct
     out.binning_seconds += spectra.back().binning_seconds;
   }
   out.curve = average_intensity(spectra);
+  out.curve.I_self.assign(out.curve.k.size(), 0.0);
+  for (const State &s : states) {
+    const std::vector<double> self = disk_self_intensity(s, out.curve.k);
+    for (std::size_t b = 0; b < self.size(); ++b)
+      out.curve.I_self[b] += self[b] / states.size();
+  }
   out.last = spectra.back();
   return out;
 }

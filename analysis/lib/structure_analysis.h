@@ -1,5 +1,5 @@
-// Geometry of a set of states (section V): I(k) on common |k| bins averaged over the states,
-// and the holes of every state. The front end of cd-structure.
+// Geometry of a set of states (section V): I(k) on common |k| bins averaged over the states
+// (with the disks' self term at the bins' k), and the holes of every state. The front end of cd-structure.
 #pragma once
 
 #include <vector>

@@ -306,3 +306,68 @@ def test_rising_spectrum_is_not_called_a_minimum(tmp_path):
     assert fit["iterations"] > 0
     assert (fit["dF"], fit["xi"]) != pytest.approx((1.3, 0.5 / 0.03))
     assert fit["minimised"] is False and "did not reach a minimum" in fit["reason"]
+
+
+# --- the disks' self term as the background of the fit (--fit-background self) --------------
+
+def test_self_term_of_one_disk_is_its_form_factor(tmp_path):
+    """I_self of a single disk is (2 pi R^2 J1(kR) / (kR))^2 / A at the bins' k, and I itself
+    (one disk: nothing but the self term) agrees with it below the first zero of J1 (x = 3.83),
+    where the mean over the modes of a bin and the value at the bin's k differ little."""
+    radius, box = 1.0, 16.0
+    out = run_json("cd-structure", single_disk(tmp_path, radius, box), "--no-fit")
+    k, intensity, self_term = (np.array(out[c]) for c in ("k", "I", "I_self"))
+    x = k * radius
+    expected = (2 * np.pi * radius ** 2 * j1(x) / x) ** 2 / box ** 2
+    assert np.allclose(self_term, expected, rtol=1e-9, atol=0)
+    small = x < 2.8
+    assert small.sum() > 10
+    assert np.allclose(intensity[small], self_term[small], rtol=0.01)
+
+
+@pytest.mark.parametrize("dF", [1.5, 1.85])
+@pytest.mark.parametrize("xi", [2.0, 5.0, 10.0, 15.0])
+def test_fit_with_the_disks_self_term_as_background_recovers_dF_and_xi(tmp_path, dF, xi):
+    """The synthetic I(k) of the test above (eq. (sk-exp) + the self term of the disks, 42 a
+    cell, 4 states), fitted with Cst times the shape of the self term over the default range
+    k <= 2 pi / a: d_F and xi within 5 % for xi from 2 a to 15 a (the flat Cst leaves +19 % at
+    15 a over k <= pi / (2 a), and fails over k <= 2 pi / a)."""
+    from cohesive_disk.synthetic_structure import synthetic_curve
+    phi = 0.36
+    curve = synthetic_curve(dF, xi, 0.5, phi, cell=42.0, samples=4, noise=False)
+    fit = fit_synthetic(tmp_path, curve, phi, "--fit-background", "self")
+    assert fit["converged"] and fit["background"] == "self"
+    assert fit["dF"] == pytest.approx(dF, rel=0.05)
+    assert fit["xi"] == pytest.approx(xi, rel=0.05)
+    assert fit["cst"] == pytest.approx(curve["I_self"][0], rel=0.05)   # the disks' amplitude
+
+
+@pytest.mark.parametrize("dF, xi", [(1.85, 2.0), (1.5, 5.0)])
+def test_self_background_fit_of_noisy_spectra_is_unbiased_with_honest_errors(tmp_path, dF, xi):
+    """Speckle noise of 4 states of a 42 a cell, 12 draws: the median d_F within 2 % and the
+    median xi within 10 % of the true values (xi scatters by 10-20 % between draws at 2-5 a,
+    and by 60-80 % at 10-15 a, beyond what a 42 a cell can tell), and the reported errors
+    cover the scatter (median |pull| of a normal variable: 0.67)."""
+    from cohesive_disk.synthetic_structure import synthetic_curve
+    phi = 0.36
+    fits = [fit_synthetic(tmp_path, synthetic_curve(dF, xi, 0.5, phi, cell=42.0, samples=4,
+                                                    seed=seed), phi, "--fit-background", "self")
+            for seed in range(12)]
+    assert all(f["converged"] for f in fits)
+    assert np.median([f["dF"] for f in fits]) == pytest.approx(dF, rel=0.02)
+    assert np.median([f["xi"] for f in fits]) == pytest.approx(xi, rel=0.10)
+    for key, true in (("dF", dF), ("xi", xi)):
+        pulls = [abs(f[key] - true) / f[key + "_err"] for f in fits]
+        assert 0.1 < np.median(pulls) < 1.5
+
+
+def test_self_background_needs_the_self_term(tmp_path):
+    path = rising_spectrum(tmp_path)
+    proc = run("cd-structure", "--fit-input", path, "--phi", 0.3, "--fit-background", "self",
+               check=False)
+    assert proc.returncode == 2
+    assert (f"option --fit-background self needs the column I_self in {path}"
+            in proc.stderr)
+    proc = run("cd-structure", "--fit-input", path, "--phi", 0.3, "--fit-background", "disks",
+               check=False)
+    assert proc.returncode == 2 and "--fit-background" in proc.stderr and "disks" in proc.stderr

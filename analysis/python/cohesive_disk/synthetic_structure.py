@@ -54,8 +54,9 @@ def independent_modes(cell, k_max):
 
 def synthetic_curve(dF, xi, ell, phi, cell=42.0, samples=4, seed=0, k_max=2 * np.pi,
                     cst=0.0, disks=True, bins=60, noise=True):
-    """dict(k, I, I_err_modes, n_modes) of `samples` synthetic states averaged bin by bin (each
-    state with weight 1, as cd-structure and the report average), over the bins below k_max.
+    """dict(k, I, I_err_modes, n_modes, I_self) of `samples` synthetic states averaged bin by
+    bin (each state with weight 1, as cd-structure and the report average), over the bins below
+    k_max; I_self is the disks' self term at the bins' k, as cd-structure writes it.
     n_modes counts the full k plane of all the states (2 per independent mode and state).
     noise=False: the expectation (the mean of the exact I over the modes of each bin) with the
     errors that `samples` states would have."""
@@ -66,7 +67,7 @@ def synthetic_curve(dF, xi, ell, phi, cell=42.0, samples=4, seed=0, k_max=2 * np
     if disks:
         truth = truth + disk_self_term(k_modes, phi)
     which = np.searchsorted(edges, k_modes, side="right") - 1
-    out = {"k": [], "I": [], "I_err_modes": [], "n_modes": []}
+    out = {"k": [], "I": [], "I_err_modes": [], "n_modes": [], "I_self": []}
     for b in np.unique(which):
         inside = which == b
         m = int(inside.sum())
@@ -80,15 +81,16 @@ def synthetic_curve(dF, xi, ell, phi, cell=42.0, samples=4, seed=0, k_max=2 * np
         out["I"].append(mean)
         out["I_err_modes"].append(np.sqrt(np.sum(means ** 2 / m)) / samples)
         out["n_modes"].append(2 * m * samples)
+        out["I_self"].append(disk_self_term(out["k"][-1], phi)[0])
     return {key: np.array(v) for key, v in out.items()}
 
 
 def write_curve_csv(path, curve):
-    """The columns cd-structure --fit-input reads (k, I, I_err, I_err_modes)."""
+    """The columns cd-structure --fit-input reads (k, I, I_err, I_err_modes, I_self)."""
     with open(path, "w") as fh:
-        fh.write("k,I,I_err,I_err_modes\n")
-        for k, i, e in zip(curve["k"], curve["I"], curve["I_err_modes"]):
-            fh.write(f"{k:.12g},{i:.12g},{e:.12g},{e:.12g}\n")
+        fh.write("k,I,I_err,I_err_modes,I_self\n")
+        for k, i, e, s in zip(curve["k"], curve["I"], curve["I_err_modes"], curve["I_self"]):
+            fh.write(f"{k:.12g},{i:.12g},{e:.12g},{e:.12g},{s:.12g}\n")
 
 
 # --------------------------------------------------------------------------------------------
