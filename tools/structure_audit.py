@@ -3,6 +3,7 @@ then writes docs/structure_audit.md and its residual plots from that JSON only.
 
     source build/env.sh
     /usr/bin/python3 tools/structure_audit.py measure --runs RUNS [--before-json-name NAME]
+    /usr/bin/python3 tools/structure_audit.py measure-estimator
     /usr/bin/python3 tools/structure_audit.py write
 
 measure: synthetic I(k) (cohesive_disk.synthetic_structure) fitted by cd-structure
@@ -75,6 +76,55 @@ def measure_synthetic(scratch):
                              dF_err_median=float(np.median(d[:, 2])),
                              xi_err_median=float(np.median(d[:, 3]))))
     return rows
+
+
+# (label, disks in the synthetic I(k), cell, --fit-background, k_max): estimator or information
+ESTIMATOR_FITS = [("no disks, flat Cst, k ≤ 2π/a", False, 42.0, "flat", 2 * np.pi),
+                  ("disks, flat Cst, k ≤ π/(2a)", True, 42.0, "flat", np.pi / 2),
+                  ("disks, self-term background, k ≤ 2π/a", True, 42.0, "self", 2 * np.pi),
+                  ("disks, self-term background, k ≤ 2π/a, 84 a cell", True, 84.0, "self",
+                   2 * np.pi)]
+ESTIMATOR_DRAWS = 16
+
+
+def measure_estimator(args):
+    """Is the bias of xi at large xi the estimator or the information of the cell?  Synthetic
+    I(k) with and without the disks' self term, fitted with the flat Cst and with the self term
+    as background (--fit-background self), noise-free and with the speckle noise of 4 states
+    (ESTIMATOR_DRAWS draws): added to the JSON as "estimator" (the rest is kept)."""
+    from cohesive_disk.synthetic_structure import synthetic_curve, write_curve_csv
+    with open(JSON) as fh:
+        data = json.load(fh)
+    rows = []
+    with tempfile.TemporaryDirectory() as scratch:
+        path = os.path.join(scratch, "synthetic.csv")
+
+        def fit(curve, background, k_max):
+            write_curve_csv(path, curve)
+            return cd_structure("--fit-input", path, "--phi", PHI_SYNTHETIC, "--fit-kmax", k_max,
+                                "--fit-background", background)["fit"]
+        for dF in (1.5, 1.85):
+            for xi in (2.0, 5.0, 10.0, 15.0):
+                for label, disks, cell, background, k_max in ESTIMATOR_FITS:
+                    exact = fit(synthetic_curve(dF, xi, 0.5, PHI_SYNTHETIC, cell=cell, samples=4,
+                                                noise=False, disks=disks), background, k_max)
+                    draws = np.array([(f["dF"] / dF - 1, f["xi"] / xi - 1) for f in (
+                        fit(synthetic_curve(dF, xi, 0.5, PHI_SYNTHETIC, cell=cell, samples=4,
+                                            seed=seed, disks=disks), background, k_max)
+                        for seed in range(ESTIMATOR_DRAWS))])
+                    iqr = lambda v: float(np.subtract(*np.percentile(v, [75, 25])))  # noqa: E731
+                    rows.append(dict(dF_true=dF, xi_true=xi, fit=label, cell=cell,
+                                     exact_dF=exact["dF"] / dF - 1, exact_xi=exact["xi"] / xi - 1,
+                                     exact_converged=exact["converged"],
+                                     dF_median=float(np.median(draws[:, 0])),
+                                     dF_iqr=iqr(draws[:, 0]),
+                                     xi_median=float(np.median(draws[:, 1])),
+                                     xi_iqr=iqr(draws[:, 1]), draws=ESTIMATOR_DRAWS))
+                    print(rows[-1], flush=True)
+    data["estimator"] = rows
+    with open(JSON, "w") as fh:
+        json.dump(data, fh, indent=1)
+    print("wrote", JSON)
 
 
 def measure_synthetic_holes(scratch):
@@ -302,6 +352,34 @@ def summary(data):
             f = a["fit"]
             ratios.append(np.mean(a["Rw_samples"]) / (f["xi"] * np.sqrt(f["dF"] * (f["dF"] + 1))))
     out["blob_ratio"] = f"{min(ratios):.1f}–{max(ratios):.1f}" if ratios else "—"
+    est = data.get("estimator") or []
+    if est:
+        def pick(fit, xis=(2.0, 5.0, 10.0, 15.0)):
+            return [r for r in est if r["fit"] == fit and r["xi_true"] in xis]
+        no_disks, flat, self42, self84 = (f[0] for f in ESTIMATOR_FITS)
+        pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
+        out["est_nodisk_exact_xi"] = pct(max(abs(r["exact_xi"]) for r in pick(no_disks)))
+        out["est_self_exact_xi"] = pct(max(abs(r["exact_xi"]) for r in pick(self42)))
+        out["est_self_exact_dF"] = pct(max(abs(r["exact_dF"]) for r in pick(self42)))
+        out["est_self_noisy_dF"] = pct(max(abs(r["dF_median"]) for r in pick(self42)))
+        out["est_self_noisy_xi_small"] = pct(max(abs(r["xi_median"])
+                                                 for r in pick(self42, (2.0, 5.0))))
+        out["est_self_iqr_small"] = "–".join(
+            f"{100 * f(r['xi_iqr'] for r in pick(self42, (2.0, 5.0))):.0f}" for f in (min, max)) + " %"
+        out["est_self_iqr_large"] = "–".join(
+            f"{100 * f(r['xi_iqr'] for r in pick(self42, (10.0, 15.0))):.0f}" for f in (min, max)) + " %"
+        out["est_self_median_large"] = " to ".join(
+            f"{100 * f(r['xi_median'] for r in pick(self42, (10.0, 15.0))):+.0f} %"
+            for f in (min, max))
+        out["est_84_median_large"] = " to ".join(
+            f"{100 * f(r['xi_median'] for r in pick(self84, (10.0, 15.0))):+.0f} %"
+            for f in (min, max))
+        out["est_flat_iqr_small"] = "–".join(
+            f"{100 * f(r['xi_iqr'] for r in pick(flat, (2.0, 5.0))):.0f}" for f in (min, max)) + " %"
+        out["est_nodisk_iqr_15"] = "–".join(
+            f"{100 * f(r['xi_iqr'] for r in pick(no_disks, (15.0,))):.0f}" for f in (min, max)) + " %"
+        out["est_84_iqr_15"] = "–".join(
+            f"{100 * f(r['xi_iqr'] for r in pick(self84, (15.0,))):.0f}" for f in (min, max)) + " %"
     rw_xi = [np.mean(a["Rw_samples"]) / a["fit"]["xi"] for t, a in data.get("averaged", {}).items()
              if t.endswith("p001")]
     out["rw_over_xi"] = f"{min(rw_xi):.1f}–{max(rw_xi):.1f}" if rw_xi else "—"
@@ -333,6 +411,19 @@ def write(_args):
             lines.append(f"| {r['dF_true']} | {r['xi_true']} | {r['dF_median']:.3f} "
                          f"({r['dF_iqr']:.3f}) | {r['dF_err_median']:.3f} | "
                          f"{r['xi_median']:.2f} ({r['xi_iqr']:.2f}) | {r['xi_err_median']:.2f} |")
+    if data.get("estimator"):
+        lines += ["", "### Estimator or information (`tools/structure_audit.py measure-estimator`)",
+                  "", "Relative errors of the fitted d_F and ξ (fit / true − 1): noise-free, and "
+                  f"the median (interquartile range) over {data['estimator'][0]['draws']} draws "
+                  "of the speckle noise of 4 states.", "",
+                  "| dF | xi/a | fit | noise-free: dF, xi | noisy dF: median (IQR) | "
+                  "noisy xi: median (IQR) |", "|---|---|---|---|---|---|"]
+        for r in data["estimator"]:
+            lines.append(f"| {r['dF_true']} | {r['xi_true']} | {r['fit']} | "
+                         f"{r['exact_dF']:+.3f}, {r['exact_xi']:+.3f}"
+                         f"{'' if r['exact_converged'] else ' (not converged)'} | "
+                         f"{r['dF_median']:+.3f} ({r['dF_iqr']:.3f}) | "
+                         f"{r['xi_median']:+.3f} ({r['xi_iqr']:.2f}) |")
     lines += ["", "## Synthetic holes: <R>_w against a fine-grid (a/1000) computation", "",
               "| state | spacing | neighbours | count | <R>_w | reference | ratio − 1 |",
               "|---|---|---|---|---|---|---|"]
@@ -422,6 +513,9 @@ def main():
     m.add_argument("--runs", required=True, help="run folders of the driver (--runs DIR)")
     m.add_argument("--results", nargs="*", default=[], help="results.json files (wall times)")
     m.set_defaults(func=measure)
+    e = sub.add_parser("measure-estimator", help="add the estimator-or-information table to "
+                       "the JSON (synthetic spectra only)")
+    e.set_defaults(func=measure_estimator)
     w = sub.add_parser("write")
     w.set_defaults(func=write)
     args = p.parse_args()
