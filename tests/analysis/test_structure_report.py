@@ -240,17 +240,10 @@ def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monk
     for average in averages.values():
         assert average["n_samples"] == 2 and average["fit"]["weights"] == "I_err_modes"
         assert max(average["fit"]["k_fitted"]) <= 2 * np.pi
-        # the spectra carry I_self: the fit with the disks' background is made too, and
-        # recovers the synthetic d_F = 1.8 within its error (speckle of two states)
-        assert average["fit"]["background"] == "flat"
-        fit_self = average["fit_self"]
-        assert fit_self["background"] == "self" and fit_self["converged"]
-        assert abs(fit_self["dF"] - 1.8) < 3 * fit_self["dF_err"] < 0.5
     made = state_figures.scattering_figures(averages, str(tmp_path))
     assert [name for name, _ in made] == ["scattering_averaged.png", "scattering_residuals.png"]
     assert all((tmp_path / name).stat().st_size > 0 for name, _ in made)
     text = structure_section.structure_section(recs, averages)
-    for which in ("fit", "fit_self"):
-        fit = averages[("A", 1e5, "no RR", 0.01, 1400)][which]
-        assert f"{fit['xi']:.2g} ± {fit['xi_err']:.2g}" in text
+    fit = averages[("A", 1e5, "no RR", 0.01, 1400)]["fit"]
+    assert f"{fit['xi']:.2g} ± {fit['xi_err']:.2g}" in text
     plt.close("all")

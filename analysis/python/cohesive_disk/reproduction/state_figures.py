@@ -36,15 +36,13 @@ def measured_spectra(records, runs):
     return spectra
 
 
-def fit_average(average, path, background="flat"):
+def fit_average(average, path):
     """cd-structure --fit-input on a sample average (scattering_average.average_spectra, written
     to path.csv): weighted with its I_err_modes over cd-structure's default k range, as the
-    records' fits of single states are; background: --fit-background (flat: the paper's Cst;
-    self: the disks' self term, which needs the average's I_self).  Returns the JSON output
-    (its "fit")."""
+    records' fits of single states are.  Returns the JSON output (its "fit")."""
     write_fit_input(path + ".csv", average)
     cmd = ["cd-structure", "--fit-input", path + ".csv", "--phi", repr(average["phi"]), "--json",
-           path + ".json", "--fit-background", background]
+           path + ".json"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"cd-structure --fit-input failed: {proc.stderr.strip()[-300:]}")
@@ -56,10 +54,8 @@ def averaged_spectra(groups, runs, scratch):
     """groups: {(series, kappa, rr, pstar, N): [equilibrated records]}, their states in the run
     folders `runs`.  Returns {key: average} for the groups with spectra, each average a dict of
     scattering_average.average_spectra (k, I, I_err, I_err_modes, n_samples, phi) with the fit
-    of eq. (sk-exp) to it ("fit", cd-structure's JSON fit, the paper's flat Cst), the fit with
-    the disks' self term as background ("fit_self", when the spectra carry I_self: written by
-    cd-structure since issue 13) and the bump of I(k) ("peak", spectrum_peak over the bins below
-    pi / a)."""
+    of eq. (sk-exp) to it ("fit", cd-structure's JSON fit) and the bump of I(k) ("peak",
+    spectrum_peak over the bins below pi / a)."""
     averages = {}
     for n, (key, rs) in enumerate(groups.items()):
         spectra = measured_spectra(rs, runs)
@@ -67,9 +63,6 @@ def averaged_spectra(groups, runs, scratch):
             continue
         average = average_spectra(spectra)
         average["fit"] = fit_average(average, os.path.join(scratch, f"average{n}"))["fit"]
-        if "I_self" in average:
-            average["fit_self"] = fit_average(average, os.path.join(scratch, f"average{n}_self"),
-                                              "self")["fit"]
         average["peak"] = spectrum_peak(average["k"], average["I"], average["I_err_modes"])
         averages[key] = average
     return averages

@@ -41,11 +41,10 @@ def usable(values):
     return [v for v in values if v is not None and not (isinstance(v, float) and math.isnan(v))]
 
 
-def averaged_fit(average, which="fit"):
-    """(dF, dF_err, xi, xi_err, converged, resolved) of the fit `which` of an averaged spectrum
-    ("fit": flat Cst, "fit_self": the disks' self term as background); resolved: the fitted
-    range reaches below k = 1/xi (as the records' xi_resolved)."""
-    fit = (average or {}).get(which) or {}
+def averaged_fit(average):
+    """(dF, dF_err, xi, xi_err, converged, resolved) of the fit of an averaged spectrum;
+    resolved: the fitted range reaches below k = 1/xi (as the records' xi_resolved)."""
+    fit = (average or {}).get("fit") or {}
     if fit.get("dF") is None:
         return None
     k_fitted = fit.get("k_fitted") or []
@@ -72,7 +71,6 @@ def structure_rows(records, averages):
                    xi_samples=usable([r.get("xi") for r in fits if r.get("xi_resolved", True)]),
                    n_fits=len(fits), Rw_samples=usable([r.get("Rw") for r in eq]),
                    average=averaged_fit(averages.get(key)),
-                   average_self=averaged_fit(averages.get(key), "fit_self"),
                    peak=(averages.get(key) or {}).get("peak"),
                    n_averaged=(averages.get(key) or {}).get("n_samples"))
         row.update(length_ratio(row))
@@ -128,10 +126,9 @@ def plus_minus(value, err, digits=2):
     return f"{value:.{digits}g} ± {err:.{digits}g}"
 
 
-def averaged_cells(row, which="average"):
-    """d_F and xi cells of the averaged fit `which` of a row ("average", "average_self"), with
-    the fit's reason when it failed."""
-    a = row[which]
+def averaged_cells(row):
+    """d_F and xi cells of the averaged fit of a row (with the fit's reason when it failed)."""
+    a = row["average"]
     if a is None:
         return ["—", "—"]
     note = "" if a["converged"] else f" (not converged: {a['reason']})"
@@ -150,13 +147,12 @@ def main_table(rows):
         agrees = "—" if r["agrees"] is None else ("yes" if r["agrees"] else "no")
         cells.append([r["series"], f"{r['kappa']:.0e}", r["rr"], f"{r['pstar']:g}", r["N"],
                       f"{r['n_eq']}/{r['n']}", mean_std(r["phi"], 3)]
-                     + averaged_cells(r) + averaged_cells(r, "average_self")
+                     + averaged_cells(r)
                      + [mean_std(r["dF_samples"], 2),
                         f"{mean_std(r['xi_samples'], 2)} [{len(r['xi_samples'])}/{r['n_fits']}]",
                         mean_std(r["Rw_samples"], 2), ratio, agrees])
     return table(cells, ["series", "κ", "RR", "P*", "N", "n eq/n", "Φ", "d_F (averaged fit)",
-                         "ξ/a (averaged fit)", "d_F (disks' background)",
-                         "ξ/a (disks' background)", "d_F (samples)",
+                         "ξ/a (averaged fit)", "d_F (samples)",
                          "ξ/a (samples) [resolved/fits]", "⟨R⟩_w/a (samples)", "⟨R⟩_w/ξ",
                          f"within ×{AGREEMENT_FACTOR:g}"])
 
@@ -242,11 +238,7 @@ def structure_section(records, averages, note=""):
         "`I_err_modes`, k ≤ 2π/a), and the mean ± sd of the records' fits of single samples "
         "(converged fits; ξ of those that resolve it, count in brackets); ⟨R⟩_w of eq. (RHave) "
         "mean ± sd over the samples whose holes do not percolate; ⟨R⟩_w/ξ with the standard "
-        "error of the mean ⟨R⟩_w and the error of ξ.  The columns \"disks' background\" fit "
-        "the same averages with `--fit-background self` (Cst times the disks' self term "
-        "instead of a constant, unbiased on synthetic spectra where the flat Cst is not; see "
-        "docs/analysis.rst; '—' for spectra written before it); the ratio and the sentence use "
-        "the paper's flat Cst.  Agreement: the ratio within a factor "
+        "error of the mean ⟨R⟩_w and the error of ξ.  Agreement: the ratio within a factor "
         f"{AGREEMENT_FACTOR:g} (a statement about the ratio of two lengths, as the paper's "
         "\"similar\"; the spread of 2–4 samples is too uncertain to serve as the yardstick)."
         + (f"  {note}" if note else ""),
