@@ -122,9 +122,27 @@ def measure_estimator(args):
                                      xi_iqr=iqr(draws[:, 1]), draws=ESTIMATOR_DRAWS))
                     print(rows[-1], flush=True)
     data["estimator"] = rows
+    data["self_term_states"] = [self_term_on_state(prefix) for prefix in args.states]
     with open(JSON, "w") as fh:
         json.dump(data, fh, indent=1)
     print("wrote", JSON)
+
+
+def self_term_on_state(prefix):
+    """A real state against the synthetic construction "fractal + disks' self term": I(k) over
+    I_self(k) near the disk scale, and the fits with the flat Cst and with the self term as
+    background."""
+    atoms, contacts = prefix + ".atoms", prefix + ".contacts"
+    flat = cd_structure("--atoms", atoms, "--contacts", contacts, "--fit-background", "flat")
+    self_fit = cd_structure("--atoms", atoms, "--contacts", contacts, "--fit-background",
+                            "self")["fit"]
+    k, i, i_self = (np.array(flat[c]) for c in ("k", "I", "I_self"))
+    near = (k >= 4.0) & (k <= 7.0)
+    ratio = i[near] / i_self[near]
+    case_folder = os.path.dirname(os.path.dirname(os.path.dirname(prefix)))
+    return dict(state=os.path.relpath(prefix, case_folder),
+                ratio_min=float(ratio.min()), ratio_max=float(ratio.max()),
+                flat=fit_summary(flat["fit"]), self=fit_summary(self_fit))
 
 
 def measure_synthetic_holes(scratch):
@@ -380,6 +398,16 @@ def summary(data):
             f"{100 * f(r['xi_iqr'] for r in pick(no_disks, (15.0,))):.0f}" for f in (min, max)) + " %"
         out["est_84_iqr_15"] = "–".join(
             f"{100 * f(r['xi_iqr'] for r in pick(self84, (15.0,))):.0f}" for f in (min, max)) + " %"
+    real = data.get("self_term_states") or []
+    if real:
+        span = lambda v, f: f"{f(min(v))}–{f(max(v))}"  # noqa: E731
+        out["real_ratio"] = span([r["ratio_min"] for r in real] + [r["ratio_max"] for r in real],
+                                 lambda x: f"{x:.2f}")
+        out["real_self_cst"] = " to ".join(f"{f(r['self']['cst'] for r in real):+.3f}"
+                                           for f in (min, max))
+        out["real_dF_flat"] = span([r["flat"]["dF"] for r in real], lambda x: f"{x:.2f}")
+        out["real_dF_self"] = span([r["self"]["dF"] for r in real], lambda x: f"{x:.2f}")
+        out["real_count"] = str(len(real))
     rw_xi = [np.mean(a["Rw_samples"]) / a["fit"]["xi"] for t, a in data.get("averaged", {}).items()
              if t.endswith("p001")]
     out["rw_over_xi"] = f"{min(rw_xi):.1f}–{max(rw_xi):.1f}" if rw_xi else "—"
@@ -424,6 +452,16 @@ def write(_args):
                          f"{'' if r['exact_converged'] else ' (not converged)'} | "
                          f"{r['dF_median']:+.3f} ({r['dF_iqr']:.3f}) | "
                          f"{r['xi_median']:+.3f} ({r['xi_iqr']:.2f}) |")
+    if data.get("self_term_states"):
+        lines += ["", "Real states against that construction: I(k) / I_self(k) for 4 ≤ k a ≤ 7, "
+                  "and the fits (k ≤ 2π/a) with the flat Cst and with the self-term background.",
+                  "", "| state | I / I_self | flat: dF, xi, Cst | self term: dF, xi, Cst |",
+                  "|---|---|---|---|"]
+        for r in data["self_term_states"]:
+            cells = [f"{f['dF']:.3f} ± {f['dF_err']:.3f}, {f['xi']:.2f} ± {f['xi_err']:.2f}, "
+                     f"{f['cst']:+.3g}" for f in (r["flat"], r["self"])]
+            lines.append(f"| {r['state']} | {r['ratio_min']:.2f}–{r['ratio_max']:.2f} | "
+                         f"{cells[0]} | {cells[1]} |")
     lines += ["", "## Synthetic holes: <R>_w against a fine-grid (a/1000) computation", "",
               "| state | spacing | neighbours | count | <R>_w | reference | ratio − 1 |",
               "|---|---|---|---|---|---|---|"]
@@ -515,6 +553,8 @@ def main():
     m.set_defaults(func=measure)
     e = sub.add_parser("measure-estimator", help="add the estimator-or-information table to "
                        "the JSON (synthetic spectra only)")
+    e.add_argument("--states", nargs="*", default=[],
+                   help="state PREFIXes to compare with the synthetic construction")
     e.set_defaults(func=measure_estimator)
     w = sub.add_parser("write")
     w.set_defaults(func=write)
