@@ -130,6 +130,23 @@ def test_a_residual_panel_for_every_averaged_fit():
 
 # --- the bump of I(k) ----------------------------------------------------------------------
 
+def test_a_bump_is_marked_only_where_it_stands_above_the_noise():
+    """A bump of 3 times I at 2 pi / k = 10 a (as the paper's) is marked by a dotted line at
+    the maximum; the same spectrum without it (speckle maxima of 1-2 errors) is not."""
+    plain = synthetic_average(1.8, 2.0, 3)
+    k = plain["k"]
+    bump = 1 + 3.0 * np.exp(-0.5 * (np.log(k / (2 * np.pi / 10.0)) / 0.2) ** 2)
+    bumped = dict(plain, I=plain["I"] * bump, I_err_modes=plain["I_err_modes"] * bump)
+    bumped["peak"] = spectrum_peak(k, bumped["I"], bumped["I_err_modes"])
+    assert bumped["peak"]["excess_sigma"] >= state_figures.BUMP_SIGMA
+    ax = drawn_panels(state_figures.scattering_panels(
+        {("A", 1e5, "no RR", 0.0, 1400): bumped}))[0]
+    dotted = [l for l in ax.get_lines() if l.get_linestyle() == ":"]
+    assert len(dotted) == 1 and dotted[0].get_xdata()[0] == pytest.approx(bumped["peak"]["k"])
+    assert not state_figures.is_bump(dict(plain["peak"], excess_sigma=1.0))
+    plt.close("all")
+
+
 def test_bump_of_aggregates_is_located_and_a_decreasing_spectrum_has_none():
     k = np.geomspace(2 * np.pi / 42, 4 * np.pi, 60)
     base = fractal_blob(k, 1.8, 2.0, 0.5, 0.0, PHI)

@@ -83,10 +83,18 @@ def row_title(row):
     return f"series {series}, κ = {kappa:.0e}, N = {n}"
 
 
+BUMP_SIGMA = 2.0  # a maximum is drawn as the bump when it stands that far above the first bin
+
+
+def is_bump(peak):
+    """A maximum of I(k) (spectrum_peak) past the first bin and BUMP_SIGMA errors above it."""
+    return bool(peak and peak["interior"] and peak["excess_sigma"] >= BUMP_SIGMA)
+
+
 def scattering_panels(averages, k_max=4 * np.pi):
     """The figure of the averaged I(k): a row per (series, kappa, N), a panel per RR case with
     every pressure in it (plot.scattering: the data, their fit over the fitted range, the bump
-    marked by a dotted line where it is an interior maximum).  Returns the Figure."""
+    marked by a dotted line where is_bump).  Returns the Figure."""
     plt = plot.pyplot()
     rows, columns = panel_layout(averages)
     fig, axes = plt.subplots(len(rows), len(columns), figsize=(5.2 * len(columns),
@@ -99,10 +107,10 @@ def scattering_panels(averages, k_max=4 * np.pi):
                 ax.set_axis_off()
                 continue
             chosen = [averages[key] for key in keys]
-            marks = [a["peak"]["k"] if a.get("peak") and a["peak"]["interior"] else None
-                     for a in chosen]
-            plot.scattering(chosen, [f"P* = {key[3]:g} ({a['n_samples']} samples, "
-                                     f"Φ = {a['phi']:.3f})" for key, a in zip(keys, chosen)],
+            marks = [a["peak"]["k"] if is_bump(a.get("peak")) else None for a in chosen]
+            plot.scattering(chosen, [f"P* = {key[3]:g} ({a['n_samples']} sample"
+                                     f"{'' if a['n_samples'] == 1 else 's'}, Φ = {a['phi']:.3f})"
+                                     for key, a in zip(keys, chosen)],
                             ax=ax, k_max=k_max, marks=marks)
             ax.set_title(f"{row_title(row)}: {rr}", fontsize=9)
     return fig
@@ -141,7 +149,8 @@ def scattering_figures(averages, figures):
              "I(k) averaged over the equilibrated samples of each series and pressure, with the "
              "fit of eq. (sk-exp) to the average over its fitted range (paper's fig. s(k)); "
              "error bars: the speckle errors the fit is weighted with, lower bars clipped at "
-             "I/10; dotted: the bump of I(k) (table \"Bump of I(k)\")"),
+             f"I/10; dotted: the bump of I(k) where it stands {BUMP_SIGMA:g} errors above the "
+             "first bin (table \"Bump of I(k)\")"),
             ("scattering_residuals.png",
              "Residuals (ln model − ln I)/(σ/I) of the fits of the averaged I(k), at the fitted "
              "points")]

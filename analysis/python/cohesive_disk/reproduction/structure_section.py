@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from .state_figures import BUMP_SIGMA
 from .tables import group, mean_std, rr_label, rr_order, table
 
 AGREEMENT_FACTOR = 1.5
@@ -252,6 +253,7 @@ def structure_section(records, averages, note=""):
     parts.append("#### Bump of I(k)\n\nThe maximum of the averaged I(k) over k ≤ π/a (2π/k ≥ 2 a, "
                  "below the disk scale; `spectrum_peak`); the paper finds a bump at 2π/k ≃ 10 a. "
                  "A maximum in the first bin is no bump; the excess is the height above the "
-                 "first bin in units of their combined speckle errors.\n\n"
+                 "first bin in units of their combined speckle errors (the figure marks the "
+                 f"maximum when the excess is at least {BUMP_SIGMA:g}).\n\n"
                  + (b_table or "Not measured: no averaged spectra (run folders missing)."))
     return "\n\n".join(parts)
