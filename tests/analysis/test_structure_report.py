@@ -264,3 +264,34 @@ def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monk
     fit = averages[("A", 1e5, "no RR", 0.01, 1400)]["fit"]
     assert f"{fit['xi']:.2g} ± {fit['xi_err']:.2g}" in text
     plt.close("all")
+
+
+def test_report_has_the_structure_section_and_its_figures(tmp_path, monkeypatch):
+    """write_report (driver.py report) on synthetic series-A records with their spectra in run
+    folders: the section, its sentence and both figures are in docs/reproduction/README.md."""
+    from cohesive_disk.reproduction import report
+    program("cd-structure")
+    monkeypatch.setenv("PATH", f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setattr(report, "DOCS", str(tmp_path / "docs"))
+    monkeypatch.setattr(report, "FIGURES", str(tmp_path / "docs" / "figures"))
+    runs = RunFolders(tmp_path / "runs")
+    recs = records({"no RR": 1.2, RR: 1.3}, xi=3.0)
+    for n, r in enumerate(recs):
+        r.update(cohesive=True, mu=0.5, phi_I=0.36, v0=9.48, steps=1000, wall_s=10.0,
+                 undamped=False, h=10, k=2, z=3.0)
+        curve = synthetic_curve(1.8, 3.0, 0.5, PHI, cell=42.0, samples=1, seed=n,
+                                k_max=4 * np.pi)
+        out = {key: [float(x) for x in v] for key, v in curve.items()}
+        out.update(I_err=out["I_err_modes"], phi=PHI)
+        prefix = runs.state_prefix(r["case"], r["seed"], r["stage"])
+        os.makedirs(os.path.dirname(prefix), exist_ok=True)
+        with open(prefix + "_structure.json", "w") as fh:
+            json.dump(out, fh)
+    report.write_report(recs, runs)
+    text = (tmp_path / "docs" / "README.md").read_text()
+    section = text.split("## Structure: ξ and ⟨R⟩_w")[1].split("\n## ")[0]
+    assert "as the paper says" in section and "#### Bump of I(k)" in section
+    assert "Averaged fits not made" not in section
+    for name in ("scattering_averaged.png", "scattering_residuals.png"):
+        assert f"(figures/{name})" in text and (tmp_path / "docs" / "figures" / name).exists()
+    plt.close("all")
