@@ -232,14 +232,9 @@ def test_n_dependence_puts_the_sizes_side_by_side():
     assert "no N dependence measured" in one
 
 
-def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monkeypatch):
-    """End to end: structure JSONs of 2 samples x 2 pressures in run folders, averaged and
-    fitted by cd-structure --fit-input (I_err_modes weights), tabulated and drawn."""
-    program("cd-structure")
-    monkeypatch.setenv("PATH", f"{BIN}{os.pathsep}{os.environ['PATH']}")
-    runs = RunFolders(tmp_path / "runs")
-    recs = records({"no RR": 2.0, RR: 2.0}, xi=3.0)
-    recs = [r for r in recs if r["rolling"] == 0.0]
+def write_spectra(runs, recs):
+    """A cd-structure JSON per record in its run folder: one synthetic state of a 42 a cell
+    (d_F = 1.8, xi = 3 a, speckle noise), up to k = 4 pi / a."""
     for n, r in enumerate(recs):
         curve = synthetic_curve(1.8, 3.0, 0.5, PHI, cell=42.0, samples=1, seed=n,
                                 k_max=4 * np.pi)
@@ -249,6 +244,17 @@ def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monk
         os.makedirs(os.path.dirname(prefix), exist_ok=True)
         with open(prefix + "_structure.json", "w") as fh:
             json.dump(out, fh)
+
+
+def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monkeypatch):
+    """End to end: structure JSONs of 2 samples x 2 pressures in run folders, averaged and
+    fitted by cd-structure --fit-input (I_err_modes weights), tabulated and drawn."""
+    program("cd-structure")
+    monkeypatch.setenv("PATH", f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    runs = RunFolders(tmp_path / "runs")
+    recs = records({"no RR": 2.0, RR: 2.0}, xi=3.0)
+    recs = [r for r in recs if r["rolling"] == 0.0]
+    write_spectra(runs, recs)
     groups = {structure_section.group_key(r): [] for r in recs}
     for r in recs:
         groups[structure_section.group_key(r)].append(r)
@@ -276,17 +282,10 @@ def test_report_has_the_structure_section_and_its_figures(tmp_path, monkeypatch)
     monkeypatch.setattr(report, "FIGURES", str(tmp_path / "docs" / "figures"))
     runs = RunFolders(tmp_path / "runs")
     recs = records({"no RR": 1.2, RR: 1.3}, xi=3.0)
-    for n, r in enumerate(recs):
+    for r in recs:   # the fields the report's other tables read
         r.update(cohesive=True, mu=0.5, phi_I=0.36, v0=9.48, steps=1000, wall_s=10.0,
                  undamped=False, h=10, k=2, z=3.0)
-        curve = synthetic_curve(1.8, 3.0, 0.5, PHI, cell=42.0, samples=1, seed=n,
-                                k_max=4 * np.pi)
-        out = {key: [float(x) for x in v] for key, v in curve.items()}
-        out.update(I_err=out["I_err_modes"], phi=PHI)
-        prefix = runs.state_prefix(r["case"], r["seed"], r["stage"])
-        os.makedirs(os.path.dirname(prefix), exist_ok=True)
-        with open(prefix + "_structure.json", "w") as fh:
-            json.dump(out, fh)
+    write_spectra(runs, recs)
     report.write_report(recs, runs)
     text = (tmp_path / "docs" / "README.md").read_text()
     section = text.split("## Structure: ξ and ⟨R⟩_w")[1].split("\n## ")[0]
