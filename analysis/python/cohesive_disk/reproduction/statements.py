@@ -37,7 +37,8 @@ def _sem(values):
 
 
 def _paper_kappa(rs):
-    """The records at the paper's kappa (1e5) if there are any, else all; and that kappa."""
+    """The records at the paper's kappa (1e5) if there are any, else all; and that kappa.
+    (Method 1 and series A: the paper's kappa is 1e5.)"""
     at_paper = [r for r in rs if r["kappa"] == 1e5]
     chosen = at_paper or rs
     return chosen, (chosen[0]["kappa"] if chosen else None)
@@ -135,7 +136,7 @@ def cap_effect(records):
 
 def method_coordination(records):
     """III.C: under P* = 0.01, z of methods 1 and 2 are similar although Phi differs much."""
-    m2 = _eq(records, method=2, series="A", pstar=0.01)
+    m2, _ = _paper_kappa(_eq(records, method=2, series="A", pstar=0.01))
     if not m2:
         return NOT_MEASURED, "no series-A records at P* = 0.01", None
     parts, ok = [], []
@@ -158,7 +159,7 @@ def method_coordination(records):
 def zero_force_fraction(records):
     """IV: in series A at P* = 0 a finite proportion of contacts carries vanishing forces; it
     'is smaller ... with RR, and drops as P* reaches 0.01' (without and with RR)."""
-    a = _eq(records, method=2, series="A")
+    a, _ = _paper_kappa(_eq(records, method=2, series="A"))
     frac = {}
     for r in a:
         if r.get("z_zero") is not None and r.get("z"):
@@ -227,6 +228,9 @@ def fractal_dimension_kept(records):
     """V: the fractal dimension is conserved between P* = 0 and P* = 0.01."""
     rs = [r for r in _eq(records, method=2, series=lambda s: s in ("A", "B"))
           if r.get("fit_converged") and r.get("dF") is not None]
+    paper = [r for r in rs if r["series"] == "A" and r["kappa"] == 1e5]
+    if paper:   # series A at the paper's kappa, series B as it is (kappa_agg 1e2, then 1e4)
+        rs = paper + [r for r in rs if r["series"] == "B"]
     parts, ok = [], []
     for series, rolling in sorted({(r["series"], r["rolling"]) for r in rs}):
         d = {p: [r["dF"] for r in rs if (r["series"], r["rolling"], r["pstar"]) ==
