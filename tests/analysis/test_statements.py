@@ -107,10 +107,17 @@ def test_fractal_dimension_kept_within_the_spread():
     assert verdict(statements.fractal_dimension_kept, moved) == CONTRADICTS
 
 
+def test_blob_size_of_the_order_of_ten_diameters():
+    def a(xi):
+        return record(method=2, series="A", pstar=0.01, xi=xi, fit_converged=True)
+    assert verdict(statements.blob_size, [a(8.0), a(12.0)]) == AGREES
+    assert verdict(statements.blob_size, [a(1.4), a(1.6)]) == CONTRADICTS
+
+
 def test_section_lists_every_statement_with_escaped_cells():
     text = statements.statements_section(method1(0.75, 0.80))
     rows = [line for line in text.splitlines() if line.startswith("| III") or
-            line.startswith("| IV") or line.startswith("| V")]
+            line.startswith("| IV") or line.startswith("| V") or line.startswith("| abstract")]
     assert len(rows) == len(statements.CHECKS)
     for row in rows:   # five cells: no unescaped | inside a cell
         assert len(row.replace("\\|", "").split("|")) == 7, row

@@ -247,6 +247,27 @@ def fractal_dimension_kept(records):
         "|Δd_F| ≤ max(0.05, twice the combined standard error of the sample means)"
 
 
+def blob_size(records):
+    """Abstract and V: density correlations are fractal 'up to a characteristic correlation
+    length xi of the order of ten particle diameters'."""
+    rs = [r for r in _eq(records, method=2, series=lambda s: s in ("A", "B"))
+          if r.get("fit_converged") and r.get("xi") is not None]
+    paper = [r for r in rs if r["series"] == "A" and r["kappa"] == 1e5]
+    rs = paper + [r for r in rs if r["series"] == "B"] if paper else rs
+    if not rs:
+        return NOT_MEASURED, "no converged fits of series A or B", None
+    parts, ok = [], []
+    for series, rolling, pstar in sorted({(r["series"], r["rolling"], r["pstar"]) for r in rs}):
+        xi = [r["xi"] for r in rs if (r["series"], r["rolling"], r["pstar"]) ==
+              (series, rolling, pstar)]
+        mean = float(np.mean(xi))
+        ok.append(3.0 <= mean <= 30.0)
+        parts.append(f"series {series}, {'RR' if rolling else 'no RR'}, P* = {pstar:g}: "
+                     f"ξ = {mean:.1f} a ({len(xi)} fits)")
+    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
+        "per-sample ξ (the records' fits) between 3 a and 30 a (\"of the order of ten\")"
+
+
 CHECKS = [
     ("III.A", "cohesion lowers Φ by less than 10 % (method 1)", cohesion_effect),
     ("III.A, III.C", "a lower Φ_I gives denser cohesive samples (method 1)", initial_density_trend),
@@ -258,6 +279,7 @@ CHECKS = [
     ("III.B", "z rises with V0", coordination_with_v0),
     ("III.B", "the frictionless aggregate at P* = 0 is floppy (z < 4)", frictionless_floppy),
     ("V", "the fractal dimension is kept from P* = 0 to 0.01", fractal_dimension_kept),
+    ("abstract, V", "the blob size ξ is of the order of ten particle diameters", blob_size),
 ]
 
 
