@@ -33,7 +33,7 @@ import os
 import signal
 import sys
 
-from . import folders, report
+from . import folders, report, tradeoff
 from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
@@ -74,6 +74,8 @@ def parser(prog):
                     help="only records that lack measurements added since they were made")
     sub.add_parser("report", parents=[files],
                    help="write docs/reproduction/README.md from results.json")
+    sub.add_parser("tradeoff", parents=[files],
+                   help="write docs/tradeoff.md from the records of the trade_* sets")
     return ap
 
 
@@ -108,5 +110,7 @@ def command(a):
         except Interrupted:
             print(f"stopped by {signal.Signals(CHILDREN.stop_signal).name}: no record changed")
             end_as_killed(CHILDREN.stop_signal)
+    elif a.cmd == "tradeoff":
+        tradeoff.write_tradeoff(records.load())
     else:
         report.write_report(records.load(), runs)

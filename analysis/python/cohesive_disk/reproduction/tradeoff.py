@@ -1,0 +1,190 @@
+"""The speed-accuracy study (issue 14): docs/tradeoff.md from the records of the trade_* case
+sets (cases.trade_settings: a reference setting and one knob changed at a time).
+
+For every case (method 1 from Phi_I = 0.13 and 0.36, mu = 0.5 with RR) and setting: the mean
+of each observable over the seeds, its deviation from the reference in units of the
+reference's seed-to-seed standard deviation, and the cost (wall time and steps to
+equilibrium).  A setting is "within" when every observable deviates by less than 2 standard
+deviations; a knob is "free speed" when all its settings are within and cheaper.  The N
+settings are compared with the reference at their own N where the study has one (kappa 1e6
+is run at N = 400 and compared with the N = 400 setting).
+"""
+import math
+import os
+import re
+
+import numpy as np
+
+from .folders import ROOT
+from .tables import table
+
+OBSERVABLES = [("phi", "Φ"), ("z", "z"), ("z_zero", "z0"), ("x2", "x_2"), ("x3", "x_3"),
+               ("h_per_n", "h/N")]
+WITHIN = 2.0   # standard deviations
+_CASE = re.compile(r"^trade_m1_phi(?P<phi>[0-9.]+)_(?P<label>.+)_N(?P<n>\d+)$")
+REPORT = os.path.join(ROOT, "docs", "tradeoff.md")
+
+
+def observables(r):
+    """The observables of one record (None where not measured)."""
+    xk = r.get("x_k") or []
+    return {"phi": r.get("phi"), "z": r.get("z"), "z_zero": r.get("z_zero"),
+            "x2": xk[2] if len(xk) > 2 else None, "x3": xk[3] if len(xk) > 3 else None,
+            "h_per_n": r["h"] / r["N"] if r.get("h") is not None else None}
+
+
+def settings(records):
+    """{(phi_I, label, N): [records]} of the trade_m1 records that reached a state (the
+    state at the end counts even if the criterion did not hold: the tolerance is a knob)."""
+    out = {}
+    for r in records:
+        m = _CASE.match(r.get("case", ""))
+        if m and r.get("phi") is not None and not r.get("error"):
+            key = (float(m["phi"]), m["label"], int(m["n"]))
+            out.setdefault(key, []).append(r)
+    return out
+
+
+def _stats(rs):
+    obs = [observables(r) for r in rs]
+    mean = {k: _mean([o[k] for o in obs]) for k, _ in OBSERVABLES}
+    sd = {k: _sd([o[k] for o in obs]) for k, _ in OBSERVABLES}
+    return mean, sd
+
+
+def _mean(v):
+    v = [x for x in v if x is not None]
+    return float(np.mean(v)) if v else None
+
+
+def _sd(v):
+    v = [x for x in v if x is not None]
+    return float(np.std(v, ddof=1)) if len(v) > 1 else None
+
+
+def reference_for(key, by_setting):
+    """The reference of setting `key`: the 'reference' label at the same Phi_I and N, else the
+    N = ... setting ('n<N>') at that N, else None."""
+    phi, label, n = key
+    for ref in ((phi, "reference", n), (phi, f"n{n}", n)):
+        if ref in by_setting and ref != key:
+            return ref
+    return None
+
+
+def comparison(records):
+    """Rows of the study: dict(phi_I, label, N, seeds, mean, deviation {obs: in sd}, worst,
+    within, wall, steps, speedup), reference rows included (deviation 0)."""
+    by = settings(records)
+    rows = []
+    for key in sorted(by):
+        rs = by[key]
+        mean, _ = _stats(rs)
+        wall = _mean([r.get("wall_s") for r in rs])
+        steps = _mean([r.get("steps") for r in rs])
+        ref_key = key if key[1] == "reference" else reference_for(key, by)
+        dev, ref_wall = {}, None
+        if ref_key is not None:
+            ref_mean, ref_sd = _stats(by[ref_key])
+            ref_wall = _mean([r.get("wall_s") for r in by[ref_key]])
+            for k, _ in OBSERVABLES:
+                if mean[k] is None or ref_mean[k] is None:
+                    continue
+                if ref_sd[k]:
+                    dev[k] = abs(mean[k] - ref_mean[k]) / ref_sd[k]
+                elif mean[k] == ref_mean[k]:
+                    dev[k] = 0.0
+                else:
+                    dev[k] = math.inf
+        worst = max(dev.values()) if dev else None
+        rows.append(dict(phi_I=key[0], label=key[1], N=key[2], seeds=len(rs), mean=mean,
+                         deviation=dev, worst=worst, reference=ref_key,
+                         within=worst is not None and worst < WITHIN, wall=wall, steps=steps,
+                         speedup=(ref_wall / wall) if ref_wall and wall else None,
+                         equilibrated=sum(bool(r.get("equilibrated")) for r in rs)))
+    return rows
+
+
+def knob_of(label):
+    """The knob of a setting label ('dt_divisor20' -> 'dt_divisor'), None for the reference."""
+    if label == "reference":
+        return None
+    return re.match(r"^([a-z_]+?)(?=[0-9])", label).group(1) if re.match(
+        r"^[a-z_]+?[0-9]", label) else label
+
+
+def free_knobs(rows):
+    """Knobs every cheaper setting of which is within 2 sd in every case."""
+    by_knob = {}
+    for r in rows:
+        knob = knob_of(r["label"])
+        if knob is None or r["speedup"] is None or r["speedup"] <= 1.0:
+            continue
+        by_knob.setdefault(knob, []).append(r["within"])
+    return sorted(k for k, v in by_knob.items() if v and all(v))
+
+
+def pareto_figure(rows, path):
+    """Cost (wall time per sample) against the worst deviation, one panel per Phi_I."""
+    from ..plot import pyplot
+    plt = pyplot()
+    phis = sorted({r["phi_I"] for r in rows})
+    fig, axes = plt.subplots(1, len(phis), figsize=(5.5 * len(phis), 4.2), squeeze=False)
+    for ax, phi in zip(axes[0], phis):
+        for r in (r for r in rows if r["phi_I"] == phi and r["worst"] is not None and r["wall"]):
+            worst = min(r["worst"], 50.0)
+            ax.plot(r["wall"], worst, "o", color="C0" if r["within"] else "C3")
+            ax.annotate(r["label"], (r["wall"], worst), fontsize=7, xytext=(3, 3),
+                        textcoords="offset points")
+        ax.axhline(WITHIN, color="0.5", lw=0.8, ls="--")
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=1.0)
+        ax.set_xlabel("wall time per sample (s, 1 core)")
+        ax.set_ylabel("worst deviation from the reference (seed sd)")
+        ax.set_title(f"method 1, Φ_I = {phi:g}, μ = 0.5, RR")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def write_tradeoff(records, path=REPORT):
+    """docs/tradeoff.md (and its figure) from the records; returns the text."""
+    rows = comparison(records)
+    head = ["Φ_I", "setting", "N", "seeds", "eq"] + [name for _, name in OBSERVABLES] + [
+        "worst (sd)", "within 2 sd", "wall (s)", "steps", "speed-up"]
+    cells = []
+    for r in rows:
+        cells.append([f"{r['phi_I']:g}", r["label"], r["N"], r["seeds"], r["equilibrated"]]
+                     + [("—" if r["mean"][k] is None else f"{r['mean'][k]:.3f}")
+                        + ("" if k not in r["deviation"] else f" ({r['deviation'][k]:.1f})")
+                        for k, _ in OBSERVABLES]
+                     + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
+                        "yes" if r["within"] else "no",
+                        "—" if r["wall"] is None else f"{r['wall']:.0f}",
+                        "—" if r["steps"] is None else f"{r['steps']:.3g}",
+                        "—" if r["speedup"] is None else f"{r['speedup']:.2f}"])
+    figure = ""
+    if rows:   # beside the report: docs/img/ for docs/tradeoff.md
+        folder = os.path.join(os.path.dirname(os.path.abspath(path)), "img")
+        os.makedirs(folder, exist_ok=True)
+        pareto_figure(rows, os.path.join(folder, "tradeoff_pareto.png"))
+        figure = "![cost against deviation](img/tradeoff_pareto.png)\n\n"
+    free = free_knobs(rows)
+    text = f"""# What accuracy costs: the speed–accuracy study (issue 14)
+
+Generated by `examples/reproduction/driver.py tradeoff` from the records of the `trade_*`
+case sets (`cases.trade_settings`); do not edit by hand.  Reference: κ = 1e5, Δt = τ/100,
+tolerance 1e-5 F1 (the kinetic one as its square), the default cell mass, no cap; each other
+setting changes one knob.  Observables: mean over the seeds, and in brackets the deviation
+from the reference in units of the reference's seed-to-seed standard deviation; "within"
+when every deviation is below {WITHIN:g}.
+
+{len(rows)} settings measured.  Knobs that are free speed (every cheaper setting within
+{WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
+
+{figure}{table(cells, head) if cells else "No records of the trade_* sets yet: run `driver.py run trade_method1`."}
+"""
+    with open(path, "w") as f:
+        f.write(text)
+    print(f"wrote {os.path.relpath(path, ROOT)} ({len(rows)} settings)")
+    return text
