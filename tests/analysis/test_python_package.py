@@ -130,6 +130,12 @@ ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)
     assert first["Step"].tolist() == [0, 100, 200] and first["v_phi"].tolist() == [0.26, 0.27, 0.28]
     assert second["Time"].tolist() == [1.0]
     assert log.error_line(text) == "ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)"
+    # a method-2 run stopped after a capped aggregation: its STOP line (no ERROR in the log)
+    stop = "STOP: the aggregation stage reached its cap (agg_max_steps 10) with 3 aggregates"
+    assert log.error_line("print 'STOP: ...'\n" + stop + "\nTotal wall time: 0:00:01\n") == stop
+    assert log.error_line("Total wall time: 0:00:01\n") is None
+    assert log.cell_rate_lines("CELLRATE P001 0.0123 0.05\nCELLRATE P0 1e-06 2e-06\n") == {
+        "P001": dict(axis=0.0123, area=0.05), "P0": dict(axis=1e-06, area=2e-06)}
 
 
 def test_read_frames_reads_custom_and_local_dumps_by_column(tmp_path):

@@ -64,6 +64,7 @@ def thermo_tables(log_text):
 
 
 def error_line(log_text):
-    """The first line starting with ERROR, or None."""
-    m = re.search(r"^ERROR.*$", log_text, re.M)
+    """The first line starting with ERROR, else the STOP line of a method-2 run that ended
+    after an unfinished aggregation (in.method2 with stop_unaggregated), or None."""
+    m = re.search(r"^ERROR.*$", log_text, re.M) or re.search(r"^STOP: .*$", log_text, re.M)
     return m.group(0) if m else None

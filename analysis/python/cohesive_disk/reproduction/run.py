@@ -40,7 +40,9 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None):
     if c.get("undamped"):
         var["settle_damping"] = 0
     if c["method"] == 2:
-        var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"])
+        # stages after an aggregation that ended at its cap with several aggregates are not
+        # method 2: the run ends there (its STOP line is the records' error)
+        var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"], stop_unaggregated=1)
     extra = []
     if c.get("erate") and c["method"] == 2:
         var["erate"] = c["erate"]       # the P* = 0.01 stage's cap (on the area)
