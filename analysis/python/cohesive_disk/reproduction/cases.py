@@ -137,8 +137,10 @@ def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
 
 
 CASE_SETS = {
+    # (the method-2 sample needs ~4e5 steps to become one aggregate: a run stops after an
+    # aggregation capped with several, so its cap lets it finish)
     "smoke": lambda: method1_set(n=100, seeds=(1,), max_steps=20000)[:2]
-    + series_b_set(n=100, seeds=(1,), max_steps=20000)[:1],
+    + series_b_set(n=100, seeds=(1,), max_steps=400000)[:1],
     "method1": method1_set,
     "method1_undamped": undamped_set,
     # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
