@@ -335,23 +335,34 @@ def estimates(per_disk_step, records=()):
         return (float(np.mean(list(per_sample.values()))), len(per_sample)) if per_sample else None
 
     rows = []
-    # (what, N, samples, measured analogue at kappa = 1e4, assumed steps at 1e4, kappa 1e5?)
-    # assumptions: the aggregation/compaction durations of the paper's fig. prep (method 2:
-    # ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
-    m2 = lambda series, n: lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n  # noqa: E731,E501
+    # (what, N, samples, the measured analogue, assumed steps at 1e4, kappa 1e5?): steps
+    # measured at the plan's kappa where there are such records, else at kappa = 1e4 times
+    # sqrt(10) for a plan at 1e5, else the assumption (the aggregation/compaction durations
+    # of the paper's fig. prep: method 2 ~1e4 T0 at N = 1400, ~2.3e7 steps at kappa = 1e4)
+    def m2(series, n):
+        return lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n
+    def m1(r):
+        return r["method"] == 1 and not r.get("erate") and r["N"] == 1400
     plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion × 4 samples, N=1400", 1400, 24 * 4,
-             lambda r: r["method"] == 1 and r["kappa"] == 1e4, 2.3e5, True),
+             m1, 2.3e5, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, m2("A", 1400), 2.3e7, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, m2("A", 5600), 4.6e7, True),
             ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, lambda r: False, 5e7, True),
             ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, m2("B", 1400), 5e6, False),
-            ("V0 scan, 4 V0, N=1400", 1400, 4, m2("V0", 1400), 2.3e7, True)]
+            ("V0 scan (series A's conditions), 4 V0 × 2 samples, N=1400", 1400, 8,
+             lambda r: m2("V0A", 1400)(r) or m2("V0", 1400)(r), 2.3e7, True)]
     for what, n, samples, pick, assumed, stiff in plan:
-        got = measured(pick)
-        steps, source = (got[0], f"measured ({got[1]} samples)") if got else (assumed, "assumed")
-        s = steps * (dt_ratio if stiff else 1.0)
-        rows.append([what, samples, f"{s:.2g}", source + (" × √10" if stiff else ""),
-                     f"{c * n * s * samples / 3600:.1f}"])
+        at_1e5 = measured(lambda r: pick(r) and r["kappa"] == 1e5) if stiff else None
+        at_1e4 = measured(lambda r: pick(r) and r["kappa"] == 1e4)
+        if at_1e5:
+            s, source = at_1e5[0], f"measured at κ=1e5 ({at_1e5[1]} samples)"
+        elif at_1e4:
+            s = at_1e4[0] * (dt_ratio if stiff else 1.0)
+            source = f"measured at κ=1e4 ({at_1e4[1]} samples)" + (" × √10" if stiff else "")
+        else:
+            s, source = assumed * (dt_ratio if stiff else 1.0), "assumed" + (
+                " × √10" if stiff else "")
+        rows.append([what, samples, f"{s:.2g}", source, f"{c * n * s * samples / 3600:.1f}"])
     return (f"Measured cost: median {c * 1e6:.3f} µs per disk-step (single rank, this machine, "
             "shared with other jobs).  Estimates for the paper's program:\n\n"
             + table(rows, ["what", "samples", "steps / sample", "steps from", "core-hours"]))
