@@ -153,6 +153,11 @@ CASE_SETS = {
     "trade_method1": trade_method1_set,
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
+    # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5
+    "seriesA_k1e5_N5600_norr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
+                                                    kappa=1e5)[:1],
+    "seriesA_k1e5_N5600_rr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
+                                                  kappa=1e5)[1:],
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
     "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=6000000, kappa_agg=1e5,
                                         kappa=1e5, series="V0A"),
