@@ -536,7 +536,79 @@ def figure(records):
     fig.tight_layout()
     path = os.path.join(ROOT, "docs", "img", "compaction_watch.png")
     fig.savefig(path, dpi=90)
-    return "![Φ(t) and ε̇(t) of the watched runs](img/compaction_watch.png)"
+    text = "![Φ(t) and ε̇(t) of the watched runs](img/compaction_watch.png)"
+    if os.path.exists(os.path.join(ROOT, "docs", "img", "compaction_snapshots.png")):
+        text += ("\n\n![The watched sample compacted uncapped (top) and with the cap 0.015 per "
+                 "axis (bottom), at Φ ≈ 0.2, 0.35, 0.5 and at the end (`compaction_study.py "
+                 "snapshots`)](img/compaction_snapshots.png)")
+    return text
+
+
+SNAPSHOT_PHI = (0.2, 0.35, 0.5)   # the instants drawn, by solid fraction, and the end
+
+
+def snapshots(every=2000):
+    """docs/img/compaction_snapshots.png: the fast (uncapped) and the slow (cap 0.015 per axis)
+    compaction of the watched sample seen at a few instants: disks coloured by their number of
+    interactions, the interacting pairs as lines (the runs are made again if their folders
+    are gone: the paper's dynamics, 2e5 steps, pairs dumped every `every` steps)."""
+    from cohesive_disk.plot import pyplot
+    from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.patches import Circle
+    plt = pyplot()
+    picked = WATCHED[:2]
+    fig, axes = plt.subplots(len(picked), len(SNAPSHOT_PHI) + 1, figsize=(12.5, 6.6))
+    fig.subplots_adjust(left=0.04, right=0.88, bottom=0.03, top=0.94, wspace=0.06, hspace=0.14)
+    for row, s in zip(axes, picked):
+        folder = os.path.join(RUNS, "snap_" + s["name"])
+        if not os.path.exists(os.path.join(folder, "state_watch.contacts")):
+            proc, _ = run_method1(s, folder, {"watch_every": every})
+            if proc.returncode:
+                raise RuntimeError(proc.stderr[-2000:])
+        atoms = read_frames(os.path.join(folder, "state_watch.atoms"), 5)
+        pairs = read_frames(os.path.join(folder, "state_watch.contacts"), 3)
+        data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
+        rows = [line.split() for line in data if len(line.split()) >= 7]
+        diam = dict((int(r[0]), float(r[2])) for r in rows)
+        area = [float(np.prod(b[:, 1] - b[:, 0])) for _, b, _ in atoms]
+        solid = sum(math.pi * d ** 2 / 4 for d in diam.values())
+        phis = [solid / a for a in area]
+        chosen = [int(np.argmin([abs(p - target) for p in phis])) for target in SNAPSHOT_PHI]
+        chosen.append(len(atoms) - 1)
+        for ax, k in zip(row, chosen):
+            step, box, a = atoms[k]
+            _, _, p = pairs[k]
+            ids = a[:, 0].astype(int)
+            pos = {i: xy for i, xy in zip(ids, a[:, 1:3])}
+            side = box[:, 1] - box[:, 0]
+            inter = p[p[:, 2] >= 0]
+            count = dict.fromkeys(ids, 0)
+            segments = []
+            for i, j, _ in inter:
+                i, j = int(i), int(j)
+                count[i] += 1
+                count[j] += 1
+                d = pos[j] - pos[i]
+                d -= side * np.round(d / side)
+                segments.append([pos[i], pos[i] + d])
+            colours = plt.get_cmap("viridis")(np.minimum([count[i] for i in ids], 4) / 4.0)
+            circles = [Circle(pos[i], diam[i] / 2) for i in ids]
+            ax.add_collection(PatchCollection(circles, facecolors=colours, edgecolors="none"))
+            ax.add_collection(LineCollection(segments, colors="k", linewidths=0.4))
+            ax.set_xlim(box[0]), ax.set_ylim(box[1])
+            ax.set_aspect("equal")
+            ax.set_xticks([]), ax.set_yticks([])
+            ax.set_title(f"t = {step * timestep(s['kappa']):.1f} T0, Φ = {phis[k]:.2f}",
+                         fontsize=9)
+        row[0].set_ylabel("uncapped" if s["cap"] == "uncapped" else
+                          f"cap {s['cap'][3:]} per axis", fontsize=10)
+    mappable = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(0, 4))
+    bar = fig.colorbar(mappable, cax=fig.add_axes([0.9, 0.25, 0.015, 0.5]), ticks=range(5))
+    bar.set_label("interactions per disk (4: ≥ 4)")
+    path = os.path.join(ROOT, "docs", "img", "compaction_snapshots.png")
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    print(f"wrote {os.path.relpath(path, ROOT)}")
 
 
 def not_run_section(records):
@@ -874,6 +946,8 @@ def cli():
     w.add_argument("--analyse-only", action="store_true",
                    help="analyse the watched runs already made again")
     sub.add_parser("report", help="write docs/compaction.md")
+    sub.add_parser("snapshots", help="the fast and the slow compaction at a few instants "
+                   "(docs/img/compaction_snapshots.png)")
     sub.add_parser("remeasure", help="measure every record again from its run folder")
     a = ap.parse_args()
     if a.command == "run":
@@ -883,6 +957,8 @@ def cli():
             for r in pool.map(lambda s: watch(s, a.every, not a.analyse_only), WATCHED):
                 store(r)
                 print(r["name"], r.get("phi"), r.get("error", ""))
+    elif a.command == "snapshots":
+        snapshots()
     elif a.command == "remeasure":
         class Done:  # the run ended as recorded
             returncode, stderr = 0, ""
