@@ -36,6 +36,22 @@ def _sem(values):
     return float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1 else 0.0
 
 
+def _values_by(rs, key, field):
+    """{value of key: [values of field]} over the records rs."""
+    out = {}
+    for r in rs:
+        out.setdefault(r[key], []).append(r[field])
+    return out
+
+
+def _conclude(checks, parts, criterion, missing):
+    """The (verdict, value, criterion) of a statement from its per-group checks: not measured
+    (with the reason `missing`) when there are none, else agrees when all of them hold."""
+    if not checks:
+        return NOT_MEASURED, missing, None
+    return (AGREES if all(checks) else CONTRADICTS), "; ".join(parts), criterion
+
+
 def _paper_kappa(rs):
     """The records at the paper's kappa (1e5) if there are any, else all; and that kappa.
     (Method 1 and series A: the paper's kappa is 1e5.)"""
@@ -75,10 +91,8 @@ def initial_density_trend(records):
     coh, kappa = _paper_kappa(_method1(records, cohesive=True))
     signs, parts = [], []
     for mu, rolling in sorted({(r["mu"], r["rolling"]) for r in coh}):
-        by_phi = {}
-        for r in coh:
-            if (r["mu"], r["rolling"]) == (mu, rolling):
-                by_phi.setdefault(r["phi_I"], []).append(r["phi"])
+        by_phi = _values_by([r for r in coh if (r["mu"], r["rolling"]) == (mu, rolling)],
+                            "phi_I", "phi")
         if len(by_phi) < 2:
             continue
         phis = sorted(by_phi)
@@ -86,10 +100,9 @@ def initial_density_trend(records):
         signs.append(lo > hi)
         parts.append(f"{_friction_label(mu, rolling)}: Φ = {lo:.3f} (Φ_I = {phis[0]:g}) → "
                      f"{hi:.3f} (Φ_I = {phis[-1]:g})")
-    if not signs:
-        return NOT_MEASURED, "fewer than two Φ_I per friction", None
-    verdict = AGREES if all(signs) else CONTRADICTS
-    return verdict, f"κ = {kappa:.0e}; " + "; ".join(parts), "Φ lower at the highest Φ_I"
+    return _conclude(signs, [f"κ = {kappa:.0e}" if kappa else ""] + parts,
+                     "Φ lower at the highest Φ_I",
+                     "fewer than two Φ_I per friction")
 
 
 def uncapped_rate(records):
@@ -150,10 +163,8 @@ def method_coordination(records):
         ok.append(abs(z1 - z2) / z1 < 0.05 and abs(p1 - p2) / p1 > 0.10)
         parts.append(f"{_friction_label(0.5, rolling)}: method 1 z = {z1:.2f} (Φ = {p1:.3f}), "
                      f"series A z = {z2:.2f} (Φ = {p2:.3f})")
-    if not ok:
-        return NOT_MEASURED, "no method-1 counterpart (Φ_I = 0.36, μ = 0.5)", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
-        "|Δz|/z < 5 % while |ΔΦ|/Φ > 10 %"
+    return _conclude(ok, parts, "|Δz|/z < 5 % while |ΔΦ|/Φ > 10 %",
+                     "no method-1 counterpart (Φ_I = 0.36, μ = 0.5)")
 
 
 def zero_force_fraction(records):
@@ -173,11 +184,9 @@ def zero_force_fraction(records):
             checks.append(mean[(rolling, 0.01)] < mean[(rolling, 0.0)])
             parts.append(f"{'RR' if rolling else 'no RR'}: z0/z = {mean[(rolling, 0.0)]:.3f} "
                          f"(P* = 0) → {mean[(rolling, 0.01)]:.3f} (P* = 0.01)")
-    if not checks:
-        return NOT_MEASURED, "no series-A records of both RR cases or both pressures", None
-    return (AGREES if all(checks) else CONTRADICTS), "; ".join(parts), \
-        "z0/z (z0: contacts with |N| below the tolerance) lower with RR at P* = 0, and lower " \
-        "at P* = 0.01 than at 0 in each RR case"
+    return _conclude(checks, parts, "z0/z (z0: contacts with |N| below the tolerance) lower "
+                     "with RR at P* = 0, and lower at P* = 0.01 than at 0 in each RR case",
+                     "no series-A records of both RR cases or both pressures")
 
 
 def coordination_with_v0(records):
@@ -187,19 +196,15 @@ def coordination_with_v0(records):
         return NOT_MEASURED, "no V0-scan records", None
     parts, ok = [], []
     for series, pstar in sorted({(r["series"], r["pstar"]) for r in rs}):
-        by_v0 = {}
-        for r in rs:
-            if (r["series"], r["pstar"]) == (series, pstar):
-                by_v0.setdefault(r["v0"], []).append(r["z"])
+        by_v0 = _values_by([r for r in rs if (r["series"], r["pstar"]) == (series, pstar)],
+                           "v0", "z")
         if len(by_v0) < 2:
             continue
         z = [float(np.mean(by_v0[v])) for v in sorted(by_v0)]
         ok.append(all(b >= a for a, b in zip(z, z[1:])))
         parts.append(f"{series}, P* = {pstar:g}: z = " + ", ".join(
             f"{zi:.2f} (V0/V* = {v:g})" for zi, v in zip(z, sorted(by_v0))))
-    if not ok:
-        return NOT_MEASURED, "fewer than two V0 per series", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), "z non-decreasing in V0"
+    return _conclude(ok, parts, "z non-decreasing in V0", "fewer than two V0 per series")
 
 
 def frictionless_floppy(records):
@@ -241,10 +246,9 @@ def fractal_dimension_kept(records):
         ok.append(abs(d1 - d0) <= max(0.05, 2.0 * np.hypot(_sem(d[0.0]), _sem(d[0.01]))))
         parts.append(f"series {series}, {'RR' if rolling else 'no RR'}: d_F = {d0:.2f} (P* = 0) "
                      f"→ {d1:.2f} (P* = 0.01)")
-    if not ok:
-        return NOT_MEASURED, "no converged fits at both pressures", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
-        "|Δd_F| ≤ max(0.05, twice the combined standard error of the sample means)"
+    return _conclude(ok, parts,
+                     "|Δd_F| ≤ max(0.05, twice the combined standard error of the sample means)",
+                     "no converged fits at both pressures")
 
 
 def blob_size(records):
@@ -264,8 +268,9 @@ def blob_size(records):
         ok.append(3.0 <= mean <= 30.0)
         parts.append(f"series {series}, {'RR' if rolling else 'no RR'}, P* = {pstar:g}: "
                      f"ξ = {mean:.1f} a ({len(xi)} fits)")
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
-        "per-sample ξ (the records' fits) between 3 a and 30 a (\"of the order of ten\")"
+    return _conclude(ok, parts,
+                     "per-sample ξ (the records' fits) between 3 a and 30 a (\"of the order of ten\")",
+                     "no converged fits of series A or B")
 
 
 CHECKS = [
