@@ -71,6 +71,15 @@ def test_coordination_of_the_two_methods():
     assert verdict(statements.method_coordination, apart) == CONTRADICTS
 
 
+def test_method2_looser_than_method1():
+    m1 = [record(phi=0.70, phi_I=0.36)]
+    def a(pstar, phi):
+        return record(method=2, series="A", pstar=pstar, phi=phi, phi_I=0.36)
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.361), a(0.01, 0.50)]) == AGREES
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.361), a(0.01, 0.66)]) == CONTRADICTS
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.45), a(0.01, 0.50)]) == CONTRADICTS
+
+
 def test_zero_force_fraction_order():
     def a(rolling, pstar, z0):
         return record(method=2, series="A", rolling=rolling, pstar=pstar, z=3.0, z_zero=z0)

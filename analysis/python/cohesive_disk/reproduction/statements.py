@@ -167,6 +167,29 @@ def method_coordination(records):
                      "no method-1 counterpart (Φ_I = 0.36, μ = 0.5)")
 
 
+def method2_looser(records):
+    """III.B: under P* = 0.01 'the final solid fraction ... is considerably lower than the one
+    obtained with method 1', and at P* = 0 it is 'close to Phi_I'."""
+    m2, _ = _paper_kappa(_eq(records, method=2, series="A"))
+    parts, ok = [], []
+    for rolling in sorted({r["rolling"] for r in m2}):
+        a0 = [r for r in m2 if r["rolling"] == rolling and r["pstar"] == 0.0]
+        a1 = [r for r in m2 if r["rolling"] == rolling and r["pstar"] == 0.01]
+        m1, _ = _paper_kappa(_method1(records, cohesive=True, phi_I=0.36, mu=0.5,
+                                      rolling=rolling))
+        label = _friction_label(0.5, rolling)
+        if a0:
+            p0 = _mean(a0, "phi")
+            ok.append(abs(p0 / a0[0]["phi_I"] - 1.0) < 0.05)
+            parts.append(f"{label}: P* = 0 Φ = {p0:.3f} (Φ_I = {a0[0]['phi_I']:g})")
+        if a1 and m1:
+            p1, pm = _mean(a1, "phi"), _mean(m1, "phi")
+            ok.append(p1 < 0.9 * pm)
+            parts.append(f"{label}: P* = 0.01 Φ = {p1:.3f} against method 1's {pm:.3f}")
+    return _conclude(ok, parts, "P* = 0: Φ within 5 % of Φ_I; P* = 0.01: Φ at least 10 % "
+                     "below method 1's from the same Φ_I", "no series-A records")
+
+
 def zero_force_fraction(records):
     """IV: in series A at P* = 0 a finite proportion of contacts carries vanishing forces; it
     'is smaller ... with RR, and drops as P* reaches 0.01' (without and with RR)."""
@@ -280,6 +303,8 @@ CHECKS = [
     ("III.C", "caps 0.05 and 0.015 T0⁻¹ lower Φ by about 10 %, 0.10 hardly", cap_effect),
     ("III.C", "at P* = 0.01, z of methods 1 and 2 are similar despite very different Φ",
      method_coordination),
+    ("III.B", "method 2 stays near Φ_I at P* = 0 and ends much looser than method 1 at "
+     "P* = 0.01", method2_looser),
     ("IV", "fewer force-free contacts with RR and at P* = 0.01", zero_force_fraction),
     ("III.B", "z rises with V0", coordination_with_v0),
     ("III.B", "the frictionless aggregate at P* = 0 is floppy (z < 4)", frictionless_floppy),
