@@ -1,30 +1,40 @@
 #!/usr/bin/env bash
 # Method 2 with rolling resistance for V0/V* = 0.095, 0.95, 9.5, 95 (paper fig. z-v0, table
 # momfv), and the two extreme variants: frictionless cohesive (mu = mu_r = 0) and large RR
-# (mu_r = 0.5 a).  Series-B protocol (kappa = 1e2 while aggregating, then ramped to 1e4).
+# (mu_r = 0.5 a).  The V0 cases run under series A's conditions (PROTOCOL=A, the default: one
+# kappa throughout, KAPPA=1e4 here, the paper's 1e5 with KAPPA=1e5), as the paper varies V0
+# around its most used value; PROTOCOL=B gives them series B's soft aggregation (kappa = 1e2
+# while aggregating, then ramped to 1e4).  The extreme variants use series B's protocol.
 #
 #   bash examples/v0_scan/run.sh [OUT_DIR]      N=400 PHI_I=0.36 SEED=1 MAX_STEPS=300000 JOBS=2
+#                                               PROTOCOL=A KAPPA=1e4
 #
 # Writes OUT_DIR/<case>_{agg,p0,p001}.{atoms,contacts}, <case>.log and a table of
 # cd-forces numbers (z, z+, z-, z0, <N+>, <N->) per case and stage in OUT_DIR/summary.txt.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../common/preamble.sh"   # HERE ROOT PY OUT, env.sh
 N="${N:-400}" PHI_I="${PHI_I:-0.36}" SEED="${SEED:-1}" MAX_STEPS="${MAX_STEPS:-300000}" JOBS="${JOBS:-2}"
-echo "V0 scan: N=${N} Phi_I=${PHI_I} seed=${SEED}; output in ${OUT}"
+PROTOCOL="${PROTOCOL:-A}" KAPPA="${KAPPA:-1e4}"
+case "${PROTOCOL}" in
+  A) V0_KAPPA="${KAPPA} ${KAPPA}" ;;   # kappa and kappa_agg
+  B) V0_KAPPA="1e4 1e2" ;;
+  *) echo "run.sh: PROTOCOL must be A or B, got '${PROTOCOL}'" >&2; exit 2 ;;
+esac
+echo "V0 scan: N=${N} Phi_I=${PHI_I} seed=${SEED} protocol ${PROTOCOL}; output in ${OUT}"
 
-run_case() {  # name v0 mu mur phi
-  local name=$1 v0=$2 mu=$3 mur=$4 phi=$5
+run_case() {  # name v0 mu mur phi kappa kappa_agg
+  local name=$1 v0=$2 mu=$3 mur=$4 phi=$5 kappa=$6 kappa_agg=$7
   "${PY}" "${ROOT}/examples/common/make_istate.py" --n "${N}" --phi "${phi}" --seed "${SEED}" \
     --v0 "${v0}" --out "${OUT}/${name}.data" > /dev/null
   (cd "${OUT}" && "${LMP}" -in "${ROOT}/examples/method2/in.method2" -log "${name}.log" -screen none \
-    -var data "${name}.data" -var out "${name}" -var kappa 1e4 -var kappa_agg 1e2 \
+    -var data "${name}.data" -var out "${name}" -var kappa "${kappa}" -var kappa_agg "${kappa_agg}" \
     -var ramp_time 50 -var mu "${mu}" -var mur "${mur}" -var max_steps "${MAX_STEPS}" \
     -var agg_max_steps "${MAX_STEPS}" -var settle_damping 1.0 -var settle_steps 100000)
   grep '^EQUILIBRIUM' "${OUT}/${name}.log" | sed "s/^/${name}: /"
 }
-cases=("v0_0.095 0.095 0.5 0.005 ${PHI_I}" "v0_0.95 0.95 0.5 0.005 ${PHI_I}"
-       "v0_9.5 9.5 0.5 0.005 ${PHI_I}" "v0_95 95 0.5 0.005 ${PHI_I}"
-       "frictionless 9.48 0 0 0.26" "large_rr 9.48 0.5 0.5 0.26")
+cases=("v0_0.095 0.095 0.5 0.005 ${PHI_I} ${V0_KAPPA}" "v0_0.95 0.95 0.5 0.005 ${PHI_I} ${V0_KAPPA}"
+       "v0_9.5 9.5 0.5 0.005 ${PHI_I} ${V0_KAPPA}" "v0_95 95 0.5 0.005 ${PHI_I} ${V0_KAPPA}"
+       "frictionless 9.48 0 0 0.26 1e4 1e2" "large_rr 9.48 0.5 0.5 0.26 1e4 1e2")
 running=0
 for c in "${cases[@]}"; do
   run_case ${c} &
