@@ -151,6 +151,9 @@ CASE_SETS = {
                                                  cohesion=(True,)),
     "method1_caps_k1e5": method1_caps_set,
     "trade_method1": trade_method1_set,
+    # its reference alone (3 seeds of each case), the first thing to run
+    "trade_method1_reference": lambda: [c for c in trade_method1_set()
+                                        if "_reference_" in c["case"]],
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5
