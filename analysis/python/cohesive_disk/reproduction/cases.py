@@ -52,9 +52,14 @@ def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05
     """The paper's test of the cap (section III.C): method 1 from Phi_I = 0.13 at kappa = 1e5
     with erate 0.10, 0.05 and 0.015 on the areal rate; the uncapped samples are those of
     method1_k1e5_cohesive (same I-states)."""
+    def steps(cap):
+        # a capped compaction from Phi_I to ~0.65 lasts at least ln(0.65/0.13)/cap T0: give it
+        # three times that (dt = tau/50 at kappa: 1.4e-4 T0 at 1e5)
+        dt = 2 * math.pi * math.sqrt(0.125 / kappa) / 50
+        return max(max_steps, int(3 * math.log(0.65 / 0.13) / cap / dt))
     return [case(f"m1_coh_phi0.13_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_k{kappa:.0e}"
                  f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
-                 max_steps=max_steps, kappa=kappa, erate=cap)
+                 max_steps=steps(cap), kappa=kappa, erate=cap)
             for cap in caps for mu, with_rr in ((0.15, False), (0.5, True))]
 
 
