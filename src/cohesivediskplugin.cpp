@@ -9,6 +9,7 @@
 #include "version.h"
 
 #include "compute_cohesive_equilibrium.h"
+#include "fix_nve_disk.h"
 #include "fix_pr_baro.h"
 #include "pair_cohesive_disk.h"
 
@@ -24,6 +25,11 @@ static Pair *pair_cohesive_disk_creator(LAMMPS *lmp)
 static Fix *fix_pr_baro_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixPRBaro(lmp, argc, argv);
+}
+
+static Fix *fix_nve_disk_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixNVEDisk(lmp, argc, argv);
 }
 
 static Compute *compute_cohesive_equilibrium_creator(LAMMPS *lmp, int argc, char **argv)
@@ -56,6 +62,12 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.name = "pr/baro";
   plugin.info = "Parrinello-Rahman-like diagonal stress control of a periodic 2D cell";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_pr_baro_creator;
+  register_style(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "nve/disk";
+  plugin.info = "velocity-Verlet integration of 2D disks (disk inertia, planar constraint)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_nve_disk_creator;
   register_style(&plugin, lmp);
 
   plugin.style = "compute";

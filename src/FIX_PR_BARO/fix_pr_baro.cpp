@@ -441,13 +441,17 @@ void FixPRBaro::half_kick()
 }
 
 /* ----------------------------------------------------------------------
-   L_a += Ldot_a dt about the cell centre, all positions remapped homogeneously
+   L_a += Ldot_a dt about the cell centre, all positions remapped homogeneously: the remap of
+   fix press/berendsen (x2lamda, new box, lamda2x) in one pass over the controlled axes, with
+   its arithmetic, x' = lo' + L' ((x - lo) / L)
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::deform_cell()
 {
-  domain->x2lamda(atom->nlocal);
+  double old_lo[NAXES], old_inverse_length[NAXES];
   for (int a = 0; a < NAXES; a++) {
+    old_lo[a] = domain->boxlo[a];
+    old_inverse_length[a] = domain->h_inv[a];
     if (!controlled[a]) continue;
     const double centre = 0.5 * (domain->boxlo[a] + domain->boxhi[a]);
     const double length = domain->boxhi[a] - domain->boxlo[a] +
@@ -460,7 +464,13 @@ void FixPRBaro::deform_cell()
   }
   domain->set_global_box();
   domain->set_local_box();
-  domain->lamda2x(atom->nlocal);
+
+  double **x = atom->x;
+  const double *lo = domain->boxlo, *length = domain->h;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int a = 0; a < NAXES; a++)
+      if (controlled[a])
+        x[i][a] = length[a] * (old_inverse_length[a] * (x[i][a] - old_lo[a])) + lo[a];
   publish_cell_rate();
 }
 

@@ -132,6 +132,34 @@ ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)
     assert log.error_line(text) == "ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)"
 
 
+def test_timer_breakdowns_of_a_log_give_each_run_its_sections():
+    from cohesive_disk import log
+    text = """Loop time of 0.0012 on 2 procs for 0 steps with 60 atoms
+
+Loop time of 2.5 on 2 procs for 1000 steps with 1400 atoms
+
+Performance: 1.2 tau/day
+99.0% CPU use with 2 MPI tasks x 1 OpenMP threads
+
+MPI task timing breakdown:
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 0.9        | 1.0        | 1.1        |   1.0 | 40.00
+Neigh   | 0.2        | 0.25       | 0.3        |   0.5 | 10.00
+Comm    | 0.1        | 0.2        | 0.3        |   0.5 |  8.00
+Output  | 0.01       | 0.01       | 0.01       |   0.0 |  0.40
+Modify  | 0.9        | 1.0        | 1.1        |   2.0 | 40.00
+Other   |            | 0.04       |            |       |  1.60
+
+Nlocal:            700 ave         710 max         690 min
+"""
+    first, second = log.timer_breakdowns(text)
+    assert first == dict(loop=0.0012, procs=2, steps=0, atoms=60, sections={})
+    assert (second["loop"], second["procs"], second["steps"], second["atoms"]) == (2.5, 2, 1000, 1400)
+    assert second["sections"] == {"Pair": 1.0, "Neigh": 0.25, "Comm": 0.2, "Output": 0.01,
+                                  "Modify": 1.0, "Other": 0.04}
+
+
 def test_read_frames_reads_custom_and_local_dumps_by_column(tmp_path):
     from cohesive_disk import read_frames
     prefix = save(tmp_path, "f", two_disks())

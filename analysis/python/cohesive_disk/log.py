@@ -1,5 +1,6 @@
 """Reading LAMMPS logs of the cohesive-disk inputs: the EQUILIBRIUM lines that the examples'
-equilibrate.lmp prints, the thermo tables, and the first ERROR line.
+equilibrate.lmp prints, the thermo tables, the timer breakdowns of the runs, and the first
+ERROR line.
 
 An EQUILIBRIUM line (examples/common/equilibrate.lmp) reads
 
@@ -15,6 +16,8 @@ import numpy as np
 
 _EQUILIBRIUM = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
 _THERMO = re.compile(r"^\s*Step(.*?)\n(.*?)^Loop time", re.M | re.S)
+_LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
+_TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | min | avg |
 
 
 def equilibrium_lines(log_text):
@@ -48,6 +51,26 @@ def thermo_tables(log_text):
         data = np.array(rows, dtype=float).reshape(len(rows), len(names))
         tables.append({n: data[:, k] for k, n in enumerate(names)})
     return tables
+
+
+def timer_breakdowns(log_text):
+    """The timing of every run of the log, in order: dict(loop, procs, steps, atoms, sections),
+    loop the wall time of the run (s) and sections {name: average time over the ranks (s)} of
+    LAMMPS's breakdown (Pair, Neigh, Comm, Output, Modify, Other; Bond and Kspace when present),
+    empty for a run that printed none (run 0, or timer off)."""
+    loops = list(_LOOP.finditer(log_text))
+    out = []
+    for k, m in enumerate(loops):
+        end = loops[k + 1].start() if k + 1 < len(loops) else len(log_text)
+        block = log_text[m.end():end]
+        table = block.split("Section |", 1)
+        sections = {}
+        if len(table) == 2:
+            body = table[1].split("\n\n", 1)[0]
+            sections = {name: float(avg) for name, avg in _TIMER_ROW.findall(body)}
+        out.append(dict(loop=float(m.group(1)), procs=int(m.group(2)), steps=int(m.group(3)),
+                        atoms=int(m.group(4)), sections=sections))
+    return out
 
 
 def error_line(log_text):

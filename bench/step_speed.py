@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""Whole time steps, side by side in one run: the examples' scenes run for a fixed number of
+steps (method 1 from Phi_I = 0.13, and a loose cohesive aggregate freed at P* = 0 as in
+method 2 and series A), at 1 and 2 MPI ranks, with LAMMPS's timer breakdown (Pair, Neigh,
+Comm, Output, Modify, Other).  Prints the whole step per disk, the ratio whole step / Pair,
+and the 2-rank efficiency t1 / (2 t2).
+
+Each case runs the examples' own scripts (examples/method1/in.method1 and, for the aggregate,
+scene.lmp + fix pr/baro aniso 0 + monitor.lmp + equilibrate.lmp: method 2's P0 stage) for
+--steps steps, far fewer than equilibrium takes, so fix halt never ends a run early (checked).
+With --baseline DIR (a source tree with its plugin built in DIR/build, e.g. main exported by
+`git archive`), each case also runs DIR's scripts and plugin, interleaved with this tree's:
+before and after under the same load.  Times are the best of --repeat runs, because other work
+on the machine only ever adds time.
+
+    source build/env.sh && /usr/bin/python3 bench/step_speed.py [--n 1400,5600] [--steps 20000]
+        [--baseline /tmp/cd-main] [--repeat 3] [--markdown]
+
+The I-states and the aggregates are built once and cached in bench/out/ (the aggregate: the
+I-state at Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, 50000 steps in the
+fixed cell with this tree's scene).
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
+from cohesive_disk.log import error_line, timer_breakdowns
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
+
+# method 2's P0 stage from a given state: the cell freed at zero stress
+LOOSE_AT_ZERO_STRESS = """variable root getenv COHESIVE_DISK_ROOT
+variable cdPlugin getenv COHESIVE_DISK_PLUGIN
+variable kappa index 1e4
+variable mu index 0.5
+variable mur index 0.005
+variable cohesion index 1
+variable thermo_every index 5000
+include ${root}/examples/common/scene.lmp
+fix baro all pr/baro aniso 0.0
+variable baro string baro
+include ${root}/examples/common/monitor.lmp
+thermo ${thermo_every}
+variable stage string P0
+include ${root}/examples/common/equilibrate.lmp
+"""
+
+# aggregation in the fixed cell, to build the aggregate (method 2's first stage, cut short)
+AGGREGATE = """variable root getenv COHESIVE_DISK_ROOT
+variable cdPlugin getenv COHESIVE_DISK_PLUGIN
+variable kappa index 1e4
+variable mu index 0.5
+variable mur index 0.005
+variable cohesion index 1
+include ${root}/examples/common/scene.lmp
+thermo 10000
+run ${steps}
+write_data ${result}
+"""
+
+
+class Tree:
+    """A source tree (its examples' scripts) and the plugin built from it."""
+
+    def __init__(self, label, root, plugin):
+        self.label, self.root, self.plugin = label, root, plugin
+
+    def lammps(self, args, cwd, nprocs=1):
+        os.makedirs(cwd, exist_ok=True)
+        cmd = [os.environ["LMP"], "-log", "log.lammps", "-screen", "none"] + list(args)
+        if nprocs > 1:
+            cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
+        env = dict(os.environ, COHESIVE_DISK_ROOT=self.root, COHESIVE_DISK_PLUGIN=self.plugin)
+        env.pop("LAMMPS_PLUGIN_PATH", None)
+        proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+        with open(os.path.join(cwd, "log.lammps")) as fh:
+            log = fh.read()
+        if proc.returncode != 0:
+            sys.exit(f"{self.label}: {' '.join(cmd)} failed in {cwd}: {error_line(log)}")
+        return log
+
+
+def write_script(path, text):
+    with open(path, "w") as fh:
+        fh.write(text)
+    return path
+
+
+def build_states(n, out, tree):
+    """{case: data file}: the method-1 I-state and the loose aggregate of n disks."""
+    istate = os.path.join(out, f"istate_m1_{n}.data")
+    if not os.path.exists(istate):
+        pos, diam, side = make_istate(n, 0.13, 1)
+        write_data(istate, pos, diam, side)
+    loose = os.path.join(out, f"aggregate_{n}.data")
+    if not os.path.exists(loose):
+        print(f"building a loose aggregate of {n} disks (cached in {loose}) ...", flush=True)
+        pos, diam, side = make_istate(n, 0.36, 2)
+        vel = maxwell_velocities(diam, 9.48 * math.sqrt(1e-3), np.random.default_rng([2, 2]))
+        start = os.path.join(out, f"istate_v0_{n}.data")
+        write_data(start, pos, diam, side, velocities=vel)
+        cwd = os.path.join(out, "build")
+        script = write_script(os.path.join(out, "in.aggregate"), AGGREGATE)
+        tree.lammps(["-in", script, "-var", "data", start, "-var", "steps", "50000",
+                     "-var", "result", loose], cwd)
+    return {f"method1 N={n}": ("method1", istate), f"aggregate P*=0 N={n}": ("loose", loose)}
+
+
+def run_case(tree, kind, data, steps, nprocs, cwd):
+    os.makedirs(cwd, exist_ok=True)
+    common = ["-var", "data", data, "-var", "max_steps", str(steps), "-var", "thermo_every", "5000"]
+    if kind == "method1":
+        args = ["-in", os.path.join(tree.root, "examples/method1/in.method1"),
+                "-var", "out", os.path.join(cwd, "m1")] + common
+    else:
+        args = ["-in", write_script(os.path.join(cwd, "in.loose"), LOOSE_AT_ZERO_STRESS)] + common
+    log = tree.lammps(args, cwd, nprocs)
+    run = max(timer_breakdowns(log), key=lambda r: r["steps"])    # the equilibration run
+    if run["steps"] != steps:
+        sys.exit(f"{tree.label} {kind}: the run stopped after {run['steps']} of {steps} steps "
+                 f"(fix halt): use fewer --steps")
+    return run
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", default="1400,5600", help="numbers of disks")
+    ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--ranks", default="1,2")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--baseline", help="source tree whose build/cohesivediskplugin.so to compare")
+    ap.add_argument("--markdown", action="store_true", help="also print the table in markdown")
+    args = ap.parse_args()
+    if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
+        sys.exit("source build/env.sh first")
+    this = Tree("this tree", os.environ["COHESIVE_DISK_ROOT"], os.environ["COHESIVE_DISK_PLUGIN"])
+    trees = [this]
+    if args.baseline:
+        base = os.path.abspath(args.baseline)
+        trees.insert(0, Tree("baseline", base, os.path.join(base, "build", "cohesivediskplugin.so")))
+    out = os.path.join(HERE, "out")
+    os.makedirs(out, exist_ok=True)
+    cases = {}
+    for n in [int(v) for v in args.n.split(",")]:
+        cases.update(build_states(n, out, this))
+    ranks = [int(r) for r in args.ranks.split(",")]
+
+    best = {}
+    for _ in range(args.repeat):
+        for case, (kind, data) in cases.items():
+            for nprocs in ranks:
+                for tree in trees:
+                    run = run_case(tree, kind, data, args.steps, nprocs,
+                                   os.path.join(out, "step_runs", kind))
+                    key = (case, nprocs, tree.label)
+                    if key not in best or run["loop"] < best[key]["loop"]:
+                        best[key] = run
+
+    header = ["case", "ranks", "tree", "ns/disk-step"] + [f"{s} %" for s in SECTIONS] + \
+             ["whole/Pair", "2-rank eff", "speed-up"]
+    rows = []
+    for case in cases:
+        for nprocs in ranks:
+            for tree in trees:
+                run = best[(case, nprocs, tree.label)]
+                loop, sec = run["loop"], run["sections"]
+                serial = best.get((case, 1, tree.label))
+                eff = serial["loop"] / (nprocs * loop) if serial and nprocs > 1 else None
+                speedup = None
+                if args.baseline and tree is this:
+                    speedup = best[(case, nprocs, "baseline")]["loop"] / loop
+                rows.append([case, str(nprocs), tree.label,
+                             f"{1e9 * loop * nprocs / (run['atoms'] * run['steps']):.1f}"] +
+                            [f"{100 * sec.get(s, 0.0) / loop:.1f}" for s in SECTIONS] +
+                            [f"{loop / sec['Pair']:.2f}", f"{eff:.2f}" if eff else "",
+                             f"{speedup:.2f}" if speedup else ""])
+    print(f"\nwhole runs of {args.steps} steps, best of {args.repeat} "
+          "(ns/disk-step: wall time x ranks / (disks x steps); whole/Pair: loop time / pair time; "
+          "2-rank eff: t1 / (2 t2); speed-up: baseline / this tree)")
+    widths = [max(len(r[k]) for r in rows + [header]) for k in range(len(header))]
+    for r in [header] + rows:
+        print("  ".join(v.ljust(w) for v, w in zip(r, widths)))
+    if args.markdown:
+        print("\n| " + " | ".join(header) + " |\n|" + "---|" * len(header))
+        for r in rows:
+            print("| " + " | ".join(r) + " |")
+
+
+if __name__ == "__main__":
+    main()

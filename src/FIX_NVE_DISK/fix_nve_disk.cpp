@@ -1,0 +1,141 @@
+/* ----------------------------------------------------------------------
+   cohesive-disk: fix nve/disk, velocity-Verlet integration of 2D disks.
+
+   fix ID group nve/disk
+
+   Per disk, in one pass per half step (initial_integrate: kick and drift; final_integrate:
+   kick), with I = m R^2/2:
+     v += dt/2 F/m,  x += dt v  (in the plane),  omega_z += dt/2 Gamma_z/I,
+   and the planar constraint that fix enforce2d applies: v_z = omega_x = omega_y = 0 in both
+   passes, F_z = Gamma_x = Gamma_y = 0 once the step's forces are used (and at setup).  The
+   arithmetic is that of fix nve/sphere disc (same operations in the same order), so with the
+   out-of-plane components at zero the trajectory is the same bit for bit.
+------------------------------------------------------------------------- */
+
+#include "fix_nve_disk.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// moment of inertia of a homogeneous disk about its axis, in units of m R^2
+static constexpr double DISK_INERTIA = 0.5;
+
+/* ---------------------------------------------------------------------- */
+
+FixNVEDisk::FixNVEDisk(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), dtv(0.0), dtf(0.0)
+{
+  if (narg > 3) error->all(FLERR, "Fix nve/disk takes no arguments, got '{}'", arg[3]);
+  if (domain->dimension != 2)
+    error->all(FLERR, "Fix nve/disk requires 'dimension 2' (it integrates disks in the plane)");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix nve/disk requires atom attributes radius, rmass, omega and torque "
+                      "(atom_style sphere)");
+  dynamic_group_allow = 1;
+  time_integrate = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixNVEDisk::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | MIN_POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixNVEDisk::init()
+{
+  reset_dt();
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && !(radius[i] > 0.0))
+      error->one(FLERR,
+                 "Fix nve/disk: atom {} has radius {}: every disk of the group needs a radius > 0 "
+                 "(its moment of inertia is m R^2/2)",
+                 atom->tag[i], radius[i]);
+}
+
+void FixNVEDisk::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ----------------------------------------------------------------------
+   the planar constraint before the first step (and before a minimization), as enforce2d's
+   setup: the out-of-plane components of this step's forces and velocities are zero
+------------------------------------------------------------------------- */
+
+void FixNVEDisk::setup(int /*vflag*/)
+{
+  advance<Stage::constrain>();
+}
+
+void FixNVEDisk::min_setup(int /*vflag*/)
+{
+  advance<Stage::constrain>();
+}
+
+void FixNVEDisk::min_post_force(int /*vflag*/)
+{
+  advance<Stage::constrain>();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixNVEDisk::initial_integrate(int /*vflag*/)
+{
+  advance<Stage::kick_drift>();
+}
+
+void FixNVEDisk::final_integrate()
+{
+  advance<Stage::kick>();
+}
+
+/* ----------------------------------------------------------------------
+   one pass over the disks of the group: kick_drift (first half kick and the drift of the
+   positions), kick (second half kick), constrain (the planar constraint only)
+------------------------------------------------------------------------- */
+
+template <FixNVEDisk::Stage S> void FixNVEDisk::advance()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  const double dtfrotate = dtf / DISK_INERTIA;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    v[i][2] = 0.0;
+    omega[i][0] = omega[i][1] = 0.0;
+    if constexpr (S != Stage::kick_drift) {
+      // the step's forces are used up from here: outputs see them in the plane
+      f[i][2] = 0.0;
+      torque[i][0] = torque[i][1] = 0.0;
+    }
+    if constexpr (S == Stage::constrain) continue;
+    const double dtfm = dtf / rmass[i];
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    if constexpr (S == Stage::kick_drift) {
+      x[i][0] += dtv * v[i][0];
+      x[i][1] += dtv * v[i][1];
+    }
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+    omega[i][2] += dtirotate * torque[i][2];
+  }
+}

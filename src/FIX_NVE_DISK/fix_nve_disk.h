@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   cohesive-disk: fix nve/disk, velocity-Verlet integration of 2D disks in one pass.
+
+   The same trajectory as `fix nve/sphere disc` followed by `fix enforce2d` (positions and
+   velocities in the plane, the spin about z with the disk inertia I = m R^2/2, and the
+   out-of-plane components held at zero), with one loop over the disks per half step instead of
+   the five that the two fixes make between them.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(nve/disk,FixNVEDisk);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_NVE_DISK_H
+#define LMP_FIX_NVE_DISK_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixNVEDisk : public Fix {
+ public:
+  FixNVEDisk(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void min_post_force(int) override;
+  void reset_dt() override;
+
+ private:
+  double dtv, dtf;    // dt, dt/2 in force-to-velocity units
+
+  // the stages of a step, one loop each: what they advance and which planar constraint they set
+  enum class Stage { kick_drift, kick, constrain };
+  template <Stage S> void advance();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
