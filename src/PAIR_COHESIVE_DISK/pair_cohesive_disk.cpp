@@ -58,15 +58,16 @@ template <class Integrator> struct InertiaPrefactor : Integrator {
 };
 
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
-// rolling 8) and tallies energy and virial when I >= 16
+// rolling 8) and tallies Tally(I / 16)
 template <int I>
 using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
+static constexpr int NKERNELS = 16 * 3;
 
 template <std::size_t... I>
 std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
 PairCohesiveDisk::kernels(std::index_sequence<I...>)
 {
-  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, (I >= 16)>...};
+  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, static_cast<Tally>(I / 16)>...};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -109,15 +110,18 @@ PairCohesiveDisk::~PairCohesiveDisk()
 
 void PairCohesiveDisk::compute(int eflag, int vflag)
 {
-  static const auto table = kernels(std::make_index_sequence<32>());
+  static const auto table = kernels(std::make_index_sequence<NKERNELS>());
   ev_init(eflag, vflag);
   select_features();
+  const Tally tally = !evflag ? Tally::none
+      : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
+                                                     : Tally::virial;
   const int index = (cohesion ? 1 : 0) | (damping ? 2 : 0) | (friction ? 4 : 0) |
-                    (rolling ? 8 : 0) | (evflag ? 16 : 0);
+                    (rolling ? 8 : 0) | 16 * static_cast<int>(tally);
   (this->*table[index])();
 }
 
-template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
+template <class F, PairCohesiveDisk::Tally T> void PairCohesiveDisk::eval()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -132,6 +136,8 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
   const double dt = update->dt;
   const bool advance = !update->setupflag;
   const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
+  // Tally::virial: the in-plane virial sums of ev_tally_xyz (xx, yy, xy), added in its order
+  double virial_xx = virial[0], virial_yy = virial[1], virial_xy = virial[3];
 
   // the kernel's features are exactly the history kept (select_features()), so the layout
   // of a contact's history is known at compile time
@@ -180,7 +186,7 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
 
       const PairState p = pair_state(v, omega, radius, rmass, i, j, dx, dy, rsq, rate_x, rate_y);
       const Interaction it =
-          interact<F, EVFLAG>(c, p, dt, advance, tangential_spring, rolling_spring);
+          interact<F, T == Tally::all>(c, p, dt, advance, tangential_spring, rolling_spring);
       if constexpr (with_history) touch[jj] = (it.kind == PairKind::contact);
 
       fxi -= it.fx;
@@ -191,12 +197,32 @@ template <class F, bool EVFLAG> void PairCohesiveDisk::eval()
         f[j][1] += it.fy;
         if constexpr (with_history) torque[j][2] += it.torque_j;
       }
-      if constexpr (EVFLAG)
+      if constexpr (T == Tally::all)
         ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy, 0.0);
+      if constexpr (T == Tally::virial) {
+        const double vxx = dx * it.fx, vyy = dy * it.fy, vxy = dx * it.fy;
+        if (newton_pair) {
+          virial_xx += vxx;
+          virial_yy += vyy;
+          virial_xy += vxy;
+        } else {
+          for (const bool local : {i < nlocal, j < nlocal})
+            if (local) {
+              virial_xx += 0.5 * vxx;
+              virial_yy += 0.5 * vyy;
+              virial_xy += 0.5 * vxy;
+            }
+        }
+      }
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     if constexpr (with_history) torque[i][2] += torque_i;
+  }
+  if constexpr (T == Tally::virial) {
+    virial[0] = virial_xx;
+    virial[1] = virial_yy;
+    virial[3] = virial_xy;
   }
 }
 

@@ -69,8 +69,11 @@ class PairCohesiveDisk : public Pair {
   {
     return law[itype * law_stride + jtype];
   }
-  // the force loop, specialised for the features on and for whether energy/virial is tallied
-  template <class F, bool EVFLAG> void eval();
+  // what a force evaluation tallies: nothing; the global virial alone (what fix pr/baro's
+  // stress needs every step), in place; or energy and virial through Pair::ev_tally_xyz
+  enum class Tally { none, virial, all };
+  // the force loop, specialised for the features on and for what is tallied
+  template <class F, Tally T> void eval();
   using Kernel = void (PairCohesiveDisk::*)();
   template <std::size_t... I>
   static std::array<Kernel, sizeof...(I)> kernels(std::index_sequence<I...>);

@@ -107,13 +107,13 @@ def test_pe_equals_the_law_potential_at_every_step_of_a_collision(tmp_path, npro
     assert gaps[-1] > D0  # it left the attraction range: no dissipation, so it must
 
 
-def test_pe_of_a_periodic_lattice_is_the_sum_over_pairs(tmp_path):
-    """Overlaps, gaps inside D0 and pairs across the periodic boundary: thermo pe, the sum of
-    pe/atom and an independent numpy sum over the minimum-image pairs agree, on 2 ranks."""
+def perturbed_lattice(path):
+    """A triangular lattice of unit disks at spacing 0.999, each moved by up to 2e-3: overlaps,
+    gaps inside D0 and pairs across the periodic boundary.  Writes the data file; returns the
+    positions and the cell sides."""
     rng = np.random.default_rng(5)
     nx, ny, spacing = 24, 20, 0.999
     side = np.array([nx * spacing, ny * spacing * np.sqrt(3) / 2])
-    lines = []
     pos = []
     for j in range(ny):
         for i in range(nx):
@@ -121,20 +121,62 @@ def test_pe_of_a_periodic_lattice_is_the_sum_over_pairs(tmp_path):
             y = j * spacing * np.sqrt(3) / 2 + rng.uniform(-2e-3, 2e-3)
             pos.append((x % side[0], y % side[1]))
     pos = np.array(pos)
-    diam = np.full(len(pos), 1.0)
-    with open(tmp_path / "lattice.data", "w") as fh:
+    with open(path, "w") as fh:
         fh.write(f"lattice\n\n{len(pos)} atoms\n1 atom types\n0 {side[0]:.17g} xlo xhi\n"
                  f"0 {side[1]:.17g} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
         for k, (x, y) in enumerate(pos):
             fh.write(f"{k + 1} 1 1.0 {4 / np.pi:.17g} {x:.17g} {y:.17g} 0\n")
-    script = HEAD_2D + "read_data lattice.data\n" + energies()
-    th = run_lammps(script, tmp_path, nprocs=2).thermo()
+    return pos, side
+
+
+def minimum_image_pairs(pos, side):
+    """r_ij (minimum image) of every pair i < j."""
     d = pos[None, :, :] - pos[:, None, :]
     d -= side * np.round(d / side)
-    r = np.hypot(d[..., 0], d[..., 1])
     iu = np.triu_indices(len(pos), 1)
-    h = r[iu] - 1.0
+    return d[iu]
+
+
+def test_pe_of_a_periodic_lattice_is_the_sum_over_pairs(tmp_path):
+    """Overlaps, gaps inside D0 and pairs across the periodic boundary: thermo pe, the sum of
+    pe/atom and an independent numpy sum over the minimum-image pairs agree, on 2 ranks."""
+    pos, side = perturbed_lattice(tmp_path / "lattice.data")
+    script = HEAD_2D + "read_data lattice.data\n" + energies()
+    th = run_lammps(script, tmp_path, nprocs=2).thermo()
+    d = minimum_image_pairs(pos, side)
+    h = np.hypot(d[:, 0], d[:, 1]) - 1.0
     expected = law_potential(h).sum()
     assert (h < 0).sum() > 100 and ((h > 0) & (h < D0)).sum() > 10
     assert th["PotEng"][0] == pytest.approx(expected, rel=1e-10)
     assert th["c_esum"][0] == pytest.approx(expected, rel=1e-10)
+
+
+@pytest.mark.parametrize("nprocs, newton", [(1, "on"), (2, "on"), (2, "off")])
+@pytest.mark.parametrize("with_energy", [False, True], ids=["virial alone", "with pe"])
+def test_virial_of_a_periodic_lattice_is_the_sum_over_pairs(tmp_path, nprocs, newton,
+                                                            with_energy):
+    """The pair virial (compute pressure NULL virial, what fix pr/baro reads every step) is
+    sum_pairs r_a N r_b / r over the minimum-image pairs divided by the area, N the normal force
+    of the law at rest (-K_N h - F0 in contact, -F0 (1 - h/D0) across the gap): the same whether
+    the pair tallies the virial alone or with the energy (thermo pe), with newton on or off."""
+    pos, side = perturbed_lattice(tmp_path / "lattice.data")
+    columns = "c_w[1] c_w[2] c_w[4]" + (" pe" if with_energy else "")
+    script = HEAD_2D.replace("newton on", f"newton {newton}") + f"""read_data lattice.data
+neighbor 0.2 bin
+pair_style cohesive/disk
+pair_coeff * * kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 {F0} d0 {D0}
+compute w all pressure NULL virial
+thermo_style custom step {columns}
+thermo_modify norm no format float %.17g
+run 0
+"""
+    th = run_lammps(script, tmp_path, nprocs=nprocs).thermo()
+    d = minimum_image_pairs(pos, side)
+    r = np.hypot(d[:, 0], d[:, 1])
+    h = r - 1.0
+    normal = np.where(h < 0, -KN * h - F0, np.where(h <= D0, -F0 * (1.0 - h / D0), 0.0))
+    area = side[0] * side[1]
+    expected = [np.sum(d[:, a] * normal * d[:, b] / r) / area for a, b in ((0, 0), (1, 1), (0, 1))]
+    scale = max(abs(e) for e in expected)
+    for column, value in zip(("c_w[1]", "c_w[2]", "c_w[4]"), expected):
+        assert abs(th[column][0] - value) < 1e-10 * scale, column
