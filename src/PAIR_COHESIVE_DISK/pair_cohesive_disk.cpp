@@ -176,10 +176,13 @@ template <class F, PairCohesiveDisk::Tally T> void PairCohesiveDisk::eval()
       double *rolling_spring = F::rolling ? spring + layout.rolling() : nullptr;
 
       if (rsq >= cut * cut) {
-        if constexpr (with_history) {
-          touch[jj] = 0;
-          forget_history<F>(tangential_spring, rolling_spring);
-        }
+        // a pair out of contact keeps zeros (interact() resets them when a contact opens, new
+        // pairs start from zero): only a contact that opened since the last step has any
+        if constexpr (with_history)
+          if (touch[jj]) {
+            touch[jj] = 0;
+            forget_history<F>(tangential_spring, rolling_spring);
+          }
         continue;
       }
       if (!(rsq > 0.0)) singular_pair(i, j, rsq);
