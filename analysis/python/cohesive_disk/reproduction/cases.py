@@ -15,12 +15,16 @@ VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
-         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False):
+         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
+         erate=None):
     """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
-    paper's dynamics only, up to max_steps)."""
+    paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
+    |Adot/A| (fix pr/baro erate ... cap area, the reading adopted in docs/compaction.md);
+    None: uncapped (the paper's original method 1)."""
     return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
-                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped)
+                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
+                erate=erate)
 
 
 def rr(mu):
@@ -28,16 +32,26 @@ def rr(mu):
     return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
 
 
-def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4):
+def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4, cohesion=(True, False)):
     """Every Phi_I x mu x RR x cohesion; kappa != 1e4 is named in the case ("_k1e+05")."""
     out = []
-    for cohesive, phi, mu, with_rr in itertools.product((True, False), (0.13, 0.36, 0.52),
+    for cohesive, phi, mu, with_rr in itertools.product(cohesion, (0.13, 0.36, 0.52),
                                                       (0.15, 0.5), (False, True)):
         name = (f"m1_{'coh' if cohesive else 'nocoh'}_phi{phi}_mu{mu}_{'rr' if with_rr else 'norr'}"
                 f"_N{n}" + ("" if kappa == 1e4 else f"_k{kappa:.0e}"))
         out.append(case(name, 1, phi, mu, rr(mu) if with_rr else 0.0, cohesive, n=n, seeds=seeds,
                         max_steps=max_steps, kappa=kappa))
     return out
+
+
+def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05, 0.015)):
+    """The paper's test of the cap (section III.C): method 1 from Phi_I = 0.13 at kappa = 1e5
+    with erate 0.10, 0.05 and 0.015 on the areal rate; the uncapped samples are those of
+    method1_k1e5_cohesive (same I-states)."""
+    return [case(f"m1_coh_phi0.13_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_k{kappa:.0e}"
+                 f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
+                 max_steps=max_steps, kappa=kappa, erate=cap)
+            for cap in caps for mu, with_rr in ((0.15, False), (0.5, True))]
 
 
 def undamped_set(max_steps=3000000):
@@ -58,17 +72,23 @@ def series_b_set(n=1400, seeds=(1, 2), max_steps=1000000):
                  max_steps=max_steps) for r in (False, True)]
 
 
-def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000):
-    """Method-2 series A cases (Phi_I = 0.36, kappa 1e4 throughout), with and without RR."""
-    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}", 2, 0.36, 0.5,
-                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps)
-            for r in (False, True)]
+def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000, kappa=1e4):
+    """Method-2 series A cases (Phi_I = 0.36, one kappa throughout), with and without RR;
+    kappa != 1e4 is named in the case ("_k1e+05")."""
+    suffix = "" if kappa == 1e4 else f"_k{kappa:.0e}"
+    return [case(f"m2A_phi0.36_mu0.5_{'rr' if r else 'norr'}_N{n}{suffix}", 2, 0.36, 0.5,
+                 rr(0.5) if r else 0.0, series="A", n=n, seeds=seeds, max_steps=max_steps,
+                 kappa=kappa) for r in (False, True)]
 
 
-def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000):
-    """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36."""
-    return [case(f"v0scan_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series="V0", kappa_agg=1e2, v0=v0,
-                 n=n, seeds=seeds, max_steps=max_steps) for v0 in (0.095, 0.95, 9.5, 95.0)]
+def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4, series="V0"):
+    """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36 (series "V0":
+    series B's soft aggregation, kappa_agg = 1e2; series "V0A": series A's conditions, one
+    kappa throughout, as the paper varies V0 around its most used value)."""
+    tag = "" if series == "V0" else f"A_k{kappa:.0e}"
+    return [case(f"v0scan{tag}_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series=series,
+                 kappa_agg=kappa_agg, kappa=kappa, v0=v0, n=n, seeds=seeds, max_steps=max_steps)
+            for v0 in (0.095, 0.95, 9.5, 95.0)]
 
 
 def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
@@ -87,6 +107,15 @@ CASE_SETS = {
     # the paper's kappa for method 1: dt is sqrt(10) smaller, so are the caps in time units
     # unless scaled: the caps (and the settling steps, see run.lammps_command) scale with 1/dt
     "method1_k1e5": lambda: method1_set(seeds=(1,), max_steps=630000, kappa=1e5),
+    # issue 12: every cohesive combination at the paper's kappa, two seeds
+    "method1_k1e5_cohesive": lambda: method1_set(seeds=(1, 2), max_steps=630000, kappa=1e5,
+                                                 cohesion=(True,)),
+    "method1_caps_k1e5": method1_caps_set,
+    # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
+    "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2), max_steps=4700000, kappa=1e5),
+    # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
+    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=6000000, kappa_agg=1e5,
+                                        kappa=1e5, series="V0A"),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
