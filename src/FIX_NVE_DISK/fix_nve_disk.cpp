@@ -10,14 +10,21 @@
    passes, F_z = Gamma_x = Gamma_y = 0 once the step's forces are used (and at setup).  The
    arithmetic is that of fix nve/sphere disc (same operations in the same order), so with the
    out-of-plane components at zero the trajectory is the same bit for bit.
+
+   With fix pr/baro defined right after it (deforming_cell.h), the cell's remap of the positions
+   is applied in the same pass as the drift and the kinetic sums of the cell's stress are taken
+   in the second half kick: one pass over the disks per half step for both fixes.
 ------------------------------------------------------------------------- */
 
 #include "fix_nve_disk.h"
+
+#include "deforming_cell.h"
 
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -28,7 +35,8 @@ static constexpr double DISK_INERTIA = 0.5;
 
 /* ---------------------------------------------------------------------- */
 
-FixNVEDisk::FixNVEDisk(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), dtv(0.0), dtf(0.0)
+FixNVEDisk::FixNVEDisk(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), cell(nullptr)
 {
   if (narg > 3) error->all(FLERR, "Fix nve/disk takes no arguments, got '{}'", arg[3]);
   if (domain->dimension != 2)
@@ -52,6 +60,7 @@ int FixNVEDisk::setmask()
 void FixNVEDisk::init()
 {
   reset_dt();
+  cell = find_cell();
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
@@ -60,6 +69,32 @@ void FixNVEDisk::init()
                  "Fix nve/disk: atom {} has radius {}: every disk of the group needs a radius > 0 "
                  "(its moment of inertia is m R^2/2)",
                  atom->tag[i], radius[i]);
+}
+
+/* ----------------------------------------------------------------------
+   the cell fix to fold in: the first fix after this one that acts in initial_integrate and the
+   first that acts in final_integrate must both be it (nothing in between moves or reads the
+   disks), this fix must integrate every disk (the cell remaps them all), and the cell agrees
+------------------------------------------------------------------------- */
+
+CohesiveDisk::DeformingCell *FixNVEDisk::find_cell() const
+{
+  if (igroup != 0) return nullptr;
+  const auto &fixes = modify->get_fix_list();
+  Fix *next_initial = nullptr, *next_final = nullptr;
+  bool after_this = false;
+  for (std::size_t k = 0; k < fixes.size(); k++) {
+    if (fixes[k] == this) {
+      after_this = true;
+      continue;
+    }
+    if (!after_this) continue;
+    if (!next_initial && (modify->fmask[k] & INITIAL_INTEGRATE)) next_initial = fixes[k];
+    if (!next_final && (modify->fmask[k] & FINAL_INTEGRATE)) next_final = fixes[k];
+  }
+  auto *candidate = dynamic_cast<CohesiveDisk::DeformingCell *>(next_initial);
+  if (!candidate || next_final != next_initial || !candidate->foldable()) return nullptr;
+  return candidate;
 }
 
 void FixNVEDisk::reset_dt()
@@ -75,37 +110,44 @@ void FixNVEDisk::reset_dt()
 
 void FixNVEDisk::setup(int /*vflag*/)
 {
-  advance<Stage::constrain>();
+  advance<Stage::constrain, false>();
 }
 
 void FixNVEDisk::min_setup(int /*vflag*/)
 {
-  advance<Stage::constrain>();
+  advance<Stage::constrain, false>();
 }
 
 void FixNVEDisk::min_post_force(int /*vflag*/)
 {
-  advance<Stage::constrain>();
+  advance<Stage::constrain, false>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixNVEDisk::initial_integrate(int /*vflag*/)
 {
-  advance<Stage::kick_drift>();
+  if (cell)
+    advance<Stage::kick_drift, true>();
+  else
+    advance<Stage::kick_drift, false>();
 }
 
 void FixNVEDisk::final_integrate()
 {
-  advance<Stage::kick>();
+  if (cell)
+    advance<Stage::kick, true>();
+  else
+    advance<Stage::kick, false>();
 }
 
 /* ----------------------------------------------------------------------
    one pass over the disks of the group: kick_drift (first half kick and the drift of the
-   positions), kick (second half kick), constrain (the planar constraint only)
+   positions), kick (second half kick), constrain (the planar constraint only); FOLD: with the
+   cell's remap after the drift and its kinetic sums after the second half kick
 ------------------------------------------------------------------------- */
 
-template <FixNVEDisk::Stage S> void FixNVEDisk::advance()
+template <FixNVEDisk::Stage S, bool FOLD> void FixNVEDisk::advance()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -117,6 +159,9 @@ template <FixNVEDisk::Stage S> void FixNVEDisk::advance()
   const int *mask = atom->mask;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   const double dtfrotate = dtf / DISK_INERTIA;
+  const CohesiveDisk::CellRemap *remap = nullptr;
+  if constexpr (FOLD && S == Stage::kick_drift) remap = &cell->advance_cell();
+  double kinetic[2] = {0.0, 0.0};    // m v_x^2, m v_y^2 in the order fix pr/baro sums them
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -134,8 +179,13 @@ template <FixNVEDisk::Stage S> void FixNVEDisk::advance()
     if constexpr (S == Stage::kick_drift) {
       x[i][0] += dtv * v[i][0];
       x[i][1] += dtv * v[i][1];
+      if constexpr (FOLD) remap->apply(x[i]);
     }
+    if constexpr (FOLD && S == Stage::kick)
+      for (int a = 0; a < 2; a++)
+        kinetic[a] += rmass[i] * v[i][a] * v[i][a];
     const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
     omega[i][2] += dtirotate * torque[i][2];
   }
+  if constexpr (FOLD && S == Stage::kick) cell->take_kinetic_sums(kinetic);
 }

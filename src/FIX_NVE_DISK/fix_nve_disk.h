@@ -18,6 +18,10 @@ FixStyle(nve/disk,FixNVEDisk);
 
 #include "fix.h"
 
+namespace CohesiveDisk {
+class DeformingCell;
+}
+
 namespace LAMMPS_NS {
 
 class FixNVEDisk : public Fix {
@@ -34,10 +38,14 @@ class FixNVEDisk : public Fix {
 
  private:
   double dtv, dtf;    // dt, dt/2 in force-to-velocity units
+  // the cell fix (fix pr/baro) whose remap and kinetic sums this fix folds into its passes,
+  // or null (deforming_cell.h)
+  CohesiveDisk::DeformingCell *cell;
 
   // the stages of a step, one loop each: what they advance and which planar constraint they set
   enum class Stage { kick_drift, kick, constrain };
-  template <Stage S> void advance();
+  template <Stage S, bool FOLD> void advance();
+  CohesiveDisk::DeformingCell *find_cell() const;
 };
 
 }    // namespace LAMMPS_NS

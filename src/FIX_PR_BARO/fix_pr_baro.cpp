@@ -300,6 +300,7 @@ void FixPRBaro::check_periodic_axes() const
 
 void FixPRBaro::setup(int vflag)
 {
+  cell_advanced_step = kinetic_step = -1;    // the velocities may have changed since a run
   measure_stress();
   virial->addstep(update->ntimestep + 1);
   if (inertia == Inertia::REMAP) return;
@@ -320,9 +321,35 @@ void FixPRBaro::setup(int vflag)
 
 void FixPRBaro::initial_integrate(int /*vflag*/)
 {
+  if (cell_advanced_step == update->ntimestep) return;    // fix nve/disk did it in its pass
+  advance_cell();
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) remap.apply(x[i]);
+}
+
+/* ----------------------------------------------------------------------
+   folding into fix nve/disk (deforming_cell.h): with constant imposed stresses only, whose
+   update does not depend on when in the step it runs (a v_name may read the positions)
+------------------------------------------------------------------------- */
+
+bool FixPRBaro::foldable() const
+{
+  return stress_variable_index[0] < 0 && stress_variable_index[1] < 0;
+}
+
+const CohesiveDisk::CellRemap &FixPRBaro::advance_cell()
+{
   update_imposed();
   half_kick();
   deform_cell();
+  cell_advanced_step = update->ntimestep;
+  return remap;
+}
+
+void FixPRBaro::take_kinetic_sums(const double *local_kinetic)
+{
+  for (int a = 0; a < NAXES; a++) integrator_kinetic[a] = local_kinetic[a];
+  kinetic_step = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
@@ -395,9 +422,13 @@ void FixPRBaro::measure_stress()
   const double *mass = atom->mass;
   const int *type = atom->type;
   double local_kinetic[NAXES] = {0.0, 0.0};
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double m = rmass ? rmass[i] : mass[type[i]];
-    for (int a = 0; a < NAXES; a++) local_kinetic[a] += m * v[i][a] * v[i][a];
+  if (kinetic_step == update->ntimestep) {    // summed by fix nve/disk in its second half kick
+    for (int a = 0; a < NAXES; a++) local_kinetic[a] = integrator_kinetic[a];
+  } else {
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double m = rmass ? rmass[i] : mass[type[i]];
+      for (int a = 0; a < NAXES; a++) local_kinetic[a] += m * v[i][a] * v[i][a];
+    }
   }
   double kinetic[NAXES];
   MPI_Allreduce(local_kinetic, kinetic, NAXES, MPI_DOUBLE, MPI_SUM, world);
@@ -481,17 +512,17 @@ double FixPRBaro::areal_rate() const
 }
 
 /* ----------------------------------------------------------------------
-   L_a += Ldot_a dt about the cell centre, all positions remapped homogeneously: the remap of
-   fix press/berendsen (x2lamda, new box, lamda2x) in one pass over the controlled axes, with
-   its arithmetic, x' = lo' + L' ((x - lo) / L)
+   L_a += Ldot_a dt about the cell centre, and the remap of the positions that goes with it
+   (CellRemap: fix press/berendsen's x2lamda, new box, lamda2x in one pass, with their
+   arithmetic), applied by initial_integrate or by the integrator
 ------------------------------------------------------------------------- */
 
 void FixPRBaro::deform_cell()
 {
-  double old_lo[NAXES], old_inverse_length[NAXES];
   for (int a = 0; a < NAXES; a++) {
-    old_lo[a] = domain->boxlo[a];
-    old_inverse_length[a] = domain->h_inv[a];
+    remap.deformed[a] = controlled[a];
+    remap.old_lo[a] = domain->boxlo[a];
+    remap.old_inverse_length[a] = domain->h_inv[a];
     if (!controlled[a]) continue;
     const double centre = 0.5 * (domain->boxlo[a] + domain->boxhi[a]);
     const double length = domain->boxhi[a] - domain->boxlo[a] +
@@ -504,13 +535,10 @@ void FixPRBaro::deform_cell()
   }
   domain->set_global_box();
   domain->set_local_box();
-
-  double **x = atom->x;
-  const double *lo = domain->boxlo, *length = domain->h;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int a = 0; a < NAXES; a++)
-      if (controlled[a])
-        x[i][a] = length[a] * (old_inverse_length[a] * (x[i][a] - old_lo[a])) + lo[a];
+  for (int a = 0; a < NAXES; a++) {
+    remap.lo[a] = domain->boxlo[a];
+    remap.length[a] = domain->h[a];
+  }
   publish_cell_rate();
 }
 

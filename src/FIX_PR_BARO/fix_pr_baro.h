@@ -19,12 +19,13 @@ FixStyle(pr/baro,FixPRBaro);
 #include "fix.h"
 
 #include "cell_equation_of_motion.h"
+#include "deforming_cell.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class FixPRBaro : public Fix {
+class FixPRBaro : public Fix, public CohesiveDisk::DeformingCell {
  public:
   FixPRBaro(class LAMMPS *, int, char **);
   ~FixPRBaro() override;
@@ -38,6 +39,11 @@ class FixPRBaro : public Fix {
   void restart(char *) override;
   double compute_vector(int) override;
   void *extract(const char *, int &) override;
+
+  // fix nve/disk folds the remap and the kinetic sums into its passes (deforming_cell.h)
+  bool foldable() const override;
+  const CohesiveDisk::CellRemap &advance_cell() override;
+  void take_kinetic_sums(const double *) override;
 
  private:
   static constexpr int NAXES = 2;    // x, y: the fix is two-dimensional
@@ -73,6 +79,10 @@ class FixPRBaro : public Fix {
   void update_imposed_mean();
   void parse_choice(const std::string &, const std::string &);
   void deform_cell();
+  CohesiveDisk::CellRemap remap;    // of the last step
+  bigint cell_advanced_step = -1;    // the step advance_cell() last ran for
+  bigint kinetic_step = -1;          // the step of the integrator's kinetic sums
+  double integrator_kinetic[NAXES];
   void publish_cell_rate();
   double cell_length_rate(int) const;
 };

@@ -47,12 +47,18 @@ run 3000
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
-@pytest.mark.parametrize("cell", ["", "fix baro all pr/baro aniso 0.01\n"], ids=["fixed", "pr/baro"])
+@pytest.mark.parametrize("cell", [
+    "",
+    "fix baro all pr/baro aniso 0.01\n",    # nve/disk folds the cell's remap and kinetic sums
+    "variable p equal ramp(0.01,0.02)\nfix baro all pr/baro aniso v_p\n",    # it does not
+], ids=["fixed", "pr/baro folded", "pr/baro ramp"])
 def test_trajectory_is_that_of_nve_sphere_disc_with_enforce2d(tmp_path, colliding_packing, nprocs,
                                                               cell):
     """Same operations in the same order as LAMMPS's two fixes: the same positions, velocities
     and spins after 3000 steps of a cohesive, frictional, rolling packing (to 1e-12, and in
-    practice bit for bit), on 1 and 2 ranks, in a fixed cell and under fix pr/baro."""
+    practice bit for bit), on 1 and 2 ranks, in a fixed cell and under fix pr/baro, whose remap
+    and kinetic sums nve/disk takes into its own passes when the stress is a number (and leaves
+    to the fix under a ramp, which may read the positions)."""
     states = {}
     for name, integrator in (("lammps", LAMMPS_INTEGRATOR), ("fused", FUSED_INTEGRATOR)):
         run = run_lammps(cohesive_run(colliding_packing, integrator, cell), tmp_path / name, nprocs)
