@@ -26,6 +26,7 @@ import numpy as np
 
 from cohesive_disk.istate import make_istate, write_data
 from cohesive_disk.lammps_input import HEAD_2D  # the tests' 2D head; plugin via -var plugin
+from cohesive_disk.log import timer_breakdowns
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -112,8 +113,7 @@ write_data loose_{n}.data
 
 def pair_time(log):
     """Average over ranks of the pair time of the last run in the log."""
-    rows = re.findall(r"^Pair\s*\|\s*([0-9.e+-]+)\s*\|\s*([0-9.e+-]+)\s*\|", log, re.M)
-    return float(rows[-1][1])
+    return timer_breakdowns(log)[-1]["sections"]["Pair"]
 
 
 def measure(data, style, steps, nprocs, cwd, wrapper=()):

@@ -16,6 +16,10 @@ on the machine only ever adds time.
     source build/env.sh && /usr/bin/python3 bench/step_speed.py [--n 1400,5600] [--steps 20000]
         [--baseline /tmp/cd-main] [--repeat 3] [--markdown]
 
+With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
+Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
+change), its wall time, steps and EQUILIBRIUM line (Phi, z, the criteria) side by side.
+
 The I-states and the aggregates are built once and cached in bench/out/ (the aggregate: the
 I-state at Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, 50000 steps in the
 fixed cell with this tree's scene).
@@ -25,11 +29,12 @@ import math
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 
 from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
-from cohesive_disk.log import error_line, timer_breakdowns
+from cohesive_disk.log import equilibrium_lines, error_line, timer_breakdowns
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
@@ -128,6 +133,35 @@ def run_case(tree, kind, data, steps, nprocs, cwd):
     return run
 
 
+def time_to_equilibrium(trees, data, variables, cwd):
+    """Each tree runs examples/method1/in.method1 on `data` until equilibrium."""
+    print(f"\nmethod 1 to equilibrium ({' '.join(variables)}):")
+    results = {}
+    for tree in trees:
+        run_dir = os.path.join(cwd, tree.label.replace(" ", "_"))
+        os.makedirs(run_dir, exist_ok=True)
+        start = time.perf_counter()
+        log = tree.lammps(["-in", os.path.join(tree.root, "examples/method1/in.method1"),
+                           "-var", "data", data, "-var", "out", os.path.join(run_dir, "m1")]
+                          + variables, run_dir)
+        wall = time.perf_counter() - start
+        eq = equilibrium_lines(log)["METHOD1"]
+        loop = sum(r["loop"] for r in timer_breakdowns(log))
+        results[tree.label] = eq
+        print(f"  {tree.label:10s} wall {wall:7.1f} s (runs {loop:7.1f} s)  steps {eq['step']}  "
+              f"phi {eq['phi']!r}  z {eq['z']!r}  equilibrated {eq['eq']}  criteria {eq['criteria']}")
+    if len(results) == 2:
+        a, b = results.values()
+        same = all(a[k] == b[k] for k in ("step", "phi", "z", "criteria"))
+        print(f"  same EQUILIBRIUM line (step, phi to 8 digits, z, criteria): {same}")
+        states = []
+        for tree in trees:
+            with open(os.path.join(cwd, tree.label.replace(" ", "_"), "m1.atoms"), "rb") as fh:
+                states.append(fh.read())
+        print(f"  same final state file (positions, velocities, forces to 17 digits): "
+              f"{states[0] == states[1]}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", default="1400,5600", help="numbers of disks")
@@ -136,6 +170,10 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--baseline", help="source tree whose build/cohesivediskplugin.so to compare")
     ap.add_argument("--markdown", action="store_true", help="also print the table in markdown")
+    ap.add_argument("--equilibrium", action="store_true",
+                    help="time one method-1 sample to equilibrium instead")
+    ap.add_argument("--sample-vars", default="kappa 1e4 mu 0.15 mur 0",
+                    help="-var pairs of the method-1 sample (default: %(default)s)")
     args = ap.parse_args()
     if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
         sys.exit("source build/env.sh first")
@@ -146,6 +184,12 @@ def main():
         trees.insert(0, Tree("baseline", base, os.path.join(base, "build", "cohesivediskplugin.so")))
     out = os.path.join(HERE, "out")
     os.makedirs(out, exist_ok=True)
+    if args.equilibrium:
+        words = args.sample_vars.split()
+        variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
+        data = build_states(1400, out, this)["method1 N=1400"][1]
+        time_to_equilibrium(trees, data, variables, os.path.join(out, "equilibrium_runs"))
+        return
     cases = {}
     for n in [int(v) for v in args.n.split(",")]:
         cases.update(build_states(n, out, this))

@@ -16,6 +16,7 @@ def test_plugin_registers_its_styles(tmp_path, nprocs):
     run = run_lammps(LIST, tmp_path, nprocs=nprocs)
     assert "pair style plugin cohesive/disk" in run.output
     assert "fix style plugin pr/baro" in run.output
+    assert "fix style plugin nve/disk" in run.output
     assert "compute style plugin cohesive/equilibrium" in run.output
 
 
