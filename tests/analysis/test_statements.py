@@ -71,6 +71,15 @@ def test_coordination_of_the_two_methods():
     assert verdict(statements.method_coordination, apart) == CONTRADICTS
 
 
+def test_method2_looser_than_method1():
+    m1 = [record(phi=0.70, phi_I=0.36)]
+    def a(pstar, phi):
+        return record(method=2, series="A", pstar=pstar, phi=phi, phi_I=0.36)
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.361), a(0.01, 0.50)]) == AGREES
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.361), a(0.01, 0.66)]) == CONTRADICTS
+    assert verdict(statements.method2_looser, m1 + [a(0.0, 0.45), a(0.01, 0.50)]) == CONTRADICTS
+
+
 def test_zero_force_fraction_order():
     def a(rolling, pstar, z0):
         return record(method=2, series="A", rolling=rolling, pstar=pstar, z=3.0, z_zero=z0)
@@ -92,6 +101,10 @@ def test_frictionless_floppy():
         return record(method=2, series="B-frictionless", pstar=0.0, mu=0.0, z=z, k=k)
     assert verdict(statements.frictionless_floppy, [f(3.6, 40)]) == AGREES
     assert verdict(statements.frictionless_floppy, [f(4.0, 0)]) == CONTRADICTS
+    # the state of the paper's dynamics is judged when there is one, the settled one listed
+    paper = dict(f(3.7, 30), series="B-frictionless-undamped", equilibrated=False)
+    verdict_, value, _ = statements.frictionless_floppy([f(4.0, 0), paper])
+    assert verdict_ == AGREES and "settled" in value and "paper's dynamics" in value
 
 
 def test_fractal_dimension_kept_within_the_spread():
@@ -103,10 +116,17 @@ def test_fractal_dimension_kept_within_the_spread():
     assert verdict(statements.fractal_dimension_kept, moved) == CONTRADICTS
 
 
+def test_blob_size_of_the_order_of_ten_diameters():
+    def a(xi):
+        return record(method=2, series="A", pstar=0.01, xi=xi, fit_converged=True)
+    assert verdict(statements.blob_size, [a(8.0), a(12.0)]) == AGREES
+    assert verdict(statements.blob_size, [a(1.4), a(1.6)]) == CONTRADICTS
+
+
 def test_section_lists_every_statement_with_escaped_cells():
     text = statements.statements_section(method1(0.75, 0.80))
     rows = [line for line in text.splitlines() if line.startswith("| III") or
-            line.startswith("| IV") or line.startswith("| V")]
+            line.startswith("| IV") or line.startswith("| V") or line.startswith("| abstract")]
     assert len(rows) == len(statements.CHECKS)
     for row in rows:   # five cells: no unescaped | inside a cell
         assert len(row.replace("\\|", "").split("|")) == 7, row

@@ -12,49 +12,15 @@ vibrations exceed the tolerance still tells something (see "Equilibration" in th
 import math
 import os
 import tempfile
-from collections import defaultdict
 
 import numpy as np
 
 from .. import plot
-from . import state_figures, statements
+from . import state_figures, statements, structure_section
 from .folders import DOCS, ROOT
+from .tables import group, mean_std, rr_label, table
 
 FIGURES = os.path.join(DOCS, "figures")
-
-
-def mean_std(values, digits=3):
-    """'mean ± std (count)' of the values that are not None or NaN; '—' when none."""
-    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
-    if not v:
-        return "—"
-    def fmt(x):
-        return f"{x:.{digits}f}" if abs(x) < 1e4 else f"{x:.2e}"
-    if len(v) == 1:
-        return f"{fmt(v[0])} (1)"
-    return f"{fmt(np.mean(v))} ± {fmt(np.std(v, ddof=1))}"
-
-
-def rr_label(r):
-    """'no RR' or 'RR μr=...a' for a record."""
-    if not r["rolling"]:
-        return "no RR"
-    return f"RR μr={r['rolling']:g}a"
-
-
-def table(rows, header):
-    """A Markdown table of `rows` under `header`."""
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(out)
-
-
-def group(records, key):
-    """Records grouped by `key(record)`, as a dict sorted by key."""
-    g = defaultdict(list)
-    for r in records:
-        g[key(r)].append(r)
-    return dict(sorted(g.items(), key=lambda kv: tuple(str(x) for x in kv[0])))
 
 
 def stat_columns(rs, fields, digits=3):
@@ -369,23 +335,34 @@ def estimates(per_disk_step, records=()):
         return (float(np.mean(list(per_sample.values()))), len(per_sample)) if per_sample else None
 
     rows = []
-    # (what, N, samples, measured analogue at kappa = 1e4, assumed steps at 1e4, kappa 1e5?)
-    # assumptions: the aggregation/compaction durations of the paper's fig. prep (method 2:
-    # ~1e4 T0 at N = 1400, i.e. ~2.3e7 steps at kappa = 1e4)
-    m2 = lambda series, n: lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n  # noqa: E731,E501
+    # (what, N, samples, the measured analogue, assumed steps at 1e4, kappa 1e5?): steps
+    # measured at the plan's kappa where there are such records, else at kappa = 1e4 times
+    # sqrt(10) for a plan at 1e5, else the assumption (the aggregation/compaction durations
+    # of the paper's fig. prep: method 2 ~1e4 T0 at N = 1400, ~2.3e7 steps at kappa = 1e4)
+    def m2(series, n):
+        return lambda r: r["method"] == 2 and r.get("series") == series and r["N"] == n
+    def m1(r):
+        return r["method"] == 1 and not r.get("erate") and r["N"] == 1400
     plan = [("method 1, κ=1e5, 3 Φ_I × 2 μ × 2 RR × 2 cohesion × 4 samples, N=1400", 1400, 24 * 4,
-             lambda r: r["method"] == 1 and r["kappa"] == 1e4, 2.3e5, True),
+             m1, 2.3e5, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=1400", 1400, 8, m2("A", 1400), 2.3e7, True),
             ("series A, κ=1e5, Φ_I=0.36, 2 RR, N=5600", 5600, 6, m2("A", 5600), 4.6e7, True),
             ("series A0, κ=1e5, Φ_I=0.13, N=1400", 1400, 2, lambda r: False, 5e7, True),
             ("series B, κ=1e2→1e4, Φ_I=0.26, 2 RR, N=1400", 1400, 8, m2("B", 1400), 5e6, False),
-            ("V0 scan, 4 V0, N=1400", 1400, 4, m2("V0", 1400), 2.3e7, True)]
+            ("V0 scan (series A's conditions), 4 V0 × 2 samples, N=1400", 1400, 8,
+             lambda r: m2("V0A", 1400)(r) or m2("V0", 1400)(r), 2.3e7, True)]
     for what, n, samples, pick, assumed, stiff in plan:
-        got = measured(pick)
-        steps, source = (got[0], f"measured ({got[1]} samples)") if got else (assumed, "assumed")
-        s = steps * (dt_ratio if stiff else 1.0)
-        rows.append([what, samples, f"{s:.2g}", source + (" × √10" if stiff else ""),
-                     f"{c * n * s * samples / 3600:.1f}"])
+        at_1e5 = measured(lambda r: pick(r) and r["kappa"] == 1e5) if stiff else None
+        at_1e4 = measured(lambda r: pick(r) and r["kappa"] == 1e4)
+        if at_1e5:
+            s, source = at_1e5[0], f"measured at κ=1e5 ({at_1e5[1]} samples)"
+        elif at_1e4:
+            s = at_1e4[0] * (dt_ratio if stiff else 1.0)
+            source = f"measured at κ=1e4 ({at_1e4[1]} samples)" + (" × √10" if stiff else "")
+        else:
+            s, source = assumed * (dt_ratio if stiff else 1.0), "assumed" + (
+                " × √10" if stiff else "")
+        rows.append([what, samples, f"{s:.2g}", source, f"{c * n * s * samples / 3600:.1f}"])
     return (f"Measured cost: median {c * 1e6:.3f} µs per disk-step (single rank, this machine, "
             "shared with other jobs).  Estimates for the paper's program:\n\n"
             + table(rows, ["what", "samples", "steps / sample", "steps from", "core-hours"]))
@@ -404,22 +381,28 @@ def unique(records):
     return list(chosen.values())
 
 
-def averaged_fits(records, runs):
-    """Table and figures from the written states (state_figures.py); needs the run folders
-    `runs` (a folders.RunFolders)."""
-    eq = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B")
-          and r.get("equilibrated")]
-    groups = {f"{series} {rr} P*={pstar} N={n}": g for (series, rr, pstar, n), g in group(
-        eq, lambda r: (r["series"], rr_label(r), r["pstar"], r["N"])).items()}
+def structure_figures(records, runs):
+    """The sample-averaged spectra of the series A/B groups (structure_section.group_key) with
+    their fits, from the written states (state_figures.averaged_spectra), their two figures
+    and the force networks; needs the run folders `runs` (a folders.RunFolders).  Returns
+    (averages, figures made, note: why the averages are missing, or "")."""
+    eq = [r for r in structure_section.structure_records(records) if r.get("equilibrated")]
+    groups = group(eq, structure_section.group_key)
     try:
         with tempfile.TemporaryDirectory() as scratch:
-            rows, made = state_figures.averaged_scattering(groups, runs, FIGURES, scratch)
-        made += state_figures.force_networks(records, runs, FIGURES)
+            averages = state_figures.averaged_spectra(groups, runs, scratch)
+        made = state_figures.scattering_figures(averages, FIGURES)
     except (OSError, RuntimeError) as e:
-        return f"Not made: {e}", []
-    if not rows:
-        return "Not made: no run folders with the states (examples/reproduction/out).", made
-    return table(rows, ["group", "samples", "Φ", "fit converged", "d_F", "ξ/a"]), made
+        averages, made = {}, []
+        note = f"Averaged fits not made: {e}."
+    else:
+        note = "" if averages else ("Averaged fits not made: no run folders with the states "
+                                    f"({runs.root}).")
+    try:
+        made += state_figures.force_networks(records, runs, FIGURES)
+    except OSError:
+        pass  # the states are not there: the committed pictures stay
+    return averages, made, note
 
 
 def write_report(records, runs):
@@ -429,7 +412,7 @@ def write_report(records, runs):
     records = unique(records)
     os.makedirs(DOCS, exist_ok=True)
     made = figures(records) if records else []
-    averaged, more = averaged_fits(records, runs)
+    averages, more, note = structure_figures(records, runs)
     made += more
     cost, per_disk_step = cost_table(records) if records else ("No records.", [])
     text = f"""# Reproduction of the paper's assembling results
@@ -450,10 +433,16 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 - Units a = 1 (largest diameter), F0 = 1, m(d = a) = 1; ζ = 0.8, K_T = K_N, D0 = 1e-3 a,
   K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
   k = max(K_N, F0/D0).
-- **κ = 1e4 unless the κ column or the case name (`_k1e+05`) says otherwise** (the paper uses
-  1e5 for method 1 and series A; the time step at 1e5 is √10 smaller, so only one sample per
-  method-1 combination was run at 1e5, `driver.py run method1_k1e5`, with step caps and
-  settling scaled by √10).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **κ as in the κ column and the case name (`_k1e+05`)**: the paper uses 1e5 for method 1 and
+  series A (`driver.py run method1_k1e5_cohesive seriesA_k1e5`, step caps and settling scaled
+  by √10 with the time step); κ = 1e4 records are kept as a measured variant (and cohesionless
+  method 1 at 1e5 has one seed, `method1_k1e5`: at P = 1e-5 K_N its state does not depend on
+  κ in reduced units).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
+- **Strain rates** are read as areal rates −Ȧ/A (docs/compaction.md): method 1 runs
+  uncapped (the paper's "original procedure"), method 2's P* = 0.01 stage is capped at
+  −Ȧ/A ≤ 0.05 T0⁻¹ (`fix pr/baro ... erate 0.05 cap area`; records made before this carry the
+  per-axis cap, which hardly engages); every record since has the peak rates of its stage
+  (`peak_rate_axis`, `peak_rate_area`).
 - **Contact kinematics under the barostat**: the relative velocity of a pair includes the
   affine part of the cell's deformation, (L̇/L)(x_j − x_i) (`domain->h_rate`, see
   docs/pair_cohesive_disk.rst), so the contact damping acts on the cell's motion too.  (A
@@ -478,8 +467,10 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
   aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
   recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
-  criterion.  V0 scan and extreme cases use the series-B protocol (κ = 1e2 while aggregating,
-  Φ_I = 0.26 for the extremes, 0.36 for the V0 scan), N as in the tables.
+  criterion.  Extreme cases use the series-B protocol (κ = 1e2 while aggregating, Φ_I =
+  0.26); the V0 scan is run under series A's conditions (series `V0A`: Φ_I = 0.36, κ = 1e5
+  throughout, as the paper varies V0 around its most used value), and, as a variant, under
+  series B's soft aggregation (series `V0`, κ = 1e2 while aggregating, κ = 1e4).
 - Columns "(all, at end)" average every sample at the end of its run, equilibrated or not;
   they are not results in the paper's sense.
 
@@ -531,14 +522,9 @@ method-2 fits rough.
 
 {fractal_table(records)}
 
-### Fits of the sample-averaged I(k)
+## Structure: ξ and ⟨R⟩_w (paper section V)
 
-The paper fits I(k) averaged over the samples of a series; here the equilibrated samples of
-each series and pressure, I(k) on the k bins of the first sample (log-log interpolation),
-standard errors of the mean, fitted by `cd-structure --fit-input` over k ≤ 2π/a (ξ "not
-resolved" when the smallest k is above 1/ξ).
-
-{averaged}
+{structure_section.structure_section(records, averages, note)}
 
 ## Rigidity and the Rumpf relation
 

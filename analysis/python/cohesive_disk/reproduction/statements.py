@@ -36,8 +36,25 @@ def _sem(values):
     return float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1 else 0.0
 
 
+def _values_by(rs, key, field):
+    """{value of key: [values of field]} over the records rs."""
+    out = {}
+    for r in rs:
+        out.setdefault(r[key], []).append(r[field])
+    return out
+
+
+def _conclude(checks, parts, criterion, missing):
+    """The (verdict, value, criterion) of a statement from its per-group checks: not measured
+    (with the reason `missing`) when there are none, else agrees when all of them hold."""
+    if not checks:
+        return NOT_MEASURED, missing, None
+    return (AGREES if all(checks) else CONTRADICTS), "; ".join(parts), criterion
+
+
 def _paper_kappa(rs):
-    """The records at the paper's kappa (1e5) if there are any, else all; and that kappa."""
+    """The records at the paper's kappa (1e5) if there are any, else all; and that kappa.
+    (Method 1 and series A: the paper's kappa is 1e5.)"""
     at_paper = [r for r in rs if r["kappa"] == 1e5]
     chosen = at_paper or rs
     return chosen, (chosen[0]["kappa"] if chosen else None)
@@ -74,10 +91,8 @@ def initial_density_trend(records):
     coh, kappa = _paper_kappa(_method1(records, cohesive=True))
     signs, parts = [], []
     for mu, rolling in sorted({(r["mu"], r["rolling"]) for r in coh}):
-        by_phi = {}
-        for r in coh:
-            if (r["mu"], r["rolling"]) == (mu, rolling):
-                by_phi.setdefault(r["phi_I"], []).append(r["phi"])
+        by_phi = _values_by([r for r in coh if (r["mu"], r["rolling"]) == (mu, rolling)],
+                            "phi_I", "phi")
         if len(by_phi) < 2:
             continue
         phis = sorted(by_phi)
@@ -85,10 +100,9 @@ def initial_density_trend(records):
         signs.append(lo > hi)
         parts.append(f"{_friction_label(mu, rolling)}: Φ = {lo:.3f} (Φ_I = {phis[0]:g}) → "
                      f"{hi:.3f} (Φ_I = {phis[-1]:g})")
-    if not signs:
-        return NOT_MEASURED, "fewer than two Φ_I per friction", None
-    verdict = AGREES if all(signs) else CONTRADICTS
-    return verdict, f"κ = {kappa:.0e}; " + "; ".join(parts), "Φ lower at the highest Φ_I"
+    return _conclude(signs, [f"κ = {kappa:.0e}" if kappa else ""] + parts,
+                     "Φ lower at the highest Φ_I",
+                     "fewer than two Φ_I per friction")
 
 
 def uncapped_rate(records):
@@ -135,7 +149,7 @@ def cap_effect(records):
 
 def method_coordination(records):
     """III.C: under P* = 0.01, z of methods 1 and 2 are similar although Phi differs much."""
-    m2 = _eq(records, method=2, series="A", pstar=0.01)
+    m2, _ = _paper_kappa(_eq(records, method=2, series="A", pstar=0.01))
     if not m2:
         return NOT_MEASURED, "no series-A records at P* = 0.01", None
     parts, ok = [], []
@@ -149,16 +163,37 @@ def method_coordination(records):
         ok.append(abs(z1 - z2) / z1 < 0.05 and abs(p1 - p2) / p1 > 0.10)
         parts.append(f"{_friction_label(0.5, rolling)}: method 1 z = {z1:.2f} (Φ = {p1:.3f}), "
                      f"series A z = {z2:.2f} (Φ = {p2:.3f})")
-    if not ok:
-        return NOT_MEASURED, "no method-1 counterpart (Φ_I = 0.36, μ = 0.5)", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
-        "|Δz|/z < 5 % while |ΔΦ|/Φ > 10 %"
+    return _conclude(ok, parts, "|Δz|/z < 5 % while |ΔΦ|/Φ > 10 %",
+                     "no method-1 counterpart (Φ_I = 0.36, μ = 0.5)")
+
+
+def method2_looser(records):
+    """III.B: under P* = 0.01 'the final solid fraction ... is considerably lower than the one
+    obtained with method 1', and at P* = 0 it is 'close to Phi_I'."""
+    m2, _ = _paper_kappa(_eq(records, method=2, series="A"))
+    parts, ok = [], []
+    for rolling in sorted({r["rolling"] for r in m2}):
+        a0 = [r for r in m2 if r["rolling"] == rolling and r["pstar"] == 0.0]
+        a1 = [r for r in m2 if r["rolling"] == rolling and r["pstar"] == 0.01]
+        m1, _ = _paper_kappa(_method1(records, cohesive=True, phi_I=0.36, mu=0.5,
+                                      rolling=rolling))
+        label = _friction_label(0.5, rolling)
+        if a0:
+            p0 = _mean(a0, "phi")
+            ok.append(abs(p0 / a0[0]["phi_I"] - 1.0) < 0.05)
+            parts.append(f"{label}: P* = 0 Φ = {p0:.3f} (Φ_I = {a0[0]['phi_I']:g})")
+        if a1 and m1:
+            p1, pm = _mean(a1, "phi"), _mean(m1, "phi")
+            ok.append(p1 < 0.9 * pm)
+            parts.append(f"{label}: P* = 0.01 Φ = {p1:.3f} against method 1's {pm:.3f}")
+    return _conclude(ok, parts, "P* = 0: Φ within 5 % of Φ_I; P* = 0.01: Φ at least 10 % "
+                     "below method 1's from the same Φ_I", "no series-A records")
 
 
 def zero_force_fraction(records):
     """IV: in series A at P* = 0 a finite proportion of contacts carries vanishing forces; it
     'is smaller ... with RR, and drops as P* reaches 0.01' (without and with RR)."""
-    a = _eq(records, method=2, series="A")
+    a, _ = _paper_kappa(_eq(records, method=2, series="A"))
     frac = {}
     for r in a:
         if r.get("z_zero") is not None and r.get("z"):
@@ -172,11 +207,9 @@ def zero_force_fraction(records):
             checks.append(mean[(rolling, 0.01)] < mean[(rolling, 0.0)])
             parts.append(f"{'RR' if rolling else 'no RR'}: z0/z = {mean[(rolling, 0.0)]:.3f} "
                          f"(P* = 0) → {mean[(rolling, 0.01)]:.3f} (P* = 0.01)")
-    if not checks:
-        return NOT_MEASURED, "no series-A records of both RR cases or both pressures", None
-    return (AGREES if all(checks) else CONTRADICTS), "; ".join(parts), \
-        "z0/z (z0: contacts with |N| below the tolerance) lower with RR at P* = 0, and lower " \
-        "at P* = 0.01 than at 0 in each RR case"
+    return _conclude(checks, parts, "z0/z (z0: contacts with |N| below the tolerance) lower "
+                     "with RR at P* = 0, and lower at P* = 0.01 than at 0 in each RR case",
+                     "no series-A records of both RR cases or both pressures")
 
 
 def coordination_with_v0(records):
@@ -186,42 +219,46 @@ def coordination_with_v0(records):
         return NOT_MEASURED, "no V0-scan records", None
     parts, ok = [], []
     for series, pstar in sorted({(r["series"], r["pstar"]) for r in rs}):
-        by_v0 = {}
-        for r in rs:
-            if (r["series"], r["pstar"]) == (series, pstar):
-                by_v0.setdefault(r["v0"], []).append(r["z"])
+        by_v0 = _values_by([r for r in rs if (r["series"], r["pstar"]) == (series, pstar)],
+                           "v0", "z")
         if len(by_v0) < 2:
             continue
         z = [float(np.mean(by_v0[v])) for v in sorted(by_v0)]
         ok.append(all(b >= a for a, b in zip(z, z[1:])))
         parts.append(f"{series}, P* = {pstar:g}: z = " + ", ".join(
             f"{zi:.2f} (V0/V* = {v:g})" for zi, v in zip(z, sorted(by_v0))))
-    if not ok:
-        return NOT_MEASURED, "fewer than two V0 per series", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), "z non-decreasing in V0"
+    return _conclude(ok, parts, "z non-decreasing in V0", "fewer than two V0 per series")
 
 
 def frictionless_floppy(records):
     """III.B: the frictionless cohesive aggregate at P* = 0 is 'obviously floppy' (z < 4, floppy
-    modes), its rigidification 'too slow to be efficiently followed in our simulations'."""
-    rs = [r for r in records if r.get("series") == "B-frictionless" and r.get("pstar") == 0.0
-          and r.get("z") is not None]
+    modes), its rigidification 'too slow to be efficiently followed in our simulations'.  The
+    verdict is on the state the paper describes, the paper's dynamics alone at its step cap
+    (series B-frictionless-undamped); the settled state is listed beside it."""
+    rs = [r for r in records if r.get("pstar") == 0.0 and r.get("z") is not None
+          and r.get("series") in ("B-frictionless", "B-frictionless-undamped")]
     if not rs:
         return NOT_MEASURED, "no frictionless record at P* = 0", None
     parts, floppy = [], []
-    for r in rs:
+    for r in sorted(rs, key=lambda r: (r["series"], r["N"], r["seed"])):
         k = r.get("k")
-        floppy.append(r["z"] < 4.0 and (k or 0) > 0)
-        parts.append(f"N = {r['N']}, seed {r['seed']}: z = {r['z']:.2f}, k = {k}, "
+        dynamics = "paper's dynamics" if r["series"].endswith("undamped") else "settled"
+        if dynamics == "paper's dynamics" or not any(x["series"].endswith("undamped") for x in rs):
+            floppy.append(r["z"] < 4.0 and (k or 0) > 0)
+        parts.append(f"{dynamics}, N = {r['N']}, seed {r['seed']}: z = {r['z']:.2f}, k = {k}, "
                      f"{'equilibrated' if r.get('equilibrated') else 'not equilibrated'}"
                      f"{' after settling' if r.get('settled') else ''}")
-    return (AGREES if all(floppy) else CONTRADICTS), "; ".join(parts), "z < 4 and k > 0"
+    return (AGREES if all(floppy) else CONTRADICTS), "; ".join(parts), \
+        "z < 4 and k > 0 in the state of the paper's dynamics (the settled one if there is none)"
 
 
 def fractal_dimension_kept(records):
     """V: the fractal dimension is conserved between P* = 0 and P* = 0.01."""
     rs = [r for r in _eq(records, method=2, series=lambda s: s in ("A", "B"))
           if r.get("fit_converged") and r.get("dF") is not None]
+    paper = [r for r in rs if r["series"] == "A" and r["kappa"] == 1e5]
+    if paper:   # series A at the paper's kappa, series B as it is (kappa_agg 1e2, then 1e4)
+        rs = paper + [r for r in rs if r["series"] == "B"]
     parts, ok = [], []
     for series, rolling in sorted({(r["series"], r["rolling"]) for r in rs}):
         d = {p: [r["dF"] for r in rs if (r["series"], r["rolling"], r["pstar"]) ==
@@ -232,10 +269,31 @@ def fractal_dimension_kept(records):
         ok.append(abs(d1 - d0) <= max(0.05, 2.0 * np.hypot(_sem(d[0.0]), _sem(d[0.01]))))
         parts.append(f"series {series}, {'RR' if rolling else 'no RR'}: d_F = {d0:.2f} (P* = 0) "
                      f"→ {d1:.2f} (P* = 0.01)")
-    if not ok:
-        return NOT_MEASURED, "no converged fits at both pressures", None
-    return (AGREES if all(ok) else CONTRADICTS), "; ".join(parts), \
-        "|Δd_F| ≤ max(0.05, twice the combined standard error of the sample means)"
+    return _conclude(ok, parts,
+                     "|Δd_F| ≤ max(0.05, twice the combined standard error of the sample means)",
+                     "no converged fits at both pressures")
+
+
+def blob_size(records):
+    """Abstract and V: density correlations are fractal 'up to a characteristic correlation
+    length xi of the order of ten particle diameters'."""
+    rs = [r for r in _eq(records, method=2, series=lambda s: s in ("A", "B"))
+          if r.get("fit_converged") and r.get("xi") is not None]
+    paper = [r for r in rs if r["series"] == "A" and r["kappa"] == 1e5]
+    rs = paper + [r for r in rs if r["series"] == "B"] if paper else rs
+    if not rs:
+        return NOT_MEASURED, "no converged fits of series A or B", None
+    parts, ok = [], []
+    for series, rolling, pstar in sorted({(r["series"], r["rolling"], r["pstar"]) for r in rs}):
+        xi = [r["xi"] for r in rs if (r["series"], r["rolling"], r["pstar"]) ==
+              (series, rolling, pstar)]
+        mean = float(np.mean(xi))
+        ok.append(3.0 <= mean <= 30.0)
+        parts.append(f"series {series}, {'RR' if rolling else 'no RR'}, P* = {pstar:g}: "
+                     f"ξ = {mean:.1f} a ({len(xi)} fits)")
+    return _conclude(ok, parts,
+                     "per-sample ξ (the records' fits) between 3 a and 30 a (\"of the order of ten\")",
+                     "no converged fits of series A or B")
 
 
 CHECKS = [
@@ -245,10 +303,13 @@ CHECKS = [
     ("III.C", "caps 0.05 and 0.015 T0⁻¹ lower Φ by about 10 %, 0.10 hardly", cap_effect),
     ("III.C", "at P* = 0.01, z of methods 1 and 2 are similar despite very different Φ",
      method_coordination),
+    ("III.B", "method 2 stays near Φ_I at P* = 0 and ends much looser than method 1 at "
+     "P* = 0.01", method2_looser),
     ("IV", "fewer force-free contacts with RR and at P* = 0.01", zero_force_fraction),
     ("III.B", "z rises with V0", coordination_with_v0),
     ("III.B", "the frictionless aggregate at P* = 0 is floppy (z < 4)", frictionless_floppy),
     ("V", "the fractal dimension is kept from P* = 0 to 0.01", fractal_dimension_kept),
+    ("abstract, V", "the blob size ξ is of the order of ten particle diameters", blob_size),
 ]
 
 
