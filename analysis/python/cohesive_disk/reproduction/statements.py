@@ -245,7 +245,7 @@ def frictionless_floppy(records):
         dynamics = "paper's dynamics" if r["series"].endswith("undamped") else "settled"
         if dynamics == "paper's dynamics" or not any(x["series"].endswith("undamped") for x in rs):
             floppy.append(r["z"] < 4.0 and (k or 0) > 0)
-        parts.append(f"{dynamics}, N = {r['N']}, seed {r['seed']}: z = {r['z']:.2f}, k = {k}, "
+        parts.append(f"{dynamics}, N = {r['N']}, seed {r['seed']}: z = {r['z']:.3f}, k = {k}, "
                      f"{'equilibrated' if r.get('equilibrated') else 'not equilibrated'}"
                      f"{' after settling' if r.get('settled') else ''}")
     return (AGREES if all(floppy) else CONTRADICTS), "; ".join(parts), \
