@@ -410,6 +410,9 @@ def write_report(records, runs):
     written states from the run folders `runs` (a folders.RunFolders) where they are."""
     duplicates = len(records) - len(unique(records))
     records = unique(records)
+    # the speed-accuracy study's samples change the numerics on purpose: docs/tradeoff.md
+    trade = sum(r["case"].startswith("trade_") for r in records)
+    records = [r for r in records if not r["case"].startswith("trade_")]
     os.makedirs(DOCS, exist_ok=True)
     made = figures(records) if records else []
     averages, more, note = structure_figures(records, runs)
@@ -424,6 +427,8 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
 ## Status
 
 {status_lines(records) if records else "No records."}
+- {trade} records of the speed–accuracy study (`trade_*` cases, other time steps, tolerances,
+  cell masses) are left out of every table here: they are docs/tradeoff.md's.
 - {duplicates} records left out: superseded by a later run of the same sample (a retry of a
   crash, a re-run, or a sample run twice by two drivers at once); the
   report uses the latest run of each sample, whatever its outcome.
