@@ -125,12 +125,13 @@ def method2_tables(records):
     if not rs:
         return "No method-2 series A/B records."
     rows = []
-    for (series, phi_i, mu, rr, pstar, n), g in group(
-            rs, lambda r: (r["series"], r["phi_I"], r["mu"], rr_label(r), r["pstar"], r["N"])).items():
-        rows.append([series, phi_i, mu, rr, pstar, n]
+    for (series, phi_i, mu, rr, pstar, kappa, n), g in group(
+            rs, lambda r: (r["series"], r["phi_I"], r["mu"], rr_label(r), r["pstar"], r["kappa"],
+                           r["N"])).items():
+        rows.append([series, phi_i, mu, rr, pstar, f"{kappa:.0e}", n]
                     + stat_columns(g, ["phi", "z", "z_plus", "z_minus", "z_zero"])
                     + [settled_count(g)])
-    return table(rows, ["series", "Φ_I", "μ", "RR", "P*", "N", "n eq/n", "Φ", "z", "z+", "z−",
+    return table(rows, ["series", "Φ_I", "μ", "RR", "P*", "κ", "N", "n eq/n", "Φ", "z", "z+", "z−",
                         "z0", "Φ (all, at end)", "z (all, at end)", "eq. after settling"])
 
 
@@ -157,17 +158,18 @@ def fractal_table(records):
     if not rs:
         return "No method-2 records."
     rows = []
-    for (series, v0, rr, pstar, n), g in group(
-            rs, lambda r: (r["series"], r.get("v0"), rr_label(r), r["pstar"], r["N"])).items():
+    for (series, v0, rr, pstar, kappa, n), g in group(
+            rs, lambda r: (r["series"], r.get("v0"), rr_label(r), r["pstar"], r["kappa"],
+                           r["N"])).items():
         eq = [r for r in g if r.get("equilibrated")]
         # a fit that did not converge (LM) gives no d_F, xi
         fit = [r for r in eq if r.get("fit_converged")]
         fit_all = [r for r in g if r.get("fit_converged")]
-        rows.append([series, v0, rr, pstar, n, f"{len(eq)}/{len(g)}", len(fit),
+        rows.append([series, v0, rr, pstar, f"{kappa:.0e}", n, f"{len(eq)}/{len(g)}", len(fit),
                      mean_std([r.get("dF") for r in fit], 2), resolved_xi(fit),
                      mean_std([r.get("Rw") for r in eq], 2), len(fit_all),
                      mean_std([r.get("dF") for r in fit_all], 2), resolved_xi(fit_all)])
-    return table(rows, ["series", "V0/V*", "RR", "P*", "N", "n eq/n", "fits converged (eq)",
+    return table(rows, ["series", "V0/V*", "RR", "P*", "κ", "N", "n eq/n", "fits converged (eq)",
                         "d_F", "ξ/a [resolved/fits]", "⟨R⟩_w/a", "fits converged (all)",
                         "d_F (all)", "ξ/a (all) [resolved/fits]"])
 
