@@ -33,6 +33,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from cohesive_disk.istate import make_istate, write_data
+from cohesive_disk.reproduction.cases import scene_timestep
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -163,10 +164,6 @@ def read_series(folder):
     return np.loadtxt(os.path.join(folder, "state.series"), comments="#")
 
 
-def timestep(kappa):
-    return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / 50  # scene.lmp's rule
-
-
 def measure(s, folder, proc, wall):
     r = dict(s, wall_s=round(wall, 1))
     log = open(os.path.join(folder, "log.lammps")).read()
@@ -180,7 +177,7 @@ def measure(s, folder, proc, wall):
     series = read_series(folder)
     step, rate, phi = series[:, 0], np.abs(series[:, 1:3]).max(axis=1), series[:, 3]
     k = int(np.argmax(rate))
-    dt = timestep(s["kappa"])
+    dt = scene_timestep(s["kappa"])
     r.update(peak_rate=float(rate[k]), t_peak=float(step[k] * dt), phi_at_peak=float(phi[k]),
              final_rate=float(rate[-1]))
     # the cell's inertia and its momentum M eps_dot at the peak: M = 0.3 sum(m)/sqrt(Lx Ly)
@@ -334,7 +331,7 @@ def watch(s, watch_every, run=True):
     pairs = read_frames(os.path.join(folder, "state_watch.contacts"), 3)
     data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
     diam = np.array([float(line.split()[2]) for line in data if len(line.split()) >= 7])
-    dt = timestep(s["kappa"])
+    dt = scene_timestep(s["kappa"])
     rate_at = dict(zip(series[:, 0].astype(int), series[:, 1:3]))
     frames = []
     previous = None
@@ -598,7 +595,7 @@ def snapshots(every=2000):
             ax.set_xlim(box[0]), ax.set_ylim(box[1])
             ax.set_aspect("equal")
             ax.set_xticks([]), ax.set_yticks([])
-            ax.set_title(f"t = {step * timestep(s['kappa']):.1f} T0, Φ = {phis[k]:.2f}",
+            ax.set_title(f"t = {step * scene_timestep(s['kappa']):.1f} T0, Φ = {phis[k]:.2f}",
                          fontsize=9)
         row[0].set_ylabel("uncapped" if s["cap"] == "uncapped" else
                           f"cap {s['cap'][3:]} per axis", fontsize=10)

@@ -25,6 +25,7 @@ import numpy as np
 from cohesive_disk import modal_damping, read_frames, read_states
 from cohesive_disk.istate import make_istate, write_data
 from cohesive_disk.log import thermo_tables
+from cohesive_disk.reproduction.cases import scene_timestep
 from cohesive_disk.state import PairKind
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -42,11 +43,6 @@ CASES = [dict(name=f"phi0.36_mu0.5_{'rr' if mur else 'norr'}", phi_I=0.36, mu=0.
               kappa=1e4, n=1400, max_steps=200000, frames=40, frame_every=250)
          for mur in (0.0, 0.005)]
 SEEDS = (1, 2)
-
-
-def timestep(kappa):
-    """dt of scene.lmp: tau/50 with tau = 2 pi sqrt(0.125/k), k = max(K_N, F0/D0)."""
-    return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / 50
 
 
 def load(path=RECORDS):
@@ -149,7 +145,7 @@ def measure(case, seed, folder, wall):
     prefix = os.path.join(folder, "w_watch")
     states = read_states(prefix)
     frames = read_frames(prefix + ".atoms")
-    dt = timestep(case["kappa"])
+    dt = scene_timestep(case["kappa"])
     run_time = case["max_steps"] * dt
     picked = sorted({0, len(frames) // 2, len(frames) - 1})
     analysed = [analyse_frame(states[k], frames[k], case, run_time) for k in picked]

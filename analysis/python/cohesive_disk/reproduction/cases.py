@@ -14,6 +14,12 @@ SETTLE_PROTOCOL = 2
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 
 
+def scene_timestep(kappa, divisor=50):
+    """examples/common/scene.lmp's time step: tau/divisor, tau = 2 pi sqrt(0.125/k) with
+    k = max(K_N, F0/D0) = max(kappa, 1e3) (a = F0 = 1, D0 = 1e-3 a)."""
+    return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / divisor
+
+
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
          v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
          erate=None, dt_divisor=None, tolerance=None, mass_scale=None):
@@ -55,8 +61,7 @@ def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05
     def steps(cap):
         # a capped compaction from Phi_I to ~0.65 lasts at least ln(0.65/0.13)/cap T0: give it
         # three times that (dt = tau/50 at kappa: 1.4e-4 T0 at 1e5)
-        dt = 2 * math.pi * math.sqrt(0.125 / kappa) / 50
-        return max(max_steps, int(3 * math.log(0.65 / 0.13) / cap / dt))
+        return max(max_steps, int(3 * math.log(0.65 / 0.13) / cap / scene_timestep(kappa)))
     return [case(f"m1_coh_phi0.13_mu{mu}_{'rr' if with_rr else 'norr'}_N1400_k{kappa:.0e}"
                  f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
                  max_steps=steps(cap), kappa=kappa, erate=cap)
