@@ -60,3 +60,38 @@ def test_a_method1_run_takes_the_time_step_tolerance_and_mass_it_is_given(tmp_pa
     assert steps and steps[-1] == pytest.approx(dt, rel=1e-9)
     assert "cohesive/equilibrium baro baro tolerance 0.0003" in text
     assert f"mass {mass:.10g}" in text
+
+
+def settled_run(tmp_path, tolerance):
+    """A 40-disk method-1 sample with a short undamped stage, settled at `tolerance`: the
+    steps of its damped stage(s) and its last EQUILIBRIUM line's force ratio."""
+    pos, diam, side = make_istate(40, 0.3, 5)
+    folder = tmp_path / f"t{tolerance:g}"
+    folder.mkdir()
+    write_data(folder / "is.data", pos, diam, side)
+    c = cases.case("t", 1, 0.3, 0.5, 0.0, kappa=1e4, max_steps=2000, tolerance=tolerance,
+                   n=40)
+    command = run.lammps_command(c, str(folder / "is.data"), str(folder / "s"),
+                                 cell_mass=run.default_cell_mass(diam, side))
+    proc = subprocess.run(command, cwd=folder, env=ENV, capture_output=True, text=True,
+                          timeout=300)
+    text = open(folder / "log.lammps").read()
+    assert proc.returncode == 0, lammps_log.error_line(text) or proc.stderr[-2000:]
+    # the damped stages are the runs under fix cdSettle (langevin)
+    damped = re.findall(r"fix cdSettle all langevin.*?\nLoop time of \S+ on \d+ procs for (\d+) "
+                        r"steps", text, re.S)
+    line = re.findall(r"^EQUILIBRIUM METHOD1 .*$", text, re.M)[-1].split()
+    return sum(int(s) for s in damped), float(line[6]), int(line[-1])
+
+
+@requires_lammps
+def test_the_settling_stops_at_the_tolerance_it_is_given(tmp_path):
+    """The damped settling ends when the contact forces balance within the criterion's own
+    tolerance: a 3e-3 settling stops well before a 1e-4 one (the damping time is 1 T0, so
+    from 3e-3 to 1e-4 F1 takes ~3.4 T0, thousands of steps), and each ends within its own
+    (1e-2 would pass the unloaded I-state: its stress ratio is 0.01)."""
+    loose_steps, loose_force, loose_settled = settled_run(tmp_path, 3e-3)
+    tight_steps, tight_force, tight_settled = settled_run(tmp_path, 1e-4)
+    assert loose_settled == 1 and tight_settled == 1
+    assert loose_force < 3e-3 and tight_force < 1e-4
+    assert loose_steps < tight_steps - 2000, (loose_steps, tight_steps)
