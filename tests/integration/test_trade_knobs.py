@@ -95,3 +95,39 @@ def test_the_settling_stops_at_the_tolerance_it_is_given(tmp_path):
     assert loose_settled == 1 and tight_settled == 1
     assert loose_force < 3e-3 and tight_force < 1e-4
     assert loose_steps < tight_steps - 2000, (loose_steps, tight_steps)
+
+
+@requires_lammps
+@pytest.mark.parametrize("preset, extra, kappa, divisor, tolerance", [
+    ("converged", [], 1e5, 100, "1e-05"),
+    ("converged", ["-var", "kappa", "1e4"], 1e4, 100, "1e-05"),     # a -var beside it wins
+    ("paper", [], 1e5, 50, None)])
+def test_method1_takes_a_preset_by_name(tmp_path, preset, extra, kappa, divisor, tolerance):
+    pos, diam, side = make_istate(40, 0.3, 5)
+    write_data(tmp_path / "is.data", pos, diam, side)
+    command = [ENV["LMP"], "-in", os.path.join(ENV["COHESIVE_DISK_ROOT"], "examples", "method1",
+                                                "in.method1"),
+               "-var", "data", "is.data", "-var", "out", "s", "-var", "preset", preset,
+               "-var", "max_steps", "200", "-log", "log.lammps", "-screen", "none"] + extra
+    proc = subprocess.run(command, cwd=tmp_path, env=ENV, capture_output=True, text=True,
+                          timeout=300)
+    text = open(tmp_path / "log.lammps").read()
+    assert proc.returncode == 0, lammps_log.error_line(text) or proc.stderr[-2000:]
+    steps = [float(m) for m in re.findall(r"^timestep ([-+.0-9eE]+)$", text, re.M)]
+    assert steps[-1] == pytest.approx(cases.scene_timestep(kappa, divisor), rel=1e-9)
+    assert re.search(r"^pair_coeff .* kn %g " % kappa, text, re.M)
+    if tolerance:
+        assert f"cohesive/equilibrium baro baro tolerance {tolerance}" in text
+    else:
+        assert re.search(r"^compute eq all cohesive/equilibrium baro baro\s*$", text, re.M)
+
+
+@requires_lammps
+def test_an_unknown_preset_is_an_error_naming_it(tmp_path):
+    command = [ENV["LMP"], "-in", os.path.join(ENV["COHESIVE_DISK_ROOT"], "examples", "method1",
+                                                "in.method1"),
+               "-var", "preset", "fastest", "-log", "log.lammps", "-screen", "none"]
+    proc = subprocess.run(command, cwd=tmp_path, env=ENV, capture_output=True, text=True,
+                          timeout=60)
+    assert proc.returncode != 0
+    assert "presets/fastest.lmp" in open(tmp_path / "log.lammps").read() + proc.stdout

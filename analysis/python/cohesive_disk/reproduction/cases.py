@@ -20,6 +20,12 @@ def scene_timestep(kappa, divisor=50):
     return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / divisor
 
 
+def step_scale(kappa, divisor=None):
+    """How many more steps than at kappa = 1e4, dt = tau/50 a stage needs to last as long in
+    time units (dt ~ 1/sqrt(k), k = max(K_N, F0/D0) = K_N for kappa >= 1e3)."""
+    return scene_timestep(1e4) / scene_timestep(kappa, divisor or 50)
+
+
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
          v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
          erate=None, dt_divisor=None, tolerance=None, mass_scale=None):

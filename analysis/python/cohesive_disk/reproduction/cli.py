@@ -33,7 +33,7 @@ import os
 import signal
 import sys
 
-from . import folders, report, tradeoff
+from . import folders, presets, report, tradeoff
 from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
@@ -75,7 +75,8 @@ def parser(prog):
     sub.add_parser("report", parents=[files],
                    help="write docs/reproduction/README.md from results.json")
     sub.add_parser("tradeoff", parents=[files],
-                   help="write docs/tradeoff.md from the records of the trade_* sets")
+                   help="write docs/tradeoff.md and the examples' presets from the records of the "
+                        "trade_* sets")
     return ap
 
 
@@ -111,6 +112,6 @@ def command(a):
             print(f"stopped by {signal.Signals(CHILDREN.stop_signal).name}: no record changed")
             end_as_killed(CHILDREN.stop_signal)
     elif a.cmd == "tradeoff":
-        tradeoff.write_tradeoff(records.load())
+        tradeoff.write_tradeoff(records.load(), presets_folder=presets.FOLDER)
     else:
         report.write_report(records.load(), runs)

@@ -1,7 +1,6 @@
 """One sample: its I-state, its LAMMPS run (examples/method1|2/in.method*), and its records,
 one per equilibrium stage, measured on the written states."""
 import fcntl
-import math
 import os
 import time
 
@@ -9,7 +8,7 @@ import numpy as np
 
 from .. import istate, log, read_state
 from ..aggregates import count_aggregates
-from .cases import SETTLE, SETTLE_PROTOCOL, VSTAR
+from .cases import SETTLE, SETTLE_PROTOCOL, VSTAR, step_scale
 from .folders import ROOT
 from .measure import measure_state
 from .processes import CHILDREN
@@ -31,9 +30,8 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None):
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
            "cohesion": 1 if c["cohesive"] else 0, "max_steps": c["max_steps"],
            "thermo_every": 20000}
-    # the settling stage lasts as long in time units whatever the time step (dt ~ 1/sqrt(k),
-    # k = max(K_N, F0/D0) = K_N for kappa >= 1e3)
-    steps_scale = math.sqrt(max(c["kappa"], 1e3) / 1e4) * (c.get("dt_divisor") or 50) / 50
+    # the settling stage lasts as long in time units whatever the time step
+    steps_scale = step_scale(c["kappa"], c.get("dt_divisor"))
     var["max_steps"] = int(round(c["max_steps"] * (c.get("dt_divisor") or 50) / 50))
     var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
                 for k, v in SETTLE.items()})

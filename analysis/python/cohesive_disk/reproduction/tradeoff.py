@@ -15,6 +15,7 @@ import re
 
 import numpy as np
 
+from . import presets
 from .folders import ROOT
 from .tables import table
 
@@ -147,9 +148,22 @@ def pareto_figure(rows, path):
     plt.close(fig)
 
 
-def write_tradeoff(records, path=REPORT):
-    """docs/tradeoff.md (and its figure) from the records; returns the text."""
+def fast_sentence(fast):
+    """What the fast preset is, from presets.fast_setting."""
+    if fast is None:
+        return ("is the reference for now: no numerical setting is within "
+                f"{WITHIN:g} sd in every case yet.")
+    return (f"is the setting {fast[0]}, the cheapest numerical one within {WITHIN:g} sd in every "
+            f"case ({fast[2]:.2f}× faster than the reference in the slower case).")
+
+
+def write_tradeoff(records, path=REPORT, presets_folder=None):
+    """docs/tradeoff.md (and its figure) from the records; returns the text.  With
+    `presets_folder` (presets.FOLDER for the examples) the presets are written there too."""
     rows = comparison(records)
+    fast = presets.fast_setting(rows)
+    if presets_folder:
+        presets.write_presets(rows, presets_folder)
     head = ["Φ_I", "setting", "N", "seeds", "eq"] + [name for _, name in OBSERVABLES] + [
         "worst (sd)", "within 2 sd", "wall (s)", "steps", "speed-up"]
     cells = []
@@ -181,6 +195,15 @@ when every deviation is below {WITHIN:g}.
 
 {len(rows)} settings measured.  Knobs that are free speed (every cheaper setting within
 {WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
+
+Presets: `-var preset NAME` in examples/method1/in.method1 and examples/method2/in.method2
+(files examples/common/presets/NAME.lmp, written with this page by
+`cohesive_disk.reproduction.presets`; a -var given beside it wins).  Only the numerical knobs
+(κ, Δt, tolerance) make presets: the cell mass and the cap change the compaction itself, N the
+sample.
+- "converged": the reference.
+- "paper": the paper's parameters (κ = 1e5, tolerance 1e-4 F1; Δt = τ/50, the paper gives none).
+- "fast": {fast_sentence(fast)}
 
 {figure}{table(cells, head) if cells else "No records of the trade_* sets yet: run `driver.py run trade_method1`."}
 """
