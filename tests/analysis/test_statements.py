@@ -96,6 +96,21 @@ def test_coordination_rises_with_v0_or_not():
     assert verdict(statements.coordination_with_v0, [v(0.95, 3.1), v(9.5, 3.0)]) == CONTRADICTS
 
 
+def test_series_a_with_rr_is_the_v0_scan_point_at_its_own_v0():
+    def v(v0, z):
+        return record(method=2, series="V0A", v0=v0, z=z, pstar=0.0)
+    series_a = record(method=2, series="A", v0=9.48, z=3.2, pstar=0.0, rolling=0.005)
+    no_rr = record(method=2, series="A", v0=9.48, z=2.0, pstar=0.0, rolling=0.0)
+    assert verdict(statements.coordination_with_v0, [v(0.95, 2.5), series_a, no_rr]) == AGREES
+    assert verdict(statements.coordination_with_v0,
+                   [v(0.95, 2.5), v(95.0, 3.3), dict(series_a, z=3.1)]) == AGREES
+    assert verdict(statements.coordination_with_v0,
+                   [v(0.95, 2.5), v(95.0, 3.3), dict(series_a, z=3.4)]) == CONTRADICTS
+    # another kappa is another scan: a series-A record at kappa 1e4 does not join a 1e5 one
+    assert verdict(statements.coordination_with_v0,
+                   [v(0.95, 2.5), dict(series_a, kappa=1e4, z=1.0)]) == NOT_MEASURED
+
+
 def test_frictionless_floppy():
     def f(z, k):
         return record(method=2, series="B-frictionless", pstar=0.0, mu=0.0, z=z, k=k)

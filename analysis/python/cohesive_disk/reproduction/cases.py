@@ -26,8 +26,11 @@ def step_scale(kappa, divisor=None):
     return scene_timestep(1e4) / scene_timestep(kappa, divisor or 50)
 
 
+SERIES_A_V0 = 9.48   # V0/V* of series A (and every method-2 case unless named)
+
+
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
-         v0=9.48, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
+         v0=SERIES_A_V0, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
          erate=None, dt_divisor=None, tolerance=None, mass_scale=None):
     """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
     paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
@@ -134,14 +137,26 @@ def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000, kappa=1e4):
                  kappa=kappa) for r in (False, True)]
 
 
-def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4, series="V0"):
+def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4, series="V0",
+                v0s=(0.095, 0.95, 9.5, 95.0)):
     """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36 (series "V0":
     series B's soft aggregation, kappa_agg = 1e2; series "V0A": series A's conditions, one
     kappa throughout, as the paper varies V0 around its most used value)."""
     tag = "" if series == "V0" else f"A_k{kappa:.0e}"
     return [case(f"v0scan{tag}_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series=series,
                  kappa_agg=kappa_agg, kappa=kappa, v0=v0, n=n, seeds=seeds, max_steps=max_steps)
-            for v0 in (0.095, 0.95, 9.5, 95.0)]
+            for v0 in v0s]
+
+
+def v0_scan_records(records):
+    """The V0 scan's records: series V0 and V0A, and series A's RR records (N = 1400) as the
+    V0A point at series A's V0 (series A *is* the scan's middle value under its own
+    conditions: Phi_I = 0.36, one kappa, RR), relabelled series "V0A"."""
+    out = [r for r in records if r.get("series") in ("V0", "V0A")]
+    out += [dict(r, series="V0A") for r in records
+            if r.get("series") == "A" and r.get("method") == 2 and r.get("rolling")
+            and r.get("N") == 1400 and r.get("v0") == SERIES_A_V0]
+    return out
 
 
 def extremes_set(n=1400, seeds=(1,), max_steps=2000000):
@@ -178,8 +193,12 @@ CASE_SETS = {
     "seriesA_k1e5_N5600_rr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
                                                   kappa=1e5)[1:],
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
-    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=6000000, kappa_agg=1e5,
-                                        kappa=1e5, series="V0A"),
+    # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR); its
+    # point at V0/V* = 9.48 is series A's RR records (v0_scan_records).  The caps: at kappa = 1e4
+    # with a soft aggregation V0/V* = 0.95 and 95 took ~3200 T0 to aggregate, 0.095 more than
+    # 2800 T0; at kappa = 1e5 a T0 is ~7100 steps
+    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=30000000, kappa_agg=1e5,
+                                        kappa=1e5, series="V0A", v0s=(0.95, 95.0, 0.095)),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),

@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import plot
 from . import state_figures, statements, structure_section
+from .cases import v0_scan_records
 from .folders import DOCS, ROOT
 from .tables import group, mean_std, rr_label, table
 
@@ -290,18 +291,20 @@ def figures(records):
         plot.save(fig, os.path.join(FIGURES, "method1_phi_z.png"), dpi=90)
         made.append(("method1_phi_z.png", "Method 1: Φ and z versus Φ_I (mean and std over all "
                      "samples at the end of their run)"))
-    v0 = [r for r in records if r.get("series") == "V0" and r.get("z") is not None]
+    v0 = [r for r in v0_scan_records(records) if r.get("z") is not None]
     if v0:
-        fig, ax = plt.subplots(figsize=(4, 3))
-        for pstar, g in group(v0, lambda r: (r["pstar"],)).items():
+        fig, ax = plt.subplots(figsize=(6.4, 3.2))
+        for (series, kappa, pstar), g in group(
+                v0, lambda r: (r["series"], r["kappa"], r["pstar"])).items():
             g = sorted(g, key=lambda r: r["v0"])
-            ax.semilogx([r["v0"] for r in g], [r["z"] for r in g], "o-", label=f"P*={pstar[0]}")
+            ax.semilogx([r["v0"] for r in g], [r["z"] for r in g], "o-" if series == "V0A"
+                        else "s--", label=f"{series} κ={kappa:g} P*={pstar}")
             ax.semilogx([r["v0"] for r in g if r.get("equilibrated")],
                         [r["z"] for r in g if r.get("equilibrated")], "k*", ms=10)
         ax.set_xlabel("V0/V*")
         ax.set_ylabel("z")
-        ax.legend(fontsize=7)
-        ax.set_title("V0 scan with RR (★ = equilibrated)", fontsize=8)
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+        ax.set_title("V0 scan with RR (★ = equilibrated; V0A at 9.48 = series A)", fontsize=7)
         plot.save(fig, os.path.join(FIGURES, "v0_scan_z.png"), dpi=90)
         made.append(("v0_scan_z.png", "Coordination number versus V0/V* (paper's fig. z-v0)"))
     xk = [r for r in records if r.get("x_k") and r.get("cohesive")]

@@ -7,6 +7,8 @@ kappa = 1e5 where such records exist, else kappa = 1e4 (the check says which).
 """
 import numpy as np
 
+from .cases import v0_scan_records
+
 AGREES, CONTRADICTS, NOT_MEASURED = "agrees", "contradicts", "not measured"
 
 
@@ -214,18 +216,19 @@ def zero_force_fraction(records):
 
 def coordination_with_v0(records):
     """III.B: z increases with the initial agitation V0 (fig. z-v0)."""
-    rs = _eq(records, method=2, series=lambda s: s in ("V0", "V0A"))
+    rs = _eq(v0_scan_records(records), method=2)
     if not rs:
         return NOT_MEASURED, "no V0-scan records", None
     parts, ok = [], []
-    for series, pstar in sorted({(r["series"], r["pstar"]) for r in rs}):
-        by_v0 = _values_by([r for r in rs if (r["series"], r["pstar"]) == (series, pstar)],
+    for series, kappa, pstar in sorted({(r["series"], r["kappa"], r["pstar"]) for r in rs}):
+        by_v0 = _values_by([r for r in rs
+                            if (r["series"], r["kappa"], r["pstar"]) == (series, kappa, pstar)],
                            "v0", "z")
         if len(by_v0) < 2:
             continue
         z = [float(np.mean(by_v0[v])) for v in sorted(by_v0)]
         ok.append(all(b >= a for a, b in zip(z, z[1:])))
-        parts.append(f"{series}, P* = {pstar:g}: z = " + ", ".join(
+        parts.append(f"{series} (κ = {kappa:g}), P* = {pstar:g}: z = " + ", ".join(
             f"{zi:.2f} (V0/V* = {v:g})" for zi, v in zip(z, sorted(by_v0))))
     return _conclude(ok, parts, "z non-decreasing in V0", "fewer than two V0 per series")
 
