@@ -21,10 +21,11 @@ def default_cell_mass(diameters, side):
     return 0.3 * float(np.sum(diameters ** 2)) * float(diameters.max()) / float(side)
 
 
-def lammps_command(c, data, out, nprocs=1, cell_mass=None):
+def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
     """The LAMMPS command line running case `c` on data file `data` with state prefix
     `out` (in.method1 or in.method2 with the case's variables), on `nprocs` ranks;
-    cell_mass: the default M of the I-state, for the case's mass_scale."""
+    cell_mass: the default M of the I-state, for the case's mass_scale; resume: the method-2
+    stage to continue from (in.method2's -var resume, see resume_stage)."""
     lmp = os.environ["LMP"]
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
@@ -41,6 +42,8 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None):
         # stages after an aggregation that ended at its cap with several aggregates are not
         # method 2: the run ends there (its STOP line is the records' error)
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"], stop_unaggregated=1)
+        if resume:
+            var["resume"] = resume
     extra = []
     if c.get("erate") and c["method"] == 2:
         var["erate"] = c["erate"]       # the P* = 0.01 stage's cap (on the area)
@@ -60,12 +63,61 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None):
     return (["mpirun", "-np", str(nprocs)] + cmd) if nprocs > 1 else cmd
 
 
-def sample_records(c, seed, folders, nprocs=1, lock=None):
+# a method-2 run writes a restart file at the end of these stages (in.method2): (the stage a
+# continuation starts from, its restart file in the run folder, the stage it follows)
+RESUME_POINTS = (("P001", "state_p0.restart", "P0"), ("P0", "state_agg.restart", "AGGREGATE"))
+LOG_PART = "log.part{}.lammps"
+
+
+def log_parts(folder):
+    """The logs of the earlier parts of an interrupted sample, in order."""
+    parts = []
+    while os.path.exists(os.path.join(folder, LOG_PART.format(len(parts) + 1))):
+        parts.append(os.path.join(folder, LOG_PART.format(len(parts) + 1)))
+    return parts
+
+
+def resume_stage(c, folder):
+    """The stage an interrupted method-2 sample continues from: the latest stage whose restart
+    file is in its folder and whose EQUILIBRIUM line an earlier part printed (an aggregation
+    only if it ended as one aggregate); None: start afresh."""
+    if c["method"] != 2:
+        return None
+    texts = log_parts(folder) + [os.path.join(folder, "log.lammps")]
+    stages = log.equilibrium_lines("".join(open(t).read() for t in texts if os.path.exists(t)))
+    for resume, restart, before in RESUME_POINTS:
+        done = stages.get(before)
+        if done and os.path.exists(os.path.join(folder, restart)) and (
+                before != "AGGREGATE" or done["aggregates"] == 1):
+            return resume
+    return None
+
+
+def start_part(c, folder, resume_allowed):
+    """Prepare the run folder for this part of a sample: its resume stage (None: a fresh run,
+    whose folder loses the earlier parts' logs and restart files) and the logs of the earlier
+    parts, the interrupted one's log.lammps kept as the last of them."""
+    resume = resume_stage(c, folder) if resume_allowed else None
+    if resume is None:
+        for f in log_parts(folder) + [os.path.join(folder, r) for _, r, _ in RESUME_POINTS]:
+            if os.path.exists(f):
+                os.remove(f)
+        return None, []
+    os.replace(os.path.join(folder, "log.lammps"),
+               os.path.join(folder, LOG_PART.format(len(log_parts(folder)) + 1)))
+    return resume, log_parts(folder)
+
+
+def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
     """Run one sample in its folder of `folders` (a RunFolders) and return its records (one
     per equilibrium stage reported); LAMMPS inherits the descriptor `lock` of the run folder's
-    lock (see lock_sample)."""
+    lock (see lock_sample).  resume_allowed (a sample without records: its last run was
+    interrupted): a method-2 sample continues from the last stage its restart files hold
+    (resume_stage); the records then read the earlier parts' logs too, and their wall time
+    adds the loop times those logs report."""
     folder = folders.sample(c["case"], seed)
     os.makedirs(folder, exist_ok=True)
+    resume, parts = start_part(c, folder, resume_allowed)
     data = os.path.join(folder, "istate.data")
     pos, diam, side = istate.make_istate(c["N"], c["phi_I"], seed)
     vel = None
@@ -74,21 +126,25 @@ def sample_records(c, seed, folders, nprocs=1, lock=None):
     istate.write_data(data, pos, diam, side, velocities=vel)
     out = os.path.join(folder, "state")
     start = time.time()
-    command = lammps_command(c, data, out, nprocs, cell_mass=default_cell_mass(diam, side))
+    command = lammps_command(c, data, out, nprocs, cell_mass=default_cell_mass(diam, side),
+                             resume=resume)
     returncode, stdout, stderr = CHILDREN.run(command, cwd=folder,
                                               pass_fds=() if lock is None else (lock,))
     wall = time.time() - start
     log_text = open(os.path.join(folder, "log.lammps")).read() if os.path.exists(
         os.path.join(folder, "log.lammps")) else ""
-    stages = log.equilibrium_lines(log_text)
-    cell_rates = log.cell_rate_lines(log_text)
+    earlier = "".join(open(p).read() for p in parts)
+    wall += sum(run["loop"] for run in log.timer_breakdowns(earlier))
+    stages = log.equilibrium_lines(earlier + log_text)
+    cell_rates = log.cell_rate_lines(earlier + log_text)
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
                                   "rolling", "kappa", "N", "undamped", "erate", "dt_divisor",
                                   "tolerance", "mass_scale")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
                 max_steps_per_stage=c["max_steps"], nprocs=nprocs,
-                settle_protocol=SETTLE_PROTOCOL, **SETTLE)
+                settle_protocol=SETTLE_PROTOCOL, resumed=resume, parts=len(parts) + 1,
+                **SETTLE)
     stages_pstar = ([("METHOD1", 0.01 if c["cohesive"] else None)] if c["method"] == 1
                     else [("P0", 0.0), ("P001", 0.01)])
     wanted = [(stage, folders.state_prefix(c["case"], seed, stage), p) for stage, p in stages_pstar]

@@ -76,7 +76,11 @@ def run_sets(names, records, folders, jobs, budget_min, nprocs, reverse=False,
                 return
             state["running"].add(tag)
             try:
-                recs = sample_records(c, seed, folders, nprocs, lock)
+                # a sample without records was interrupted (or never started): it may continue
+                # from the restart files of its last run; a retried one starts afresh
+                recorded = {(r["case"], r["seed"]) for r in records.load()}
+                recs = sample_records(c, seed, folders, nprocs, lock,
+                                      resume_allowed=(c["case"], seed) not in recorded)
             except Interrupted:
                 state["interrupted"].append(tag)
                 say(f"  interrupted {tag}: nothing recorded")

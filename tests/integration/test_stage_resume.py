@@ -1,0 +1,97 @@
+"""A method-2 sample in parts: in.method2 writes a restart file after the aggregation and after
+P* = 0, `-var stop_after` ends a run there and `-var resume` continues from one; the driver
+continues an interrupted sample (no records) from the last stage its folder holds, and its
+records are those of one uninterrupted run (smoke case: N = 100, series B, seconds)."""
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from cohesive_disk.reproduction import cases, run
+from cohesive_disk.reproduction.folders import RunFolders
+from lammps_runner import ENV, ROOT, requires_lammps
+
+CASE = cases.CASE_SETS["smoke"]()[2]      # the method-2 case of the smoke set
+assert CASE["method"] == 2
+
+
+@pytest.fixture(scope="module")
+def full(tmp_path_factory):
+    """One uninterrupted run of the case: its run folders and records."""
+    os.environ.setdefault("LMP", ENV["LMP"])
+    folders = RunFolders(str(tmp_path_factory.mktemp("full")))
+    return folders, run.sample_records(CASE, 1, folders)
+
+
+def interrupted_copy(full, tmp_path, after):
+    """The run folder of `full` as a run killed just after writing the restart file `after`
+    (state_agg.restart or state_p0.restart) leaves it: its log up to that point, no later files."""
+    folders, _ = full
+    src = folders.sample(CASE["case"], 1)
+    mine = RunFolders(str(tmp_path))
+    dst = mine.sample(CASE["case"], 1)
+    shutil.copytree(src, dst)
+    text = open(os.path.join(dst, "log.lammps")).read()
+    cut = text.index("\n", text.index(f"shell mv {os.path.join(src, 'state')}"
+                                      f"{after[len('state'):]}"))
+    with open(os.path.join(dst, "log.lammps"), "w") as f:
+        f.write(text[:cut + 1].replace(src, dst))
+    later = {"state_agg.restart": ("_p0", "_p001", "state_p0.restart"),
+             "state_p0.restart": ("_p001",)}[after]
+    for name in os.listdir(dst):
+        if any(name.startswith("state" + tag) if tag.startswith("_") else name == tag
+               for tag in later):
+            os.remove(os.path.join(dst, name))
+    return mine, dst
+
+
+def by_stage(records):
+    return {r["stage"]: r for r in records}
+
+
+@requires_lammps
+@pytest.mark.parametrize("after, resumed", [("state_p0.restart", "P001"),
+                                            ("state_agg.restart", "P0")])
+def test_an_interrupted_sample_continues_from_its_last_stage(full, tmp_path, after, resumed):
+    _, whole = full
+    folders, folder = interrupted_copy(full, tmp_path, after)
+    assert run.resume_stage(CASE, folder) == resumed
+    parts = by_stage(run.sample_records(CASE, 1, folders, resume_allowed=True))
+    assert os.path.exists(os.path.join(folder, "log.part1.lammps"))
+    for stage, r in by_stage(whole).items():
+        p = parts[stage]
+        assert p["resumed"] == resumed and p["parts"] == 2 and p["error"] is None
+        # the same stage ends, the same states: a continuation from the stage's restart
+        assert p["equilibrated"] == r["equilibrated"] and p["steps"] == r["steps"]
+        assert p["phi"] == pytest.approx(r["phi"], rel=1e-6)
+        assert p["z"] == pytest.approx(r["z"], rel=1e-6)
+        assert p["peak_rate_area"] == pytest.approx(r["peak_rate_area"], rel=1e-3)
+        assert p["aggregation"]["step"] == r["aggregation"]["step"]
+    # the loop times of the earlier part count in the wall time
+    assert all(p["wall_s"] > 0 for p in parts.values())
+
+
+@requires_lammps
+def test_a_sample_with_records_starts_afresh(full, tmp_path):
+    """A retried sample (it has records) runs from its I-state: the earlier parts' logs and
+    restart files are removed first."""
+    folders, folder = interrupted_copy(full, tmp_path, "state_p0.restart")
+    shutil.copy(os.path.join(folder, "log.lammps"), os.path.join(folder, "log.part1.lammps"))
+    records = run.sample_records(CASE, 1, folders, resume_allowed=False)
+    assert all(r["resumed"] is None and r["parts"] == 1 for r in records)
+    assert not os.path.exists(os.path.join(folder, "log.part1.lammps"))
+
+
+@requires_lammps
+@pytest.mark.parametrize("var, value, message", [
+    ("resume", "P2", "resume takes P0 or P001"),
+    ("stop_after", "P001", "stop_after takes AGGREGATE or P0")])
+def test_bad_stage_names_are_errors_naming_them(tmp_path, var, value, message):
+    command = [ENV["LMP"], "-in", os.path.join(ROOT, "examples", "method2", "in.method2"),
+               "-var", var, value, "-log", "log.lammps", "-screen", "none"]
+    proc = subprocess.run(command, cwd=tmp_path, env=ENV, capture_output=True, text=True,
+                          timeout=60)
+    text = open(tmp_path / "log.lammps").read()
+    assert proc.returncode == 2
+    assert f"-var {var} {value}: {message}" in text
