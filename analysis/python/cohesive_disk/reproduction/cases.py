@@ -192,6 +192,10 @@ CASE_SETS = {
                                                     kappa=1e5)[:1],
     "seriesA_k1e5_N5600_rr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
                                                   kappa=1e5)[1:],
+    # issue 13's larger sample: each stage ~1-2 h on one core (4.7e6 steps at ~1 ms), so it
+    # spans sessions stage by stage (the driver continues it from its restart files)
+    "seriesA_k1e5_N22400_norr": lambda: series_a_set(n=22400, seeds=(1,), max_steps=4700000,
+                                                     kappa=1e5)[:1],
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR); its
     # point at V0/V* = 9.48 is series A's RR records (v0_scan_records).  The caps: at kappa = 1e4
