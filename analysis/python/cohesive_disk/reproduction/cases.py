@@ -2,6 +2,7 @@
 throughout unless named, see the report) and the named sets of them the driver runs."""
 import itertools
 import math
+import re
 
 # numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
 # of a damping of translations and rotations, each followed by an undamped check; not the
@@ -103,6 +104,12 @@ def trade_method1_set(seeds=(1, 2, 3), phis=(0.13, 0.36)):
     for phi in phis:
         for label, st in trade_settings():
             steps = int(round(200000 * math.sqrt(max(st["kappa"], 1e3) / 1e4)))
+            if st["erate"]:
+                # a capped compaction from Phi_I to ~0.65 lasts at least ln(0.65/Phi_I)/cap
+                # T0: three times that, in steps of the examples' dt (the driver scales by
+                # the divisor), as method1_caps_set does
+                steps = max(steps, int(3 * math.log(0.65 / phi) / st["erate"]
+                                       / scene_timestep(st["kappa"])))
             out.append(case(f"trade_m1_phi{phi}_{label}_N{st['n']}", 1, phi, 0.5, rr(0.5),
                             seeds=seeds, max_steps=steps, kappa=st["kappa"], n=st["n"],
                             erate=st["erate"], dt_divisor=st["dt_divisor"],
@@ -185,6 +192,11 @@ CASE_SETS = {
     # its reference alone (3 seeds of each case), the first thing to run
     "trade_method1_reference": lambda: [c for c in trade_method1_set()
                                         if "_reference_" in c["case"]],
+    # the numerical knobs (the presets' candidates) and the reference, before the others
+    "trade_method1_numerical": lambda: [
+        c for c in trade_method1_set()
+        if re.search(r"_(reference|kappa1000|kappa10000|dt_divisor\d+|tolerance[0-9.e-]+)_N",
+                     c["case"])],
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5
