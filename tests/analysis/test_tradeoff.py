@@ -53,3 +53,26 @@ def test_knob_of_labels():
     assert tradeoff.knob_of("mass_scale0.1") == "mass_scale"
     assert tradeoff.knob_of("kappa1e+06") == "kappa"
     assert tradeoff.knob_of("reference") is None
+
+
+def series_a(kappa, rolling, pstar, seed, z, xi):
+    return dict(case=f"m2A_k{kappa:g}", method=2, series="A", N=1400, seed=seed, stage="P001",
+                kappa=kappa, rolling=rolling, pstar=pstar, equilibrated=True, error=None,
+                erate=None, phi=0.36 + 1e-5 * seed, z=z, z_zero=0.1, x_k=[0, 0.1, 0.3, 0.4],
+                h=10, dF=1.8, xi=xi, Rw=3.0, steps=1e6, wall_s=10.0)
+
+
+def test_series_a_kappa_against_the_paper_kappa():
+    rs = [series_a(1e5, 0.005, 0.01, 1, 3.0, 1.0), series_a(1e5, 0.005, 0.01, 2, 3.2, 1.2),
+          series_a(1e4, 0.005, 0.01, 1, 3.5, 1.1), series_a(1e4, 0.005, 0.01, 2, 3.5, 1.1),
+          series_a(1e4, 0.0, 0.01, 1, 3.5, 1.1)]          # no RR: no reference to compare with
+    rows = {(r["rolling"], r["kappa"]): r for r in tradeoff.series_a_kappa(rs)}
+    dev = rows[(True, 1e4)]["deviation"]
+    assert dev["z"] == pytest.approx(0.4 / (0.2 / 2 ** 0.5))
+    assert dev["xi"] == pytest.approx(0.0, abs=1e-9)
+    assert rows[(False, 1e4)]["deviation"] == {} and rows[(True, 1e5)]["worst"] is None
+    # at P* = 0 the freed cell keeps Phi_I: no deviation of Phi there
+    p0 = [dict(r, pstar=0.0) for r in rs]
+    assert "phi" not in {(r["rolling"], r["kappa"]): r for r in tradeoff.series_a_kappa(p0)}[
+        (True, 1e4)]["deviation"]
+    assert "ξ" in tradeoff.series_a_table(tradeoff.series_a_kappa(rs))

@@ -148,6 +148,61 @@ def pareto_figure(rows, path):
     plt.close(fig)
 
 
+SERIES_A_OBSERVABLES = OBSERVABLES + [("dF", "d_F"), ("xi", "ξ"), ("Rw", "⟨R⟩_w")]
+
+
+def series_a_observables(r):
+    """observables() and the structure's d_F, ξ, ⟨R⟩_w of one series-A record."""
+    return dict(observables(r), dF=r.get("dF"), xi=r.get("xi"), Rw=r.get("Rw"))
+
+
+def series_a_kappa(records, reference_kappa=1e5):
+    """Series A (N = 1400) at each kappa against the paper's kappa, from the reproduction's
+    records (the latest run of each sample, equilibrated ones): rows dict(rolling, pstar,
+    kappa, seeds, mean, deviation {obs: in units of the reference kappa's seed sd}, worst,
+    steps, wall).  These runs are the reproduction's (dt = tau/50, the paper's tolerance), not
+    the study's reference: their difference is kappa's alone."""
+    from .report import unique
+    rs = [r for r in unique(records) if r.get("method") == 2 and r.get("series") == "A"
+          and r.get("N") == 1400 and r.get("equilibrated") and not r.get("erate")]
+    groups = {}
+    for r in rs:
+        groups.setdefault((bool(r.get("rolling")), r["pstar"], r["kappa"]), []).append(r)
+    rows = []
+    for (rolling, pstar, kappa), g in sorted(groups.items()):
+        obs = [series_a_observables(r) for r in g]
+        mean = {k: _mean([o[k] for o in obs]) for k, _ in SERIES_A_OBSERVABLES}
+        ref = groups.get((rolling, pstar, reference_kappa))
+        dev = {}
+        if ref is not None and kappa != reference_kappa:
+            ref_obs = [series_a_observables(r) for r in ref]
+            for k, _ in SERIES_A_OBSERVABLES:
+                if k == "phi" and pstar == 0.0:
+                    continue    # the freed cell keeps the I-state's Phi: a spread of ~1e-5
+                m, sd = _mean([o[k] for o in ref_obs]), _sd([o[k] for o in ref_obs])
+                if mean[k] is not None and m is not None and sd:
+                    dev[k] = abs(mean[k] - m) / sd
+        rows.append(dict(rolling=rolling, pstar=pstar, kappa=kappa, seeds=len(g), mean=mean,
+                         deviation=dev, worst=max(dev.values()) if dev else None,
+                         steps=_mean([r.get("steps") for r in g]),
+                         wall=_mean([r.get("wall_s") for r in g])))
+    return rows
+
+
+def series_a_table(rows):
+    """The markdown table of series_a_kappa's rows."""
+    head = ["RR", "P*", "κ", "seeds"] + [name for _, name in SERIES_A_OBSERVABLES] + [
+        "worst (sd)", "steps"]
+    cells = [["RR" if r["rolling"] else "no RR", f"{r['pstar']:g}", f"{r['kappa']:.0e}",
+              r["seeds"]]
+             + [("—" if r["mean"][k] is None else f"{r['mean'][k]:.3f}")
+                + ("" if k not in r["deviation"] else f" ({r['deviation'][k]:.1f})")
+                for k, _ in SERIES_A_OBSERVABLES]
+             + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
+                "—" if r["steps"] is None else f"{r['steps']:.3g}"] for r in rows]
+    return table(cells, head)
+
+
 def fast_sentence(fast):
     """What the fast preset is, from presets.fast_setting."""
     if fast is None:
@@ -161,6 +216,7 @@ def write_tradeoff(records, path=REPORT, presets_folder=None):
     """docs/tradeoff.md (and its figure) from the records; returns the text.  With
     `presets_folder` (presets.FOLDER for the examples) the presets are written there too."""
     rows = comparison(records)
+    sa_rows = [r for r in series_a_kappa(records)]
     fast = presets.fast_setting(rows)
     if presets_folder:
         presets.write_presets(rows, presets_folder)
@@ -206,6 +262,18 @@ sample.
 - "fast": {fast_sentence(fast)}
 
 {figure}{table(cells, head) if cells else "No records of the trade_* sets yet: run `driver.py run trade_method1`."}
+
+## Series A: κ = 1e4 against the paper's 1e5
+
+The study's series-A cases cost about 30 core-hours at three seeds (each sample 1e7 steps and
+more at N = 1400), more than its method-1 cases; what the reproduction's own series-A records
+already measure is κ.  Both κ ran with Δt = τ/50 and the paper's tolerance; mean over the
+equilibrated samples, in brackets the deviation from κ = 1e5 in units of its seed-to-seed
+standard deviation (few seeds: a rough scale; none for Φ at P* = 0, which stays at the
+I-state's 0.36 to 1e-4), steps to the stage's equilibrium (absolute step of the run, from the
+I-state).
+
+{series_a_table(sa_rows) if sa_rows else "No series-A records at two κ yet."}
 """
     with open(path, "w") as f:
         f.write(text)
