@@ -7,7 +7,8 @@ from cohesive_disk.reproduction import tradeoff
 
 def rec(label, seed, phi, wall, n=1400, phi_I=0.13, z=3.0):
     return dict(case=f"trade_m1_phi{phi_I}_{label}_N{n}", seed=seed, phi=phi, z=z,
-                z_zero=0.1, x_k=[0, 0.1, 0.3, 0.4, 0.2], h=100, N=n, wall_s=wall, steps=1e5,
+                z_zero=0.1, x_k=[0, 0.1, 0.3, 0.4, 0.2], h=100, N=n, wall_s=wall,
+                steps=wall * 1e3 * 1400 / n,    # the cost in disk-steps follows the wall time
                 equilibrated=True, error=None)
 
 

@@ -3,7 +3,7 @@ sets (cases.trade_settings: a reference setting and one knob changed at a time).
 
 For every case (method 1 from Phi_I = 0.13 and 0.36, mu = 0.5 with RR) and setting: the mean
 of each observable over the seeds, its deviation from the reference in units of the
-reference's seed-to-seed standard deviation, and the cost (wall time and steps to
+reference's seed-to-seed standard deviation, and the cost (disk-steps, wall time and steps to
 equilibrium).  A setting is "within" when every observable deviates by less than 2 standard
 deviations; a knob is "free speed" when all its settings are within and cheaper.  The N
 settings are compared with the reference at their own N where the study has one (kappa 1e6
@@ -73,6 +73,12 @@ def reference_for(key, by_setting):
     return None
 
 
+def disk_steps(r):
+    """The cost of a sample that does not depend on the machine's load: N times the steps to
+    its end (a step costs about the same per disk whatever kappa, dt or the tolerance)."""
+    return r["N"] * r["steps"] if r.get("steps") and r.get("N") else None
+
+
 def comparison(records):
     """Rows of the study: dict(phi_I, label, N, seeds, mean, deviation {obs: in sd}, worst,
     within, wall, steps, speedup), reference rows included (deviation 0)."""
@@ -82,12 +88,13 @@ def comparison(records):
         rs = by[key]
         mean, _ = _stats(rs)
         wall = _mean([r.get("wall_s") for r in rs])
+        cost = _mean([disk_steps(r) for r in rs])
         steps = _mean([r.get("steps") for r in rs])
         ref_key = key if key[1] == "reference" else reference_for(key, by)
-        dev, ref_wall = {}, None
+        dev, ref_cost = {}, None
         if ref_key is not None:
             ref_mean, ref_sd = _stats(by[ref_key])
-            ref_wall = _mean([r.get("wall_s") for r in by[ref_key]])
+            ref_cost = _mean([disk_steps(r) for r in by[ref_key]])
             for k, _ in OBSERVABLES:
                 if mean[k] is None or ref_mean[k] is None:
                     continue
@@ -101,7 +108,7 @@ def comparison(records):
         rows.append(dict(phi_I=key[0], label=key[1], N=key[2], seeds=len(rs), mean=mean,
                          deviation=dev, worst=worst, reference=ref_key,
                          within=worst is not None and worst < WITHIN, wall=wall, steps=steps,
-                         speedup=(ref_wall / wall) if ref_wall and wall else None,
+                         cost=cost, speedup=(ref_cost / cost) if ref_cost and cost else None,
                          equilibrated=sum(bool(r.get("equilibrated")) for r in rs)))
     return rows
 
@@ -126,21 +133,21 @@ def free_knobs(rows):
 
 
 def pareto_figure(rows, path):
-    """Cost (wall time per sample) against the worst deviation, one panel per Phi_I."""
+    """Cost (disk-steps per sample) against the worst deviation, one panel per Phi_I."""
     from ..plot import pyplot
     plt = pyplot()
     phis = sorted({r["phi_I"] for r in rows})
     fig, axes = plt.subplots(1, len(phis), figsize=(5.5 * len(phis), 4.2), squeeze=False)
     for ax, phi in zip(axes[0], phis):
-        for r in (r for r in rows if r["phi_I"] == phi and r["worst"] is not None and r["wall"]):
+        for r in (r for r in rows if r["phi_I"] == phi and r["worst"] is not None and r["cost"]):
             worst = min(r["worst"], 50.0)
-            ax.plot(r["wall"], worst, "o", color="C0" if r["within"] else "C3")
-            ax.annotate(r["label"], (r["wall"], worst), fontsize=7, xytext=(3, 3),
+            ax.plot(r["cost"], worst, "o", color="C0" if r["within"] else "C3")
+            ax.annotate(r["label"], (r["cost"], worst), fontsize=7, xytext=(3, 3),
                         textcoords="offset points")
         ax.axhline(WITHIN, color="0.5", lw=0.8, ls="--")
         ax.set_xscale("log")
         ax.set_yscale("symlog", linthresh=1.0)
-        ax.set_xlabel("wall time per sample (s, 1 core)")
+        ax.set_xlabel("cost per sample (disk-steps to equilibrium)")
         ax.set_ylabel("worst deviation from the reference (seed sd)")
         ax.set_title(f"method 1, Φ_I = {phi:g}, μ = 0.5, RR")
     fig.tight_layout()
@@ -247,7 +254,10 @@ case sets (`cases.trade_settings`); do not edit by hand.  Reference: κ = 1e5, �
 tolerance 1e-5 F1 (the kinetic one as its square), the default cell mass, no cap; each other
 setting changes one knob.  Observables: mean over the seeds, and in brackets the deviation
 from the reference in units of the reference's seed-to-seed standard deviation; "within"
-when every deviation is below {WITHIN:g}.
+when every deviation is below {WITHIN:g}.  Cost: disk-steps to the end of the run (N × steps;
+a step costs about the same per disk at any κ, Δt or tolerance), and the speed-up is the
+reference's disk-steps over the setting's; wall times, on a machine shared with other runs,
+are shown for scale only.
 
 {len(rows)} settings measured.  Knobs that are free speed (every cheaper setting within
 {WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
