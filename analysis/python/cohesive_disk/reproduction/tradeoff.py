@@ -140,13 +140,15 @@ def pareto_figure(rows, path):
     fig, axes = plt.subplots(1, len(phis), figsize=(5.5 * len(phis), 4.2), squeeze=False)
     for ax, phi in zip(axes[0], phis):
         for r in (r for r in rows if r["phi_I"] == phi and r["worst"] is not None and r["cost"]):
-            worst = min(r["worst"], 50.0)
+            worst = min(r["worst"], 50.0)    # (an infinite one: a reference without spread)
             ax.plot(r["cost"], worst, "o", color="C0" if r["within"] else "C3")
-            ax.annotate(r["label"], (r["cost"], worst), fontsize=7, xytext=(3, 3),
+            ax.annotate(r["label"] + (" (≥ 50)" if r["worst"] > 50 else ""), (r["cost"], worst),
+                        fontsize=7, xytext=(3, 3),
                         textcoords="offset points")
         ax.axhline(WITHIN, color="0.5", lw=0.8, ls="--")
         ax.set_xscale("log")
         ax.set_yscale("symlog", linthresh=1.0)
+        ax.set_ylim(bottom=0.0)
         ax.set_xlabel("cost per sample (disk-steps to equilibrium)")
         ax.set_ylabel("worst deviation from the reference (seed sd)")
         ax.set_title(f"method 1, Φ_I = {phi:g}, μ = 0.5, RR")
