@@ -53,7 +53,7 @@ def test_knob_of_labels():
     assert tradeoff.knob_of("dt_divisor20") == "dt_divisor"
     assert tradeoff.knob_of("mass_scale0.1") == "mass_scale"
     assert tradeoff.knob_of("kappa1e+06") == "kappa"
-    assert tradeoff.knob_of("reference") is None
+    assert tradeoff.knob_of("reference") is None and tradeoff.knob_of("paper") is None
 
 
 def series_a(kappa, rolling, pstar, seed, z, xi):

@@ -88,7 +88,9 @@ TRADE_KNOBS = {"kappa": (1e3, 1e4, 1e6), "dt_divisor": (20, 50), "tolerance": (1
 def trade_settings():
     """(label, settings) of the study: the reference, each knob's other values, and the
     reference at N = 400 (kappa = 1e6 is run at N = 400 and compared with it)."""
-    out = [("reference", dict(TRADE_REFERENCE))]
+    out = [("reference", dict(TRADE_REFERENCE)),
+           # the examples' "paper" preset (presets.PAPER): two knobs at once, measured as it is
+           ("paper", dict(TRADE_REFERENCE, dt_divisor=50, tolerance=None))]
     for knob, values in TRADE_KNOBS.items():
         for v in values:
             settings = dict(TRADE_REFERENCE, **{knob: v})
@@ -195,8 +197,8 @@ CASE_SETS = {
     # the numerical knobs (the presets' candidates) and the reference, before the others
     "trade_method1_numerical": lambda: [
         c for c in trade_method1_set()
-        if re.search(r"_(reference|kappa1000|kappa10000|dt_divisor\d+|tolerance[0-9.e-]+)_N",
-                     c["case"])],
+        if re.search(r"_(reference|paper|kappa1000|kappa10000|dt_divisor\d+|tolerance[0-9.e-]+)"
+                     r"_N", c["case"])],
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5

@@ -23,7 +23,7 @@ from .folders import ROOT
 
 FOLDER = os.path.join(ROOT, "examples", "common", "presets")
 NUMERICAL_KNOBS = ("kappa", "dt_divisor", "tolerance")
-PAPER = dict(TRADE_REFERENCE, dt_divisor=50, tolerance=None)
+PAPER = dict(trade_settings())["paper"]
 # the examples' step caps at kappa = 1e4, dt = tau/50 (in.method1/in.method2, equilibrate.lmp,
 # settle.lmp), scaled by each preset with cases.step_scale
 EXAMPLE_STEPS = {"max_steps": 3000000, "settle_steps": 200000, "settle_check_steps": 20000}
