@@ -296,15 +296,25 @@ def figures(records):
         fig, ax = plt.subplots(figsize=(6.4, 3.2))
         for (series, kappa, pstar), g in group(
                 v0, lambda r: (r["series"], r["kappa"], r["pstar"])).items():
-            g = sorted(g, key=lambda r: r["v0"])
-            ax.semilogx([r["v0"] for r in g], [r["z"] for r in g], "o-" if series == "V0A"
-                        else "s--", label=f"{series} κ={kappa:g} P*={pstar}")
-            ax.semilogx([r["v0"] for r in g if r.get("equilibrated")],
-                        [r["z"] for r in g if r.get("equilibrated")], "k*", ms=10)
+            by_v0 = group(g, lambda r: (r["v0"],))
+            if len(by_v0) < 2:
+                continue    # a series-A group alone (no scan at its kappa): in its own tables
+            v0s = sorted(by_v0)
+            z = [(float(np.mean([r["z"] for r in by_v0[v]])),
+                  float(np.std([r["z"] for r in by_v0[v]], ddof=1)) if len(by_v0[v]) > 1
+                  else 0.0) for v in v0s]
+            ax.errorbar([v[0] for v in v0s], [m for m, _ in z], yerr=[sd for _, sd in z],
+                        fmt="o-" if series == "V0A" else "s--", capsize=2, ms=4,
+                        label=f"{series} κ={kappa:g} P*={pstar:g}")
+            eq = [(v[0], m) for v, (m, _) in zip(v0s, z)
+                  if all(r.get("equilibrated") for r in by_v0[v])]
+            ax.semilogx([v for v, _ in eq], [m for _, m in eq], "k*", ms=8)
+        ax.set_xscale("log")
         ax.set_xlabel("V0/V*")
         ax.set_ylabel("z")
         ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
-        ax.set_title("V0 scan with RR (★ = equilibrated; V0A at 9.48 = series A)", fontsize=7)
+        ax.set_title("V0 scan with RR: mean ± sd over seeds (★ = all equilibrated; V0A at 9.48 ="
+                     " series A)", fontsize=7)
         plot.save(fig, os.path.join(FIGURES, "v0_scan_z.png"), dpi=90)
         made.append(("v0_scan_z.png", "Coordination number versus V0/V* (paper's fig. z-v0)"))
     xk = [r for r in records if r.get("x_k") and r.get("cohesive")]
