@@ -159,8 +159,9 @@ def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4,
 
 def v0_scan_records(records):
     """The V0 scan's records: series V0 and V0A, and series A's RR records (N = 1400) as the
-    V0A point at series A's V0 (series A *is* the scan's middle value under its own
-    conditions: Phi_I = 0.36, one kappa, RR), relabelled series "V0A"."""
+    V0A point at series A's V0, relabelled series "V0A": the paper says so ("V0/V* = 9.5
+    corresponding to the simulation series labelled A", section on the V0 dependence; its
+    series A uses V0 = 9.48 V*)."""
     out = [r for r in records if r.get("series") in ("V0", "V0A")]
     out += [dict(r, series="V0A") for r in records
             if r.get("series") == "A" and r.get("method") == 2 and r.get("rolling")
