@@ -33,6 +33,17 @@ def test_knobs_reach_the_command_line_with_scaled_step_caps():
     default = variables(run.lammps_command(cases.case("d", 1, 0.13, 0.5, 0.0), "d", "o"))
     assert "dt_divisor" not in default and "eq_tolerance" not in default
     assert "baro_extra" not in default and default["max_steps"] == "200000"
+    assert "agg_max_steps" not in default
+
+
+def test_a_slow_aggregation_gets_its_own_cap():
+    os.environ.setdefault("LMP", "lmp")
+    c = cases.case("t", 2, 0.36, 0.5, 0.005, series="V0A", kappa=1e5, max_steps=1000,
+                   agg_max_steps=5000, dt_divisor=100)
+    v = variables(run.lammps_command(c, "d", "o"))
+    assert v["max_steps"] == "2000" and v["agg_max_steps"] == "10000"
+    slow = next(c for c in cases.CASE_SETS["v0scanA_k1e5"]() if c["v0"] == 0.95)
+    assert slow["max_steps"] == 4700000 and slow["agg_max_steps"] == 30000000
 
 
 def test_default_cell_mass_is_the_fix_default():

@@ -32,7 +32,7 @@ SERIES_A_V0 = 9.48   # V0/V* of series A (and every method-2 case unless named)
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
          v0=SERIES_A_V0, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
-         erate=None, dt_divisor=None, tolerance=None, mass_scale=None):
+         erate=None, dt_divisor=None, tolerance=None, mass_scale=None, agg_max_steps=None):
     """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
     paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
     |Adot/A| (fix pr/baro erate ... cap area, the reading adopted in docs/compaction.md);
@@ -40,11 +40,13 @@ def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4
     (issue 14), None = the examples' default: dt_divisor (dt = tau/dt_divisor, default 50; the
     step caps and the settling scale with it), tolerance (the criterion's, default the paper's
     1e-4, the kinetic one as its square), mass_scale (the cell mass in units of fix pr/baro's
-    default 0.3 sum(m) a/L)."""
+    default 0.3 sum(m) a/L).  agg_max_steps: method 2's aggregation-stage cap when it differs
+    from the other stages' max_steps (a slow aggregation)."""
     return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
                 seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
-                erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale)
+                erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale,
+                agg_max_steps=agg_max_steps)
 
 
 def rr(mu):
@@ -147,13 +149,14 @@ def series_a_set(n=1400, seeds=(1, 2, 3, 4), max_steps=1500000, kappa=1e4):
 
 
 def v0_scan_set(n=1400, seeds=(1,), max_steps=2000000, kappa_agg=1e2, kappa=1e4, series="V0",
-                v0s=(0.095, 0.95, 9.5, 95.0)):
+                v0s=(0.095, 0.95, 9.5, 95.0), agg_max_steps=None):
     """Method-2 cases with RR for V0/V* = 0.095, 0.95, 9.5, 95 at Phi_I = 0.36 (series "V0":
     series B's soft aggregation, kappa_agg = 1e2; series "V0A": series A's conditions, one
     kappa throughout, as the paper varies V0 around its most used value)."""
     tag = "" if series == "V0" else f"A_k{kappa:.0e}"
     return [case(f"v0scan{tag}_{v0}_N{n}", 2, 0.36, 0.5, rr(0.5), series=series,
-                 kappa_agg=kappa_agg, kappa=kappa, v0=v0, n=n, seeds=seeds, max_steps=max_steps)
+                 kappa_agg=kappa_agg, kappa=kappa, v0=v0, n=n, seeds=seeds, max_steps=max_steps,
+                 agg_max_steps=agg_max_steps)
             for v0 in v0s]
 
 
@@ -213,11 +216,13 @@ CASE_SETS = {
                                                      kappa=1e5)[:1],
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR); its
-    # point at V0/V* = 9.48 is series A's RR records (v0_scan_records).  The caps: at kappa = 1e4
-    # with a soft aggregation V0/V* = 0.95 and 95 took ~3200 T0 to aggregate, 0.095 more than
-    # 2800 T0; at kappa = 1e5 a T0 is ~7100 steps
-    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=30000000, kappa_agg=1e5,
-                                        kappa=1e5, series="V0A", v0s=(0.95, 95.0, 0.095)),
+    # point at V0/V* = 9.48 is series A's RR records (v0_scan_records).  The aggregation's cap:
+    # at kappa = 1e4 with a soft aggregation V0/V* = 0.95 and 95 took ~3200 T0 to aggregate,
+    # 0.095 more than 2800 T0; at kappa = 1e5 a T0 is ~7100 steps.  The later stages have
+    # series A's caps, so that their undamped runs before any settling last as long
+    "v0scanA_k1e5": lambda: v0_scan_set(seeds=(1, 2), max_steps=4700000, kappa_agg=1e5,
+                                        kappa=1e5, series="V0A", v0s=(0.95, 95.0, 0.095),
+                                        agg_max_steps=30000000),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
     "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),

@@ -42,6 +42,9 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
         # stages after an aggregation that ended at its cap with several aggregates are not
         # method 2: the run ends there (its STOP line is the records' error)
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"], stop_unaggregated=1)
+        if c.get("agg_max_steps"):
+            var["agg_max_steps"] = int(round(c["agg_max_steps"] * (c.get("dt_divisor") or 50)
+                                             / 50))
         if resume:
             var["resume"] = resume
     extra = []
@@ -142,7 +145,8 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
                                   "tolerance", "mass_scale")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
-                max_steps_per_stage=c["max_steps"], nprocs=nprocs,
+                max_steps_per_stage=c["max_steps"], agg_max_steps=c.get("agg_max_steps"),
+                nprocs=nprocs,
                 settle_protocol=SETTLE_PROTOCOL, resumed=resume, parts=len(parts) + 1,
                 **SETTLE)
     stages_pstar = ([("METHOD1", 0.01 if c["cohesive"] else None)] if c["method"] == 1
