@@ -85,7 +85,7 @@ def test_a_sample_with_records_starts_afresh(full, tmp_path):
 
 @requires_lammps
 @pytest.mark.parametrize("var, value, message", [
-    ("resume", "P2", "resume takes P0 or P001"),
+    ("resume", "P2", "resume takes AGGREGATE, P0 or P001"),
     ("stop_after", "P001", "stop_after takes AGGREGATE or P0")])
 def test_bad_stage_names_are_errors_naming_them(tmp_path, var, value, message):
     command = [ENV["LMP"], "-in", os.path.join(ROOT, "examples", "method2", "in.method2"),
@@ -95,3 +95,25 @@ def test_bad_stage_names_are_errors_naming_them(tmp_path, var, value, message):
     text = open(tmp_path / "log.lammps").read()
     assert proc.returncode == 2
     assert f"-var {var} {value}: {message}" in text
+
+
+@requires_lammps
+def test_a_capped_aggregation_aggregates_on_from_its_restart(tmp_path):
+    """A first run whose aggregation reaches a short cap with several aggregates stops (its
+    records carry the STOP line); the driver may continue such a sample, and its next run
+    aggregates on from state_agg.restart (-var resume AGGREGATE) to the later stages."""
+    folders = RunFolders(str(tmp_path))
+    short = dict(CASE, agg_max_steps=20000)
+    first = run.sample_records(short, 1, folders)
+    assert all(r["error"].startswith(run.CAPPED_AGGREGATION) for r in first), first[0]["error"]
+    assert first[0]["aggregation"]["aggregates"] > 1
+    assert run.may_continue(first) and not run.may_continue([dict(first[0], error="ERROR: x")])
+    assert run.may_continue([])
+    folder = folders.sample(CASE["case"], 1)
+    assert run.resume_stage(CASE, folder) == "AGGREGATE"
+    on = by_stage(run.sample_records(CASE, 1, folders, resume_allowed=True))
+    assert set(on) == {"P0", "P001"}
+    for r in on.values():
+        assert r["error"] is None and r["resumed"] == "AGGREGATE" and r["parts"] == 2
+        assert r["aggregation"]["aggregates"] == 1
+        assert r["aggregation"]["step"] > first[0]["aggregation"]["step"]

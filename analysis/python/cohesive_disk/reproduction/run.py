@@ -67,9 +67,21 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
 
 
 # a method-2 run writes a restart file at the end of these stages (in.method2): (the stage a
-# continuation starts from, its restart file in the run folder, the stage it follows)
+# continuation starts from, its restart file in the run folder, the stage it follows); an
+# aggregation that ended at its cap with several aggregates is continued ("AGGREGATE")
 RESUME_POINTS = (("P001", "state_p0.restart", "P0"), ("P0", "state_agg.restart", "AGGREGATE"))
 LOG_PART = "log.part{}.lammps"
+# the error of a run that in.method2 stopped after an aggregation capped with several
+# aggregates (-var stop_unaggregated 1): such a sample can go on aggregating
+CAPPED_AGGREGATION = "STOP: the aggregation stage reached its cap"
+
+
+def may_continue(sample_records):
+    """Whether a sample with these records (all its records so far) may continue from its
+    restart files: none (its run was interrupted), or only runs stopped at a capped
+    aggregation (the driver's --retry-failed then continues the aggregation)."""
+    return all(str(r.get("error") or "").startswith(CAPPED_AGGREGATION)
+               for r in sample_records)
 
 
 def log_parts(folder):
@@ -82,16 +94,18 @@ def log_parts(folder):
 
 def resume_stage(c, folder):
     """The stage an interrupted method-2 sample continues from: the latest stage whose restart
-    file is in its folder and whose EQUILIBRIUM line an earlier part printed (an aggregation
-    only if it ended as one aggregate); None: start afresh."""
+    file is in its folder and whose EQUILIBRIUM line an earlier part printed; after an
+    aggregation, P0 if it ended as one aggregate, else AGGREGATE (aggregate on); None: start
+    afresh."""
     if c["method"] != 2:
         return None
     texts = log_parts(folder) + [os.path.join(folder, "log.lammps")]
     stages = log.equilibrium_lines("".join(open(t).read() for t in texts if os.path.exists(t)))
     for resume, restart, before in RESUME_POINTS:
         done = stages.get(before)
-        if done and os.path.exists(os.path.join(folder, restart)) and (
-                before != "AGGREGATE" or done["aggregates"] == 1):
+        if done and os.path.exists(os.path.join(folder, restart)):
+            if before == "AGGREGATE" and done["aggregates"] != 1:
+                return "AGGREGATE"
             return resume
     return None
 

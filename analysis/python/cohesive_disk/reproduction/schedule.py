@@ -12,7 +12,7 @@ from .cases import interleave
 from .folders import ROOT
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
 from .records import KEYS
-from .run import SampleLocked, lock_sample, sample_records
+from .run import SampleLocked, lock_sample, may_continue, sample_records
 
 
 def say(line):
@@ -76,11 +76,12 @@ def run_sets(names, records, folders, jobs, budget_min, nprocs, reverse=False,
                 return
             state["running"].add(tag)
             try:
-                # a sample without records was interrupted (or never started): it may continue
-                # from the restart files of its last run; a retried one starts afresh
-                recorded = {(r["case"], r["seed"]) for r in records.load()}
+                # a sample without records was interrupted (or never started), one stopped at a
+                # capped aggregation may aggregate on: both continue from the restart files of
+                # their last run; any other retried sample starts afresh
+                mine = [r for r in records.load() if (r["case"], r["seed"]) == (c["case"], seed)]
                 recs = sample_records(c, seed, folders, nprocs, lock,
-                                      resume_allowed=(c["case"], seed) not in recorded)
+                                      resume_allowed=may_continue(mine))
             except Interrupted:
                 state["interrupted"].append(tag)
                 say(f"  interrupted {tag}: nothing recorded")
