@@ -33,7 +33,10 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
            "thermo_every": 20000}
     # the settling stage lasts as long in time units whatever the time step
     steps_scale = step_scale(c["kappa"], c.get("dt_divisor"))
-    var["max_steps"] = int(round(c["max_steps"] * (c.get("dt_divisor") or 50) / 50))
+    def at_dt(steps):
+        """A step cap of the examples' dt (tau/50) at the case's time step."""
+        return int(round(steps * (c.get("dt_divisor") or 50) / 50))
+    var["max_steps"] = at_dt(c["max_steps"])
     var.update({k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * steps_scale)))
                 for k, v in SETTLE.items()})
     if c.get("undamped"):
@@ -43,8 +46,7 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
         # method 2: the run ends there (its STOP line is the records' error)
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"], stop_unaggregated=1)
         if c.get("agg_max_steps"):
-            var["agg_max_steps"] = int(round(c["agg_max_steps"] * (c.get("dt_divisor") or 50)
-                                             / 50))
+            var["agg_max_steps"] = at_dt(c["agg_max_steps"])
         if resume:
             var["resume"] = resume
     extra = []
