@@ -1,13 +1,14 @@
 # One plugin file registering every style of the package.
 file(GLOB PAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/PAIR_COHESIVE_DISK/*.cpp)
 file(GLOB FIX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/FIX_PR_BARO/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/FIX_NVE_DISK/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/FIX_NVE_DISK/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/FIX_VISCOUS_DISK/*.cpp)
 
 function(add_cohesive_disk_plugin target expected_version output_dir)
   add_library(${target} MODULE cohesivediskplugin.cpp ${PAIR_SOURCES} ${FIX_SOURCES})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/PAIR_COHESIVE_DISK ${CMAKE_CURRENT_SOURCE_DIR}/FIX_PR_BARO
-    ${CMAKE_CURRENT_SOURCE_DIR}/FIX_NVE_DISK)
+    ${CMAKE_CURRENT_SOURCE_DIR}/FIX_NVE_DISK ${CMAKE_CURRENT_SOURCE_DIR}/FIX_VISCOUS_DISK)
   target_link_libraries(${target} PRIVATE lammps_headers)
   target_compile_definitions(${target} PRIVATE
     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION="${expected_version}")

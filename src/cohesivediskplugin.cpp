@@ -11,6 +11,7 @@
 #include "compute_cohesive_equilibrium.h"
 #include "fix_nve_disk.h"
 #include "fix_pr_baro.h"
+#include "fix_viscous_disk.h"
 #include "pair_cohesive_disk.h"
 
 #include <cstring>
@@ -30,6 +31,11 @@ static Fix *fix_pr_baro_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_nve_disk_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixNVEDisk(lmp, argc, argv);
+}
+
+static Fix *fix_viscous_disk_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixViscousDisk(lmp, argc, argv);
 }
 
 static Compute *compute_cohesive_equilibrium_creator(LAMMPS *lmp, int argc, char **argv)
@@ -68,6 +74,11 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.name = "nve/disk";
   plugin.info = "velocity-Verlet integration of 2D disks (disk inertia, planar constraint)";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_nve_disk_creator;
+  register_style(&plugin, lmp);
+
+  plugin.name = "viscous/disk";
+  plugin.info = "deterministic damping of 2D disks (fix langevin's drag at zero temperature)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_viscous_disk_creator;
   register_style(&plugin, lmp);
 
   plugin.style = "compute";

@@ -171,7 +171,8 @@ run 0
     assert kinetic > 5e-8 * 1.8   # a linear scaling of the kinetic tolerance would fail T2
 
 
-@pytest.mark.parametrize("fix", ["viscous 1.0", "langevin 0.0 0.0 1.0 123 omega yes"])
+@pytest.mark.parametrize("fix", ["viscous 1.0", "langevin 0.0 0.0 1.0 123 omega yes",
+                                 "viscous/disk 1.0"])
 def test_a_damping_fix_is_named_in_a_warning(tmp_path, fix):
     """The criterion counts every per-atom force: with a damping fix defined, a disk creeping
     under it looks balanced.  LAMMPS warns, naming the fix."""

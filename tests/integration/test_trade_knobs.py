@@ -88,8 +88,8 @@ def settled_run(tmp_path, tolerance):
                           timeout=300)
     text = open(folder / "log.lammps").read()
     assert proc.returncode == 0, lammps_log.error_line(text) or proc.stderr[-2000:]
-    # the damped stages are the runs under fix cdSettle (langevin)
-    damped = re.findall(r"fix cdSettle all langevin.*?\nLoop time of \S+ on \d+ procs for (\d+) "
+    # the damped stages are the runs under fix cdSettle (viscous/disk)
+    damped = re.findall(r"fix cdSettle all viscous/disk.*?\nLoop time of \S+ on \d+ procs for (\d+) "
                         r"steps", text, re.S)
     line = re.findall(r"^EQUILIBRIUM METHOD1 .*$", text, re.M)[-1].split()
     return sum(int(s) for s in damped), float(line[6]), int(line[-1])

@@ -470,8 +470,10 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   and packings kept creeping.)  {settling_summary(records)}
 - **Step caps**: every stage runs at most `max_steps_per_stage` steps (in the records).
 - **Damped settling**: a stage that has not met the criterion at its cap is continued with
-  cycles of (1) a damping of translations and rotations (`fix langevin` at zero temperature,
-  `omega yes`, rate 1/T0) until the criterion holds for the damped dynamics (at most
+  cycles of (1) a damping of translations and rotations (rate 1/T0; `fix langevin` at zero
+  temperature with `omega yes` in the records made before 2026-12-17 evening, `fix
+  viscous/disk` since: the same drag without the random numbers, the same trajectory bit for
+  bit, about 4 times cheaper per step) until the criterion holds for the damped dynamics (at most
   `settle_steps`), then (2) the paper's undamped dynamics until the criterion holds (at most
   `settle_check_steps`); at most `settle_cycles` cycles (`examples/common/settle.lmp`).  Only
   (2) may end a stage as equilibrated, and the driver checks the written state once more: the
