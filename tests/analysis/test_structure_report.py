@@ -232,6 +232,43 @@ def test_n_dependence_puts_the_sizes_side_by_side():
     assert "no N dependence measured" in one
 
 
+def test_n_convergence_compares_the_two_largest_sizes_within_their_errors():
+    """xi (averaged fits, error 10 %) and <R>_w (2 seeds at 1400 and 5600, +-10 %; 1 seed at
+    22400, its error taken from the 5600 spread): the same xi, and a <R>_w 30 % larger at
+    N = 22400, are within twice the combined error (one seed is uncertain); twice as large is
+    beyond it.  N = 1400, far off, plays no part."""
+    recs = records({"no RR": 2.0, RR: 2.0}, (1400, 5600, 22400))
+    big = [r for r in recs if r["N"] == 22400]
+    recs = [r for r in recs if r not in big]
+    for r in big:
+        if r["seed"] == 1:
+            r["Rw"] = 2.0 * 2.0 * (1.3 if r["rolling"] == 0.0 else 1.0)
+            recs.append(r)
+    for r in recs:   # at 1400, a xi and <R>_w far off: only the two largest sizes are compared
+        if r["N"] == 1400:
+            r["Rw"] *= 3
+    averages = averages_for((1400, 5600, 22400))
+    text = structure_section.structure_section(recs, averages)
+    lines = [line for line in text.splitlines() if line.startswith("- series A")]
+    assert len(lines) == 4 and all("N = 5600 → 22400" in line for line in lines)
+    no_rr = [line for line in lines if "no RR, P* = 0.01" in line][0]
+    assert "ξ 2 ± 0.2 → 2 ± 0.2 a (converged)" in no_rr
+    # <R>_w: 4.0 ± 0.4 (2 seeds, sd 0.57) against 5.2 ± 0.57 (one seed: the sd of the two)
+    assert "⟨R⟩_w 4 ± 0.4 → 5.2 ± 0.57 a (converged)" in no_rr   # 1.2 < 2 x 0.69
+    rr = [line for line in lines if "RR μr=0.005a, P* = 0.01" in line][0]
+    assert "⟨R⟩_w 4 ± 0.4 → 4 ± 0.57 a (converged)" in rr
+    assert "ξ in 4 of 4, ⟨R⟩_w in 4 of 4 cases" in text
+    # a jump beyond twice the combined error is not converged
+    for r in recs:
+        if r["N"] == 22400 and r["rolling"] == 0.0:
+            r["Rw"] = 8.0
+    text = structure_section.structure_section(recs, averages)
+    no_rr = [line for line in text.splitlines() if line.startswith("- series A")
+             and "no RR, P* = 0.01" in line][0]
+    assert "⟨R⟩_w 4 ± 0.4 → 8 ± 0.57 a (not converged)" in no_rr
+    assert "⟨R⟩_w in 2 of 4 cases" in text
+
+
 def write_spectra(runs, recs):
     """A cd-structure JSON per record in its run folder: one synthetic state of a 42 a cell
     (d_F = 1.8, xi = 3 a, speckle noise), up to k = 4 pi / a."""

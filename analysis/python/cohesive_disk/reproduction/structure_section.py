@@ -86,26 +86,98 @@ def length_ratio(row):
     when that fit converged and resolves xi, else "samples": the mean of the per-sample xi) and
     agrees (within AGREEMENT_FACTOR), all None when either length is missing."""
     none = dict(ratio=None, ratio_err=None, xi_source=None, agrees=None)
-    rw = row["Rw_samples"]
-    average = row["average"]
-    if average and average["converged"] and average["resolved"]:
-        xi, xi_err, source = average["xi"], average["xi_err"], "averaged fit"
-    elif row["xi_samples"]:
-        xs = row["xi_samples"]
-        xi = float(np.mean(xs))
-        xi_err = float(np.std(xs, ddof=1) / np.sqrt(len(xs))) if len(xs) > 1 else None
-        source = "samples"
-    else:
+    xi, xi_err, source = xi_estimate(row)
+    if xi is None or not row["Rw_samples"] or xi <= 0:
         return none
-    if not rw or xi <= 0:
-        return none
-    mean_rw = float(np.mean(rw))
-    rw_err = float(np.std(rw, ddof=1) / np.sqrt(len(rw))) if len(rw) > 1 else None
+    mean_rw, rw_err = mean_and_error(row["Rw_samples"])
     ratio = mean_rw / xi
     ratio_err = None if rw_err is None and xi_err is None else ratio * math.hypot(
         (rw_err or 0.0) / mean_rw, (xi_err or 0.0) / xi)
     agrees = 1.0 / AGREEMENT_FACTOR <= ratio <= AGREEMENT_FACTOR
     return dict(ratio=ratio, ratio_err=ratio_err, xi_source=source, agrees=agrees)
+
+
+def mean_and_error(values):
+    """(mean, standard error of the mean; None for one value) of a list of numbers."""
+    mean = float(np.mean(values))
+    return mean, (float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1
+                  else None)
+
+
+def xi_estimate(row):
+    """(xi, its error, source) of a row: the averaged fit's when it converged and resolves xi
+    ("averaged fit"), else the mean of the per-sample fits and its standard error ("samples");
+    (None, None, None) without either."""
+    average = row["average"]
+    if average and average["converged"] and average["resolved"]:
+        return average["xi"], average["xi_err"], "averaged fit"
+    if row["xi_samples"]:
+        return (*mean_and_error(row["xi_samples"]), "samples")
+    return None, None, None
+
+
+def size_change(small, large, estimate):
+    """How a length changes from the row of the smaller N to that of the larger one: dict of
+    both (value, error) by `estimate(row)` -> (value, error), and converged: the change within
+    twice the combined error (True/False), None when neither error is known.  A missing error
+    (one sample) is taken as the other size's error times sqrt(its samples): one sample is as
+    uncertain as one of the other size's samples."""
+    (v0, e0), (v1, e1) = estimate(small), estimate(large)
+    if v0 is None or v1 is None:
+        return None
+    n0, n1 = small["n_eq"], large["n_eq"]
+    if e0 is None and e1 is not None:
+        e0 = e1 * math.sqrt(n1 / n0)
+    if e1 is None and e0 is not None:
+        e1 = e0 * math.sqrt(n0 / n1)
+    converged = None if e0 is None else abs(v1 - v0) <= 2 * math.hypot(e0, e1)
+    return dict(small=(v0, e0), large=(v1, e1), converged=converged)
+
+
+def xi_pair(row):
+    xi, err, _ = xi_estimate(row)
+    return xi, err
+
+
+def rw_pair(row):
+    return mean_and_error(row["Rw_samples"]) if row["Rw_samples"] else (None, None)
+
+
+def n_convergence(rows):
+    """Per series, kappa, RR case and pressure with several N: the change of xi and of <R>_w
+    from the second largest to the largest N (size_change), as Markdown bullet lines and one
+    sentence saying in how many cases each is converged in N; None without several N."""
+    by_case = {}
+    for r in rows:
+        by_case.setdefault((r["series"], r["kappa"], r["rr"], r["pstar"]), []).append(r)
+    lines, verdicts = [], {"ξ": [], "⟨R⟩_w": []}
+    for (series, kappa, rr, pstar), rs in by_case.items():
+        rs = sorted(rs, key=lambda r: r["N"])
+        if len(rs) < 2:
+            continue
+        small, large = rs[-2], rs[-1]
+        parts = []
+        for name, estimate in (("ξ", xi_pair), ("⟨R⟩_w", rw_pair)):
+            change = size_change(small, large, estimate)
+            if change is None:
+                parts.append(f"{name} not measured at both")
+                continue
+            verdicts[name].append(change["converged"])
+            word = {True: "converged", False: "not converged", None: "not judged (no errors)"}
+            parts.append(f"{name} {plus_minus(*change['small'])} → {plus_minus(*change['large'])} a "
+                         f"({word[change['converged']]})")
+        lines.append(f"- series {series}, κ = {kappa:.0e}, {rr}, P* = {pstar:g}, N = "
+                     f"{small['N']} → {large['N']}: " + "; ".join(parts))
+    if not lines:
+        return None
+    counts = []
+    for name, vs in verdicts.items():
+        judged = [v for v in vs if v is not None]
+        counts.append(f"{name} in {sum(judged)} of {len(judged)}")
+    sentence = ("Converged in N (the change from the second largest to the largest N within "
+                "twice the combined error; one sample's error taken from the other size's "
+                "spread): " + ", ".join(counts) + " cases.")
+    return "\n".join(lines) + "\n\n" + sentence
 
 
 def xi_cell(row):
@@ -247,8 +319,10 @@ def structure_section(records, averages, note=""):
         "**" + agreement_sentence(rows) + "**",
     ]
     n_table = n_dependence_table(rows)
+    convergence = n_convergence(rows)
     parts.append("#### N dependence\n\n" + (n_table or "Records of one N only per series, RR "
-                                             "case and pressure: no N dependence measured."))
+                                             "case and pressure: no N dependence measured.")
+                 + (f"\n\n{convergence}" if convergence else ""))
     b_table = bump_table(rows)
     parts.append("#### Bump of I(k)\n\nThe maximum of the averaged I(k) over k ≤ π/a (2π/k ≥ 2 a, "
                  "below the disk scale; `spectrum_peak`); the paper finds a bump at 2π/k ≃ 10 a. "
