@@ -77,3 +77,59 @@ def test_series_a_kappa_against_the_paper_kappa():
     assert "phi" not in {(r["rolling"], r["kappa"]): r for r in tradeoff.series_a_kappa(p0)}[
         (True, 1e4)]["deviation"]
     assert "ξ" in tradeoff.series_a_table(tradeoff.series_a_kappa(rs))
+
+
+def sa_rec(label, seed, pstar, z, xi, rolling=0.005, steps=1e7, case=None):
+    rr = "rr" if rolling else "norr"
+    return dict(case=case or f"trade_sA_{rr}_{label}_N1400", method=2, series="A", N=1400,
+                seed=seed, stage="P001" if pstar else "P0", pstar=pstar, rolling=rolling,
+                kappa=1e5, equilibrated=True, error=None, phi=0.5 if pstar else 0.36,
+                z=z, z_zero=0.1, x_k=[0, 0.1, 0.3, 0.4], h=10, dF=1.8, xi=xi, Rw=3.0,
+                steps=steps, wall_s=steps / 1e4)
+
+
+def series_a_study():
+    rs = []
+    for pstar in (0.0, 0.01):
+        rs += [sa_rec("reference", s, pstar, z, xi, steps=2e7)
+               for s, z, xi in ((1, 2.9, 1.0), (2, 3.0, 1.2), (3, 3.1, 1.1))]
+        rs += [sa_rec("dt_divisor20", s, pstar, z, 1.1, steps=4e6)
+               for s, z in ((1, 3.0), (2, 3.05), (3, 2.95))]
+        # the reproduction's series A at the paper's kappa: the "paper" setting (two seeds)
+        rs += [sa_rec(None, s, pstar, 3.6, 1.1, steps=1e7,
+                      case="m2A_phi0.36_mu0.5_rr_N1400_k1e+05") for s in (1, 2)]
+    # no trade records without RR: its reproduction records make no case of the study
+    rs += [sa_rec(None, 1, 0.01, 3.0, 1.0, rolling=0.0, case="m2A_phi0.36_mu0.5_norr_N1400_k1e+05")]
+    return rs
+
+
+def test_series_a_cases_compare_the_structure_and_take_paper_from_the_reproduction():
+    rows = tradeoff.comparison(series_a_study())
+    groups = {r["group"] for r in rows}
+    assert groups == {"series A, RR, P* = 0", "series A, RR, P* = 0.01"}
+    by = {(r["group"], r["label"]): r for r in rows}
+    paper = by[("series A, RR, P* = 0.01", "paper")]
+    assert paper["seeds"] == 2 and paper["reference"][1] == "reference"
+    assert paper["deviation"]["z"] == pytest.approx(6.0)          # 3.6 against 3.0 +- 0.1
+    assert not paper["within"]
+    fast = by[("series A, RR, P* = 0.01", "dt_divisor20")]
+    assert fast["within"] and fast["speedup"] == pytest.approx(5.0)
+    assert fast["deviation"]["xi"] == pytest.approx(0.0, abs=1e-9)   # the structure compared
+    assert "phi" in fast["deviation"]
+    assert "phi" not in by[("series A, RR, P* = 0", "dt_divisor20")]["deviation"]
+
+
+def test_fast_must_be_within_in_series_a_too(tmp_path):
+    from cohesive_disk.reproduction import presets
+    rs = study() + [rec("dt_divisor20", s, p, 20.0) for s, p in ((1, 0.705), (2, 0.715), (3, 0.71))]
+    assert presets.fast_setting(tradeoff.comparison(rs))[0] == "dt_divisor20"
+    # series A measured: dt_divisor20 is within there, still fast
+    both = rs + series_a_study()
+    assert presets.fast_setting(tradeoff.comparison(both))[0] == "dt_divisor20"
+    # series A's tau/20 off by 5 sd in z: the next cheapest setting within everywhere is
+    # not measured in series A, so none is fast
+    off = [dict(r, z=r["z"] + 0.5) if "dt_divisor20" in r["case"] and "sA" in r["case"] else r
+           for r in both]
+    assert presets.fast_setting(tradeoff.comparison(off)) is None
+    text = tradeoff.write_tradeoff(both, path=tmp_path / "tradeoff.md")
+    assert "| series A, RR, P* = 0.01 | dt_divisor20 |" in text

@@ -121,6 +121,30 @@ def trade_method1_set(seeds=(1, 2, 3), phis=(0.13, 0.36)):
     return out
 
 
+# series A's part of the study: the numerical knobs only (the presets' candidates); its
+# "paper" setting is the reproduction's series A at kappa = 1e5 (seriesA_k1e5: same I-states)
+TRADE_SERIES_A_LABELS = ("reference", "dt_divisor20", "dt_divisor50", "kappa10000",
+                         "tolerance0.001")
+
+
+def trade_series_a_set(seeds=(1, 2, 3), max_steps=4700000):
+    """Series A (mu = 0.5, without and with RR, N = 1400) for the settings
+    TRADE_SERIES_A_LABELS of trade_settings().  max_steps is series A's per-stage cap at
+    kappa = 1e5 and dt = tau/50; other kappa get the cap that lasts as long in time units
+    (the driver scales it with the time step's divisor)."""
+    known = dict(trade_settings())
+    out = []
+    for label in TRADE_SERIES_A_LABELS:
+        st = known[label]
+        steps = int(round(max_steps * step_scale(st["kappa"]) / step_scale(1e5)))
+        for with_rr in (False, True):
+            out.append(case(f"trade_sA_{'rr' if with_rr else 'norr'}_{label}_N{st['n']}", 2,
+                            0.36, 0.5, rr(0.5) if with_rr else 0.0, series="A", n=st["n"],
+                            seeds=seeds, max_steps=steps, kappa=st["kappa"],
+                            dt_divisor=st["dt_divisor"], tolerance=st["tolerance"]))
+    return out
+
+
 def undamped_set(max_steps=3000000):
     """Method-1 samples of the main set again, on the paper's dynamics alone with a 15x longer
     cap: does the criterion hold without the settling stage, and do the settled states differ?"""
@@ -195,6 +219,9 @@ CASE_SETS = {
                                                  cohesion=(True,)),
     "method1_caps_k1e5": method1_caps_set,
     "trade_method1": trade_method1_set,
+    # series A's numerical knobs (about 7 core-hours at 3 seeds: the reference's samples
+    # ~1500 s each, tau/20 ~300 s); resumable stage by stage like every method-2 sample
+    "trade_seriesA": trade_series_a_set,
     # its reference alone (3 seeds of each case), the first thing to run
     "trade_method1_reference": lambda: [c for c in trade_method1_set()
                                         if "_reference_" in c["case"]],
@@ -214,7 +241,6 @@ CASE_SETS = {
     # spans sessions stage by stage (the driver continues it from its restart files)
     "seriesA_k1e5_N22400_norr": lambda: series_a_set(n=22400, seeds=(1,), max_steps=4700000,
                                                      kappa=1e5)[:1],
-    # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR)
     # the V0 scan under series A's conditions (Phi_I = 0.36, kappa = 1e5 throughout, RR); its
     # point at V0/V* = 9.48 is series A's RR records (v0_scan_records).  The aggregation's cap:
     # at kappa = 1e4 with a soft aggregation V0/V* = 0.95 and 95 took ~3200 T0 to aggregate,

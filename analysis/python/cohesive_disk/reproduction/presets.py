@@ -56,7 +56,7 @@ def fast_setting(rows):
     of the study (rows of tradeoff.comparison; the speed-up is its smallest over the cases),
     or None when no setting is.  A setting counts only where it was measured in every case
     the reference was."""
-    cases_of_ref = {r["phi_I"] for r in rows if r["label"] == "reference"}
+    cases_of_ref = {r["group"] for r in rows if r["label"] == "reference"}
     known = dict(trade_settings())
     best = None
     for label, settings in known.items():
@@ -66,7 +66,7 @@ def fast_setting(rows):
                 if k not in NUMERICAL_KNOBS):
             continue
         mine = [r for r in rows if r["label"] == label and r["N"] == settings["n"]]
-        if not cases_of_ref or {r["phi_I"] for r in mine} != cases_of_ref:
+        if not cases_of_ref or {r["group"] for r in mine} != cases_of_ref:
             continue
         if not all(r["within"] and r["speedup"] for r in mine):
             continue

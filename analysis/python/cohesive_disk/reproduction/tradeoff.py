@@ -1,13 +1,16 @@
 """The speed-accuracy study (issue 14): docs/tradeoff.md from the records of the trade_* case
 sets (cases.trade_settings: a reference setting and one knob changed at a time).
 
-For every case (method 1 from Phi_I = 0.13 and 0.36, mu = 0.5 with RR) and setting: the mean
+For every case (method 1 from Phi_I = 0.13 and 0.36, mu = 0.5 with RR; series A, mu = 0.5
+with and without RR, at P* = 0 and 0.01, from the trade_sA records) and setting: the mean
 of each observable over the seeds, its deviation from the reference in units of the
 reference's seed-to-seed standard deviation, and the cost (disk-steps, wall time and steps to
 equilibrium).  A setting is "within" when every observable deviates by less than 2 standard
 deviations; a knob is "free speed" when all its settings are within and cheaper.  The N
 settings are compared with the reference at their own N where the study has one (kappa 1e6
-is run at N = 400 and compared with the N = 400 setting).
+is run at N = 400 and compared with the N = 400 setting).  Series A's "paper" setting is the
+reproduction's own series A at kappa = 1e5 (the same I-states, dt = tau/50 and the paper's
+tolerance: the examples' protocol), not a run of its own.
 """
 import math
 import os
@@ -21,35 +24,75 @@ from .tables import table
 
 OBSERVABLES = [("phi", "Φ"), ("z", "z"), ("z_zero", "z0"), ("x2", "x_2"), ("x3", "x_3"),
                ("h_per_n", "h/N")]
+SERIES_A_OBSERVABLES = OBSERVABLES + [("dF", "d_F"), ("xi", "ξ"), ("Rw", "⟨R⟩_w")]
 WITHIN = 2.0   # standard deviations
 _CASE = re.compile(r"^trade_m1_phi(?P<phi>[0-9.]+)_(?P<label>.+)_N(?P<n>\d+)$")
+_CASE_SA = re.compile(r"^trade_sA_(?P<rr>rr|norr)_(?P<label>.+)_N(?P<n>\d+)$")
+# the reproduction's series A at the paper's kappa: the study's "paper" setting of series A
+_PAPER_SA = re.compile(r"^m2A_phi0\.36_mu0\.5_(?P<rr>rr|norr)_N(?P<n>\d+)_k1e\+05$")
 REPORT = os.path.join(ROOT, "docs", "tradeoff.md")
 
 
 def observables(r):
-    """The observables of one record (None where not measured)."""
+    """The observables of one record (None where not measured); the structure's d_F, ξ and
+    ⟨R⟩_w too (method 2)."""
     xk = r.get("x_k") or []
     return {"phi": r.get("phi"), "z": r.get("z"), "z_zero": r.get("z_zero"),
             "x2": xk[2] if len(xk) > 2 else None, "x3": xk[3] if len(xk) > 3 else None,
-            "h_per_n": r["h"] / r["N"] if r.get("h") is not None else None}
+            "h_per_n": r["h"] / r["N"] if r.get("h") is not None else None,
+            "dF": r.get("dF"), "xi": r.get("xi"), "Rw": r.get("Rw")}
+
+
+def method1_group(phi_I):
+    return f"method 1, Φ_I = {phi_I:g}"
+
+
+def series_a_group(rolling, pstar):
+    return f"series A, {'RR' if rolling else 'no RR'}, P* = {pstar:g}"
+
+
+def group_observables(group):
+    """The observables compared in a case: method 1's, and for series A the structure's too
+    but Φ at P* = 0 (the freed cell keeps the I-state's Φ, spread ~1e-5)."""
+    if not group.startswith("series A"):
+        return OBSERVABLES
+    return [o for o in SERIES_A_OBSERVABLES if not (o[0] == "phi" and group.endswith("P* = 0"))]
 
 
 def settings(records):
-    """{(phi_I, label, N): [records]} of the trade_m1 records that reached a state (the
-    state at the end counts even if the criterion did not hold: the tolerance is a knob)."""
+    """{(case group, label, N): [records]} of the trade_m1 and trade_sA records that reached a
+    state (the state at the end counts even if the criterion did not hold: the tolerance is a
+    knob); a series-A group with trade records also gets the "paper" setting from the
+    reproduction's series A at kappa = 1e5 (equilibrated records, the latest run of each
+    sample)."""
+    from .report import unique
     out = {}
     for r in records:
-        m = _CASE.match(r.get("case", ""))
-        if m and r.get("phi") is not None and not r.get("error"):
-            key = (float(m["phi"]), m["label"], int(m["n"]))
-            out.setdefault(key, []).append(r)
+        if r.get("phi") is None or r.get("error"):
+            continue
+        case = r.get("case", "")
+        m, sa = _CASE.match(case), _CASE_SA.match(case)
+        if m:
+            key = (method1_group(float(m["phi"])), m["label"], int(m["n"]))
+        elif sa and r.get("pstar") is not None:
+            key = (series_a_group(sa["rr"] == "rr", r["pstar"]), sa["label"], int(sa["n"]))
+        else:
+            continue
+        out.setdefault(key, []).append(r)
+    series_a = {(g, n) for g, _, n in out if g.startswith("series A")}
+    for r in unique(records):
+        m = _PAPER_SA.match(r.get("case", ""))
+        if m and r.get("equilibrated") and not r.get("error") and r.get("pstar") is not None:
+            group = series_a_group(m["rr"] == "rr", r["pstar"])
+            if (group, int(m["n"])) in series_a:
+                out.setdefault((group, "paper", int(m["n"])), []).append(r)
     return out
 
 
-def _stats(rs):
+def _stats(rs, names=OBSERVABLES):
     obs = [observables(r) for r in rs]
-    mean = {k: _mean([o[k] for o in obs]) for k, _ in OBSERVABLES}
-    sd = {k: _sd([o[k] for o in obs]) for k, _ in OBSERVABLES}
+    mean = {k: _mean([o[k] for o in obs]) for k, _ in names}
+    sd = {k: _sd([o[k] for o in obs]) for k, _ in names}
     return mean, sd
 
 
@@ -64,10 +107,10 @@ def _sd(v):
 
 
 def reference_for(key, by_setting):
-    """The reference of setting `key`: the 'reference' label at the same Phi_I and N, else the
+    """The reference of setting `key`: the 'reference' label in the same case and N, else the
     N = ... setting ('n<N>') at that N, else None."""
-    phi, label, n = key
-    for ref in ((phi, "reference", n), (phi, f"n{n}", n)):
+    group, label, n = key
+    for ref in ((group, "reference", n), (group, f"n{n}", n)):
         if ref in by_setting and ref != key:
             return ref
     return None
@@ -80,22 +123,24 @@ def disk_steps(r):
 
 
 def comparison(records):
-    """Rows of the study: dict(phi_I, label, N, seeds, mean, deviation {obs: in sd}, worst,
-    within, wall, steps, speedup), reference rows included (deviation 0)."""
+    """Rows of the study: dict(group (the case), phi_I (method 1, else None), label, N, seeds,
+    mean, deviation {obs: in sd}, worst, within, wall, steps, speedup), reference rows
+    included (deviation 0)."""
     by = settings(records)
     rows = []
     for key in sorted(by):
         rs = by[key]
-        mean, _ = _stats(rs)
+        names = group_observables(key[0])
+        mean, _ = _stats(rs, names)
         wall = _mean([r.get("wall_s") for r in rs])
         cost = _mean([disk_steps(r) for r in rs])
         steps = _mean([r.get("steps") for r in rs])
         ref_key = key if key[1] == "reference" else reference_for(key, by)
         dev, ref_cost = {}, None
         if ref_key is not None:
-            ref_mean, ref_sd = _stats(by[ref_key])
+            ref_mean, ref_sd = _stats(by[ref_key], names)
             ref_cost = _mean([disk_steps(r) for r in by[ref_key]])
-            for k, _ in OBSERVABLES:
+            for k, _ in names:
                 if mean[k] is None or ref_mean[k] is None:
                     continue
                 if ref_sd[k]:
@@ -105,7 +150,9 @@ def comparison(records):
                 else:
                     dev[k] = math.inf
         worst = max(dev.values()) if dev else None
-        rows.append(dict(phi_I=key[0], label=key[1], N=key[2], seeds=len(rs), mean=mean,
+        phi_I = _CASE.match(rs[0]["case"])
+        rows.append(dict(group=key[0], phi_I=float(phi_I["phi"]) if phi_I else None,
+                         label=key[1], N=key[2], seeds=len(rs), mean=mean,
                          deviation=dev, worst=worst, reference=ref_key,
                          within=worst is not None and worst < WITHIN, wall=wall, steps=steps,
                          cost=cost, speedup=(ref_cost / cost) if ref_cost and cost else None,
@@ -134,13 +181,18 @@ def free_knobs(rows):
 
 
 def pareto_figure(rows, path):
-    """Cost (disk-steps per sample) against the worst deviation, one panel per Phi_I."""
+    """Cost (disk-steps per sample) against the worst deviation, one panel per case (two
+    panels a row)."""
     from ..plot import pyplot
     plt = pyplot()
-    phis = sorted({r["phi_I"] for r in rows})
-    fig, axes = plt.subplots(1, len(phis), figsize=(5.5 * len(phis), 4.2), squeeze=False)
-    for ax, phi in zip(axes[0], phis):
-        for r in (r for r in rows if r["phi_I"] == phi and r["worst"] is not None and r["cost"]):
+    groups = sorted({r["group"] for r in rows})
+    ncols = min(2, len(groups))
+    nrows = (len(groups) + ncols - 1) // ncols
+    fig, axes = plt.subplots(nrows, ncols, figsize=(5.5 * ncols, 4.2 * nrows), squeeze=False)
+    for ax in axes.flat[len(groups):]:
+        ax.set_visible(False)
+    for ax, group in zip(axes.flat, groups):
+        for r in (r for r in rows if r["group"] == group and r["worst"] is not None and r["cost"]):
             worst = min(r["worst"], 50.0)    # (an infinite one: a reference without spread)
             ax.plot(r["cost"], worst, "o", color="C0" if r["within"] else "C3")
             ax.annotate(r["label"] + (" (≥ 50)" if r["worst"] > 50 else ""), (r["cost"], worst),
@@ -152,18 +204,10 @@ def pareto_figure(rows, path):
         ax.set_ylim(bottom=0.0)
         ax.set_xlabel("cost per sample (disk-steps to equilibrium)")
         ax.set_ylabel("worst deviation from the reference (seed sd)")
-        ax.set_title(f"method 1, Φ_I = {phi:g}, μ = 0.5, RR")
+        ax.set_title(group + (", μ = 0.5, RR" if group.startswith("method 1") else ", μ = 0.5"))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
-
-
-SERIES_A_OBSERVABLES = OBSERVABLES + [("dF", "d_F"), ("xi", "ξ"), ("Rw", "⟨R⟩_w")]
-
-
-def series_a_observables(r):
-    """observables() and the structure's d_F, ξ, ⟨R⟩_w of one series-A record."""
-    return dict(observables(r), dF=r.get("dF"), xi=r.get("xi"), Rw=r.get("Rw"))
 
 
 def series_a_kappa(records, reference_kappa=1e5):
@@ -180,12 +224,12 @@ def series_a_kappa(records, reference_kappa=1e5):
         groups.setdefault((bool(r.get("rolling")), r["pstar"], r["kappa"]), []).append(r)
     rows = []
     for (rolling, pstar, kappa), g in sorted(groups.items()):
-        obs = [series_a_observables(r) for r in g]
+        obs = [observables(r) for r in g]
         mean = {k: _mean([o[k] for o in obs]) for k, _ in SERIES_A_OBSERVABLES}
         ref = groups.get((rolling, pstar, reference_kappa))
         dev = {}
         if ref is not None and kappa != reference_kappa:
-            ref_obs = [series_a_observables(r) for r in ref]
+            ref_obs = [observables(r) for r in ref]
             for k, _ in SERIES_A_OBSERVABLES:
                 if k == "phi" and pstar == 0.0:
                     continue    # the freed cell keeps the I-state's Phi: a spread of ~1e-5
@@ -213,6 +257,26 @@ def series_a_table(rows):
     return table(cells, head)
 
 
+def study_table(rows, names, first, first_cell):
+    """The Markdown table of comparison rows: the case, setting, N, seeds, equilibrated count,
+    each observable's mean (deviation in sd), the worst deviation, within, wall, steps and
+    speed-up."""
+    head = [first, "setting", "N", "seeds", "eq"] + [name for _, name in names] + [
+        "worst (sd)", "within 2 sd", "wall (s)", "steps", "speed-up"]
+    cells = []
+    for r in rows:
+        cells.append([first_cell(r), r["label"], r["N"], r["seeds"], r["equilibrated"]]
+                     + [("—" if r["mean"].get(k) is None else f"{r['mean'][k]:.3f}")
+                        + ("" if k not in r["deviation"] else f" ({r['deviation'][k]:.1f})")
+                        for k, _ in names]
+                     + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
+                        "yes" if r["within"] else "no",
+                        "—" if r["wall"] is None else f"{r['wall']:.0f}",
+                        "—" if r["steps"] is None else f"{r['steps']:.3g}",
+                        "—" if r["speedup"] is None else f"{r['speedup']:.2f}"])
+    return table(cells, head)
+
+
 def fast_sentence(fast):
     """What the fast preset is, from presets.fast_setting."""
     if fast is None:
@@ -230,19 +294,8 @@ def write_tradeoff(records, path=REPORT, presets_folder=None):
     fast = presets.fast_setting(rows)
     if presets_folder:
         presets.write_presets(rows, presets_folder)
-    head = ["Φ_I", "setting", "N", "seeds", "eq"] + [name for _, name in OBSERVABLES] + [
-        "worst (sd)", "within 2 sd", "wall (s)", "steps", "speed-up"]
-    cells = []
-    for r in rows:
-        cells.append([f"{r['phi_I']:g}", r["label"], r["N"], r["seeds"], r["equilibrated"]]
-                     + [("—" if r["mean"][k] is None else f"{r['mean'][k]:.3f}")
-                        + ("" if k not in r["deviation"] else f" ({r['deviation'][k]:.1f})")
-                        for k, _ in OBSERVABLES]
-                     + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
-                        "yes" if r["within"] else "no",
-                        "—" if r["wall"] is None else f"{r['wall']:.0f}",
-                        "—" if r["steps"] is None else f"{r['steps']:.3g}",
-                        "—" if r["speedup"] is None else f"{r['speedup']:.2f}"])
+    m1_rows = [r for r in rows if r["phi_I"] is not None]
+    sa_study = [r for r in rows if r["phi_I"] is None]
     figure = ""
     if rows:   # beside the report: docs/img/ for docs/tradeoff.md
         folder = os.path.join(os.path.dirname(os.path.abspath(path)), "img")
@@ -275,13 +328,24 @@ sample.
 - "paper": the paper's parameters (κ = 1e5, tolerance 1e-4 F1; Δt = τ/50, the paper gives none).
 - "fast": {fast_sentence(fast)}
 
-{figure}{table(cells, head) if cells else "No records of the trade_* sets yet: run `driver.py run trade_method1`."}
+{figure}{study_table(m1_rows, OBSERVABLES, "Φ_I", lambda r: f"{r['phi_I']:g}") if m1_rows else "No records of the trade_m1 sets yet: run `driver.py run trade_method1`."}
 
-## Series A: κ = 1e4 against the paper's 1e5
+## Series A, the numerical knobs
 
-The study's series-A cases cost about 30 core-hours at three seeds (each sample 1e7 steps and
-more at N = 1400), more than its method-1 cases; what the reproduction's own series-A records
-already measure is κ.  Both κ ran with Δt = τ/50 and the paper's tolerance; mean over the
+`driver.py run trade_seriesA` (`cases.trade_series_a_set`): series A (Φ_I = 0.36, V0 = 9.48 V*,
+μ = 0.5, N = 1400, 3 seeds, with and without RR), the reference and the numerical knobs Δt
+(τ/20, τ/50), κ = 1e4 and the tolerance 1e-3, each stage's step cap lasting as long in time
+units as series A's; "paper" is the reproduction's series A at κ = 1e5 (Δt = τ/50, the paper's
+tolerance; the same I-states).  Observables at each stage's end, d_F, ξ and ⟨R⟩_w from the
+records' fits; Φ is not compared at P* = 0 (the freed cell keeps the I-state's).  Cost: disk-steps
+from the I-state to the end of the stage.
+
+{study_table(sa_study, SERIES_A_OBSERVABLES, "case", lambda r: r["group"]) if sa_study else "No records of `trade_seriesA` yet."}
+
+## Series A: κ = 1e4 against the paper's 1e5, from the reproduction's records
+
+What the reproduction's own series-A records measure of κ, apart from the study above.
+Both κ ran with Δt = τ/50 and the paper's tolerance; mean over the
 equilibrated samples, in brackets the deviation from κ = 1e5 in units of its seed-to-seed
 standard deviation (few seeds: a rough scale; none for Φ at P* = 0, which stays at the
 I-state's 0.36 to 1e-4), steps to the stage's equilibrium (absolute step of the run, from the
