@@ -232,6 +232,11 @@ CASE_SETS = {
                      r"_N", c["case"])],
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
+    # issue 12: series A on the paper's dynamics alone (no settling stage; 3 times series A's
+    # cap per stage), beside seriesA_k1e5's settled records of the same I-states
+    "seriesA_k1e5_undamped": lambda: [
+        dict(c, case=c["case"] + "_undamped", series="A-undamped", undamped=True)
+        for c in series_a_set(seeds=(1, 2), max_steps=3 * 4700000, kappa=1e5)],
     # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5
     "seriesA_k1e5_N5600_norr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
                                                     kappa=1e5)[:1],

@@ -97,12 +97,14 @@ def peak_rate_table(records):
 
 def undamped_table(records):
     """Samples run twice from the same I-state: with the settling stage after a short cap (the
-    main tables) and on the paper's dynamics alone with a long cap (case suffix _undamped)."""
-    settled = {(r["case"], r["seed"]): r for r in records if not r.get("undamped")}
+    main tables) and on the paper's dynamics alone with a long cap (case suffix _undamped), a
+    row per stage (method 2: P* = 0 and 0.01), each beside the same stage of its twin."""
+    settled = {(r["case"], r["seed"], r.get("stage")): r for r in records
+               if not r.get("undamped")}
     rows = []
     for u in sorted((r for r in records if r.get("undamped")),
-                    key=lambda r: (r["case"], r["seed"])):
-        d = settled.get((u["case"].replace("_undamped", ""), u["seed"]))
+                    key=lambda r: (r["case"], r["seed"], r.get("pstar") or 0.0)):
+        d = settled.get((u["case"].replace("_undamped", ""), u["seed"], u.get("stage")))
         def cols(r):
             if r is None:
                 return ["—"] * 7
@@ -113,10 +115,11 @@ def undamped_table(records):
                     f"{r['z']:.3f}" if r.get("z") is not None else "—",
                     f"{r['z_zero']:.3f}" if r.get("z_zero") is not None else "—",
                     f"{h / r['N']:.3f}" if h is not None else "—"]
-        rows.append([u["case"].replace("_undamped", ""), u["seed"]] + cols(u) + cols(d))
+        rows.append([u["case"].replace("_undamped", ""), u["seed"], u.get("stage") or "—"]
+                    + cols(u) + cols(d))
     if not rows:
         return "No undamped runs."
-    return table(rows, ["case", "seed", "eq (undamped)", "settled", "steps", "Φ", "z", "z0",
+    return table(rows, ["case", "seed", "stage", "eq (undamped)", "settled", "steps", "Φ", "z", "z0",
                         "h/N", "eq (main)", "settled", "steps", "Φ", "z", "z0", "h/N"])
 
 
@@ -523,7 +526,8 @@ method1_caps_k1e5`), with the peak rates each reached.
 ### The settling stage against the paper's dynamics alone
 
 The same I-states run without any settling stage, with a cap of 3e6 steps instead of 2e5
-(`driver.py run method1_undamped`), beside their records in the tables above.
+(`driver.py run method1_undamped`; series A: `seriesA_k1e5_undamped`, 3 times series A's cap
+per stage), beside their records in the tables above, stage by stage.
 
 {undamped_table(records)}
 
