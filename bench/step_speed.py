@@ -14,7 +14,11 @@ before and after under the same load.  Times are the best of --repeat runs, beca
 on the machine only ever adds time.
 
     source build/env.sh && /usr/bin/python3 bench/step_speed.py [--n 1400,5600] [--steps 20000]
-        [--baseline /tmp/cd-main] [--repeat 3] [--markdown]
+        [--baseline /tmp/cd-main] [--repeat 3] [--markdown] [--newton on,off]
+
+--newton on,off runs the multi-rank cases with the pair's newton flag on (forces of pairs across
+ranks computed once and sent back) and off (computed on both ranks, no reverse communication;
+examples/common/scene.lmp's -var newton, which a --baseline tree older than it ignores).
 
 With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
 Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
@@ -27,6 +31,7 @@ fixed cell with this tree's scene).
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -117,9 +122,10 @@ def build_states(n, out, tree):
     return {f"method1 N={n}": ("method1", istate), f"aggregate P*=0 N={n}": ("loose", loose)}
 
 
-def run_case(tree, kind, data, steps, nprocs, cwd):
+def run_case(tree, kind, data, steps, nprocs, cwd, newton="on"):
     os.makedirs(cwd, exist_ok=True)
-    common = ["-var", "data", data, "-var", "max_steps", str(steps), "-var", "thermo_every", "5000"]
+    common = ["-var", "data", data, "-var", "max_steps", str(steps), "-var", "thermo_every", "5000",
+              "-var", "newton", newton]
     if kind == "method1":
         args = ["-in", os.path.join(tree.root, "examples/method1/in.method1"),
                 "-var", "out", os.path.join(cwd, "m1")] + common
@@ -133,10 +139,25 @@ def run_case(tree, kind, data, steps, nprocs, cwd):
     return run
 
 
+def damped_runs(log, runs):
+    """The runs of `runs` (timer_breakdowns of `log`, in order) made under the settling
+    damping (fix cdSettle of examples/common/settle.lmp, whatever its style)."""
+    starts = [m.start() for m in re.finditer(r"^Loop time of ", log, re.M)]
+    damped = [m.start() for m in re.finditer(r"^\s*fix cdSettle all ", log, re.M)]
+    undamped = [m.start() for m in re.finditer(r"^\s*unfix cdSettle", log, re.M)]
+    out = []
+    for run, start in zip(runs, starts):
+        last_fix = max([d for d in damped if d < start], default=-1)
+        last_unfix = max([u for u in undamped if u < start], default=-1)
+        if last_fix > last_unfix:
+            out.append(run)
+    return out
+
+
 def time_to_equilibrium(trees, data, variables, cwd):
     """Each tree runs examples/method1/in.method1 on `data` until equilibrium."""
     print(f"\nmethod 1 to equilibrium ({' '.join(variables)}):")
-    results = {}
+    results, walls = {}, {}
     for tree in trees:
         run_dir = os.path.join(cwd, tree.label.replace(" ", "_"))
         os.makedirs(run_dir, exist_ok=True)
@@ -146,11 +167,19 @@ def time_to_equilibrium(trees, data, variables, cwd):
                           + variables, run_dir)
         wall = time.perf_counter() - start
         eq = equilibrium_lines(log)["METHOD1"]
-        loop = sum(r["loop"] for r in timer_breakdowns(log))
+        runs = timer_breakdowns(log)
+        loop = sum(r["loop"] for r in runs)
+        pair, modify = (sum(r["sections"].get(k, 0.0) for r in runs) for k in ("Pair", "Modify"))
+        damped = sum(r["steps"] for r in damped_runs(log, runs))
         results[tree.label] = eq
-        print(f"  {tree.label:10s} wall {wall:7.1f} s (runs {loop:7.1f} s)  steps {eq['step']}  "
-              f"phi {eq['phi']!r}  z {eq['z']!r}  equilibrated {eq['eq']}  criteria {eq['criteria']}")
+        walls[tree.label] = loop
+        print(f"  {tree.label:10s} wall {wall:7.1f} s (runs {loop:7.1f} s: Pair {pair:.1f} s, "
+              f"Modify {modify:.1f} s, whole/Pair {loop / pair:.2f})  steps {eq['step']} "
+              f"({damped} damped)  phi {eq['phi']!r}  z {eq['z']!r}  equilibrated {eq['eq']}  "
+              f"criteria {eq['criteria']}")
     if len(results) == 2:
+        (la, wa), (lb, wb) = walls.items()
+        print(f"  speed-up of the runs ({lb} against {la}): {wa / wb:.2f}")
         a, b = results.values()
         same = all(a[k] == b[k] for k in ("step", "phi", "z", "criteria"))
         print(f"  same EQUILIBRIUM line (step, phi to 8 digits, z, criteria): {same}")
@@ -169,6 +198,8 @@ def main():
     ap.add_argument("--ranks", default="1,2")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--baseline", help="source tree whose build/cohesivediskplugin.so to compare")
+    ap.add_argument("--newton", default="on",
+                    help="pair newton settings of the multi-rank runs, e.g. on,off (1 rank: on)")
     ap.add_argument("--markdown", action="store_true", help="also print the table in markdown")
     ap.add_argument("--equilibrium", action="store_true",
                     help="time one method-1 sample to equilibrium instead")
@@ -195,31 +226,36 @@ def main():
         cases.update(build_states(n, out, this))
     ranks = [int(r) for r in args.ranks.split(",")]
 
+    newtons = args.newton.split(",")
+    if any(flag not in ("on", "off") for flag in newtons):
+        sys.exit(f"--newton: on and/or off, got {args.newton}")
+    # (ranks, newton) of the runs: one rank needs no reverse communication, newton on only
+    layouts = [(p, flag) for p in ranks for flag in (["on"] if p == 1 else newtons)]
     best = {}
     for _ in range(args.repeat):
         for case, (kind, data) in cases.items():
-            for nprocs in ranks:
+            for nprocs, flag in layouts:
                 for tree in trees:
                     run = run_case(tree, kind, data, args.steps, nprocs,
-                                   os.path.join(out, "step_runs", kind))
-                    key = (case, nprocs, tree.label)
+                                   os.path.join(out, "step_runs", kind), flag)
+                    key = (case, nprocs, flag, tree.label)
                     if key not in best or run["loop"] < best[key]["loop"]:
                         best[key] = run
 
-    header = ["case", "ranks", "tree", "ns/disk-step"] + [f"{s} %" for s in SECTIONS] + \
+    header = ["case", "ranks", "newton", "tree", "ns/disk-step"] + [f"{s} %" for s in SECTIONS] + \
              ["whole/Pair", "2-rank eff", "speed-up"]
     rows = []
     for case in cases:
-        for nprocs in ranks:
+        for nprocs, flag in layouts:
             for tree in trees:
-                run = best[(case, nprocs, tree.label)]
+                run = best[(case, nprocs, flag, tree.label)]
                 loop, sec = run["loop"], run["sections"]
-                serial = best.get((case, 1, tree.label))
+                serial = best.get((case, 1, "on", tree.label))
                 eff = serial["loop"] / (nprocs * loop) if serial and nprocs > 1 else None
                 speedup = None
                 if args.baseline and tree is this:
-                    speedup = best[(case, nprocs, "baseline")]["loop"] / loop
-                rows.append([case, str(nprocs), tree.label,
+                    speedup = best[(case, nprocs, flag, "baseline")]["loop"] / loop
+                rows.append([case, str(nprocs), flag, tree.label,
                              f"{1e9 * loop * nprocs / (run['atoms'] * run['steps']):.1f}"] +
                             [f"{100 * sec.get(s, 0.0) / loop:.1f}" for s in SECTIONS] +
                             [f"{loop / sec['Pair']:.2f}", f"{eff:.2f}" if eff else "",
