@@ -237,8 +237,9 @@ CASE_SETS = {
     "seriesA_k1e5_undamped": lambda: [
         dict(c, case=c["case"] + "_undamped", series="A-undamped", undamped=True)
         for c in series_a_set(seeds=(1, 2), max_steps=3 * 4700000, kappa=1e5)],
-    # issue 13's N dependence (series A, no RR, P* = 0.01) and issue 12's N = 5600 at kappa 1e5
-    "seriesA_k1e5_N5600_norr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
+    # issue 13's N dependence (series A, no RR, P* = 0.01; two samples, as the paper averages
+    # I(k) over 2 of 5600) and issue 12's N = 5600 at kappa 1e5
+    "seriesA_k1e5_N5600_norr": lambda: series_a_set(n=5600, seeds=(1, 2), max_steps=4700000,
                                                     kappa=1e5)[:1],
     "seriesA_k1e5_N5600_rr": lambda: series_a_set(n=5600, seeds=(1,), max_steps=4700000,
                                                   kappa=1e5)[1:],
