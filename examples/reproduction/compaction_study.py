@@ -761,6 +761,21 @@ def watched(records, variant, cap):
                 border=f"{r['phi_border']:.3f}")
 
 
+def reexpanding(records, variant, drop=0.05):
+    """A clause naming the records of `variant` whose cell was re-expanding at the end (Phi
+    fell by more than `drop` over the last quarter of the run), '' when none was."""
+    rs = [r for r in records if r.get("variant") == variant and "frames" not in r
+          and (r.get("phi_drift_last_quarter") or 0.0) < -drop]
+    if not rs:
+        return ""
+    named = ", ".join(f"Φ_I = {r['phi_I']:g}, {r['friction'].replace('_', ', ')}, "
+                      f"{r['cap']}, seed {r['seed']}: Φ fell by "
+                      f"{-r['phi_drift_last_quarter']:.2f} to {r['phi']:.3f}" for r in rs)
+    return (f"; {len(rs)} of its runs did not hold the pressure and ended with the cell "
+            f"re-expanding over the last quarter of the run ({named}); no run of a reading "
+            "with the kinetic term did")
+
+
 def findings(records):
     w = {f"{v}_{c}": watched(records, v, c) for v in ("remap", "lab")
          for c in ("uncapped", "cap0.015")}
@@ -788,6 +803,7 @@ def findings(records):
         phi_lab_rr=c("lab", 0.13, "mu0.5_rr", "uncapped"),
         phi_labnk=c("lab_nokin", 0.13, "mu0.15_norr", "uncapped"),
         phi_labnk_rr=c("lab_nokin", 0.13, "mu0.5_rr", "uncapped"),
+        labnk_reexpanding=reexpanding(records, "lab_nokin"),
         phi_pr=c("pr", 0.13, "mu0.15_norr", "uncapped"),
         phi_true=c("true", 0.13, "mu0.15_norr", "uncapped"),
         cap015=pct(relative(records, "remap", 0.13, "mu0.15_norr", "cap0.015")),
@@ -893,7 +909,7 @@ quarter of the run): their Φ are lower bounds, but the front had not reached th
 fast from the start (p90 {w_lab_uncapped_p90} V*, {w_lab_uncapped_broken} bonds broken), and
 the kinetic stress of the swept disks brakes the cell to ε̇ ≈ {lab_peak}. Without the kinetic
 term (`lab_nokin`) the frame is denser but the packing still loose ({phi_labnk}; RR
-{phi_labnk_rr}; Φ_I = 0.36 {phi_labnk36}). Both contradict statement 1 of the issue (cohesion
+{phi_labnk_rr}; Φ_I = 0.36 {phi_labnk36}){labnk_reexpanding}. Both contradict statement 1 of the issue (cohesion
 costs < 10 % of Φ) by a factor 4–5, and the paper's text ("causing the cell to shrink
 homogeneously"). Its "paper's sign" for Φ_I in the trend table is within its seed spread.
 
