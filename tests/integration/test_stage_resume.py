@@ -68,6 +68,9 @@ def test_an_interrupted_sample_continues_from_its_last_stage(full, tmp_path, aft
         assert p["z"] == pytest.approx(r["z"], rel=1e-6)
         assert p["peak_rate_area"] == pytest.approx(r["peak_rate_area"], rel=1e-3)
         assert p["aggregation"]["step"] == r["aggregation"]["step"]
+        # the count of aggregates against time, read across the parts: the whole run's
+        assert p["aggregates_series"][-1] == r["aggregates_series"][-1]
+        assert p["one_aggregate_time"] == r["one_aggregate_time"] is not None
     # the loop times of the earlier part count in the wall time
     assert all(p["wall_s"] > 0 for p in parts.values())
 
@@ -117,3 +120,9 @@ def test_a_capped_aggregation_aggregates_on_from_its_restart(tmp_path):
         assert r["error"] is None and r["resumed"] == "AGGREGATE" and r["parts"] == 2
         assert r["aggregation"]["aggregates"] == 1
         assert r["aggregation"]["step"] > first[0]["aggregation"]["step"]
+        # the aggregation's count runs on across the parts, down to one aggregate
+        series = r["aggregates_series"]
+        assert series[0][0] < first[0]["aggregates_series"][-1][0] < series[-1][0]
+        assert series[-1][0] == pytest.approx(r["aggregation"]["time"], rel=1e-5)
+        assert series[-1][1] == 1
+        assert r["one_aggregate_time"] > first[0]["aggregation"]["time"]

@@ -16,7 +16,7 @@ import tempfile
 import numpy as np
 
 from .. import plot
-from . import state_figures, statements, structure_section
+from . import aggregation_rate, run, state_figures, statements, structure_section
 from .cases import v0_scan_records
 from .folders import DOCS, ROOT
 from .tables import group, mean_std, rr_label, table
@@ -386,6 +386,68 @@ def estimates(per_disk_step, records=()):
             + table(rows, ["what", "samples", "steps / sample", "steps from", "core-hours"]))
 
 
+def sample_aggregation_series(r, runs):
+    """A method-2 record's aggregation series: its own (aggregates_series), else read from the
+    sample's logs in the run folders `runs` (records made before the driver kept it); []."""
+    if r.get("aggregates_series"):
+        return [tuple(row) for row in r["aggregates_series"]]
+    folder = runs.sample(r["case"], r["seed"]) if runs is not None else None
+    if folder is None or not os.path.isdir(folder):
+        return []
+    texts = run.log_parts(folder) + [os.path.join(folder, "log.lammps")]
+    return aggregation_rate.aggregation_series(
+        "".join(open(t).read() for t in texts if os.path.exists(t)))
+
+
+def aggregation_budget(records, runs, per_disk_step):
+    """The V0 scan's aggregations (series V0A, one row per sample, its latest record): when the
+    count of aggregates first reached 1, or, for an aggregation stopped at its cap, the power
+    law of its late decay (aggregation_rate.projected_time) extrapolated to one aggregate, in
+    T0 and in steps, and the core-hours the rest would take at the sample's own cost per step
+    (its wall time over its steps; else the median cost per disk-step)."""
+    samples = {}
+    for r in records:
+        if r["method"] == 2 and r.get("series") == "V0A":
+            samples[(r["case"], r["seed"])] = r
+    if not samples:
+        return "No V0 scan samples under series A's conditions yet."
+    cost = float(np.median(per_disk_step)) if per_disk_step else None
+    rows = []
+    for (case_name, seed), r in sorted(samples.items()):
+        series = sample_aggregation_series(r, runs)
+        agg = r.get("aggregation") or {}
+        capped = str(r.get("error") or "").startswith(run.CAPPED_AGGREGATION)
+        proj = aggregation_rate.projected_time(series) if series else None
+        one = aggregation_rate.time_first_one(series) if series else r.get("one_aggregate_time")
+        dt = agg["time"] / agg["step"] if agg.get("step") else None
+        if one is not None:
+            rows.append([case_name, seed, f"{r['v0']:g}", "one aggregate", f"{one:.0f}", "—",
+                         "—", "—", "—"])
+        elif capped and proj and dt:
+            more = max(0.0, proj["time_one"] - proj["time_end"]) / dt
+            per_step = (r["wall_s"] / agg["step"] if r.get("wall_s") and r.get("nprocs", 1) == 1
+                        else cost * r["N"] if cost else None)
+            hours = f"{per_step * more / 3600:.1f}" if per_step else "—"
+            rows.append([case_name, seed, f"{r['v0']:g}",
+                         f"capped: {proj['aggregates_end']} at {proj['time_end']:.0f} T0",
+                         "—", f"{proj['exponent']:.2f}", f"{proj['time_one']:.0f}",
+                         f"{more:.3g}", hours])
+        else:
+            rows.append([case_name, seed, f"{r['v0']:g}",
+                         "capped" if capped else "no aggregation series", "—", "—", "—", "—",
+                         "—"])
+    return ("The V0 scan's aggregations under series A's conditions (`v0scanA_k1e5`): the time "
+            "the count of aggregates (cluster/atom, a lower bound) first reached 1, or, for an "
+            "aggregation stopped at its cap, the power law n ∝ t^-z fitted to the last half of "
+            "its run (`aggregation_rate.projected_time`) and extrapolated to n = 1, with the steps "
+            "still needed and their cost at the sample's own wall time per step; an estimate "
+            "(the last mergers need not follow the law).  `driver.py run v0scanA_k1e5 "
+            "--retry-failed` continues a capped aggregation from its restart.\n\n"
+            + table(rows, ["case", "seed", "V0/V*", "state", "one aggregate at (T0)",
+                           "exponent z", "projected one aggregate (T0)", "steps still needed",
+                           "core-hours still needed"]))
+
+
 def unique(records):
     """One record per (case, seed, stage): the latest run of the sample (records are appended in
     time order), whatever its outcome, so that a retry (of a crash, or of a missed criterion
@@ -570,6 +632,10 @@ Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
 ## What was too costly, and what it would take
 
 {estimates(per_disk_step, records)}
+
+### Slow aggregations: their rate and budget
+
+{aggregation_budget(records, runs, per_disk_step)}
 """
     with open(os.path.join(DOCS, "README.md"), "w") as fh:
         fh.write(text)

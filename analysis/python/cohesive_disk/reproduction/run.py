@@ -8,6 +8,7 @@ import numpy as np
 
 from .. import istate, log, read_state
 from ..aggregates import count_aggregates
+from . import aggregation_rate
 from .cases import SETTLE, SETTLE_PROTOCOL, VSTAR, step_scale
 from .folders import ROOT
 from .measure import measure_state
@@ -172,6 +173,7 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
     if returncode != 0:
         error = log.error_line(log_text + stdout + stderr) or f"LAMMPS exit {returncode}"
     aggregation = stages.get("AGGREGATE")
+    agg_series = aggregation_rate.aggregation_series(earlier + log_text) if c["method"] == 2 else []
     agg_exact = None
     if c["method"] == 2 and os.path.exists(out + "_agg.contacts"):
         try:
@@ -190,6 +192,9 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
         if c["method"] == 2:
             # the paper's procedure: the cell is freed once all disks form one aggregate
             r["aggregation"] = aggregation
+            # how fast it got there (the count against time, thinned) and when it first did
+            r["aggregates_series"] = aggregation_rate.thinned(agg_series)
+            r["one_aggregate_time"] = aggregation_rate.time_first_one(agg_series)
             r["aggregates_exact"] = agg_exact
             # (the aggregation-stage criterion itself is recorded in "aggregation")
             r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
