@@ -8,6 +8,7 @@ import subprocess
 
 import pytest
 
+from cohesive_disk import log as lammps_log
 from cohesive_disk.reproduction import cases, run
 from cohesive_disk.reproduction.folders import RunFolders
 from lammps_runner import ENV, ROOT, requires_lammps
@@ -59,6 +60,10 @@ def test_an_interrupted_sample_continues_from_its_last_stage(full, tmp_path, aft
     assert run.resume_stage(CASE, folder) == resumed
     parts = by_stage(run.sample_records(CASE, 1, folders, resume_allowed=True))
     assert os.path.exists(os.path.join(folder, "log.part1.lammps"))
+    # the resumed part prints its thermo rows every thermo_every steps, as a whole run does
+    with open(os.path.join(folder, "log.lammps")) as fh:
+        tables = lammps_log.thermo_tables(fh.read())
+    assert tables and max(len(t["Step"]) for t in tables) > 2
     for stage, r in by_stage(whole).items():
         p = parts[stage]
         assert p["resumed"] == resumed and p["parts"] == 2 and p["error"] is None
