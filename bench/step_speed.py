@@ -22,7 +22,9 @@ examples/common/scene.lmp's -var newton, which a --baseline tree older than it i
 
 With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
 Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
-change), its wall time, steps and EQUILIBRIUM line (Phi, z, the criteria) side by side.
+change), its wall time, steps and EQUILIBRIUM line (Phi, z, the criteria) side by side; with
+--series-a norr|rr too, one series-A sample (the driver's seriesA_k1e5 case and command line,
+seed 1: aggregation, P* = 0 and P* = 0.01 with their settling), its three stages side by side.
 
 The I-states and the aggregates are built once and cached in bench/out/ (the aggregate: the
 I-state at Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, 50000 steps in the
@@ -154,41 +156,73 @@ def damped_runs(log, runs):
     return out
 
 
-def time_to_equilibrium(trees, data, variables, cwd):
-    """Each tree runs examples/method1/in.method1 on `data` until equilibrium."""
-    print(f"\nmethod 1 to equilibrium ({' '.join(variables)}):")
+def time_to_equilibrium(trees, script_args, stages, state, cwd, title):
+    """Each tree runs its copy of an example to equilibrium: script_args(tree, run_dir) is the
+    LAMMPS arguments (-in and -var), stages the EQUILIBRIUM lines to compare, state the state
+    file (in run_dir) compared byte for byte."""
+    print(f"\n{title}:")
     results, walls = {}, {}
     for tree in trees:
         run_dir = os.path.join(cwd, tree.label.replace(" ", "_"))
         os.makedirs(run_dir, exist_ok=True)
         start = time.perf_counter()
-        log = tree.lammps(["-in", os.path.join(tree.root, "examples/method1/in.method1"),
-                           "-var", "data", data, "-var", "out", os.path.join(run_dir, "m1")]
-                          + variables, run_dir)
+        log = tree.lammps(script_args(tree, run_dir), run_dir)
         wall = time.perf_counter() - start
-        eq = equilibrium_lines(log)["METHOD1"]
+        lines = equilibrium_lines(log)
         runs = timer_breakdowns(log)
         loop = sum(r["loop"] for r in runs)
         pair, modify = (sum(r["sections"].get(k, 0.0) for r in runs) for k in ("Pair", "Modify"))
         damped = sum(r["steps"] for r in damped_runs(log, runs))
-        results[tree.label] = eq
+        results[tree.label] = [lines[s] for s in stages]
         walls[tree.label] = loop
         print(f"  {tree.label:10s} wall {wall:7.1f} s (runs {loop:7.1f} s: Pair {pair:.1f} s, "
-              f"Modify {modify:.1f} s, whole/Pair {loop / pair:.2f})  steps {eq['step']} "
-              f"({damped} damped)  phi {eq['phi']!r}  z {eq['z']!r}  equilibrated {eq['eq']}  "
-              f"criteria {eq['criteria']}")
+              f"Modify {modify:.1f} s, whole/Pair {loop / pair:.2f}), {damped} damped steps")
+        for stage, eq in zip(stages, results[tree.label]):
+            print(f"    {stage:8s} steps {eq['step']}  phi {eq['phi']!r}  z {eq['z']!r}  "
+                  f"equilibrated {eq['eq']}  criteria {eq['criteria']}")
     if len(results) == 2:
         (la, wa), (lb, wb) = walls.items()
         print(f"  speed-up of the runs ({lb} against {la}): {wa / wb:.2f}")
         a, b = results.values()
-        same = all(a[k] == b[k] for k in ("step", "phi", "z", "criteria"))
-        print(f"  same EQUILIBRIUM line (step, phi to 8 digits, z, criteria): {same}")
+        same = all(x[k] == y[k] for x, y in zip(a, b) for k in ("step", "phi", "z", "criteria"))
+        print(f"  same EQUILIBRIUM lines (step, phi to 8 digits, z, criteria): {same}")
         states = []
         for tree in trees:
-            with open(os.path.join(cwd, tree.label.replace(" ", "_"), "m1.atoms"), "rb") as fh:
+            with open(os.path.join(cwd, tree.label.replace(" ", "_"), state), "rb") as fh:
                 states.append(fh.read())
         print(f"  same final state file (positions, velocities, forces to 17 digits): "
               f"{states[0] == states[1]}")
+
+
+def method1_args(data, variables):
+    """script_args of examples/method1/in.method1 on `data` with -var pairs `variables`."""
+    return lambda tree, run_dir: (["-in", os.path.join(tree.root, "examples/method1/in.method1"),
+                                   "-var", "data", data, "-var", "out",
+                                   os.path.join(run_dir, "m1")] + variables)
+
+
+def series_a_args(out, rolling):
+    """script_args of one series-A sample at the paper's kappa (the driver's seriesA_k1e5
+    case, seed 1, its I-state and command line) with each tree's examples/method2/in.method2."""
+    from cohesive_disk.reproduction import cases, run
+    c = cases.CASE_SETS["seriesA_k1e5"]()[1 if rolling else 0]
+    pos, diam, side = make_istate(c["N"], c["phi_I"], 1)
+    vel = maxwell_velocities(diam, c["v0"] * cases.VSTAR, np.random.default_rng([1, 2]))
+    data = os.path.join(out, f"istate_seriesA_{'rr' if rolling else 'norr'}.data")
+    write_data(data, pos, diam, side, velocities=vel)
+    command = run.lammps_command(c, data, "OUT", cell_mass=run.default_cell_mass(diam, side))
+    args, k = [], 1
+    while k < len(command):                         # drop lmp itself, -log and -screen
+        if command[k] in ("-log", "-screen"):
+            k += 2
+            continue
+        args.append(command[k])
+        k += 1
+
+    def script_args(tree, run_dir):
+        mine = [a.replace(run.ROOT, tree.root) if a.endswith("in.method2") else a for a in args]
+        return [os.path.join(run_dir, "s") if a == "OUT" else a for a in mine]
+    return c["case"], script_args
 
 
 def main():
@@ -205,6 +239,9 @@ def main():
                     help="time one method-1 sample to equilibrium instead")
     ap.add_argument("--sample-vars", default="kappa 1e4 mu 0.15 mur 0",
                     help="-var pairs of the method-1 sample (default: %(default)s)")
+    ap.add_argument("--series-a", choices=("norr", "rr"),
+                    help="with --equilibrium: one series-A sample at kappa = 1e5 (the driver's "
+                         "seriesA_k1e5 case, seed 1) instead of the method-1 one")
     args = ap.parse_args()
     if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
         sys.exit("source build/env.sh first")
@@ -218,8 +255,16 @@ def main():
     if args.equilibrium:
         words = args.sample_vars.split()
         variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
+        if args.series_a:
+            name, script_args = series_a_args(out, args.series_a == "rr")
+            time_to_equilibrium(trees, script_args, ["AGGREGATE", "P0", "P001"], "s_p001.atoms",
+                                os.path.join(out, "equilibrium_runs_" + name),
+                                f"series A to equilibrium ({name}, seed 1)")
+            return
         data = build_states(1400, out, this)["method1 N=1400"][1]
-        time_to_equilibrium(trees, data, variables, os.path.join(out, "equilibrium_runs"))
+        time_to_equilibrium(trees, method1_args(data, variables), ["METHOD1"], "m1.atoms",
+                            os.path.join(out, "equilibrium_runs"),
+                            f"method 1 to equilibrium ({' '.join(variables)})")
         return
     cases = {}
     for n in [int(v) for v in args.n.split(",")]:
