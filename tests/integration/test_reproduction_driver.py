@@ -180,6 +180,27 @@ def test_second_call_resumes_with_nothing_to_run(smoke):
 
 
 @requires_lammps
+def test_status_says_what_is_left_of_a_set(smoke, tmp_path):
+    """After the smoke set: every sample equilibrated.  With one method-1 record dropped and
+    the method-2 sample's records turned into a capped aggregation: one sample not run, one to
+    aggregate on."""
+    tmp = smoke["tmp"]
+    out = drive(tmp, "status", "smoke", "--results", str(tmp / "results.json"),
+                "--runs", str(tmp / "out"))
+    assert out.splitlines()[0] == f"smoke: {SMOKE_SAMPLES} of {SMOKE_SAMPLES} samples equilibrated"
+    records = [r for r in smoke["records"] if r["case"] != "m1_coh_phi0.13_mu0.15_rr_N100"]
+    capped = "STOP: the aggregation stage reached its cap (agg_max_steps 1) with 2 aggregates"
+    records = [dict(r, error=capped, equilibrated=False) if r["method"] == 2 else r
+               for r in records]
+    (tmp_path / "results.json").write_text(json.dumps(records))
+    out = drive(tmp_path, "status", "smoke", "--results", str(tmp_path / "results.json"))
+    assert "smoke: 1 of 3 samples equilibrated" in out
+    assert "not run: 1: m1_coh_phi0.13_mu0.15_rr_N100/s1" in out
+    assert ("capped aggregation (--retry-failed aggregates on): 1: m2B_phi0.26_mu0.5_norr_N100/s1"
+            in out)
+
+
+@requires_lammps
 def test_reanalyse_measures_the_written_states_again_without_running_lammps(smoke):
     """Records lacking a measurement (as after a post-processor change) get it back from the
     written states; nothing else changes and no LAMMPS run is started."""

@@ -38,6 +38,7 @@ from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
 from .records import Records, ResultsError
+from .run import CAPPED_AGGREGATION, resume_stage
 from .schedule import run_sets
 
 
@@ -72,6 +73,11 @@ def parser(prog):
                         help="measure the written states again (no LAMMPS run)")
     ra.add_argument("--only-missing", action="store_true",
                     help="only records that lack measurements added since they were made")
+    st = sub.add_parser("status", parents=[files],
+                        help="what is left to run of case sets: per set, its samples with and "
+                             "without records, and how they ended")
+    st.add_argument("sets", nargs="*", choices=sorted(CASE_SETS),
+                    help="the sets (default: all)")
     sub.add_parser("report", parents=[files],
                    help="write docs/reproduction/README.md from results.json")
     sub.add_parser("tradeoff", parents=[files],
@@ -89,6 +95,48 @@ def main(argv=None, prog="driver.py"):
         sys.exit(f"{prog} {a.cmd}: {e}; nothing was run or written")
 
 
+def sample_outcome(sample_records):
+    """How a sample's latest run ended, from its records (all its records, in order; the
+    latest of each stage)."""
+    if not sample_records:
+        return "not run"
+    last_run = list({r.get("stage"): r for r in sample_records}.values())
+    errors = [str(r.get("error") or "") for r in last_run if r.get("error")]
+    if errors and all(e.startswith(CAPPED_AGGREGATION) for e in errors):
+        return "capped aggregation (--retry-failed aggregates on)"
+    if errors:
+        return "error: " + errors[0][:60]
+    if all(r.get("equilibrated") for r in last_run):
+        return "equilibrated"
+    return "not equilibrated"
+
+
+def status(records, sets, runs=None):
+    """A text: per case set, its samples by outcome (sample_outcome), and those not run, with
+    whether their run folder holds a restart to continue from (in.method2's stages)."""
+    by_sample = {}
+    for r in records:
+        by_sample.setdefault((r["case"], r["seed"]), []).append(r)
+    lines = []
+    for name in sets:
+        outcomes = {}
+        for c in CASE_SETS[name]():
+            for seed in c["seeds"]:
+                outcome = sample_outcome(by_sample.get((c["case"], seed), []))
+                if outcome == "not run" and runs is not None and c["method"] == 2:
+                    stage = resume_stage(c, runs.sample(c["case"], seed))
+                    if stage:
+                        outcome = f"interrupted (continues from {stage})"
+                outcomes.setdefault(outcome, []).append(f"{c['case']}/s{seed}")
+        total = sum(len(v) for v in outcomes.values())
+        done = len(outcomes.get("equilibrated", []))
+        lines.append(f"{name}: {done} of {total} samples equilibrated")
+        for outcome, samples in sorted(outcomes.items()):
+            if outcome != "equilibrated":
+                lines.append(f"  {outcome}: {len(samples)}: " + ", ".join(samples))
+    return "\n".join(lines)
+
+
 def command(a):
     """Carry out the parsed command `a` (argparse Namespace from parser())."""
     if a.cmd == "list":
@@ -99,6 +147,9 @@ def command(a):
                 print(f"   {c['case']} seeds {c['seeds']} max_steps/stage {c['max_steps']}")
         return
     records, runs = Records(a.results), folders.RunFolders(a.runs)
+    if a.cmd == "status":
+        print(status(records.load(), a.sets or list(CASE_SETS), runs))
+        return
     if a.cmd == "run":
         if "LMP" not in os.environ:
             sys.exit("source build/env.sh first (LMP is not set)")
