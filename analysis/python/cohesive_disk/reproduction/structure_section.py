@@ -135,11 +135,13 @@ def size_change(small, large, estimate):
 
 
 def xi_pair(row):
+    """(xi, its error) of a row (xi_estimate without the source)."""
     xi, err, _ = xi_estimate(row)
     return xi, err
 
 
 def rw_pair(row):
+    """(mean <R>_w, its standard error) of a row's samples; (None, None) without any."""
     return mean_and_error(row["Rw_samples"]) if row["Rw_samples"] else (None, None)
 
 

@@ -44,10 +44,12 @@ def observables(r):
 
 
 def method1_group(phi_I):
+    """The case label of method 1 from Phi_I."""
     return f"method 1, Φ_I = {phi_I:g}"
 
 
 def series_a_group(rolling, pstar):
+    """The case label of series A with (True) or without RR at P* = pstar."""
     return f"series A, {'RR' if rolling else 'no RR'}, P* = {pstar:g}"
 
 
