@@ -536,7 +536,7 @@ def write(_args):
         lines += ["", f"Budget from `{source}` records: N = 1400: {b['t1400']:.0f} s, N = 5600: "
                   f"{b['t5600']:.0f} s, so t ∝ N^{b['alpha']:.2f}; N = 22400 (series A, one "
                   f"sample, one rank): about {b['t22400']:.0f} s = {b['t22400'] / 3600:.1f} h "
-                  "(not run)."]
+                  "(the sample since run: its wall time is in its records)."]
     with open(os.path.join(ROOT, "tools", "structure_audit_findings.md")) as fh:
         lines += ["", fh.read().format_map(summary(data))]
     with open(REPORT, "w") as fh:
