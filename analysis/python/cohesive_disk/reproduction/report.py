@@ -418,7 +418,9 @@ def aggregation_budget(records, runs, per_disk_step):
         agg = r.get("aggregation") or {}
         capped = str(r.get("error") or "").startswith(run.CAPPED_AGGREGATION)
         proj = aggregation_rate.projected_time(series) if series else None
-        one = aggregation_rate.time_first_one(series) if series else r.get("one_aggregate_time")
+        # the record's own time, read from the whole series (its kept series is thinned)
+        one = (r["one_aggregate_time"] if "one_aggregate_time" in r
+               else aggregation_rate.time_first_one(series))
         dt = agg["time"] / agg["step"] if agg.get("step") else None
         if one is not None:
             rows.append([case_name, seed, f"{r['v0']:g}", "one aggregate", f"{one:.0f}", "—",
