@@ -540,6 +540,13 @@ double PairCohesiveDisk::init_one(int i, int j)
 
 void PairCohesiveDisk::write_restart(FILE *fp)
 {
+  if (history_would_be_lost())
+    error->one(FLERR,
+               "Pair cohesive/disk: write_restart would write the contact history as zeros: the "
+               "neighbor lists were re-created since the last run (a compute or fix with a list of "
+               "its own, e.g. compute pair/local, was added or deleted) and fix NEIGH_HISTORY "
+               "packs the history from the pair's list, empty until the next build; do "
+               "'run 0 post no' right before write_restart");
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -547,6 +554,23 @@ void PairCohesiveDisk::write_restart(FILE *fp)
         for (auto &array : input)
           fwrite(&array[i][j], sizeof(double), 1, fp);
     }
+}
+
+/* ----------------------------------------------------------------------
+   true when LAMMPS's write_restart is about to wipe the contact history of this rank: called
+   before FixNeighHistory::write_restart(), which re-packs the per-atom partner arrays from
+   pair->list (pre_exchange()).  After the lists were re-created (Neighbor::init() when the set
+   of requests changed) that list is new and empty (inum = 0) until the next build, while the
+   partner arrays still hold the history stored at the end of the last run (size_restart() > 2
+   for an atom with partners).
+------------------------------------------------------------------------- */
+
+bool PairCohesiveDisk::history_would_be_lost() const
+{
+  if (!fix_history || !list || list->inum > 0) return false;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (fix_history->size_restart(i) > 2) return true;
+  return false;
 }
 
 void PairCohesiveDisk::read_restart(FILE *fp)

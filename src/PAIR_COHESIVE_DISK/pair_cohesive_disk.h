@@ -65,6 +65,7 @@ class PairCohesiveDisk : public Pair {
   void warn_about_sphere_inertia() const;
   void warn_about_skin() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;
+  bool history_would_be_lost() const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {
     return law[itype * law_stride + jtype];

@@ -246,6 +246,52 @@ run 1000
     assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=rtol)
 
 
+# a compute with a neighbor list of its own, used and deleted between two runs: LAMMPS then
+# re-creates the lists (empty until the next build)
+LIST_CHANGE = ("compute pl all pair/local p1\ndump d all local 1 pl.dump c_pl\nrun 0 post no\n"
+               "undump d\nuncompute pl\n")
+
+
+def test_write_restart_after_a_change_of_lists_stops_instead_of_losing_the_history(tmp_path):
+    """fix NEIGH_HISTORY packs the history for write_restart from the pair's list; after the
+    lists were re-created that list is empty and the file, and the run after it, would get
+    every spring as zero.  LAMMPS 4 Feb 2025 does so silently (checked: the trajectory after
+    such a write_restart differs from the uninterrupted one); the pair style stops instead."""
+    data = gas(tmp_path / "gas.data")
+    script = scene(data, UNDAMPED) + "run 1000\n" + LIST_CHANGE + "write_restart mid.restart\n"
+    run = run_lammps(script, tmp_path, check=False)
+    assert run.returncode != 0
+    assert "write_restart would write the contact history as zeros" in run.output, run.error()
+    assert "run 0 post no" in run.error()
+
+
+def test_run_0_before_write_restart_keeps_the_history_across_a_change_of_lists(tmp_path, reference):
+    """The remedy the error names (examples/method2/write_stage_restart.lmp uses it): run 0
+    rebuilds the lists, and both the file and the continuing run carry the history."""
+    data = gas(tmp_path / "gas.data")
+    ref = run_final(tmp_path / "ref", data, coeffs=UNDAMPED)
+    script = (scene(data, UNDAMPED) + "run 1000\n" + LIST_CHANGE
+              + "run 0 post no\nwrite_restart mid.restart\nrun 1000\n" + DUMP_FINAL)
+    assert_same_state(final_state(run_lammps(script, tmp_path / "a")), ref, rtol=1e-13)
+    second = HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {tmp_path / 'a' / 'mid.restart'}
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+run 1000
+""" + DUMP_FINAL
+    assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=1e-10)
+
+
+def test_write_restart_of_a_scene_without_history_is_not_refused(tmp_path):
+    """No run yet, so no history to lose: the guard does not fire on a fresh list."""
+    data = gas(tmp_path / "gas.data")
+    run_lammps(scene(data, UNDAMPED) + LIST_CHANGE.replace("run 0 post no\n", "")
+               + "write_restart fresh.restart\n", tmp_path)
+
+
 def test_split_damped_run_with_pre_no_continues_exactly(tmp_path, reference):
     """`run 1000` then `run 1000 pre no` keeps the forces of the last step (evaluated with the
     half-step velocities of velocity Verlet) instead of re-evaluating them at setup with the

@@ -81,6 +81,31 @@ def test_an_interrupted_sample_continues_from_its_last_stage(full, tmp_path, aft
 
 
 @requires_lammps
+@pytest.mark.parametrize("stage_end, restart, columns", [
+    ("EQUILIBRIUM AGGREGATE", "state_agg.restart", (1, 2)),
+    # P* = 0.01 starts without the P* = 0 cell fix, whose strain rate entered the contacts'
+    # damping: the force balance moves (1.9e-3 against 9e-5 here), the moments must not
+    ("EQUILIBRIUM P0 ", "state_p0.restart", (2,))])
+def test_the_contact_history_survives_the_stage_restart(full, stage_end, restart, columns):
+    """The run after a stage's write_restart starts from the state the stage ended in: its first
+    row has the balance of the stage's EQUILIBRIUM line.  Before write_stage_restart.lmp's run 0,
+    fix NEIGH_HISTORY wrote (and handed on) every tangential and rolling spring as zero there:
+    on series A with RR the force balance jumped from 8e-5 to 0.58 and the moment balance fell
+    to exactly 0."""
+    folders, _ = full
+    folder = folders.sample(CASE["case"], 1)
+    with open(os.path.join(folder, "log.lammps")) as fh:
+        text = fh.read()
+    end = next(line.split() for line in text.splitlines() if line.startswith(stage_end))
+    after = text[text.index(f"{restart}.part {os.path.join(folder, restart)}"):]
+    first = lammps_log.thermo_tables(after)[0]
+    for k in columns:
+        balance = float(end[5 + k])      # c_eq[k] of the EQUILIBRIUM line
+        assert balance > 0
+        assert first[f"c_eq[{k}]"][0] == pytest.approx(balance, rel=0.05), k
+
+
+@requires_lammps
 def test_a_sample_with_records_starts_afresh(full, tmp_path):
     """A retried sample (it has records) runs from its I-state: the earlier parts' logs and
     restart files are removed first."""
