@@ -542,11 +542,11 @@ void PairCohesiveDisk::write_restart(FILE *fp)
 {
   if (history_would_be_lost())
     error->one(FLERR,
-               "Pair cohesive/disk: write_restart would write the contact history as zeros: the "
-               "neighbor lists were re-created since the last run (a compute or fix with a list of "
-               "its own, e.g. compute pair/local, was added or deleted) and fix NEIGH_HISTORY "
-               "packs the history from the pair's list, empty until the next build; do "
-               "'run 0 post no' right before write_restart");
+               "Pair cohesive/disk: write_restart would write the contact history as zeros: fix "
+               "NEIGH_HISTORY packs it from the pair's neighbor list, which is empty until the "
+               "next build (no run since read_restart, or the lists were re-created since the "
+               "last run because a compute or fix with a list of its own, e.g. compute "
+               "pair/local, was added or deleted); do 'run 0 post no' right before write_restart");
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);

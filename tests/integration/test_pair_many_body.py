@@ -256,13 +256,25 @@ def test_write_restart_after_a_change_of_lists_stops_instead_of_losing_the_histo
     """fix NEIGH_HISTORY packs the history for write_restart from the pair's list; after the
     lists were re-created that list is empty and the file, and the run after it, would get
     every spring as zero.  LAMMPS 4 Feb 2025 does so silently (checked: the trajectory after
-    such a write_restart differs from the uninterrupted one); the pair style stops instead."""
+    such a write_restart differs from the uninterrupted one); the pair style stops instead.
+    So it does when a restart file is written again before any run: the history read from the
+    first file sits in the per-atom arrays, and the list it would be packed from is empty."""
     data = gas(tmp_path / "gas.data")
     script = scene(data, UNDAMPED) + "run 1000\n" + LIST_CHANGE + "write_restart mid.restart\n"
-    run = run_lammps(script, tmp_path, check=False)
+    run = run_lammps(script, tmp_path / "a", check=False)
     assert run.returncode != 0
     assert "write_restart would write the contact history as zeros" in run.output, run.error()
     assert "run 0 post no" in run.error()
+
+    run_lammps(scene(data, UNDAMPED) + "run 1000\nwrite_restart good.restart\n", tmp_path / "b")
+    again = HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {tmp_path / 'b' / 'good.restart'}
+neighbor 0.2 bin
+write_restart copy.restart
+"""
+    run = run_lammps(again, tmp_path / "c", check=False)
+    assert run.returncode != 0
+    assert "no run since read_restart" in run.output, run.error()
 
 
 def test_run_0_before_write_restart_keeps_the_history_across_a_change_of_lists(tmp_path, reference):
