@@ -225,6 +225,20 @@ def test_atom_sorting_does_not_change_the_trajectory(tmp_path, reference):
 UNDAMPED = FULL.replace("zeta 0.8", "zeta 0")
 
 
+def continuation(restart, steps=1000):
+    """The gas scene read back from `restart` and run on for `steps` steps, its final state
+    dumped (the pair style and its coefficients come from the file)."""
+    return HEAD_2D.replace("newton on\n", "") + f"""
+read_restart {restart}
+neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+run {steps}
+""" + DUMP_FINAL
+
+
 @pytest.mark.parametrize("coeffs, rtol", [(UNDAMPED, 1e-10), (FULL, 1e-5)])
 def test_restart_continues_the_trajectory(tmp_path, coeffs, rtol):
     """Friction and rolling history come back from the restart file.  Without damping the
@@ -234,16 +248,8 @@ def test_restart_continues_the_trajectory(tmp_path, coeffs, rtol):
     ref = run_final(tmp_path / "ref", data, coeffs=coeffs)
     first = scene(data, coeffs) + "run 1000\nwrite_restart half.restart\n"
     run_lammps(first, tmp_path / "a")
-    second = HEAD_2D.replace("newton on\n", "") + f"""
-read_restart {tmp_path / 'a' / 'half.restart'}
-neighbor 0.2 bin
-neigh_modify every 1 delay 0 check yes
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
-timestep 2e-4
-run 1000
-""" + DUMP_FINAL
-    assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=rtol)
+    continued = final_state(run_lammps(continuation(tmp_path / "a" / "half.restart"), tmp_path / "b"))
+    assert_same_state(continued, ref, rtol=rtol)
 
 
 # a compute with a neighbor list of its own, used and deleted between two runs: LAMMPS then
@@ -285,16 +291,8 @@ def test_run_0_before_write_restart_keeps_the_history_across_a_change_of_lists(t
     script = (scene(data, UNDAMPED) + "run 1000\n" + LIST_CHANGE
               + "run 0 post no\nwrite_restart mid.restart\nrun 1000\n" + DUMP_FINAL)
     assert_same_state(final_state(run_lammps(script, tmp_path / "a")), ref, rtol=1e-13)
-    second = HEAD_2D.replace("newton on\n", "") + f"""
-read_restart {tmp_path / 'a' / 'mid.restart'}
-neighbor 0.2 bin
-neigh_modify every 1 delay 0 check yes
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
-timestep 2e-4
-run 1000
-""" + DUMP_FINAL
-    assert_same_state(final_state(run_lammps(second, tmp_path / "b")), ref, rtol=1e-10)
+    continued = final_state(run_lammps(continuation(tmp_path / "a" / "mid.restart"), tmp_path / "b"))
+    assert_same_state(continued, ref, rtol=1e-10)
 
 
 def test_write_restart_of_a_scene_without_history_is_not_refused(tmp_path):
