@@ -28,7 +28,8 @@ def test_withdrawn_records_sit_beside_the_re_run_of_their_stage():
     """A record withdrawn for its lost contact history beside the re-run of the same sample and
     stage; a sample not run again yet says so."""
     lost = [dict(stage_record("m2A_x", "P0", 0.0, 0.36), z_zero=1.014),
-            dict(stage_record("m2A_y", "P001", 0.01, 0.52), z_zero=0.2)]
+            dict(stage_record("m2A_y", "P001", 0.01, 0.52), z_zero=0.2),
+            dict(stage_record("m2A_z", "P0", 0.0, None), error="STOP: capped")]
     records = [dict(stage_record("m2A_x", "P0", 0.0, 0.36), z_zero=0.31),
                dict(stage_record("m2A_x", "P001", 0.01, 0.5), z_zero=0.9)]
     rows = {line.split("|")[1].strip(): line
@@ -36,4 +37,5 @@ def test_withdrawn_records_sit_beside_the_re_run_of_their_stage():
             if line.startswith("| m2A_")}
     assert "1.014 → 0.310" in rows["m2A_x"] and "| yes |" in rows["m2A_x"]
     assert "0.200 → —" in rows["m2A_y"] and "not yet" in rows["m2A_y"]
+    assert "m2A_z" not in rows
     assert report.history_loss_table([], records) == "No withdrawn records."

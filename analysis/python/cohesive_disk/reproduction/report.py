@@ -458,7 +458,8 @@ def history_loss_table(lost, records):
     """The records withdrawn because their stage restart lost the contact history (`lost`, the
     list of results_history_lost.json) beside the re-run of the same sample and stage in
     `records`, a row per stage: the same I-state and seed, so the difference is the loss alone
-    (up to the chaotic divergence of two runs after it)."""
+    (up to the chaotic divergence of two runs after it).  Records of a run that ended in an
+    error (an aggregation at its cap) measured nothing and are left out."""
     if not lost:
         return "No withdrawn records."
     now = {(r["case"], r["seed"], r.get("stage")): r for r in records}
@@ -467,7 +468,8 @@ def history_loss_table(lost, records):
     def cell(r, f, d):
         return f"{r[f]:.{d}f}" if r is not None and r.get(f) is not None else "—"
     rows = []
-    for r in sorted(lost, key=lambda r: (r["case"], r["seed"], r.get("pstar") or 0.0)):
+    measured = [r for r in lost if not r.get("error")]    # a capped aggregation measured nothing
+    for r in sorted(measured, key=lambda r: (r["case"], r["seed"], r.get("pstar") or 0.0)):
         again = now.get((r["case"], r["seed"], r.get("stage")))
         rows.append([r["case"], r["seed"], r.get("stage") or "—"]
                     + [f"{cell(r, f, d)} → {cell(again, f, d)}" for f, _, d in fields]
