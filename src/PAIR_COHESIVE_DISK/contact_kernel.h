@@ -32,7 +32,17 @@ template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Featu
 // What a pair is doing: the value of compute pair/local's p7 and of the state files' column.
 enum class PairKind : int { none = -1, distant = 0, contact = 1 };
 
-// Geometry and kinematics of a pair, in the plane.
+// Kinematics of a pair, which only a contact reads.
+struct PairMotion {
+  double mass_i, mass_j;
+  double dvx, dvy;            // v_j - v_i
+  double omega_i, omega_j;    // angular velocities about z
+};
+
+// Geometry and kinematics of a pair, in the plane.  interact() takes any type with the
+// geometry as members (dx, dy, rsq, radius_i, radius_j) and the kinematics from motion(), which
+// it calls on the contact path only: the pair style's own type reads them from the per-atom
+// arrays there (pair_cohesive_disk.cpp), so that pairs out of contact load none of them.
 struct PairState {
   double dx, dy;    // r_ij = r_j - r_i (minimum image)
   double rsq;       // |r_ij|^2
@@ -40,6 +50,7 @@ struct PairState {
   double mass_i, mass_j;
   double dvx, dvy;            // v_j - v_i
   double omega_i, omega_j;    // angular velocities about z
+  PairMotion motion() const { return PairMotion{mass_i, mass_j, dvx, dvy, omega_i, omega_j}; }
 };
 
 // What one interaction produces.  interact() sets every field on every path (no default
@@ -75,9 +86,9 @@ template <class F> inline void forget_history(double *tangential_spring, double 
 // of the rolling rotation) is advanced by dt when `advance` is set; it is reset when the pair is
 // not in contact.  `tangential_spring` and `rolling_spring` may be null when the feature is off.
 // The potential energy is evaluated only when ENERGY is set (when LAMMPS tallies it).
-template <class F, bool ENERGY = true>
-inline Interaction interact(const ContactCoefficients &c, const PairState &p, double dt,
-                            bool advance, double *tangential_spring, double *rolling_spring)
+template <class F, bool ENERGY = true, class State>
+inline Interaction interact(const ContactCoefficients &c, const State &p, double dt, bool advance,
+                            double *tangential_spring, double *rolling_spring)
 {
   Interaction out;
   const double r = std::sqrt(p.rsq);
@@ -106,6 +117,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   }
 
   out.kind = PairKind::contact;
+  const PairMotion m = p.motion();
   const double inv_r = 1.0 / r;
   const double nx = p.dx * inv_r, ny = p.dy * inv_r;
   const double tx = -ny, ty = nx;
@@ -122,8 +134,8 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   }
   out.viscous_normal = 0.0;
   if constexpr (F::damping) {
-    const double eta = damping_coefficient(c.damping_prefactor, p.mass_i, p.mass_j);
-    out.viscous_normal = viscous_normal(eta, nx * p.dvx + ny * p.dvy);
+    const double eta = damping_coefficient(c.damping_prefactor, m.mass_i, m.mass_j);
+    out.viscous_normal = viscous_normal(eta, nx * m.dvx + ny * m.dvy);
     normal += out.viscous_normal;
   }
   out.normal = normal;
@@ -134,7 +146,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
     if (advance)
       *tangential_spring = advance_elastic_part(
           *tangential_spring,
-          slip_rate(tx * p.dvx + ty * p.dvy, p.omega_i, p.radius_i, p.omega_j, p.radius_j), dt,
+          slip_rate(tx * m.dvx + ty * m.dvy, m.omega_i, p.radius_i, m.omega_j, p.radius_j), dt,
           c.tangential_compliance, coulomb_limit(c.mu, ne));
     tangential = spring_force(c.kt, *tangential_spring);
     out.tangential = tangential;
@@ -145,7 +157,7 @@ inline Interaction interact(const ContactCoefficients &c, const PairState &p, do
   out.rolling_moment = 0.0;
   if constexpr (F::rolling) {
     if (advance)
-      *rolling_spring = advance_elastic_part(*rolling_spring, p.omega_j - p.omega_i, dt,
+      *rolling_spring = advance_elastic_part(*rolling_spring, m.omega_j - m.omega_i, dt,
                                              c.rolling_compliance, rolling_limit(c.mur, ne));
     rolling = spring_force(c.kr, *rolling_spring);
     out.rolling_moment = rolling;

@@ -32,24 +32,25 @@ using namespace CohesiveDisk;
 const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "zeta", "mu",
                                                                  "f0", "d0", "kr",   "mur"};
 
-// Geometry and kinematics of pair (i,j), r_ij = (dx, dy), from the per-atom arrays: the relative
-// velocity includes the affine part (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).
-static inline PairState pair_state(double *const *v, double *const *omega, const double *radius,
-                                   const double *rmass, int i, int j, double dx, double dy,
-                                   double rsq, double rate_x, double rate_y)
-{
-  return PairState{dx,
-                   dy,
-                   rsq,
-                   radius[i],
-                   radius[j],
-                   rmass[i],
-                   rmass[j],
-                   v[j][0] - v[i][0] + rate_x * dx,
-                   v[j][1] - v[i][1] + rate_y * dy,
-                   omega[i][2],
-                   omega[j][2]};
-}
+// Pair (i,j) of the per-atom arrays, r_ij = (dx, dy): its geometry, and its kinematics read by
+// interact() on the contact path only.  The relative velocity includes the affine part
+// (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).
+namespace {
+struct ListPair {
+  double dx, dy, rsq, radius_i, radius_j;
+  double *const *v;
+  double *const *omega;
+  const double *rmass;
+  int i, j;
+  double rate_x, rate_y;
+  PairMotion motion() const
+  {
+    const double dvx = v[j][0] - v[i][0] + rate_x * dx;
+    const double dvy = v[j][1] - v[i][1] + rate_y * dy;
+    return PairMotion{rmass[i], rmass[j], dvx, dvy, omega[i][2], omega[j][2]};
+  }
+};
+}    // namespace
 
 // The moment-of-inertia prefactor (0.4 sphere, 0.5 disc) that LAMMPS's sphere integrators keep
 // protected: read through a derived class, which may name the protected member.
@@ -58,16 +59,18 @@ template <class Integrator> struct InertiaPrefactor : Integrator {
 };
 
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
-// rolling 8) and tallies Tally(I / 16)
+// rolling 8), tallies Tally(I / 16 % 3), advances the history if I / 48 % 2 (a step, not a
+// setup) and adds to ghost disks if I / 96 (newton_pair)
 template <int I>
 using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
-static constexpr int NKERNELS = 16 * 3;
+static constexpr int NKERNELS = 16 * 3 * 2 * 2;
 
 template <std::size_t... I>
 std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
 PairCohesiveDisk::kernels(std::index_sequence<I...>)
 {
-  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, static_cast<Tally>(I / 16)>...};
+  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
+                                  (I / 48 % 2) != 0, (I / 96) != 0>...};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,12 +119,14 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
   const Tally tally = !evflag ? Tally::none
       : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
                                                      : Tally::virial;
-  const int index = (cohesion ? 1 : 0) | (damping ? 2 : 0) | (friction ? 4 : 0) |
-                    (rolling ? 8 : 0) | 16 * static_cast<int>(tally);
+  const int index = (cohesion ? 1 : 0) + (damping ? 2 : 0) + (friction ? 4 : 0) +
+                    (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
+                    48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 }
 
-template <class F, PairCohesiveDisk::Tally T> void PairCohesiveDisk::eval()
+template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON>
+void PairCohesiveDisk::eval()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -132,9 +137,9 @@ template <class F, PairCohesiveDisk::Tally T> void PairCohesiveDisk::eval()
   const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  constexpr int newton_pair = NEWTON ? 1 : 0;
   const double dt = update->dt;
-  const bool advance = !update->setupflag;
+  constexpr bool advance = ADVANCE;
   const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
   // Tally::virial: the in-plane virial sums of ev_tally_xyz (xx, yy, xy), added in its order
   double virial_xx = virial[0], virial_yy = virial[1], virial_xy = virial[3];
@@ -187,7 +192,7 @@ template <class F, PairCohesiveDisk::Tally T> void PairCohesiveDisk::eval()
       }
       if (!(rsq > 0.0)) singular_pair(i, j, rsq);
 
-      const PairState p = pair_state(v, omega, radius, rmass, i, j, dx, dy, rsq, rate_x, rate_y);
+      const ListPair p{dx, dy, rsq, radius_i, radius[j], v, omega, rmass, i, j, rate_x, rate_y};
       const Interaction it =
           interact<F, T == Tally::all>(c, p, dt, advance, tangential_spring, rolling_spring);
       if constexpr (with_history) touch[jj] = (it.kind == PairKind::contact);
@@ -600,8 +605,9 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   double **x = atom->x;
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
   if (!(rsq > 0.0)) singular_pair(i, j, rsq);
-  const PairState p = pair_state(atom->v, atom->omega, atom->radius, atom->rmass, i, j, dx, dy,
-                                 rsq, affine_strain_rate(0), affine_strain_rate(1));
+  const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
+  const ListPair p{dx,          dy, rsq, atom->radius[i], atom->radius[j], atom->v, atom->omega,
+                   atom->rmass, i,  j,   rate_x,          rate_y};
 
   // the stored history, seen from i to j
   double tangential = 0.0, rolling_part = 0.0;

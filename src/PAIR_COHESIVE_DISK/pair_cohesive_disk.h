@@ -73,8 +73,9 @@ class PairCohesiveDisk : public Pair {
   // what a force evaluation tallies: nothing; the global virial alone (what fix pr/baro's
   // stress needs every step), in place; or energy and virial through Pair::ev_tally_xyz
   enum class Tally { none, virial, all };
-  // the force loop, specialised for the features on and for what is tallied
-  template <class F, Tally T> void eval();
+  // the force loop, specialised for the features on, for what is tallied, for a step (the
+  // history advances) or a setup, and for newton_pair
+  template <class F, Tally T, bool ADVANCE, bool NEWTON> void eval();
   using Kernel = void (PairCohesiveDisk::*)();
   template <std::size_t... I>
   static std::array<Kernel, sizeof...(I)> kernels(std::index_sequence<I...>);
