@@ -47,10 +47,8 @@ struct PairState {
   double dx, dy;    // r_ij = r_j - r_i (minimum image)
   double rsq;       // |r_ij|^2
   double radius_i, radius_j;
-  double mass_i, mass_j;
-  double dvx, dvy;            // v_j - v_i
-  double omega_i, omega_j;    // angular velocities about z
-  PairMotion motion() const { return PairMotion{mass_i, mass_j, dvx, dvy, omega_i, omega_j}; }
+  PairMotion kinematics;
+  PairMotion motion() const { return kinematics; }
 };
 
 // What one interaction produces.  interact() sets every field on every path (no default

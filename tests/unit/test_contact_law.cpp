@@ -73,7 +73,7 @@ TEST(ContactLaw, damping_uses_reduced_mass)
                    zeta * std::sqrt(4 * kn * mi * mj / (mi + mj)));
   auto c = paper_coefficients();
   PairState p = at_rest(-1e-4, 0.5, 0.25);
-  p.dvx = 0.01;    // receding along n
+  p.kinematics.dvx = 0.01;    // receding along n
   double t = 0, r = 0;
   const Interaction it = interact<All>(c, p, 1e-4, false, &t, &r);
   EXPECT_NEAR(it.viscous_normal, -zeta * std::sqrt(4 * kn * mi * mj / (mi + mj)) * 0.01, 1e-12);
@@ -104,7 +104,7 @@ TEST(ContactKernel, coulomb_cone_tip_at_minus_F0)
   // a contact at rest under no load: N = 0 but N^e = F0, so |T| saturates at mu F0
   const auto c = paper_coefficients();
   PairState p = at_rest(-c.f0 / c.kn);
-  p.dvy = 1.0;    // slides along t
+  p.kinematics.dvy = 1.0;    // slides along t
   double tangential = 0.0, rolling = 0.0;
   Interaction it;
   for (int step = 0; step < 100; step++)
@@ -117,8 +117,8 @@ TEST(ContactKernel, moments_follow_eq_gamma)
 {
   const auto c = paper_coefficients();
   PairState p = at_rest(-1e-4, 0.5, 0.3);
-  p.dvy = 0.01;
-  p.omega_j = 0.3;
+  p.kinematics.dvy = 0.01;
+  p.kinematics.omega_j = 0.3;
   double tangential = 0.0, rolling = 0.0;
   const Interaction it = interact<All>(c, p, 1e-3, true, &tangential, &rolling);
   EXPECT_NE(it.tangential, 0.0);
@@ -133,7 +133,7 @@ TEST(ContactKernel, features_switched_off_cost_nothing_and_change_nothing_when_z
   c.mu = 0.0;
   c.mur = 0.0;
   PairState p = at_rest(-2e-4);
-  p.dvx = -0.01;
+  p.kinematics.dvx = -0.01;
   double t = 0, r = 0;
   const Interaction full = interact<All>(c, p, 1e-4, true, &t, &r);
   const Interaction lean =
