@@ -156,3 +156,44 @@ def test_a_capped_aggregation_aggregates_on_from_its_restart(tmp_path):
         assert series[-1][0] == pytest.approx(r["aggregation"]["time"], rel=1e-5)
         assert series[-1][1] == 1
         assert r["one_aggregate_time"] > first[0]["aggregation"]["time"]
+
+
+@requires_lammps
+def test_a_checkpoint_carries_an_unfinished_sample_to_another_machine(tmp_path):
+    """`driver.py checkpoint` packs a capped aggregation's run folder; `restore` unpacks it into
+    other run folders (another machine's), where the sample aggregates on exactly as it does in
+    place; once the sample is finished, the next `checkpoint` removes its checkpoint."""
+    from cohesive_disk.reproduction import checkpoints
+    here, there = RunFolders(str(tmp_path / "here")), RunFolders(str(tmp_path / "there"))
+    first = run.sample_records(dict(CASE, agg_max_steps=20000), 1, here)
+    store = str(tmp_path / "checkpoints")
+    assert checkpoints.unfinished(first, ["smoke"], here) == [(CASE["case"], 1, "AGGREGATE")]
+    written = checkpoints.pack(first, ["smoke"], here, store)
+    assert [(os.path.basename(p), s) for p, s in written] == [
+        (checkpoints.name(CASE["case"], 1), "AGGREGATE")]
+    assert checkpoints.unpack(store, there) == [(CASE["case"], 1, True)]
+    # never over a folder that holds a run
+    assert checkpoints.unpack(store, there) == [(CASE["case"], 1, False)]
+    moved = there.sample(CASE["case"], 1)
+    assert not os.path.exists(os.path.join(moved, "istate.data"))
+    assert run.resume_stage(CASE, moved) == "AGGREGATE"
+    in_place = by_stage(run.sample_records(CASE, 1, here, resume_allowed=True))
+    carried = by_stage(run.sample_records(CASE, 1, there, resume_allowed=True))
+    for stage in ("P0", "P001"):
+        for k in ("steps", "phi", "z", "z_zero", "aggregates_exact", "one_aggregate_time"):
+            assert carried[stage][k] == in_place[stage][k], (stage, k)
+        assert carried[stage]["parts"] == 2
+    finished = first + list(carried.values())
+    assert checkpoints.unfinished(finished, ["smoke"], there) == []
+    assert checkpoints.pack(finished, ["smoke"], there, store) == []
+    assert os.listdir(store) == []
+
+
+def test_a_checkpoint_that_is_not_a_run_folder_is_refused(tmp_path):
+    import tarfile
+    from cohesive_disk.reproduction import checkpoints
+    (tmp_path / "x").write_text("x")
+    with tarfile.open(tmp_path / "bad.tar.xz", "w:xz") as tar:
+        tar.add(tmp_path / "x", arcname="../x")
+    with pytest.raises(checkpoints.CheckpointError, match="bad.tar.xz"):
+        checkpoints.unpack(str(tmp_path), RunFolders(str(tmp_path / "runs")))

@@ -17,8 +17,11 @@ driver is simply started again.  SIGINT (Ctrl-C) and SIGTERM are forwarded to th
 post-processor runs (each in its own process group; what is left of them is killed when they
 or the driver end, a second signal kills them at once), and a sample they interrupt is not
 recorded at all: an interrupted run is no outcome of the sample (unlike a crash or a missed
-criterion), and method 2 runs all its stages in one LAMMPS run, so nothing could be resumed
-from it; a plain restart runs the sample again from its I-state.  Each run folder is locked
+criterion); the next run continues an interrupted method-2 sample from the last stage restart
+its folder holds (in.method2 writes one after the aggregation and after P* = 0), any other
+sample from its I-state.  Run folders do not outlive the machine: `driver.py checkpoint` packs
+those of unfinished method-2 samples into docs/reproduction/checkpoints/ (commit them), and
+`driver.py restore` unpacks them on the next machine before `run`.  Each run folder is locked
 (fcntl.flock on <runs>/<case>/s<seed>/lock) by the driver running it and by its LAMMPS, which
 inherits the lock, so the lock lasts while either lives and goes when both have ended, however
 they end: another driver on the same sets skips that sample and says so.  Records are written
@@ -33,7 +36,7 @@ import os
 import signal
 import sys
 
-from . import folders, presets, report, tradeoff
+from . import checkpoints, folders, presets, report, tradeoff
 from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
@@ -69,6 +72,18 @@ def parser(prog):
                         "a change of the settling protocol)")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
+    ck = sub.add_parser("checkpoint", parents=[files],
+                        help="pack the run folders of unfinished method-2 samples (interrupted, "
+                             "or capped aggregations) into checkpoints that outlive the machine")
+    ck.add_argument("sets", nargs="*", choices=sorted(CASE_SETS),
+                    help="case sets (default: all)")
+    ck.add_argument("--to", metavar="DIR", default=folders.CHECKPOINTS,
+                    help="default: docs/reproduction/checkpoints")
+    rs = sub.add_parser("restore", parents=[files],
+                        help="unpack the checkpoints into the run folders (a sample whose "
+                             "folder already holds a log is left alone)")
+    rs.add_argument("--from", dest="frm", metavar="DIR", default=folders.CHECKPOINTS,
+                    help="default: docs/reproduction/checkpoints")
     ra = sub.add_parser("reanalyse", parents=[files],
                         help="measure the written states again (no LAMMPS run)")
     ra.add_argument("--only-missing", action="store_true",
@@ -155,6 +170,14 @@ def command(a):
             sys.exit("source build/env.sh first (LMP is not set)")
         run_sets(a.sets, records, runs, a.jobs, a.budget_min, a.nprocs, a.reverse,
                  a.retry_failed, a.retry_unequilibrated)
+    elif a.cmd == "checkpoint":
+        for path, stage in checkpoints.pack(records.load(), a.sets or list(CASE_SETS), runs,
+                                            a.to):
+            print(f"{os.path.relpath(path)}: continues from {stage}")
+    elif a.cmd == "restore":
+        for case, seed, unpacked in checkpoints.unpack(a.frm, runs):
+            print(f"{case}/s{seed}: " + ("unpacked" if unpacked else
+                                         "left alone (its run folder holds a log)"))
     elif a.cmd == "reanalyse":
         try:
             with signals_forwarded():

@@ -9,6 +9,8 @@ DOCS = os.path.join(ROOT, "docs", "reproduction")  # the report and its figures
 # the defaults of the driver's --results and --runs
 RESULTS = os.environ.get("CD_REPRO_RESULTS", os.path.join(DOCS, "results.json"))
 RUNS = os.environ.get("CD_REPRO_RUNS", os.path.join(ROOT, "examples", "reproduction", "out"))
+# the checkpoints of unfinished samples, kept across machines (checkpoints.py)
+CHECKPOINTS = os.path.join(DOCS, "checkpoints")
 STATE_SUFFIX = {"METHOD1": "", "P0": "_p0", "P001": "_p001"}
 
 
