@@ -296,3 +296,16 @@ def test_help_names_the_files_options_and_their_variables():
         text = driver_call(ENV, command, "--help").stdout
         for word in ("--results FILE", "$CD_REPRO_RESULTS", "--runs DIR", "$CD_REPRO_RUNS"):
             assert word in text, (command, word, text)
+
+
+@requires_lammps
+def test_seeds_picks_the_seeds_to_run(tmp_path):
+    """--seeds 2: the smoke set has seed 1 only, so nothing to run and nothing run; a list that
+    is not one of positive integers is refused with its value."""
+    out = drive(tmp_path, "run", "smoke", "--seeds", "2,3")
+    assert "0 samples to run, 0 already" in out
+    assert not (tmp_path / "out").exists()
+    for bad in ("0", "1,x", ""):
+        proc = driver_call(files_env(tmp_path), "run", "smoke", "--seeds", bad)
+        assert proc.returncode == 2 and f"'{bad}' is not a comma-separated list of seeds" in (
+            proc.stderr), proc.stderr

@@ -45,6 +45,18 @@ from .run import CAPPED_AGGREGATION, resume_stage
 from .schedule import run_sets
 
 
+def seed_list(text):
+    """--seeds: a comma-separated list of positive integers."""
+    try:
+        seeds = {int(s) for s in text.split(",")}
+    except ValueError:
+        seeds = set()
+    if not seeds or min(seeds) < 1:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a comma-separated list of seeds "
+                                         "(positive integers)")
+    return seeds
+
+
 def parser(prog):
     """The driver's argparse parser (commands list, run, reanalyse, report, ...), named `prog`."""
     ap = argparse.ArgumentParser(prog=prog, description=__doc__,
@@ -70,6 +82,8 @@ def parser(prog):
     r.add_argument("--retry-unequilibrated", action="store_true",
                    help="run again samples none of whose records met the criterion (e.g. after "
                         "a change of the settling protocol)")
+    r.add_argument("--seeds", type=seed_list, default=None, metavar="S[,S...]",
+                   help="only these seeds of each case (e.g. 1 to finish one seed first)")
     r.add_argument("--reverse", action="store_true",
                    help="take the samples in reverse order (a second driver on the same sets)")
     ck = sub.add_parser("checkpoint", parents=[files],
@@ -169,7 +183,7 @@ def command(a):
         if "LMP" not in os.environ:
             sys.exit("source build/env.sh first (LMP is not set)")
         run_sets(a.sets, records, runs, a.jobs, a.budget_min, a.nprocs, a.reverse,
-                 a.retry_failed, a.retry_unequilibrated)
+                 a.retry_failed, a.retry_unequilibrated, a.seeds)
     elif a.cmd == "checkpoint":
         for path, stage in checkpoints.pack(records.load(), a.sets or list(CASE_SETS), runs,
                                             a.to):

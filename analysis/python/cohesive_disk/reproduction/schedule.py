@@ -22,10 +22,11 @@ def say(line):
 
 
 def run_sets(names, records, folders, jobs, budget_min, nprocs, reverse=False,
-             retry_failed=False, retry_unequilibrated=False):
+             retry_failed=False, retry_unequilibrated=False, seeds=None):
     """Run the samples of the case sets `names` not yet in `records` (a Records; see
-    Records.done for the retries) in the run folders `folders` (a RunFolders)."""
-    todo = interleave(names)
+    Records.done for the retries) in the run folders `folders` (a RunFolders); with `seeds`
+    (a collection of seeds), only those seeds of each case."""
+    todo = [t for t in interleave(names) if seeds is None or t[1] in seeds]
     if reverse:
         todo.reverse()
 
