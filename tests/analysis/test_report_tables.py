@@ -39,3 +39,26 @@ def test_withdrawn_records_sit_beside_the_re_run_of_their_stage():
     assert "0.200 → —" in rows["m2A_y"] and "not yet" in rows["m2A_y"]
     assert "m2A_z" not in rows
     assert report.history_loss_table([], records) == "No withdrawn records."
+
+
+def test_the_settled_minus_undamped_difference_per_table():
+    """Two samples of one table, each on both dynamics: the difference main − paper's per field,
+    mean ± sd over the pairs, with the criterion counts of each side; a stage without a twin is
+    left out."""
+    base = dict(method=2, series="A", rolling=0.005, kappa=1e5)
+    records = []
+    for seed, (zm, zu) in ((1, (3.10, 3.00)), (2, (3.30, 3.00))):
+        records += [dict(stage_record("m2A_x", "P001", 0.01, 0.50, settled=True), seed=seed,
+                         z=zm, **base),
+                    dict(stage_record("m2A_x_undamped", "P001", 0.01, 0.48, undamped=True),
+                         seed=seed, z=zu, equilibrated=seed == 1, **dict(base,
+                                                                          series="A-undamped"))]
+    records.append(dict(stage_record("m2A_y_undamped", "P0", 0.0, 0.36, undamped=True), **base))
+    rows = [line for line in report.undamped_difference_table(records).splitlines()
+            if line.startswith("| 2 |")]
+    assert len(rows) == 1
+    cells = [c.strip() for c in rows[0].split("|")[1:-1]]
+    assert cells[:9] == ["2", "A", "coh", "RR μr=0.005a", "1e+05", "P001", "2", "1", "2"]
+    assert cells[9] == "0.020 ± 0.000"          # ΔΦ
+    assert cells[10] == "0.200 ± 0.141"         # Δz: 0.1 and 0.3
+    assert cells[11] == "0.000 ± 0.000"         # Δz0

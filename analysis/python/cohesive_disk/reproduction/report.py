@@ -96,16 +96,51 @@ def peak_rate_table(records):
                         "peak ε̇ per axis (T0⁻¹)", "peak −Ȧ/A (T0⁻¹)"])
 
 
+def undamped_pairs(records):
+    """[(undamped record, its twin or None)]: each stage of a sample run on the paper's dynamics
+    alone (case suffix _undamped) with the same stage of the same sample in the main tables,
+    in the order of case, seed and pressure."""
+    settled = {(r["case"], r["seed"], r.get("stage")): r for r in records
+               if not r.get("undamped")}
+    return [(u, settled.get((u["case"].replace("_undamped", ""), u["seed"], u.get("stage"))))
+            for u in sorted((r for r in records if r.get("undamped")),
+                            key=lambda r: (r["case"], r["seed"], r.get("pstar") or 0.0))]
+
+
+def undamped_difference_table(records):
+    """Per table of the report (method, series, RR case, κ, stage): the main records minus the
+    same stages on the paper's dynamics alone (undamped_pairs), mean ± sd over the pairs, with
+    how many of each side met the criterion."""
+    def per_disk_h(r):
+        return r["h"] / r["N"] if r.get("h") is not None else None
+    fields = (("phi", lambda r: r.get("phi")), ("z", lambda r: r.get("z")),
+              ("z0", lambda r: r.get("z_zero")), ("h/N", per_disk_h))
+    pairs = [(u, d) for u, d in undamped_pairs(records) if d is not None]
+    rows = []
+    for (method, series, coh, rr, kappa, stage), g in group(
+            pairs, lambda p: (p[1]["method"], p[1].get("series") or "—",
+                              "coh" if p[1].get("cohesive", True) else "no coh", rr_label(p[1]),
+                              p[1].get("kappa"), p[1].get("stage") or "—")).items():
+        diffs = []
+        for _, get in fields:
+            diffs.append(mean_std([get(d) - get(u) for u, d in g
+                                   if get(d) is not None and get(u) is not None]))
+        rows.append([method, series, coh, rr, f"{kappa:.0e}" if kappa else "—", stage, len(g),
+                     sum(1 for u, _ in g if u.get("equilibrated")),
+                     sum(1 for _, d in g if d.get("equilibrated"))] + diffs)
+    if not rows:
+        return "No undamped runs."
+    return table(rows, ["method", "series", "cohesion", "RR", "κ", "stage", "pairs",
+                        "eq (paper's dynamics)",
+                        "eq (main)", "ΔΦ (main − paper's)", "Δz", "Δz0", "Δh/N"])
+
+
 def undamped_table(records):
     """Samples run twice from the same I-state: with the settling stage after a short cap (the
     main tables) and on the paper's dynamics alone with a long cap (case suffix _undamped), a
     row per stage (method 2: P* = 0 and 0.01), each beside the same stage of its twin."""
-    settled = {(r["case"], r["seed"], r.get("stage")): r for r in records
-               if not r.get("undamped")}
     rows = []
-    for u in sorted((r for r in records if r.get("undamped")),
-                    key=lambda r: (r["case"], r["seed"], r.get("pstar") or 0.0)):
-        d = settled.get((u["case"].replace("_undamped", ""), u["seed"], u.get("stage")))
+    for u, d in undamped_pairs(records):
         def cols(r):
             if r is None:
                 return ["—"] * 7
@@ -639,6 +674,11 @@ The same I-states run without any settling stage, with a cap of 3e6 steps instea
 per stage), beside their records in the tables above, stage by stage.
 
 {undamped_table(records)}
+
+Per table, the main records minus the same stages on the paper's dynamics alone (a state that
+did not meet the criterion on the paper's dynamics enters with its state at the cap):
+
+{undamped_difference_table(records)}
 
 ## Method 2, series A and B (paper tables p0 and p001)
 
