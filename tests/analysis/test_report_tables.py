@@ -62,3 +62,12 @@ def test_the_settled_minus_undamped_difference_per_table():
     assert cells[9] == "0.020 ± 0.000"          # ΔΦ
     assert cells[10] == "0.200 ± 0.141"         # Δz: 0.1 and 0.3
     assert cells[11] == "0.000 ± 0.000"         # Δz0
+
+
+def test_series_a_on_the_paper_s_dynamics_sits_with_the_systematic_series():
+    """Series A run undamped (series A-undamped) is a row group of the method-2 tables, not of
+    the table of V0 scans and extreme parameters."""
+    r = dict(stage_record("m2A_x_undamped", "P0", 0.0, 0.36, undamped=True), series="A-undamped",
+             phi_I=0.36, mu=0.5, rolling=0.005, kappa=1e5, z_plus=1.0, z_minus=1.0)
+    assert "| A-undamped |" in report.method2_tables([r])
+    assert "A-undamped" not in report.special_tables([r])

@@ -23,6 +23,9 @@ from .folders import DOCS, ROOT
 from .tables import group, mean_std, rr_label, table
 
 FIGURES = os.path.join(DOCS, "figures")
+# the method-2 series of the paper's tables p0 and p001, and series A run on the paper's dynamics
+# alone (seriesA_k1e5_undamped), shown beside them
+SYSTEMATIC_SERIES = ("A", "A-undamped", "B", "A0")
 
 
 def stat_columns(rs, fields, digits=3):
@@ -161,7 +164,7 @@ def undamped_table(records):
 
 def method2_tables(records):
     """The Markdown table of the method-2 series A and B records."""
-    rs = [r for r in records if r["method"] == 2 and r.get("series") in ("A", "B", "A0")]
+    rs = [r for r in records if r["method"] == 2 and r.get("series") in SYSTEMATIC_SERIES]
     if not rs:
         return "No method-2 series A/B records."
     rows = []
@@ -177,7 +180,7 @@ def method2_tables(records):
 
 def special_tables(records):
     """The Markdown table of the V0-scan and extreme-parameter records."""
-    rs = [r for r in records if r["method"] == 2 and r.get("series") not in ("A", "B", "A0")]
+    rs = [r for r in records if r["method"] == 2 and r.get("series") not in SYSTEMATIC_SERIES]
     if not rs:
         return "No V0-scan or extreme-parameter records."
     rows = []
@@ -459,7 +462,10 @@ def aggregation_budget(records, runs, per_disk_step):
                else aggregation_rate.time_first_one(series))
         dt = agg["time"] / agg["step"] if agg.get("step") else None
         if one is not None:
-            rows.append([case_name, seed, f"{r['v0']:g}", "one aggregate", f"{one:.0f}", "—",
+            exact = r.get("aggregates_exact")
+            state = ("one aggregate" if exact in (1, None) else
+                     f"one by cluster/atom, {exact} interacting (exact)")
+            rows.append([case_name, seed, f"{r['v0']:g}", state, f"{one:.0f}", "—",
                          "—", "—", "—"])
         elif capped and proj and dt:
             more = max(0.0, proj["time_one"] - proj["time_end"]) / dt
@@ -480,7 +486,11 @@ def aggregation_budget(records, runs, per_disk_step):
             "its run (`aggregation_rate.projected_time`) and extrapolated to n = 1, with the steps "
             "still needed and their cost at the sample's own wall time per step; an estimate "
             "(the last mergers need not follow the law).  `driver.py run v0scanA_k1e5 "
-            "--retry-failed` continues a capped aggregation from its restart.\n\n"
+            "--retry-failed` continues a capped aggregation from its restart.  The stage ends "
+            "when the lower bound reaches 1; where the exact count of the written state (its "
+            "interacting pairs) is still above 1, the state column says so and the sample's "
+            "records are not equilibrated (a disk within the cluster cutoff, largest diameter + "
+            "D0, but farther than D0 from every other).\n\n"
             + table(rows, ["case", "seed", "V0/V*", "state", "one aggregate at (T0)",
                            "exponent z", "projected one aggregate (T0)", "steps still needed",
                            "core-hours still needed"]))
