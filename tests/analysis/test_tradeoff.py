@@ -133,3 +133,13 @@ def test_fast_must_be_within_in_series_a_too(tmp_path):
     assert presets.fast_setting(tradeoff.comparison(off)) is None
     text = tradeoff.write_tradeoff(both, path=tmp_path / "tradeoff.md")
     assert "| series A, RR, P* = 0.01 | dt_divisor20 |" in text
+
+
+def test_a_knob_that_saves_nothing_is_no_free_speed():
+    """A setting whose cost is the reference's up to the chance of its step counts (speed-up
+    1.004, within) does not make its knob free speed; one 10 % cheaper does."""
+    rows = [dict(label="erate0.1", speedup=1.004, within=True),
+            dict(label="erate0.05", speedup=0.93, within=False),
+            dict(label="dt_divisor50", speedup=2.0, within=True),
+            dict(label="tolerance0.001", speedup=1.1, within=True)]
+    assert tradeoff.free_knobs(rows) == ["dt_divisor", "tolerance"]

@@ -45,6 +45,15 @@ from .run import CAPPED_AGGREGATION, resume_stage
 from .schedule import run_sets
 
 
+def case_set(name):
+    """An optional list of case sets (status, checkpoint): a name of CASE_SETS.  (argparse's
+    choices= would refuse the empty list of a `nargs="*"` positional in Python 3.11.)"""
+    if name not in CASE_SETS:
+        raise argparse.ArgumentTypeError(f"'{name}' is not a case set (driver.py list names "
+                                         "them)")
+    return name
+
+
 def seed_list(text):
     """--seeds: a comma-separated list of positive integers."""
     try:
@@ -89,7 +98,7 @@ def parser(prog):
     ck = sub.add_parser("checkpoint", parents=[files],
                         help="pack the run folders of unfinished method-2 samples (interrupted, "
                              "or capped aggregations) into checkpoints that outlive the machine")
-    ck.add_argument("sets", nargs="*", choices=sorted(CASE_SETS),
+    ck.add_argument("sets", nargs="*", type=case_set, metavar="SET",
                     help="case sets (default: all)")
     ck.add_argument("--to", metavar="DIR", default=folders.CHECKPOINTS,
                     help="default: docs/reproduction/checkpoints")
@@ -105,7 +114,7 @@ def parser(prog):
     st = sub.add_parser("status", parents=[files],
                         help="what is left to run of case sets: per set, its samples with and "
                              "without records, and how they ended")
-    st.add_argument("sets", nargs="*", choices=sorted(CASE_SETS),
+    st.add_argument("sets", nargs="*", type=case_set, metavar="SET",
                     help="the sets (default: all)")
     sub.add_parser("report", parents=[files],
                    help="write docs/reproduction/README.md from results.json")

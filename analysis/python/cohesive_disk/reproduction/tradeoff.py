@@ -171,12 +171,19 @@ def knob_of(label):
         r"^[a-z_]+?[0-9]", label) else label
 
 
+# a setting is "cheaper" when it saves at least this factor of the reference's cost: a knob
+# that does not change the cost (a cap that hardly engages) is no speed, free or not, whatever
+# the chance of its runs' step counts
+FREE_SPEEDUP = 1.1
+
+
 def free_knobs(rows):
-    """Knobs every cheaper setting of which is within 2 sd in every case."""
+    """Knobs every cheaper setting (speed-up ≥ FREE_SPEEDUP) of which is within 2 sd in every
+    case."""
     by_knob = {}
     for r in rows:
         knob = knob_of(r["label"])
-        if knob is None or r["speedup"] is None or r["speedup"] <= 1.0:
+        if knob is None or r["speedup"] is None or r["speedup"] < FREE_SPEEDUP:
             continue
         by_knob.setdefault(knob, []).append(r["within"])
     return sorted(k for k, v in by_knob.items() if v and all(v))
@@ -318,8 +325,8 @@ a step costs about the same per disk at any κ, Δt or tolerance), and the speed
 reference's disk-steps over the setting's; wall times, on a machine shared with other runs,
 are shown for scale only.
 
-{len(rows)} settings measured.  Knobs that are free speed (every cheaper setting within
-{WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
+{len(rows)} settings measured.  Knobs that are free speed (every setting at least
+{FREE_SPEEDUP:g} times cheaper than the reference within {WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
 
 Presets: `-var preset NAME` in examples/method1/in.method1 and examples/method2/in.method2
 (files examples/common/presets/NAME.lmp, written with this page by
