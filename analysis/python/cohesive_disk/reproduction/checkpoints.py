@@ -11,6 +11,7 @@ import os
 import tarfile
 
 from .cases import CASE_SETS
+from .records import by_sample
 from .run import may_continue, resume_stage
 
 # not packed: the folder's lock and the I-state (made again from the seed by the driver)
@@ -20,14 +21,6 @@ SKIPPED = ("lock", "istate.data")
 def name(case, seed):
     """The checkpoint file of a sample."""
     return f"{case}_s{seed}.tar.xz"
-
-
-def by_sample(records):
-    """{(case, seed): its records}."""
-    out = {}
-    for r in records:
-        out.setdefault((r["case"], r["seed"]), []).append(r)
-    return out
 
 
 def unfinished(records, sets, runs):
@@ -95,6 +88,8 @@ def unpack(frm, runs):
                                        or not m.isfile() for m in members)):
                 raise CheckpointError(f"{f}: not one sample's run folder <case>/s<seed>/")
             case, s = parts.pop()
+            if not (s[:1] == "s" and s[1:].isdigit()):
+                raise CheckpointError(f"{f}: not one sample's run folder <case>/s<seed>/")
             seed = int(s[1:])
             folder = runs.sample(case, seed)
             if os.path.exists(os.path.join(folder, "log.lammps")):

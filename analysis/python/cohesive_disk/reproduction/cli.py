@@ -40,7 +40,7 @@ from . import checkpoints, folders, presets, report, tradeoff
 from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
-from .records import Records, ResultsError
+from .records import Records, ResultsError, by_sample
 from .run import CAPPED_AGGREGATION, resume_stage
 from .schedule import run_sets
 
@@ -152,15 +152,13 @@ def sample_outcome(sample_records):
 def status(records, sets, runs=None):
     """A text: per case set, its samples by outcome (sample_outcome), and those not run, with
     whether their run folder holds a restart to continue from (in.method2's stages)."""
-    by_sample = {}
-    for r in records:
-        by_sample.setdefault((r["case"], r["seed"]), []).append(r)
+    of_sample = by_sample(records)
     lines = []
     for name in sets:
         outcomes = {}
         for c in CASE_SETS[name]():
             for seed in c["seeds"]:
-                outcome = sample_outcome(by_sample.get((c["case"], seed), []))
+                outcome = sample_outcome(of_sample.get((c["case"], seed), []))
                 if outcome == "not run" and runs is not None and c["method"] == 2:
                     stage = resume_stage(c, runs.sample(c["case"], seed))
                     if stage:

@@ -23,6 +23,14 @@ def json_type(value):
             int: "a number", float: "a number", type(None): "null"}[type(value)]
 
 
+def by_sample(records):
+    """{(case, seed): its records, in order}."""
+    out = {}
+    for r in records:
+        out.setdefault((r["case"], r["seed"]), []).append(r)
+    return out
+
+
 def record_key(r):
     """A record is one run of one stage: case, seed, stage, steps, wall time."""
     return (r["case"], r["seed"], r["stage"], r.get("steps"), r.get("wall_s"))
