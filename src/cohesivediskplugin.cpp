@@ -8,6 +8,7 @@
 #include "lammps.h"
 #include "version.h"
 
+#include "compute_cohesive_aggregates.h"
 #include "compute_cohesive_equilibrium.h"
 #include "fix_nve_disk.h"
 #include "fix_pr_baro.h"
@@ -36,6 +37,11 @@ static Fix *fix_nve_disk_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_viscous_disk_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixViscousDisk(lmp, argc, argv);
+}
+
+static Compute *compute_cohesive_aggregates_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCohesiveAggregates(lmp, argc, argv);
 }
 
 static Compute *compute_cohesive_equilibrium_creator(LAMMPS *lmp, int argc, char **argv)
@@ -85,5 +91,10 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.name = "cohesive/equilibrium";
   plugin.info = "equilibrium criterion of cohesive disk packings (forces, moments, stress, KE)";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&compute_cohesive_equilibrium_creator;
+  register_style(&plugin, lmp);
+
+  plugin.name = "cohesive/aggregates";
+  plugin.info = "exact number of aggregates: connected components of the interacting pairs";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&compute_cohesive_aggregates_creator;
   register_style(&plugin, lmp);
 }

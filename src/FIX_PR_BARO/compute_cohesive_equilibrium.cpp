@@ -18,6 +18,7 @@
 #include "compute_cohesive_equilibrium.h"
 
 #include "cohesive_disk_citation.h"
+#include "interaction_range.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -179,24 +180,6 @@ double ComputeCohesiveEquilibrium::pair_force_unit() const
 }
 
 /* ----------------------------------------------------------------------
-   the largest gap with a force of each type pair, as pair cohesive/disk defines it: d0 where
-   f0 > 0, else 0 (contact = overlap); 0 for pair styles without f0 and d0
-------------------------------------------------------------------------- */
-
-void ComputeCohesiveEquilibrium::read_interaction_range()
-{
-  const int n = atom->ntypes + 1;
-  if (!range) memory->create(range, n, n, "cohesive/equilibrium:range");
-  int dim_f0 = -1, dim_d0 = -1;
-  auto f0 = static_cast<double **>(force->pair->extract("f0", dim_f0));
-  auto d0 = static_cast<double **>(force->pair->extract("d0", dim_d0));
-  const bool cohesive = f0 && d0 && dim_f0 == 2 && dim_d0 == 2;
-  for (int i = 1; i < n; i++)
-    for (int j = i; j < n; j++)
-      range[i][j] = range[j][i] = (cohesive && f0[i][j] > 0.0) ? d0[i][j] : 0.0;
-}
-
-/* ----------------------------------------------------------------------
    in_contact[i] = 1 when local disk i has a neighbour (any group) at a gap
    h = r - R_i - R_j below the interaction range, the pair style's own test for a force
 ------------------------------------------------------------------------- */
@@ -208,7 +191,9 @@ void ComputeCohesiveEquilibrium::find_contacts()
     nmax = atom->nmax;
     memory->create(in_contact, nmax, "cohesive/equilibrium:in_contact");
   }
-  read_interaction_range();    // follows fix adapt, as F0 does
+  if (!range)
+    memory->create(range, atom->ntypes + 1, atom->ntypes + 1, "cohesive/equilibrium:range");
+  CohesiveDisk::read_interaction_range(force->pair, atom->ntypes, range);    // follows fix adapt
   neighbor->build_one(list);
 
   double **x = atom->x;

@@ -42,12 +42,11 @@ class ComputeCohesiveEquilibrium : public Compute {
   bool exclude_rattlers;     // rattlers exclude: contact-free disks are not judged
   double tolerance[NCRITERIA];    // TOLERANCE, or scaled by the tolerance keyword
   class NeighList *list;     // occasional full size list, to find the contact-free disks
-  double **range;            // [itype][jtype] largest gap with a force, from the pair style
+  double **range;            // [itype][jtype] largest gap with a force (interaction_range.h)
   int nmax;
   int *in_contact;           // per local disk: 1 if it has a contact (rattlers exclude only)
 
   double pair_force_unit() const;
-  void read_interaction_range();
   void find_contacts();
   void warn_about_damping_fixes() const;
 };

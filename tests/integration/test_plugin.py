@@ -18,6 +18,7 @@ def test_plugin_registers_its_styles(tmp_path, nprocs):
     assert "fix style plugin pr/baro" in run.output
     assert "fix style plugin nve/disk" in run.output
     assert "compute style plugin cohesive/equilibrium" in run.output
+    assert "compute style plugin cohesive/aggregates" in run.output
 
 
 def test_plugin_built_for_another_version_is_refused(tmp_path):

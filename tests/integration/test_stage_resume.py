@@ -159,6 +159,43 @@ def test_a_capped_aggregation_aggregates_on_from_its_restart(tmp_path):
 
 
 @requires_lammps
+def test_an_aggregation_ended_by_the_lower_bound_aggregates_on(full, tmp_path, monkeypatch):
+    """Before compute cohesive/aggregates, in.method2 ended an aggregation on a lower bound of
+    the count and went on to P* = 0 and 0.01; the records say so (aggregates_exact > 1, no
+    error).  Such a sample may continue: from state_agg.restart (-var resume AGGREGATE), its
+    part log cut after the aggregation (the whole one kept as log.superseded1.lammps), the later
+    stages' restart gone; the continued aggregation ends on the exact count.  (The smoke run is
+    one aggregate: the exact count of its written state is made 2 here.)"""
+    folders, whole = full
+    src = folders.sample(CASE["case"], 1)
+    mine = RunFolders(str(tmp_path))
+    folder = mine.sample(CASE["case"], 1)
+    shutil.copytree(src, folder)
+    with open(os.path.join(folder, "log.lammps")) as fh:
+        text = fh.read().replace(src, folder)
+    with open(os.path.join(folder, "log.lammps"), "w") as fh:
+        fh.write(text)
+    early = [dict(r, aggregates_exact=2) for r in whole]
+    assert all(run.ended_unaggregated(r) for r in early) and run.may_continue(early)
+    assert not run.ended_unaggregated(whole[0])
+    assert run.resume_stage(CASE, folder) == "P001"       # exact count 1: the stages go on
+    monkeypatch.setattr(run, "aggregates_written", lambda folder: 2)
+    assert run.resume_stage(CASE, folder) == "AGGREGATE"
+    on = by_stage(run.sample_records(CASE, 1, mine, resume_allowed=True))
+    part1 = open(os.path.join(folder, "log.part1.lammps")).read()
+    superseded = open(os.path.join(folder, "log.superseded1.lammps")).read()
+    assert "EQUILIBRIUM AGGREGATE" in part1 and "EQUILIBRIUM P0" not in part1
+    assert "EQUILIBRIUM P0" in superseded and superseded.startswith(part1.rstrip("\n"))
+    ended = by_stage(whole)["P0"]["aggregation"]
+    for stage, r in on.items():
+        assert r["error"] is None and r["equilibrated"] == by_stage(whole)[stage]["equilibrated"]
+        assert r["resumed"] == "AGGREGATE" and r["parts"] == 2
+        assert r["aggregates_counted_by"] == "cohesive/aggregates" and r["aggregates_exact"] == 1
+        assert r["aggregation"]["step"] > ended["step"]
+        assert r["aggregates_series"][-1][0] == pytest.approx(r["aggregation"]["time"], rel=1e-5)
+
+
+@requires_lammps
 def test_a_checkpoint_carries_an_unfinished_sample_to_another_machine(tmp_path):
     """`driver.py checkpoint` packs a capped aggregation's run folder; `restore` unpacks it into
     other run folders (another machine's), where the sample aggregates on exactly as it does in

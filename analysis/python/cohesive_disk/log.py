@@ -38,6 +38,13 @@ def equilibrium_lines(log_text):
     return out
 
 
+def equilibrium_line_end(log_text, stage):
+    """The offset just after the last EQUILIBRIUM line of `stage` (its newline excluded), None
+    if the log has none."""
+    ends = [m.end() for m in _EQUILIBRIUM.finditer(log_text) if m.group(1) == stage]
+    return ends[-1] if ends else None
+
+
 def cell_rate_lines(log_text):
     """{stage: dict(axis=max|eps_dot_a|, area=max|Adot/A|)} of every CELLRATE line (the last
     one of a stage), in 1/time units."""

@@ -2,8 +2,8 @@
 (issue 12: a slow aggregation is budgeted from its measured rate, "a step cap is not a result").
 
 The aggregation stage of examples/method2/in.method2 prints the number of aggregates
-(v_aggregates, compute cluster/atom: a lower bound of the number of aggregates) in its thermo
-table.  aggregation_series() reads it from a sample's logs (every part, in order) up to the
+(v_aggregates: compute cohesive/aggregates, exact; in runs made before December 2026 compute
+cluster/atom, a lower bound) in its thermo table.  aggregation_series() reads it from a sample's logs (every part, in order) up to the
 stage's EQUILIBRIUM AGGREGATE line; projected_time() fits the late decay by a power law,
 n = A t^-z (cluster-cluster aggregation), and extrapolates it to n = 1.
 """
@@ -59,8 +59,8 @@ def projected_time(series, tail=0.5, min_points=4):
     `series` with t >= (1 - tail) t_end and n >= 2, and the time at which it reaches n = 1:
     dict(exponent=z, time_one, time_end, aggregates_end, points); None when fewer than
     `min_points` rows qualify or the count hardly falls (z <= MIN_EXPONENT).  time_one is an estimate
-    (the last mergers of a few large aggregates need not follow the law), and from a lower
-    bound of the count (cluster/atom)."""
+    (the last mergers of a few large aggregates need not follow the law), and, for runs made
+    before compute cohesive/aggregates, from a lower bound of the count (cluster/atom)."""
     if not series:
         return None
     t_end, n_end = series[-1]

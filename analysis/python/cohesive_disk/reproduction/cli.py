@@ -41,7 +41,7 @@ from .cases import CASE_SETS
 from .measure import reanalyse
 from .processes import CHILDREN, Interrupted, end_as_killed, signals_forwarded
 from .records import Records, ResultsError, by_sample
-from .run import CAPPED_AGGREGATION, resume_stage
+from .run import CAPPED_AGGREGATION, ended_unaggregated, resume_stage
 from .schedule import run_sets
 
 
@@ -142,6 +142,9 @@ def sample_outcome(sample_records):
     errors = [str(r.get("error") or "") for r in last_run if r.get("error")]
     if errors and all(e.startswith(CAPPED_AGGREGATION) for e in errors):
         return "capped aggregation (--retry-failed aggregates on)"
+    if not errors and all(ended_unaggregated(r) for r in last_run):
+        return ("aggregation ended by the old lower bound, several aggregates "
+                "(--retry-unequilibrated aggregates on)")
     if errors:
         return "error: " + errors[0][:60]
     if all(r.get("equilibrated") for r in last_run):

@@ -465,6 +465,8 @@ def aggregation_budget(records, runs, per_disk_step):
             exact = r.get("aggregates_exact")
             state = ("one aggregate" if exact in (1, None) else
                      f"one by cluster/atom, {exact} interacting (exact)")
+            if exact in (1, None) and r.get("aggregates_counted_by") == "cohesive/aggregates":
+                state = "one aggregate (exact count)"
             rows.append([case_name, seed, f"{r['v0']:g}", state, f"{one:.0f}", "—",
                          "—", "—", "—"])
         elif capped and proj and dt:
@@ -481,16 +483,18 @@ def aggregation_budget(records, runs, per_disk_step):
                          "capped" if capped else "no aggregation series", "—", "—", "—", "—",
                          "—"])
     return ("The V0 scan's aggregations under series A's conditions (`v0scanA_k1e5`): the time "
-            "the count of aggregates (cluster/atom, a lower bound) first reached 1, or, for an "
+            "the count of aggregates first reached 1 (compute cohesive/aggregates, exact; in "
+            "records made before it, compute cluster/atom, a lower bound), or, for an "
             "aggregation stopped at its cap, the power law n ∝ t^-z fitted to the last half of "
             "its run (`aggregation_rate.projected_time`) and extrapolated to n = 1, with the steps "
             "still needed and their cost at the sample's own wall time per step; an estimate "
             "(the last mergers need not follow the law).  `driver.py run v0scanA_k1e5 "
-            "--retry-failed` continues a capped aggregation from its restart.  The stage ends "
-            "when the lower bound reaches 1; where the exact count of the written state (its "
-            "interacting pairs) is still above 1, the state column says so and the sample's "
-            "records are not equilibrated (a disk within the cluster cutoff, largest diameter + "
-            "D0, but farther than D0 from every other).\n\n"
+            "--retry-failed` continues a capped aggregation from its restart.  Where the lower "
+            "bound ended the stage but the exact count of the written state (its interacting "
+            "pairs) is still above 1, the state column says so and the sample's records are not "
+            "equilibrated (a disk within the cluster cutoff, largest diameter + D0, but farther "
+            "than D0 from every other); `driver.py run v0scanA_k1e5 --retry-unequilibrated` "
+            "aggregates such a sample on from its aggregation's restart, on the exact count.\n\n"
             + table(rows, ["case", "seed", "V0/V*", "state", "one aggregate at (T0)",
                            "exponent z", "projected one aggregate (T0)", "steps still needed",
                            "core-hours still needed"]))
@@ -628,10 +632,12 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   records, settled with `fix viscous` and judged on the damped dynamics, flagged states whose
   contact forces were out of balance by up to 6e-3 F1; it was discarded and every case re-run
   with this protocol, `settle_protocol: 2`.)
-- Method 2: the aggregation stage ends when `compute cluster/atom` (cutoff = largest
-  diameter + D0, a lower bound of the number of aggregates) finds one cluster and the
-  criterion holds, or at the cap (then settled if it is one cluster).  The exact number of
-  aggregates of the written state (interacting pairs only, `examples/common/aggregates.py`) is
+- Method 2: the aggregation stage ends when `compute cohesive/aggregates` (the exact number
+  of aggregates: connected components of the interacting pairs) is 1 and the criterion holds,
+  or at the cap.  Records made before December 2026 ended it on `compute cluster/atom`
+  (cutoff = largest diameter + D0, a lower bound of the number); their field
+  `aggregates_counted_by` is absent or "cluster/atom".  The exact number of aggregates of the
+  written state (`python3 -m cohesive_disk.aggregates`, independent of the compute) is
   recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
   criterion.  Extreme cases use the series-B protocol (κ = 1e2 while aggregating, Φ_I =
   0.26); the V0 scan is run under series A's conditions (series `V0A`: Φ_I = 0.36, κ = 1e5

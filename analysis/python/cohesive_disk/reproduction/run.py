@@ -74,17 +74,31 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
 # aggregation that ended at its cap with several aggregates is continued ("AGGREGATE")
 RESUME_POINTS = (("P001", "state_p0.restart", "P0"), ("P0", "state_agg.restart", "AGGREGATE"))
 LOG_PART = "log.part{}.lammps"
+SUPERSEDED_LOG = "log.superseded{}.lammps"
+AGGREGATE_RESTART = "state_agg.restart"
+AGGREGATE_COMPUTE = "compute aggregate all cohesive/aggregates"    # in.method2's count
 # the error of a run that in.method2 stopped after an aggregation capped with several
 # aggregates (-var stop_unaggregated 1): such a sample can go on aggregating
 CAPPED_AGGREGATION = "STOP: the aggregation stage reached its cap"
 
 
+def ended_unaggregated(r):
+    """Whether record `r` is of a run whose aggregation ended with several aggregates: capped
+    (in.method2 stopped it), or ended by the lower bound of the aggregate count that
+    in.method2 used before compute cohesive/aggregates (no error, but the exact count of the
+    written state above 1)."""
+    if str(r.get("error") or "").startswith(CAPPED_AGGREGATION):
+        return True
+    exact = r.get("aggregates_exact")
+    return not r.get("error") and isinstance(exact, int) and exact > 1
+
+
 def may_continue(sample_records):
     """Whether a sample with these records (all its records so far) may continue from its
-    restart files: none (its run was interrupted), or only runs stopped at a capped
-    aggregation (the driver's --retry-failed then continues the aggregation)."""
-    return all(str(r.get("error") or "").startswith(CAPPED_AGGREGATION)
-               for r in sample_records)
+    restart files: none (its run was interrupted), or only runs whose aggregation ended with
+    several aggregates (ended_unaggregated: the driver's --retry-failed, or
+    --retry-unequilibrated for one ended by the lower bound, continues the aggregation)."""
+    return all(ended_unaggregated(r) for r in sample_records)
 
 
 def log_parts(folder):
@@ -104,6 +118,9 @@ def resume_stage(c, folder):
         return None
     texts = log_parts(folder) + [os.path.join(folder, "log.lammps")]
     stages = log.equilibrium_lines("".join(open(t).read() for t in texts if os.path.exists(t)))
+    if stages.get("AGGREGATE") and os.path.exists(os.path.join(folder, AGGREGATE_RESTART)) \
+            and aggregates_written(folder) > 1:
+        return "AGGREGATE"    # ended by the old lower bound with several aggregates
     for resume, restart, before in RESUME_POINTS:
         done = stages.get(before)
         if done and os.path.exists(os.path.join(folder, restart)):
@@ -111,6 +128,35 @@ def resume_stage(c, folder):
                 return "AGGREGATE"
             return resume
     return None
+
+
+def aggregates_written(folder):
+    """The exact number of aggregates of the state the aggregation wrote (state_agg), 0 if it
+    has none."""
+    prefix = os.path.join(folder, "state_agg")
+    if not os.path.exists(prefix + ".contacts"):
+        return 0
+    return count_aggregates(read_state(prefix))
+
+
+def cut_after_aggregation(folder, part):
+    """A part whose aggregation ended with several aggregates but went on to the later stages
+    (the old lower bound): the part log keeps the run up to its EQUILIBRIUM AGGREGATE line (the
+    aggregation, which goes on), the whole log is kept as log.superseded<k>.lammps, and the
+    later stages' restart files go."""
+    text = open(part).read()
+    end = log.equilibrium_line_end(text, "AGGREGATE")
+    if end is None or not text[end:].strip():
+        return
+    k = 1
+    while os.path.exists(os.path.join(folder, SUPERSEDED_LOG.format(k))):
+        k += 1
+    os.replace(part, os.path.join(folder, SUPERSEDED_LOG.format(k)))
+    with open(part, "w") as fh:
+        fh.write(text[:end] + "\n")
+    for _, restart, before in RESUME_POINTS:
+        if before != "AGGREGATE" and os.path.exists(os.path.join(folder, restart)):
+            os.remove(os.path.join(folder, restart))
 
 
 def start_part(c, folder, resume_allowed):
@@ -123,8 +169,10 @@ def start_part(c, folder, resume_allowed):
             if os.path.exists(f):
                 os.remove(f)
         return None, []
-    os.replace(os.path.join(folder, "log.lammps"),
-               os.path.join(folder, LOG_PART.format(len(log_parts(folder)) + 1)))
+    part = os.path.join(folder, LOG_PART.format(len(log_parts(folder)) + 1))
+    os.replace(os.path.join(folder, "log.lammps"), part)
+    if resume == "AGGREGATE":
+        cut_after_aggregation(folder, part)
     return resume, log_parts(folder)
 
 
@@ -196,6 +244,10 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
             r["aggregates_series"] = aggregation_rate.thinned(agg_series)
             r["one_aggregate_time"] = aggregation_rate.time_first_one(agg_series)
             r["aggregates_exact"] = agg_exact
+            # which count ended the aggregation: in.method2's compute since December 2026, a
+            # lower bound (cluster/atom) before
+            r["aggregates_counted_by"] = ("cohesive/aggregates" if AGGREGATE_COMPUTE in log_text
+                                          else "cluster/atom" if log_text else None)
             # (the aggregation-stage criterion itself is recorded in "aggregation")
             r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
         if s:
