@@ -74,6 +74,8 @@ void ComputeCohesiveAggregates::init()
   // skin > d0: every interacting pair is listed
   neighbor->add_request(this,
                         NeighConst::REQ_FULL | NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
+  // every run starts by init(): positions that commands between runs changed on the same
+  // step (set, displace_atoms, ...) are labelled anew
   labelled_step = -1;
 }
 

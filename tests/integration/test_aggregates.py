@@ -106,6 +106,9 @@ print "TWOCUTS $(c_agg)"
     assert run.printed("RING")[0].tolist() == [1.0, 1.0, 1.0]
     assert run.printed("ONECUT")[0][0] == 1.0
     assert run.printed("TWOCUTS")[0][0] == 2.0
+    # the thermo row of the last run 0 is labelled anew (not the count printed before the cut,
+    # on the same step)
+    assert run.thermo()["c_agg"].tolist() == [2.0]
 
 
 def independent_labels(ids, x, y, radius, box, d0):
