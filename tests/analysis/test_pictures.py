@@ -43,3 +43,19 @@ def test_network_forces_and_structure_pictures(tmp_path):
     (tmp_path / "s.json").write_text(json.dumps(result))
     script("cd-plot-structure", tmp_path / "s.json", "--out", tmp_path / "sk.png")
     assert is_png(tmp_path / "sk.png")
+
+
+
+def test_aggregates_picture_and_the_nearest_gap(tmp_path):
+    """A chain of three touching disks and a lone one whose nearest gap, 0.4, is to disk 1
+    through the periodic boundary (1.4 apart there, 2.6 from disk 3 inside the cell); the
+    script writes the picture."""
+    from cohesive_disk.plot import nearest_gap
+    x = np.array([[1.0, 2.0], [2.0, 2.0], [3.0, 2.0], [5.6, 2.0]])
+    state = make_state(x, 0.5, [(0, 1, 1), (1, 2, 1)], (6.0, 4.0))
+    gap, lone, other = nearest_gap(state, np.array([3]))
+    assert (lone, other) == (3, 0) and gap == pytest.approx(0.4, abs=1e-12)
+    prefix = save(tmp_path, "s", state)
+    script("cd-plot-aggregates", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+           "--out", tmp_path / "agg.png", "--d0", 0.1)
+    assert is_png(tmp_path / "agg.png")

@@ -106,6 +106,67 @@ def force_network(state, ax=None, threshold=1e-4, max_width=None, f0=1.0, key=Tr
     return ax
 
 
+def nearest_gap(state, members):
+    """(gap, disk of `members`, disk outside them) of the smallest gap h = r - R_i - R_j
+    (minimum image) between the disks `members` (indices) and all the others."""
+    others = np.setdiff1d(np.arange(state.n_disks), members)
+    d = state.x[others][None, :, :] - state.x[members][:, None, :]
+    lengths = state.box.lengths
+    d -= lengths * np.round(d / lengths)
+    gap = (np.hypot(d[..., 0], d[..., 1]) - state.radius[members][:, None]
+           - state.radius[others][None, :])
+    a, b = np.unravel_index(np.argmin(gap), gap.shape)
+    return float(gap[a, b]), int(members[a]), int(others[b])
+
+
+def aggregates(state, ax=None, zoom=None, d0=None):
+    """Draw the force network of `state` with the aggregates other than the largest filled in
+    colour (cohesive_disk.aggregates: the components of the interacting pairs) and circled; returns
+    the Axes.  zoom: an Axes on which the smallest aggregate is drawn enlarged, with its
+    smallest gap to the other disks marked (in units of d0 when given)."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+    from .aggregates import aggregate_labels
+    labels = aggregate_labels(state)
+    sizes = np.bincount(labels)
+    largest = int(np.argmax(sizes))
+    panels = [ax] if zoom is None else [ax, zoom]
+    if ax is None:
+        _, panels = pyplot().subplots(1, 1 if zoom is None else 2, figsize=(12, 6))
+        panels = list(np.atleast_1d(panels))
+    colours = pyplot().get_cmap("tab10")
+    smallest = int(np.argmin(sizes))
+    for k, axes in enumerate(panels):
+        force_network(state, ax=axes, key=k == len(panels) - 1)
+        for n, label in enumerate(np.nonzero(np.arange(len(sizes)) != largest)[0]):
+            members = np.nonzero(labels == label)[0]
+            axes.add_collection(PatchCollection(
+                [Circle(state.x[m], state.radius[m]) for m in members],
+                facecolor=colours(n % 10), edgecolor="k", linewidth=0.5, alpha=0.8))
+            if k == 0:
+                centre = state.x[members].mean(axis=0)
+                axes.add_patch(Circle(centre, 2.0 + np.ptp(state.x[members], axis=0).max() / 2,
+                                      fill=False, edgecolor=colours(n % 10), linewidth=1.5))
+    title = f"{len(sizes)} aggregates: {', '.join(str(s) for s in sorted(sizes, reverse=True))} disks"
+    panels[0].set_title(title, fontsize=9)
+    if zoom is not None:
+        members = np.nonzero(labels == smallest)[0]
+        gap, i, j = nearest_gap(state, members)
+        centre = state.x[i]
+        half = 2.5 * state.radius.max()
+        zoom.set_xlim(centre[0] - half, centre[0] + half)
+        zoom.set_ylim(centre[1] - half, centre[1] + half)
+        # the gap, drawn between the two surfaces (j's image nearest to i)
+        d = state.x[j] - state.x[i]
+        d -= state.box.lengths * np.round(d / state.box.lengths)
+        n = d / np.hypot(*d)
+        ends = np.array([centre + state.radius[i] * n, centre + (np.hypot(*d) - state.radius[j]) * n])
+        zoom.plot(ends[:, 0], ends[:, 1], color="k", linewidth=2.5, solid_capstyle="butt")
+        unit = f" = {gap / d0:.3g} D0" if d0 else ""
+        zoom.set_title(f"aggregate of {len(members)}: nearest gap h = {gap:.3g}{unit}", fontsize=9)
+    return panels[0]
+
+
 def read_csv(path):
     """Columns of a CSV written by cd-forces / cd-structure, as a dict of numpy arrays."""
     data = np.genfromtxt(path, delimiter=",", names=True)
