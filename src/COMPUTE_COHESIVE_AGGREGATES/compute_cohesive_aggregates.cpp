@@ -3,8 +3,10 @@
 
    compute ID group cohesive/aggregates
 
-   scalar = the number of aggregates of the group's disks; per-atom vector = the ID of each
-   disk's aggregate (the smallest atom ID in it; 0 outside the group).  Two disks of the group
+   scalar = the number of aggregates of the group's disks; vector = [the number of aggregates,
+   the number of aggregates of two disks or more, the number of isolated disks (no interacting
+   pair: aggregates of one)]; per-atom vector = the ID of each disk's aggregate (the smallest
+   atom ID in it; 0 outside the group).  Two disks of the group
    are in one aggregate when a chain of interacting pairs joins them: pairs at a gap
    h = r - R_i - R_j below the interaction range of their types (D0 with cohesion, 0 without:
    the pair style's own test for a force, interaction_range.h).  Compute cluster/atom with a
@@ -41,16 +43,18 @@ using namespace LAMMPS_NS;
 
 ComputeCohesiveAggregates::ComputeCohesiveAggregates(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), list(nullptr), range(nullptr), nmax(0), label(nullptr),
-    labelled_step(-1), count(0.0)
+    labelled_step(-1), count{0.0, 0.0}
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   if (narg > 3)
     error->all(FLERR, "compute cohesive/aggregates: unexpected argument '{}' (it takes none)",
                arg[3]);
-  scalar_flag = peratom_flag = 1;
+  scalar_flag = vector_flag = peratom_flag = 1;
+  size_vector = 3;
   size_peratom_cols = 0;
-  extscalar = 0;
+  extscalar = extvector = 0;
   comm_forward = 1;
+  vector = new double[size_vector];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -59,6 +63,7 @@ ComputeCohesiveAggregates::~ComputeCohesiveAggregates()
 {
   memory->destroy(range);
   memory->destroy(label);
+  delete[] vector;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -92,8 +97,19 @@ double ComputeCohesiveAggregates::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
   label_aggregates();
-  scalar = count;
+  scalar = count[0];
   return scalar;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCohesiveAggregates::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  label_aggregates();
+  vector[0] = count[0];
+  vector[1] = count[0] - count[1];
+  vector[2] = count[1];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -133,10 +149,13 @@ void ComputeCohesiveAggregates::label_aggregates()
     MPI_Allreduce(&changed_here, &changed, 1, MPI_INT, MPI_MAX, world);
   } while (changed);
 
-  double roots = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && label[i] == static_cast<double>(tag[i])) roots += 1.0;
-  MPI_Allreduce(&roots, &count, 1, MPI_DOUBLE, MPI_SUM, world);
+  double here[2] = {0.0, 0.0};    // roots (label = own ID) and isolated disks
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (label[i] == static_cast<double>(tag[i])) here[0] += 1.0;
+    if (!joined[i]) here[1] += 1.0;
+  }
+  MPI_Allreduce(here, count, 2, MPI_DOUBLE, MPI_SUM, world);
   vector_atom = label;
   labelled_step = update->ntimestep;
 }
@@ -156,6 +175,7 @@ void ComputeCohesiveAggregates::link_interacting_pairs()
   const int nall = atom->nlocal + atom->nghost;
   parent.resize(nall);
   std::iota(parent.begin(), parent.end(), 0);
+  joined.assign(atom->nlocal, 0);
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *type = atom->type;
@@ -171,6 +191,7 @@ void ComputeCohesiveAggregates::link_interacting_pairs()
       const double dy = x[j][1] - x[i][1];
       const double cut = radius[i] + radius[j] + range[type[i]][type[j]];
       if (dx * dx + dy * dy >= cut * cut) continue;
+      joined[i] = 1;    // the full list holds each pair of a local disk i
       const int ri = root(i), rj = root(j);
       if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
     }
@@ -239,5 +260,6 @@ double ComputeCohesiveAggregates::memory_usage()
 {
   return static_cast<double>(nmax) * sizeof(double) +
          static_cast<double>(parent.capacity()) * sizeof(int) +
-         static_cast<double>(smallest.capacity()) * sizeof(double);
+         static_cast<double>(smallest.capacity()) * sizeof(double) +
+         static_cast<double>(joined.capacity());
 }

@@ -2,8 +2,9 @@
    cohesive-disk: compute cohesive/aggregates, the aggregates of the disks of a group: the
    connected components of their interacting pairs (gap below the pair style's interaction
    range, interaction_range.h), isolated disks counting as aggregates of one.
-   scalar = the number of aggregates; per-atom = the aggregate's ID (the smallest atom ID in
-   it), 0 for atoms outside the group.
+   scalar = the number of aggregates; vector = [the number of aggregates, those of two disks
+   or more, the isolated disks]; per-atom = the aggregate's ID (the smallest atom ID in it),
+   0 for atoms outside the group.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -28,6 +29,7 @@ class ComputeCohesiveAggregates : public Compute {
   void init() override;
   void init_list(int, class NeighList *) override;
   double compute_scalar() override;
+  void compute_vector() override;
   void compute_peratom() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -40,8 +42,9 @@ class ComputeCohesiveAggregates : public Compute {
   double *label;              // per local and ghost atom: its aggregate's ID (smallest atom ID)
   std::vector<int> parent;    // union-find forest over local and ghost atoms
   std::vector<double> smallest;    // per union-find root: the smallest label of its tree
+  std::vector<char> joined;        // per local disk: 1 if it has an interacting pair
   bigint labelled_step;            // the step of the labels in `label`
-  double count;                    // the number of aggregates at labelled_step
+  double count[2];    // the numbers of aggregates and of isolated disks at labelled_step
 
   void label_aggregates();
   void link_interacting_pairs();

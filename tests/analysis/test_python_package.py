@@ -115,7 +115,7 @@ WARNING: something (src/x.cpp:1)
        200   1.0            0.28
 Loop time of 0.1 on 1 procs for 200 steps with 60 atoms
 EQUILIBRIUM P0 200 1.0 0.28 2.9 6.7e-05 1e-06 2e-06 4.8e-09 1 0
-EQUILIBRIUM AGGREGATE 100 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 0 1 6
+EQUILIBRIUM AGGREGATE 100 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 0 1 6 2
    Step          Time           v_phi
        200   1.0            0.28
 Loop time of 0.1 on 1 procs for 0 steps with 60 atoms
@@ -124,8 +124,9 @@ ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)
     eq = log.equilibrium_lines(text)
     assert eq["P0"] == dict(step=200, time=1.0, phi=0.28, z=2.9,
                             criteria=[6.7e-05, 1e-06, 2e-06, 4.8e-09], eq=True, settled=False,
-                            aggregates=None)
+                            aggregates=None, isolated=None)
     assert eq["AGGREGATE"]["aggregates"] == 6 and not eq["AGGREGATE"]["eq"]
+    assert eq["AGGREGATE"]["isolated"] == 2
     first, second = log.thermo_tables(text)
     assert first["Step"].tolist() == [0, 100, 200] and first["v_phi"].tolist() == [0.26, 0.27, 0.28]
     assert second["Time"].tolist() == [1.0]

@@ -40,6 +40,7 @@ compute clusters all reduce sum v_root
 thermo_style custom step c_agg c_clusters
 run 0
 print "COUNT $(c_agg) $(c_clusters)"
+print "VECTOR $(c_agg[1]) $(c_agg[2]) $(c_agg[3])"
 print "LABELS $(v_label[1]) $(v_label[2]) $(v_label[3])"
 """
 
@@ -52,6 +53,8 @@ def test_a_disk_within_the_cluster_cutoff_but_beyond_d0_is_its_own_aggregate(tmp
     run = run_lammps(three_disks(), tmp_path, nprocs=nprocs)
     assert run.printed("COUNT")[0].tolist() == [2.0, 1.0]
     assert run.printed("LABELS")[0].tolist() == [1.0, 2.0, 1.0]
+    # the vector: aggregates, those of two disks or more, isolated disks
+    assert run.printed("VECTOR")[0].tolist() == [2.0, 1.0, 1.0]
 
 
 def test_without_cohesion_only_overlaps_join(tmp_path):
@@ -60,6 +63,7 @@ def test_without_cohesion_only_overlaps_join(tmp_path):
     run = run_lammps(three_disks(f0=0.0), tmp_path)
     assert run.printed("COUNT")[0][0] == 3.0
     assert run.printed("LABELS")[0].tolist() == [1.0, 2.0, 3.0]
+    assert run.printed("VECTOR")[0].tolist() == [3.0, 0.0, 3.0]
 
 
 def test_disks_outside_the_group_join_nothing(tmp_path):
@@ -67,6 +71,7 @@ def test_disks_outside_the_group_join_nothing(tmp_path):
     run = run_lammps(three_disks(group="id 2 3"), tmp_path)
     assert run.printed("COUNT")[0][0] == 2.0
     assert run.printed("LABELS")[0].tolist() == [0.0, 2.0, 3.0]
+    assert run.printed("VECTOR")[0].tolist() == [2.0, 0.0, 2.0]
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
@@ -155,16 +160,18 @@ dump d all custom 1 atoms.dump id radius x y c_agg
 dump_modify d sort id format float %.17g
 thermo_style custom step c_agg
 run 0
-print "COUNT $(c_agg)"
+print "COUNT $(c_agg) $(c_agg[2]) $(c_agg[3])"
 """
     run = run_lammps(script, tmp_path, nprocs=nprocs)
-    count = run.printed("COUNT")[0][0]
+    count, multi, isolated = run.printed("COUNT")[0]
     rows = np.loadtxt(run.path("atoms.dump"), skiprows=9)
     ids, radius, x, y, label = rows.T
     expected = independent_labels(ids, x, y, radius, (side, side), D0)
     assert np.array_equal(label, expected)
     assert count == len(np.unique(expected))
-    assert 20 < count < 380    # neither a gas of singletons nor one aggregate: a real test
+    sizes = np.unique(expected, return_counts=True)[1]
+    assert (multi, isolated) == (np.sum(sizes > 1), np.sum(sizes == 1))
+    assert 20 < count < 380 and 10 < isolated < count - 10    # a real test
 
 
 def test_the_count_between_runs_after_write_restart(tmp_path):
@@ -183,3 +190,48 @@ def test_bad_input_is_a_clear_error(tmp_path, command, message):
     script = three_disks().replace("compute agg chosen cohesive/aggregates", command)
     run = run_lammps(script, tmp_path, check=False)
     assert run.returncode != 0 and message in run.error()
+
+
+
+def method2_three_disks(tmp_path, agg_rattlers):
+    """in.method2's aggregation (stop_after AGGREGATE, cap 3000 steps) of two disks in balanced
+    adhesive contact (overlap F0/K_N) and a third one at rest far from them, in a fixed cell:
+    (exit status, log text)."""
+    import os
+    import subprocess
+
+    from cohesive_disk import istate
+    from lammps_runner import ENV, ROOT
+    pos = np.array([[3.0, 3.0], [4.0 - 1e-5, 3.0], [7.0, 7.0]])
+    istate.write_data(str(tmp_path / "three.data"), pos, np.ones(3), 10.0,
+                      velocities=np.zeros((3, 2)))
+    command = [ENV["LMP"], "-in", os.path.join(ROOT, "examples", "method2", "in.method2"),
+               "-log", "log.lammps", "-screen", "none", "-var", "data", "three.data",
+               "-var", "out", "three", "-var", "kappa", "1e5", "-var", "agg_max_steps", "3000",
+               "-var", "stop_unaggregated", "1", "-var", "stop_after", "AGGREGATE",
+               "-var", "agg_rattlers", agg_rattlers]
+    proc = subprocess.run(command, cwd=tmp_path, env=ENV, capture_output=True, text=True,
+                          timeout=120)
+    return proc.returncode, open(tmp_path / "log.lammps").read()
+
+
+@pytest.mark.parametrize("agg_rattlers, returncode, aggregates", [
+    ("include", 3, 2), ("exclude", 0, 1)])
+def test_in_method2_leaves_isolated_disks_out_only_when_asked(tmp_path, agg_rattlers, returncode,
+                                                               aggregates):
+    """With agg_rattlers include (the default) the aggregation of method2_three_disks reaches
+    its cap with two aggregates and in.method2 stops (exit 3); with exclude the isolated disk is
+    a rattler, the stage ends at its first check as one aggregate, and its EQUILIBRIUM line
+    counts the isolated disk apart."""
+    from cohesive_disk import log
+    status, text = method2_three_disks(tmp_path, agg_rattlers)
+    assert status == returncode, log.error_line(text)
+    line = log.equilibrium_lines(text)["AGGREGATE"]
+    assert line["aggregates"] == aggregates and line["isolated"] == 1
+    assert line["step"] == (3000 if agg_rattlers == "include" else 1000)
+
+
+def test_in_method2_names_a_bad_agg_rattlers(tmp_path):
+    status, text = method2_three_disks(tmp_path, "some")
+    assert status == 2
+    assert "-var agg_rattlers some: agg_rattlers takes include or exclude" in text

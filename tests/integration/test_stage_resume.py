@@ -3,9 +3,11 @@ P* = 0, `-var stop_after` ends a run there and `-var resume` continues from one;
 continues an interrupted sample (no records) from the last stage its folder holds, and its
 records are those of one uninterrupted run (smoke case: N = 100, series B, seconds)."""
 import os
+import re
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 
 from cohesive_disk import log as lammps_log
@@ -173,14 +175,23 @@ def test_an_aggregation_ended_by_the_lower_bound_aggregates_on(full, tmp_path, m
     shutil.copytree(src, folder)
     with open(os.path.join(folder, "log.lammps")) as fh:
         text = fh.read().replace(src, folder)
+    # the old in.method2's EQUILIBRIUM AGGREGATE line: no count of isolated disks at its end
+    text = re.sub(r"^(EQUILIBRIUM AGGREGATE .*) \d+$", r"\1", text, flags=re.M)
     with open(os.path.join(folder, "log.lammps"), "w") as fh:
         fh.write(text)
     early = [dict(r, aggregates_exact=2) for r in whole]
     assert all(run.ended_unaggregated(r) for r in early) and run.may_continue(early)
     assert not run.ended_unaggregated(whole[0])
     assert run.resume_stage(CASE, folder) == "P001"       # exact count 1: the stages go on
-    monkeypatch.setattr(run, "aggregates_written", lambda folder: 2)
+    real = run.written_aggregates
+    calls = []
+
+    def two_at_first(folder):
+        calls.append(folder)
+        return (2, 0) if len(calls) == 1 else real(folder)
+    monkeypatch.setattr(run, "written_aggregates", two_at_first)
     assert run.resume_stage(CASE, folder) == "AGGREGATE"
+    calls.clear()
     on = by_stage(run.sample_records(CASE, 1, mine, resume_allowed=True))
     part1 = open(os.path.join(folder, "log.part1.lammps")).read()
     superseded = open(os.path.join(folder, "log.superseded1.lammps")).read()
@@ -191,6 +202,7 @@ def test_an_aggregation_ended_by_the_lower_bound_aggregates_on(full, tmp_path, m
         assert r["error"] is None and r["equilibrated"] == by_stage(whole)[stage]["equilibrated"]
         assert r["resumed"] == "AGGREGATE" and r["parts"] == 2
         assert r["aggregates_counted_by"] == "cohesive/aggregates" and r["aggregates_exact"] == 1
+        assert r["isolated_disks"] == 0 and r["agg_rattlers"] == "include"
         assert r["aggregation"]["step"] > ended["step"]
         assert r["aggregates_series"][-1][0] == pytest.approx(r["aggregation"]["time"], rel=1e-5)
 
@@ -234,3 +246,24 @@ def test_a_checkpoint_that_is_not_a_run_folder_is_refused(tmp_path):
         tar.add(tmp_path / "x", arcname="../x")
     with pytest.raises(checkpoints.CheckpointError, match="bad.tar.xz"):
         checkpoints.unpack(str(tmp_path), RunFolders(str(tmp_path / "runs")))
+
+
+def test_isolated_disks_are_rattlers_only_after_a_capped_aggregation_of_one_aggregate(tmp_path):
+    """aggregation_reading: a part that aggregates on (AGGREGATE) from a written state of one
+    aggregate and isolated disks only leaves them out (agg_rattlers exclude); from two
+    aggregates of several disks, or for any other stage, the strict count stays; the records of
+    such a run count one aggregate with rattlers as aggregated."""
+    from analysis_builders import make_state, save
+    x = np.array([[1.0, 2.0], [2.0 - 1e-6, 2.0], [5.0, 2.0], [5.0, 5.0], [6.0 - 1e-6, 5.0]])
+    pairs = [(0, 1, 1)]
+    save(tmp_path, "state_agg", make_state(x[:3], 0.5, pairs, (8.0, 8.0)))
+    assert run.written_aggregates(str(tmp_path)) == (2, 1)
+    assert run.aggregation_reading(str(tmp_path), "AGGREGATE") == "exclude"
+    assert run.aggregation_reading(str(tmp_path), "P0") is None
+    save(tmp_path, "state_agg", make_state(x, 0.5, pairs + [(3, 4, 1)], (8.0, 8.0)))
+    assert run.written_aggregates(str(tmp_path)) == (3, 1)
+    assert run.aggregation_reading(str(tmp_path), "AGGREGATE") is None
+    r = dict(aggregates_exact=2, isolated_disks=1, agg_rattlers="exclude", error=None)
+    assert run.one_aggregate_with_rattlers(r) and not run.ended_unaggregated(r)
+    strict = dict(r, agg_rattlers="include")
+    assert not run.one_aggregate_with_rattlers(strict) and run.ended_unaggregated(strict)

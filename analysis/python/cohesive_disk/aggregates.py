@@ -30,6 +30,11 @@ def aggregate_labels(state):
     return np.unique(roots, return_inverse=True)[1]
 
 
+def aggregate_sizes(state):
+    """The number of disks of each aggregate (in the order of aggregate_labels)."""
+    return np.bincount(aggregate_labels(state))
+
+
 def count_aggregates(state):
     """Number of aggregates of `state` (a State: the reader keeps the interacting pairs only)."""
     return int(aggregate_labels(state).max()) + 1

@@ -27,14 +27,16 @@ _TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | 
 
 
 def equilibrium_lines(log_text):
-    """{stage: dict(step, time, phi, z, criteria, eq, settled, aggregates)} of every EQUILIBRIUM
-    line (the last one of a stage); settled and aggregates are None where not printed."""
+    """{stage: dict(step, time, phi, z, criteria, eq, settled, aggregates, isolated)} of every
+    EQUILIBRIUM line (the last one of a stage); settled, aggregates (the count the stage ended
+    on) and isolated (disks without an interacting pair) are None where not printed."""
     out = {}
     for stage, rest in _EQUILIBRIUM.findall(log_text):
         v = [float(x) for x in rest.split()]
         out[stage] = dict(step=int(v[0]), time=v[1], phi=v[2], z=v[3], criteria=v[4:8],
                           eq=bool(v[8]), settled=bool(v[9]) if len(v) > 9 else None,
-                          aggregates=int(v[10]) if len(v) > 10 else None)
+                          aggregates=int(v[10]) if len(v) > 10 else None,
+                          isolated=int(v[11]) if len(v) > 11 else None)
     return out
 
 

@@ -142,7 +142,7 @@ def sample_outcome(sample_records):
     errors = [str(r.get("error") or "") for r in last_run if r.get("error")]
     if errors and all(e.startswith(CAPPED_AGGREGATION) for e in errors):
         return "capped aggregation (--retry-failed aggregates on)"
-    if not errors and all(ended_unaggregated(r) for r in last_run):
+    if last_run and not errors and all(ended_unaggregated(r) for r in last_run):
         return ("aggregation ended by the old lower bound, several aggregates "
                 "(--retry-unequilibrated aggregates on)")
     if errors:

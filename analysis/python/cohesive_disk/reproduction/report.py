@@ -467,6 +467,9 @@ def aggregation_budget(records, runs, per_disk_step):
                      f"one by cluster/atom, {exact} interacting (exact)")
             if exact in (1, None) and r.get("aggregates_counted_by") == "cohesive/aggregates":
                 state = "one aggregate (exact count)"
+            if run.one_aggregate_with_rattlers(r):
+                state = (f"one aggregate and {r['isolated_disks']} isolated disk(s) left out as "
+                         "rattlers (agg_rattlers exclude)")
             rows.append([case_name, seed, f"{r['v0']:g}", state, f"{one:.0f}", "—",
                          "—", "—", "—"])
         elif capped and proj and dt:
@@ -494,7 +497,16 @@ def aggregation_budget(records, runs, per_disk_step):
             "pairs) is still above 1, the state column says so and the sample's records are not "
             "equilibrated (a disk within the cluster cutoff, largest diameter + D0, but farther "
             "than D0 from every other); `driver.py run v0scanA_k1e5 --retry-unequilibrated` "
-            "aggregates such a sample on from its aggregation's restart, on the exact count.\n\n"
+            "aggregates such a sample on from its aggregation's restart, on the exact count.  "
+            "A sample whose aggregation reached its cap as one aggregate and isolated disks "
+            "only goes on with those disks left out as rattlers (`agg_rattlers exclude`, "
+            "`run.aggregation_reading`): the paper's words ask for every disk in the one "
+            "aggregate, but an isolated disk at rest joins in no affordable time (V0/V* = "
+            "0.095, seed 1: a disk drifting at 8.5e-7 a/T0, its gap 0.0299 a at 1.2e8 steps "
+            "and 0.0278 a after 3e7 more, the aggregate's vibration then opening it; at its own "
+            "speed it would need 2.5e8 steps to cross 0.03 a even straight at its neighbour).  "
+            "Its records "
+            "say so in the state column.\n\n"
             + table(rows, ["case", "seed", "V0/V*", "state", "one aggregate at (T0)",
                            "exponent z", "projected one aggregate (T0)", "steps still needed",
                            "core-hours still needed"]))
@@ -636,7 +648,10 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   of aggregates: connected components of the interacting pairs) is 1 and the criterion holds,
   or at the cap.  Records made before December 2026 ended it on `compute cluster/atom`
   (cutoff = largest diameter + D0, a lower bound of the number); their field
-  `aggregates_counted_by` is absent or "cluster/atom".  The exact number of aggregates of the
+  `aggregates_counted_by` is absent or "cluster/atom".  An aggregation capped as one aggregate
+  and isolated disks only (at rest: they would join in no affordable time) goes on with the
+  isolated disks left out as rattlers (`agg_rattlers: exclude` in its records, which count it
+  as aggregated; see the slow-aggregation table).  The exact number of aggregates of the
   written state (`python3 -m cohesive_disk.aggregates`, independent of the compute) is
   recorded; a method-2 record counts as equilibrated only if it is 1 and its own stage met the
   criterion.  Extreme cases use the series-B protocol (κ = 1e2 while aggregating, Φ_I =

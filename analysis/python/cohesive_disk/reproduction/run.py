@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from .. import istate, log, read_state
-from ..aggregates import count_aggregates
+from ..aggregates import aggregate_sizes
 from . import aggregation_rate
 from .cases import SETTLE, SETTLE_PROTOCOL, VSTAR, step_scale
 from .folders import ROOT
@@ -22,11 +22,12 @@ def default_cell_mass(diameters, side):
     return 0.3 * float(np.sum(diameters ** 2)) * float(diameters.max()) / float(side)
 
 
-def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
+def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None, agg_rattlers=None):
     """The LAMMPS command line running case `c` on data file `data` with state prefix
     `out` (in.method1 or in.method2 with the case's variables), on `nprocs` ranks;
     cell_mass: the default M of the I-state, for the case's mass_scale; resume: the method-2
-    stage to continue from (in.method2's -var resume, see resume_stage)."""
+    stage to continue from (in.method2's -var resume, see resume_stage); agg_rattlers:
+    in.method2's -var agg_rattlers (None: its default, include; see aggregation_reading)."""
     lmp = os.environ["LMP"]
     script = os.path.join(ROOT, "examples", f"method{c['method']}", f"in.method{c['method']}")
     var = {"data": data, "out": out, "kappa": c["kappa"], "mu": c["mu"], "mur": c["rolling"],
@@ -50,6 +51,8 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None):
             var["agg_max_steps"] = at_dt(c["agg_max_steps"])
         if resume:
             var["resume"] = resume
+        if agg_rattlers:
+            var["agg_rattlers"] = agg_rattlers
     extra = []
     if c.get("erate") and c["method"] == 2:
         var["erate"] = c["erate"]       # the P* = 0.01 stage's cap (on the area)
@@ -86,11 +89,22 @@ def ended_unaggregated(r):
     """Whether record `r` is of a run whose aggregation ended with several aggregates: capped
     (in.method2 stopped it), or ended by the lower bound of the aggregate count that
     in.method2 used before compute cohesive/aggregates (no error, but the exact count of the
-    written state above 1)."""
+    written state above 1), unless the others were isolated disks left out as rattlers
+    (agg_rattlers exclude)."""
     if str(r.get("error") or "").startswith(CAPPED_AGGREGATION):
         return True
     exact = r.get("aggregates_exact")
-    return not r.get("error") and isinstance(exact, int) and exact > 1
+    if r.get("error") or not isinstance(exact, int) or exact <= 1:
+        return False
+    return not one_aggregate_with_rattlers(r)
+
+
+def one_aggregate_with_rattlers(r):
+    """Whether record `r`'s aggregation ended, with agg_rattlers exclude, as one aggregate and
+    isolated disks only."""
+    exact, isolated = r.get("aggregates_exact"), r.get("isolated_disks")
+    return (r.get("agg_rattlers") == "exclude" and isinstance(exact, int)
+            and isinstance(isolated, int) and exact - isolated == 1)
 
 
 def may_continue(sample_records):
@@ -118,8 +132,10 @@ def resume_stage(c, folder):
         return None
     texts = log_parts(folder) + [os.path.join(folder, "log.lammps")]
     stages = log.equilibrium_lines("".join(open(t).read() for t in texts if os.path.exists(t)))
-    if stages.get("AGGREGATE") and os.path.exists(os.path.join(folder, AGGREGATE_RESTART)) \
-            and aggregates_written(folder) > 1:
+    line = stages.get("AGGREGATE")
+    if line and line.get("isolated") is None and \
+            os.path.exists(os.path.join(folder, AGGREGATE_RESTART)) and \
+            (written_aggregates(folder) or (0, 0))[0] > 1:
         return "AGGREGATE"    # ended by the old lower bound with several aggregates
     for resume, restart, before in RESUME_POINTS:
         done = stages.get(before)
@@ -130,13 +146,27 @@ def resume_stage(c, folder):
     return None
 
 
-def aggregates_written(folder):
-    """The exact number of aggregates of the state the aggregation wrote (state_agg), 0 if it
-    has none."""
+def written_aggregates(folder):
+    """(the exact number of aggregates, the isolated disks among them) of the state the
+    aggregation wrote (state_agg), None if there is none."""
     prefix = os.path.join(folder, "state_agg")
     if not os.path.exists(prefix + ".contacts"):
-        return 0
-    return count_aggregates(read_state(prefix))
+        return None
+    sizes = aggregate_sizes(read_state(prefix))
+    return int(len(sizes)), int((sizes == 1).sum())
+
+
+def aggregation_reading(folder, resume):
+    """in.method2's agg_rattlers for a part continuing from `resume`: "exclude" when it aggregates
+    on (AGGREGATE) from a state of one aggregate and isolated disks only, which the strict count
+    has already run a whole part on (an isolated disk at rest joins in no affordable time:
+    docs/reproduction, the V0 scan); else None (the default, every disk in the aggregate)."""
+    if resume != "AGGREGATE":
+        return None
+    written = written_aggregates(folder)
+    if written and written[1] >= 1 and written[0] - written[1] == 1:
+        return "exclude"
+    return None
 
 
 def cut_after_aggregation(folder, part):
@@ -194,8 +224,9 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
     istate.write_data(data, pos, diam, side, velocities=vel)
     out = os.path.join(folder, "state")
     start = time.time()
+    agg_rattlers = aggregation_reading(folder, resume)
     command = lammps_command(c, data, out, nprocs, cell_mass=default_cell_mass(diam, side),
-                             resume=resume)
+                             resume=resume, agg_rattlers=agg_rattlers)
     returncode, stdout, stderr = CHILDREN.run(command, cwd=folder,
                                               pass_fds=() if lock is None else (lock,))
     wall = time.time() - start
@@ -222,10 +253,10 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
         error = log.error_line(log_text + stdout + stderr) or f"LAMMPS exit {returncode}"
     aggregation = stages.get("AGGREGATE")
     agg_series = aggregation_rate.aggregation_series(earlier + log_text) if c["method"] == 2 else []
-    agg_exact = None
+    agg_exact = isolated = None
     if c["method"] == 2 and os.path.exists(out + "_agg.contacts"):
         try:
-            agg_exact = count_aggregates(read_state(out + "_agg"))
+            agg_exact, isolated = written_aggregates(folder)
         except Exception as e:  # noqa: BLE001 (recorded, not fatal)
             agg_exact = f"error: {e}"
     records = []
@@ -244,12 +275,15 @@ def sample_records(c, seed, folders, nprocs=1, lock=None, resume_allowed=False):
             r["aggregates_series"] = aggregation_rate.thinned(agg_series)
             r["one_aggregate_time"] = aggregation_rate.time_first_one(agg_series)
             r["aggregates_exact"] = agg_exact
+            r["isolated_disks"] = isolated
+            r["agg_rattlers"] = agg_rattlers or "include"
             # which count ended the aggregation: in.method2's compute since December 2026, a
             # lower bound (cluster/atom) before
             r["aggregates_counted_by"] = ("cohesive/aggregates" if AGGREGATE_COMPUTE in log_text
                                           else "cluster/atom" if log_text else None)
             # (the aggregation-stage criterion itself is recorded in "aggregation")
-            r["equilibrated"] = bool(r["equilibrated"] and agg_exact == 1)
+            r["equilibrated"] = bool(r["equilibrated"] and (agg_exact == 1
+                                                            or one_aggregate_with_rattlers(r)))
         if s:
             r.update(steps=s["step"], time=s["time"], criteria=s["criteria"], phi_lammps=s["phi"],
                      settled=s["settled"])
