@@ -148,6 +148,8 @@ def test_a_capped_aggregation_aggregates_on_from_its_restart(tmp_path):
     assert run.resume_stage(CASE, folder) == "AGGREGATE"
     on = by_stage(run.sample_records(CASE, 1, folders, resume_allowed=True))
     assert set(on) == {"P0", "P001"}
+    # the capped part's log is kept whole: no later stage to cut off
+    assert not os.path.exists(os.path.join(folder, run.SUPERSEDED_LOG.format(1)))
     for r in on.values():
         assert r["error"] is None and r["resumed"] == "AGGREGATE" and r["parts"] == 2
         assert r["aggregation"]["aggregates"] == 1

@@ -176,8 +176,8 @@ def cut_after_aggregation(folder, part):
     later stages' restart files go."""
     text = open(part).read()
     end = log.equilibrium_line_end(text, "AGGREGATE")
-    if end is None or not text[end:].strip():
-        return
+    if end is None or not log.equilibrium_lines(text[end:]):
+        return    # no later stage: a capped aggregation's log stays whole
     k = 1
     while os.path.exists(os.path.join(folder, SUPERSEDED_LOG.format(k))):
         k += 1
