@@ -143,3 +143,16 @@ def test_a_knob_that_saves_nothing_is_no_free_speed():
             dict(label="dt_divisor50", speedup=2.0, within=True),
             dict(label="tolerance0.001", speedup=1.1, within=True)]
     assert tradeoff.free_knobs(rows) == ["dt_divisor", "tolerance"]
+
+
+def test_a_case_whose_reference_has_one_seed_judges_nothing_yet():
+    """A series-A case with one reference seed (no spread): its settings have no deviation and
+    within None; dt_divisor20, within in method 1, stays fast and dt_divisor a free knob."""
+    from cohesive_disk.reproduction import presets
+    rs = study() + [rec("dt_divisor20", s, p, 20.0) for s, p in ((1, 0.705), (2, 0.715), (3, 0.71))]
+    one = [r for r in series_a_study() if r["seed"] == 1]
+    rows = tradeoff.comparison(rs + one)
+    lone = [r for r in rows if r["group"].startswith("series A")]
+    assert lone and all(r["within"] is None and r["deviation"] == {} for r in lone)
+    assert presets.fast_setting(rows)[0] == "dt_divisor20"
+    assert "dt_divisor" in tradeoff.free_knobs(rows)

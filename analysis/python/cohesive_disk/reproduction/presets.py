@@ -55,8 +55,10 @@ def fast_setting(rows):
     """(label, settings, speed-up) of the cheapest numerical setting within 2 sd in every case
     of the study (rows of tradeoff.comparison; the speed-up is its smallest over the cases),
     or None when no setting is.  A setting counts only where it was measured in every case
-    the reference was."""
-    cases_of_ref = {r["group"] for r in rows if r["label"] == "reference"}
+    the reference was with a seed spread (a case whose reference has one seed judges
+    nothing yet, within None)."""
+    cases_of_ref = {r["group"] for r in rows if r["label"] == "reference"
+                    and r["within"] is not None}
     known = dict(trade_settings())
     best = None
     for label, settings in known.items():
@@ -65,7 +67,8 @@ def fast_setting(rows):
                 settings[k] != TRADE_REFERENCE[k] for k in TRADE_REFERENCE
                 if k not in NUMERICAL_KNOBS):
             continue
-        mine = [r for r in rows if r["label"] == label and r["N"] == settings["n"]]
+        mine = [r for r in rows if r["label"] == label and r["N"] == settings["n"]
+                and r["group"] in cases_of_ref]
         if not cases_of_ref or {r["group"] for r in mine} != cases_of_ref:
             continue
         if not all(r["within"] and r["speedup"] for r in mine):

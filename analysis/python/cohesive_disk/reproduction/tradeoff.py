@@ -26,6 +26,8 @@ OBSERVABLES = [("phi", "Φ"), ("z", "z"), ("z_zero", "z0"), ("x2", "x_2"), ("x3"
                ("h_per_n", "h/N")]
 SERIES_A_OBSERVABLES = OBSERVABLES + [("dF", "d_F"), ("xi", "ξ"), ("Rw", "⟨R⟩_w")]
 WITHIN = 2.0   # standard deviations
+# seeds a reference needs for its seed-to-seed spread, the unit of every deviation
+MIN_REFERENCE_SEEDS = 2
 _CASE = re.compile(r"^trade_m1_phi(?P<phi>[0-9.]+)_(?P<label>.+)_N(?P<n>\d+)$")
 _CASE_SA = re.compile(r"^trade_sA_(?P<rr>rr|norr)_(?P<label>.+)_N(?P<n>\d+)$")
 # the reproduction's series A at the paper's kappa: the study's "paper" setting of series A
@@ -127,7 +129,8 @@ def disk_steps(r):
 def comparison(records):
     """Rows of the study: dict(group (the case), phi_I (method 1, else None), label, N, seeds,
     mean, deviation {obs: in sd}, worst, within, wall, steps, speedup), reference rows
-    included (deviation 0)."""
+    included (deviation 0).  Where the reference has fewer than MIN_REFERENCE_SEEDS seeds
+    there is no spread to measure a deviation in: deviation is empty and within None."""
     by = settings(records)
     rows = []
     for key in sorted(by):
@@ -139,9 +142,12 @@ def comparison(records):
         steps = _mean([r.get("steps") for r in rs])
         ref_key = key if key[1] == "reference" else reference_for(key, by)
         dev, ref_cost = {}, None
+        # a reference of one seed has no spread: its case judges no setting yet
+        judged = ref_key is not None and len(by[ref_key]) >= MIN_REFERENCE_SEEDS
         if ref_key is not None:
-            ref_mean, ref_sd = _stats(by[ref_key], names)
             ref_cost = _mean([disk_steps(r) for r in by[ref_key]])
+        if judged:
+            ref_mean, ref_sd = _stats(by[ref_key], names)
             for k, _ in names:
                 if mean[k] is None or ref_mean[k] is None:
                     continue
@@ -156,7 +162,8 @@ def comparison(records):
         rows.append(dict(group=key[0], phi_I=float(phi_I["phi"]) if phi_I else None,
                          label=key[1], N=key[2], seeds=len(rs), mean=mean,
                          deviation=dev, worst=worst, reference=ref_key,
-                         within=worst is not None and worst < WITHIN, wall=wall, steps=steps,
+                         within=(worst is not None and worst < WITHIN) if judged else None,
+                         wall=wall, steps=steps,
                          cost=cost, speedup=(ref_cost / cost) if ref_cost and cost else None,
                          equilibrated=sum(bool(r.get("equilibrated")) for r in rs)))
     return rows
@@ -185,6 +192,8 @@ def free_knobs(rows):
         knob = knob_of(r["label"])
         if knob is None or r["speedup"] is None or r["speedup"] < FREE_SPEEDUP:
             continue
+        if r.get("within", False) is None:
+            continue    # a case whose reference has no spread yet judges nothing
         by_knob.setdefault(knob, []).append(r["within"])
     return sorted(k for k, v in by_knob.items() if v and all(v))
 
@@ -279,7 +288,7 @@ def study_table(rows, names, first, first_cell):
                         + ("" if k not in r["deviation"] else f" ({r['deviation'][k]:.1f})")
                         for k, _ in names]
                      + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
-                        "yes" if r["within"] else "no",
+                        "—" if r["within"] is None else "yes" if r["within"] else "no",
                         "—" if r["wall"] is None else f"{r['wall']:.0f}",
                         "—" if r["steps"] is None else f"{r['steps']:.3g}",
                         "—" if r["speedup"] is None else f"{r['speedup']:.2f}"])
@@ -320,13 +329,15 @@ tolerance 1e-5 F1 (the kinetic one as its square), the default cell mass, no cap
 setting changes one knob, but "paper" (the paper preset: Δt = τ/50 and the paper's tolerance
 1e-4).  Observables: mean over the seeds, and in brackets the deviation
 from the reference in units of the reference's seed-to-seed standard deviation; "within"
-when every deviation is below {WITHIN:g}.  Cost: disk-steps to the end of the run (N × steps;
+when every deviation is below {WITHIN:g}.  A case whose reference has fewer than
+{MIN_REFERENCE_SEEDS} seeds has no spread yet: its deviations are left blank, "within" is "—",
+and it neither vetoes nor makes a free knob or the fast preset.  Cost: disk-steps to the end of the run (N × steps;
 a step costs about the same per disk at any κ, Δt or tolerance), and the speed-up is the
 reference's disk-steps over the setting's; wall times, on a machine shared with other runs,
 are shown for scale only.
 
 {len(rows)} settings measured.  Knobs that are free speed (every setting at least
-{FREE_SPEEDUP:g} times cheaper than the reference within {WITHIN:g} sd in every case): {", ".join(free) if free else "none so far"}.
+{FREE_SPEEDUP:g} times cheaper than the reference within {WITHIN:g} sd in every case with a reference spread): {", ".join(free) if free else "none so far"}.
 
 Presets: `-var preset NAME` in examples/method1/in.method1 and examples/method2/in.method2
 (files examples/common/presets/NAME.lmp, written with this page by
