@@ -130,10 +130,9 @@ def aggregates(state, ax=None, zoom=None, d0=None):
     labels = aggregate_labels(state)
     sizes = np.bincount(labels)
     largest = int(np.argmax(sizes))
-    panels = [ax] if zoom is None else [ax, zoom]
     if ax is None:
-        _, panels = pyplot().subplots(1, 1 if zoom is None else 2, figsize=(12, 6))
-        panels = list(np.atleast_1d(panels))
+        _, ax = pyplot().subplots(figsize=(6, 6))
+    panels = [ax] if zoom is None else [ax, zoom]
     colours = pyplot().get_cmap("tab10")
     smallest = int(np.argmin(sizes))
     for k, axes in enumerate(panels):

@@ -75,10 +75,10 @@ def lammps_command(c, data, out, nprocs=1, cell_mass=None, resume=None, agg_ratt
 # a method-2 run writes a restart file at the end of these stages (in.method2): (the stage a
 # continuation starts from, its restart file in the run folder, the stage it follows); an
 # aggregation that ended at its cap with several aggregates is continued ("AGGREGATE")
-RESUME_POINTS = (("P001", "state_p0.restart", "P0"), ("P0", "state_agg.restart", "AGGREGATE"))
+AGGREGATE_RESTART = "state_agg.restart"
+RESUME_POINTS = (("P001", "state_p0.restart", "P0"), ("P0", AGGREGATE_RESTART, "AGGREGATE"))
 LOG_PART = "log.part{}.lammps"
 SUPERSEDED_LOG = "log.superseded{}.lammps"
-AGGREGATE_RESTART = "state_agg.restart"
 AGGREGATE_COMPUTE = "compute aggregate all cohesive/aggregates"    # in.method2's count
 # the error of a run that in.method2 stopped after an aggregation capped with several
 # aggregates (-var stop_unaggregated 1): such a sample can go on aggregating
