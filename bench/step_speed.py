@@ -15,10 +15,19 @@ on the machine only ever adds time.
 
     source build/env.sh && /usr/bin/python3 bench/step_speed.py [--n 1400,5600] [--steps 20000]
         [--baseline /tmp/cd-main] [--repeat 3] [--markdown] [--newton on,off]
+        [--transport default,eager] [--whole-run 5600]
 
 --newton on,off runs the multi-rank cases with the pair's newton flag on (forces of pairs across
 ranks computed once and sent back) and off (computed on both ranks, no reverse communication;
 examples/common/scene.lmp's -var newton, which a --baseline tree older than it ignores).
+
+--transport default,eager runs the multi-rank cases with Open MPI's default shared-memory
+transport and with its eager limit raised to 64 KiB (TRANSPORTS below; bench/README.md says why).
+
+With --whole-run N, instead: one method-1 sample of N disks (--sample-vars) run to equilibrium
+on each of --ranks and --transport: its wall time, steps and time per step, and the 2-rank
+efficiency of whole runs, per step (the trajectories on 1 and 2 ranks part after a while, so
+they take different numbers of steps).
 
 With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
 Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
@@ -45,6 +54,15 @@ from cohesive_disk.log import equilibrium_lines, error_line, timer_breakdowns
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
+
+# MPI transport settings (environment of mpirun; None: unset) of --transport.  "default": Open
+# MPI's own (the variable unset, whatever build/env.sh set); "eager": its shared-memory btl
+# copies messages of up to 64 KiB eagerly instead of switching to its rendezvous and single-copy
+# (CMA) protocol above 4 KiB, which costs about 4.5 us more per message on this machine
+# (cd-bench-mpi-exchange): the ghost messages of N >= 5600 cross it.  build/env.sh sets the
+# eager one unless the variable is already set.
+EAGER_LIMIT = "OMPI_MCA_btl_vader_eager_limit"
+TRANSPORTS = {"default": {EAGER_LIMIT: None}, "eager": {EAGER_LIMIT: "65536"}}
 
 # method 2's P0 stage from a given state: the cell freed at zero stress
 LOOSE_AT_ZERO_STRESS = """variable root getenv COHESIVE_DISK_ROOT
@@ -83,13 +101,18 @@ class Tree:
     def __init__(self, label, root, plugin):
         self.label, self.root, self.plugin = label, root, plugin
 
-    def lammps(self, args, cwd, nprocs=1):
+    def lammps(self, args, cwd, nprocs=1, transport="default"):
         os.makedirs(cwd, exist_ok=True)
         cmd = [os.environ["LMP"], "-log", "log.lammps", "-screen", "none"] + list(args)
         if nprocs > 1:
             cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
         env = dict(os.environ, COHESIVE_DISK_ROOT=self.root, COHESIVE_DISK_PLUGIN=self.plugin)
         env.pop("LAMMPS_PLUGIN_PATH", None)
+        for key, value in TRANSPORTS[transport].items():
+            if value is None:
+                env.pop(key, None)
+            else:
+                env[key] = value
         proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
         with open(os.path.join(cwd, "log.lammps")) as fh:
             log = fh.read()
@@ -124,7 +147,7 @@ def build_states(n, out, tree):
     return {f"method1 N={n}": ("method1", istate), f"aggregate P*=0 N={n}": ("loose", loose)}
 
 
-def run_case(tree, kind, data, steps, nprocs, cwd, newton="on"):
+def run_case(tree, kind, data, steps, nprocs, cwd, newton="on", transport="default"):
     os.makedirs(cwd, exist_ok=True)
     common = ["-var", "data", data, "-var", "max_steps", str(steps), "-var", "thermo_every", "5000",
               "-var", "newton", newton]
@@ -133,7 +156,7 @@ def run_case(tree, kind, data, steps, nprocs, cwd, newton="on"):
                 "-var", "out", os.path.join(cwd, "m1")] + common
     else:
         args = ["-in", write_script(os.path.join(cwd, "in.loose"), LOOSE_AT_ZERO_STRESS)] + common
-    log = tree.lammps(args, cwd, nprocs)
+    log = tree.lammps(args, cwd, nprocs, transport)
     run = max(timer_breakdowns(log), key=lambda r: r["steps"])    # the equilibration run
     if run["steps"] != steps:
         sys.exit(f"{tree.label} {kind}: the run stopped after {run['steps']} of {steps} steps "
@@ -194,6 +217,34 @@ def time_to_equilibrium(trees, script_args, stages, state, cwd, title):
               f"{states[0] == states[1]}")
 
 
+def whole_runs(tree, data, variables, ranks, transports, cwd, title):
+    """Method 1 to equilibrium on `data` at each number of ranks and transport: wall time,
+    steps, time per step and the efficiency t1/(p tp) per step against the first rank count."""
+    print(f"\n{title}:")
+    serial = None
+    for nprocs in ranks:
+        for transport in (["default"] if nprocs == 1 else transports):
+            run_dir = os.path.join(cwd, f"np{nprocs}_{transport}")
+            start = time.perf_counter()
+            log = tree.lammps(method1_args(data, variables)(tree, run_dir), run_dir, nprocs,
+                              transport)
+            wall = time.perf_counter() - start
+            runs = timer_breakdowns(log)
+            loop = sum(r["loop"] for r in runs)
+            steps = sum(r["steps"] for r in runs)
+            sec = {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS}
+            eq = equilibrium_lines(log)["METHOD1"]
+            per_step = loop / steps
+            if serial is None:
+                serial = (nprocs, per_step)
+            eff = serial[0] * serial[1] / (nprocs * per_step)
+            print(f"  {nprocs} rank(s), {transport:7s}: wall {wall:7.1f} s, runs {loop:7.1f} s, "
+                  f"{steps} steps, {1e6 * per_step:.1f} us/step, whole/Pair "
+                  f"{loop / sec['Pair']:.2f}, Comm {100 * sec['Comm'] / loop:.1f} %, "
+                  f"efficiency per step {eff:.2f}; phi {eq['phi']!r} z {eq['z']!r} "
+                  f"equilibrated {eq['eq']}")
+
+
 def method1_args(data, variables):
     """script_args of examples/method1/in.method1 on `data` with -var pairs `variables`."""
     return lambda tree, run_dir: (["-in", os.path.join(tree.root, "examples/method1/in.method1"),
@@ -234,11 +285,18 @@ def main():
     ap.add_argument("--baseline", help="source tree whose build/cohesivediskplugin.so to compare")
     ap.add_argument("--newton", default="on",
                     help="pair newton settings of the multi-rank runs, e.g. on,off (1 rank: on)")
+    ap.add_argument("--transport", default="default",
+                    help="MPI transport settings of the multi-rank runs: default and/or eager "
+                         f"({' '.join(f'{k}={v}' for k, v in TRANSPORTS['eager'].items())}), "
+                         "e.g. default,eager")
     ap.add_argument("--markdown", action="store_true", help="also print the table in markdown")
     ap.add_argument("--equilibrium", action="store_true",
                     help="time one method-1 sample to equilibrium instead")
     ap.add_argument("--sample-vars", default="kappa 1e4 mu 0.15 mur 0",
                     help="-var pairs of the method-1 sample (default: %(default)s)")
+    ap.add_argument("--whole-run", type=int, metavar="N",
+                    help="time one method-1 sample of N disks to equilibrium on each of --ranks "
+                         "and --transport instead")
     ap.add_argument("--series-a", choices=("norr", "rr"),
                     help="with --equilibrium: one series-A sample at kappa = 1e5 (the driver's "
                          "seriesA_k1e5 case, seed 1) instead of the method-1 one")
@@ -252,6 +310,17 @@ def main():
         trees.insert(0, Tree("baseline", base, os.path.join(base, "build", "cohesivediskplugin.so")))
     out = os.path.join(HERE, "out")
     os.makedirs(out, exist_ok=True)
+    if args.whole_run:
+        words = args.sample_vars.split()
+        variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
+        transports = args.transport.split(",")
+        if any(t not in TRANSPORTS for t in transports):
+            sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
+        data = build_states(args.whole_run, out, this)[f"method1 N={args.whole_run}"][1]
+        whole_runs(this, data, variables, [int(r) for r in args.ranks.split(",")], transports,
+                   os.path.join(out, f"whole_runs_{args.whole_run}"),
+                   f"method 1 to equilibrium, N = {args.whole_run} ({' '.join(variables)})")
+        return
     if args.equilibrium:
         words = args.sample_vars.split()
         variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
@@ -274,33 +343,38 @@ def main():
     newtons = args.newton.split(",")
     if any(flag not in ("on", "off") for flag in newtons):
         sys.exit(f"--newton: on and/or off, got {args.newton}")
-    # (ranks, newton) of the runs: one rank needs no reverse communication, newton on only
-    layouts = [(p, flag) for p in ranks for flag in (["on"] if p == 1 else newtons)]
+    transports = args.transport.split(",")
+    if any(t not in TRANSPORTS for t in transports):
+        sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
+    # (ranks, newton, transport) of the runs: one rank needs no reverse communication (newton
+    # on only) and sends no message (the default transport only)
+    layouts = [(p, flag, t) for p in ranks for flag in (["on"] if p == 1 else newtons)
+               for t in (["default"] if p == 1 else transports)]
     best = {}
     for _ in range(args.repeat):
         for case, (kind, data) in cases.items():
-            for nprocs, flag in layouts:
+            for nprocs, flag, transport in layouts:
                 for tree in trees:
                     run = run_case(tree, kind, data, args.steps, nprocs,
-                                   os.path.join(out, "step_runs", kind), flag)
-                    key = (case, nprocs, flag, tree.label)
+                                   os.path.join(out, "step_runs", kind), flag, transport)
+                    key = (case, nprocs, flag, transport, tree.label)
                     if key not in best or run["loop"] < best[key]["loop"]:
                         best[key] = run
 
-    header = ["case", "ranks", "newton", "tree", "ns/disk-step"] + [f"{s} %" for s in SECTIONS] + \
-             ["whole/Pair", "2-rank eff", "speed-up"]
+    header = ["case", "ranks", "newton", "transport", "tree", "ns/disk-step"] + \
+             [f"{s} %" for s in SECTIONS] + ["whole/Pair", "2-rank eff", "speed-up"]
     rows = []
     for case in cases:
-        for nprocs, flag in layouts:
+        for nprocs, flag, transport in layouts:
             for tree in trees:
-                run = best[(case, nprocs, flag, tree.label)]
+                run = best[(case, nprocs, flag, transport, tree.label)]
                 loop, sec = run["loop"], run["sections"]
-                serial = best.get((case, 1, "on", tree.label))
+                serial = best.get((case, 1, "on", "default", tree.label))
                 eff = serial["loop"] / (nprocs * loop) if serial and nprocs > 1 else None
                 speedup = None
                 if args.baseline and tree is this:
-                    speedup = best[(case, nprocs, flag, "baseline")]["loop"] / loop
-                rows.append([case, str(nprocs), flag, tree.label,
+                    speedup = best[(case, nprocs, flag, transport, "baseline")]["loop"] / loop
+                rows.append([case, str(nprocs), flag, transport, tree.label,
                              f"{1e9 * loop * nprocs / (run['atoms'] * run['steps']):.1f}"] +
                             [f"{100 * sec.get(s, 0.0) / loop:.1f}" for s in SECTIONS] +
                             [f"{loop / sec['Pair']:.2f}", f"{eff:.2f}" if eff else "",

@@ -38,6 +38,16 @@ struct ContactCoefficients {
   double interaction_range = 0.0;        // largest gap with a force: D0 if F0 > 0, else 0
 };
 
+// Whether two type pairs follow the same law (every coefficient, input and derived, equal).
+inline bool same_coefficients(const ContactCoefficients &a, const ContactCoefficients &b)
+{
+  return a.kn == b.kn && a.kt == b.kt && a.kr == b.kr && a.f0 == b.f0 && a.d0 == b.d0 &&
+         a.mu == b.mu && a.mur == b.mur && a.zeta == b.zeta &&
+         a.damping_prefactor == b.damping_prefactor &&
+         a.tangential_compliance == b.tangential_compliance &&
+         a.rolling_compliance == b.rolling_compliance && a.interaction_range == b.interaction_range;
+}
+
 // Inverse of a spring stiffness, 0 for no spring.
 inline double compliance(double stiffness)
 {

@@ -60,24 +60,24 @@ template <class Integrator> struct InertiaPrefactor : Integrator {
 
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
 // rolling 8), tallies Tally(I / 16 % 3), advances the history if I / 48 % 2 (a step, not a
-// setup) and adds to ghost disks if I / 96 (newton_pair)
+// setup), adds to ghost disks if I / 96 % 2 (newton_pair) and takes one law if I / 192
 template <int I>
 using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
-static constexpr int NKERNELS = 16 * 3 * 2 * 2;
+static constexpr int NKERNELS = 16 * 3 * 2 * 2 * 2;
 
 template <std::size_t... I>
 std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
 PairCohesiveDisk::kernels(std::index_sequence<I...>)
 {
   return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
-                                  (I / 48 % 2) != 0, (I / 96) != 0>...};
+                                  (I / 48 % 2) != 0, (I / 96 % 2) != 0, (I / 192) != 0>...};
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    history(history_layout(false, false)), fix_history(nullptr)
+    one_law(false), history(history_layout(false, false)), fix_history(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -121,11 +121,12 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
                                                      : Tally::virial;
   const int index = (cohesion ? 1 : 0) + (damping ? 2 : 0) + (friction ? 4 : 0) +
                     (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
-                    48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0);
+                    48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0) +
+                    192 * (one_law ? 1 : 0);
   (this->*table[index])();
 }
 
-template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON>
+template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
 void PairCohesiveDisk::eval()
 {
   double **x = atom->x;
@@ -152,6 +153,8 @@ void PairCohesiveDisk::eval()
   double **firstvalue = with_history ? fix_history->firstvalue : nullptr;
   const ContactCoefficients *const table = law.data();
   const int ntypes1 = law_stride;
+  // one law: a copy on the stack, which no store through f or torque can alias, and no type
+  const ContactCoefficients one = ONE_LAW ? coefficients(1, 1) : ContactCoefficients();
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -160,7 +163,7 @@ void PairCohesiveDisk::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const ContactCoefficients *const row = table + type[i] * ntypes1;
+    const ContactCoefficients *const row = ONE_LAW ? nullptr : table + type[i] * ntypes1;
     const double xi = x[i][0], yi = x[i][1];
     const double radius_i = radius[i];
     const int *jlist = firstneigh[i];
@@ -171,7 +174,7 @@ void PairCohesiveDisk::eval()
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const ContactCoefficients &c = row[type[j]];
+      const ContactCoefficients &c = ONE_LAW ? one : row[type[j]];
       const double dx = x[j][0] - xi;
       const double dy = x[j][1] - yi;
       const double rsq = dx * dx + dy * dy;
@@ -267,6 +270,7 @@ double PairCohesiveDisk::affine_strain_rate(int a) const
 void PairCohesiveDisk::select_features()
 {
   cohesion = damping = friction = rolling = false;
+  one_law = true;
   // a minimizer moves positions only: forces that depend on velocities (the viscous force)
   // would be stale, so they are left out; history is refused in init_style()
   const bool minimizing = update->whichflag == 2;
@@ -278,6 +282,7 @@ void PairCohesiveDisk::select_features()
       damping |= c.zeta > 0.0 && !minimizing;
       friction |= c.mu > 0.0;
       rolling |= c.mur > 0.0;
+      one_law = one_law && same_coefficients(c, coefficients(1, 1));
     }
   // history that is kept must be kept up to date (touch flags, resets), even while a
   // coefficient is zero (fix adapt may ramp it through zero)

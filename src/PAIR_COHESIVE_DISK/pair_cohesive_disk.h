@@ -52,6 +52,9 @@ class PairCohesiveDisk : public Pair {
 
   // features a scene switches on (any type pair), chosen anew before every compute()
   bool cohesion, damping, friction, rolling;
+  // every type pair follows the same law (one type, or identical coefficients): the force
+  // loop then reads no type and keeps the coefficients in registers
+  bool one_law;
   // history layout (contact_history.h), fixed when the history fix is created
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
@@ -74,8 +77,8 @@ class PairCohesiveDisk : public Pair {
   // stress needs every step), in place; or energy and virial through Pair::ev_tally_xyz
   enum class Tally { none, virial, all };
   // the force loop, specialised for the features on, for what is tallied, for a step (the
-  // history advances) or a setup, and for newton_pair
-  template <class F, Tally T, bool ADVANCE, bool NEWTON> void eval();
+  // history advances) or a setup, for newton_pair and for one law
+  template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW> void eval();
   using Kernel = void (PairCohesiveDisk::*)();
   template <std::size_t... I>
   static std::array<Kernel, sizeof...(I)> kernels(std::index_sequence<I...>);

@@ -344,3 +344,37 @@ run 2000
     two = run("hybrid cohesive/disk cohesive/disk", hybrid, "hybrid")
     assert_same_state(two, one, rtol=1e-10)
     assert np.max(np.abs(one[1]["omegaz"])) > 0  # friction and rolling acted
+
+
+@pytest.mark.parametrize("other", ["same", "unused"])
+def test_the_one_law_kernel_and_the_per_type_kernel_give_the_same_trajectory(tmp_path, other):
+    """A scene whose type pairs all follow one law runs a kernel that reads no type and keeps
+    the coefficients on the stack.  The gas with one type (that kernel) against the same gas
+    with a second type: "same", every disk of type 2 for half of them and every type pair with
+    the same coefficients (the one-law kernel again, chosen from the coefficients, not from the
+    number of types); "unused", no disk of type 2 and other laws for 1-2 and 2-2 (the per-type
+    kernel, which looks each pair's law up).  The final states agree to the last digit."""
+    data = gas(tmp_path / "gas.data")
+    if other == "same":
+        types, coeffs = "set atom 1*100 type 2\n", "pair_coeff * * " + FULL
+    else:
+        # other laws of the same range: the same cutoffs, bins and neighbour order
+        types = ""
+        coeffs = (f"pair_coeff 1 1 {FULL}\npair_coeff 2 2 {FULL.replace('mu 0.5', 'mu 0.3')}\n"
+                  f"pair_coeff 1 2 {FULL.replace('zeta 0.8', 'zeta 0.5')}")
+    script = HEAD_2D + f"""read_data {data} extra/atom/types 1
+{types}neighbor 0.2 bin
+neigh_modify every 1 delay 0 check yes
+pair_style cohesive/disk
+{coeffs}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 2e-4
+run 2000
+""" + DUMP_FINAL
+    two = run_lammps(script, tmp_path / "two")
+    one = run_lammps(scene(data, FULL) + "run 2000\n" + DUMP_FINAL, tmp_path / "one")
+    with open(one.path("final.dump")) as a, open(two.path("final.dump")) as b:
+        assert a.read() == b.read()
+    _, state = final_state(one)
+    assert np.max(np.abs(state["omegaz"])) > 0  # friction and rolling acted
