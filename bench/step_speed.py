@@ -310,20 +310,18 @@ def main():
         trees.insert(0, Tree("baseline", base, os.path.join(base, "build", "cohesivediskplugin.so")))
     out = os.path.join(HERE, "out")
     os.makedirs(out, exist_ok=True)
+    words = args.sample_vars.split()
+    variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
+    transports = args.transport.split(",")
+    if any(t not in TRANSPORTS for t in transports):
+        sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
     if args.whole_run:
-        words = args.sample_vars.split()
-        variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
-        transports = args.transport.split(",")
-        if any(t not in TRANSPORTS for t in transports):
-            sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
         data = build_states(args.whole_run, out, this)[f"method1 N={args.whole_run}"][1]
         whole_runs(this, data, variables, [int(r) for r in args.ranks.split(",")], transports,
                    os.path.join(out, f"whole_runs_{args.whole_run}"),
                    f"method 1 to equilibrium, N = {args.whole_run} ({' '.join(variables)})")
         return
     if args.equilibrium:
-        words = args.sample_vars.split()
-        variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
         if args.series_a:
             name, script_args = series_a_args(out, args.series_a == "rr")
             time_to_equilibrium(trees, script_args, ["AGGREGATE", "P0", "P001"], "s_p001.atoms",
@@ -343,9 +341,6 @@ def main():
     newtons = args.newton.split(",")
     if any(flag not in ("on", "off") for flag in newtons):
         sys.exit(f"--newton: on and/or off, got {args.newton}")
-    transports = args.transport.split(",")
-    if any(t not in TRANSPORTS for t in transports):
-        sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
     # (ranks, newton, transport) of the runs: one rank needs no reverse communication (newton
     # on only) and sends no message (the default transport only)
     layouts = [(p, flag, t) for p in ranks for flag in (["on"] if p == 1 else newtons)
