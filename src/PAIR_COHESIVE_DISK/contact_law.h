@@ -39,6 +39,9 @@ struct ContactCoefficients {
 };
 
 // Whether two type pairs follow the same law (every coefficient, input and derived, equal).
+// A coefficient added to ContactCoefficients must be compared here too:
+static_assert(sizeof(ContactCoefficients) == 12 * sizeof(double),
+              "same_coefficients() compares twelve coefficients");
 inline bool same_coefficients(const ContactCoefficients &a, const ContactCoefficients &b)
 {
   return a.kn == b.kn && a.kt == b.kt && a.kr == b.kr && a.f0 == b.f0 && a.d0 == b.d0 &&
