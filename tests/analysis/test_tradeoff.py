@@ -156,3 +156,16 @@ def test_a_case_whose_reference_has_one_seed_judges_nothing_yet():
     assert lone and all(r["within"] is None and r["deviation"] == {} for r in lone)
     assert presets.fast_setting(rows)[0] == "dt_divisor20"
     assert "dt_divisor" in tradeoff.free_knobs(rows)
+
+
+def test_an_observable_one_reference_seed_gives_has_no_spread():
+    """<R>_w missing from two of the three reference seeds (their fits found none): that
+    observable has no spread, so it takes no deviation (not an infinite one) and judges
+    nothing; the other observables still do."""
+    rs = series_a_study()
+    rs = [dict(r, Rw=None) if "reference" in r["case"] and r["seed"] > 1 else r for r in rs]
+    rs = [dict(r, Rw=9.0) if "dt_divisor20" in r["case"] else r for r in rs]
+    rows = {(r["group"], r["label"]): r for r in tradeoff.comparison(rs)}
+    fast = rows[("series A, RR, P* = 0.01", "dt_divisor20")]
+    assert "Rw" not in fast["deviation"] and "z" in fast["deviation"]
+    assert fast["within"] and fast["worst"] < 2
