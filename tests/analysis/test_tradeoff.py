@@ -159,7 +159,7 @@ def test_a_case_whose_reference_has_one_seed_judges_nothing_yet():
 
 
 def test_an_observable_one_reference_seed_gives_has_no_spread():
-    """<R>_w missing from two of the three reference seeds (their fits found none): that
+    """<R>_w missing from two of the three reference seeds (their holes percolate): that
     observable has no spread, so it takes no deviation (not an infinite one) and judges
     nothing; the other observables still do."""
     rs = series_a_study()

@@ -149,8 +149,8 @@ def comparison(records):
         if judged:
             ref_mean, ref_sd = _stats(by[ref_key], names)
             for k, _ in names:
-                # an observable fewer than two reference seeds give (a fit that found no
-                # value in the others) has no spread either: no deviation
+                # an observable fewer than two reference seeds give (<R>_w, undefined where the
+                # holes percolate the cell) has no spread either: no deviation
                 if mean[k] is None or ref_mean[k] is None or ref_sd[k] is None:
                     continue
                 if ref_sd[k]:
@@ -334,7 +334,7 @@ from the reference in units of the reference's seed-to-seed standard deviation; 
 when every deviation is below {WITHIN:g}.  A case whose reference has fewer than
 {MIN_REFERENCE_SEEDS} seeds has no spread yet: its deviations are left blank, "within" is "—",
 and it neither vetoes nor makes a free knob or the fast preset; so is an observable that fewer
-than 2 of the reference's seeds give (⟨R⟩_w where a seed's fit found none).  Cost: disk-steps to the end of the run (N × steps;
+than 2 of the reference's seeds give (⟨R⟩_w, undefined in a seed whose holes percolate).  Cost: disk-steps to the end of the run (N × steps;
 a step costs about the same per disk at any κ, Δt or tolerance), and the speed-up is the
 reference's disk-steps over the setting's; wall times, on a machine shared with other runs,
 are shown for scale only.
