@@ -179,6 +179,12 @@ def damped_runs(log, runs):
     return out
 
 
+def run_totals(runs):
+    """Loop time, steps and {section: time} summed over the runs of a log (timer_breakdowns)."""
+    return (sum(r["loop"] for r in runs), sum(r["steps"] for r in runs),
+            {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS})
+
+
 def time_to_equilibrium(trees, script_args, stages, state, cwd, title):
     """Each tree runs its copy of an example to equilibrium: script_args(tree, run_dir) is the
     LAMMPS arguments (-in and -var), stages the EQUILIBRIUM lines to compare, state the state
@@ -193,8 +199,8 @@ def time_to_equilibrium(trees, script_args, stages, state, cwd, title):
         wall = time.perf_counter() - start
         lines = equilibrium_lines(log)
         runs = timer_breakdowns(log)
-        loop = sum(r["loop"] for r in runs)
-        pair, modify = (sum(r["sections"].get(k, 0.0) for r in runs) for k in ("Pair", "Modify"))
+        loop, _, sec = run_totals(runs)
+        pair, modify = sec["Pair"], sec["Modify"]
         damped = sum(r["steps"] for r in damped_runs(log, runs))
         results[tree.label] = [lines[s] for s in stages]
         walls[tree.label] = loop
@@ -229,10 +235,7 @@ def whole_runs(tree, data, variables, ranks, transports, cwd, title):
             log = tree.lammps(method1_args(data, variables)(tree, run_dir), run_dir, nprocs,
                               transport)
             wall = time.perf_counter() - start
-            runs = timer_breakdowns(log)
-            loop = sum(r["loop"] for r in runs)
-            steps = sum(r["steps"] for r in runs)
-            sec = {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS}
+            loop, steps, sec = run_totals(timer_breakdowns(log))
             eq = equilibrium_lines(log)["METHOD1"]
             per_step = loop / steps
             if serial is None:
