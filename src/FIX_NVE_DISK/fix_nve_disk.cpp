@@ -9,7 +9,8 @@
    and the planar constraint that fix enforce2d applies: v_z = omega_x = omega_y = 0 in both
    passes, F_z = Gamma_x = Gamma_y = 0 once the step's forces are used (and at setup).  The
    arithmetic is that of fix nve/sphere disc (same operations in the same order), so with the
-   out-of-plane components at zero the trajectory is the same bit for bit.
+   out-of-plane components at zero the trajectory is the same bit for bit; the factors dt/2 / m
+   and dt/2 / I are those divisions, memoised per disk (kick_factors.h).
 
    With fix pr/baro defined right after it (deforming_cell.h), the cell's remap of the positions
    is applied in the same pass as the drift and the kinetic sums of the cell's stress are taken
@@ -101,6 +102,7 @@ void FixNVEDisk::reset_dt()
 {
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
+  kick_factors.reset(dtf, DISK_INERTIA);
 }
 
 /* ----------------------------------------------------------------------
@@ -149,43 +151,58 @@ void FixNVEDisk::final_integrate()
 
 template <FixNVEDisk::Stage S, bool FOLD> void FixNVEDisk::advance()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
-  const double dtfrotate = dtf / DISK_INERTIA;
-  const CohesiveDisk::CellRemap *remap = nullptr;
-  if constexpr (FOLD && S == Stage::kick_drift) remap = &cell->advance_cell();
-  double kinetic[2] = {0.0, 0.0};    // m v_x^2, m v_y^2 in the order fix pr/baro sums them
+  CohesiveDisk::CellRemap remap{};
+  if constexpr (FOLD && S == Stage::kick_drift) remap = cell->advance_cell();
+  // m v_x^2, m v_y^2 in the order fix pr/baro sums them, in registers (an array whose address
+  // goes to the cell would make each addition wait for the previous one's store)
+  double kinetic_x = 0.0, kinetic_y = 0.0;
+  if (nlocal > 0) {
+    // the per-atom vectors as the contiguous blocks LAMMPS allocates them in (memory->create),
+    // three components per atom: no row pointers to load
+    double *const x = atom->x[0];
+    double *const v = atom->v[0];
+    double *const f = atom->f[0];
+    double *const omega = atom->omega[0];
+    double *const torque = atom->torque[0];
+    const double *const radius = atom->radius;
+    const double *const rmass = atom->rmass;
+    const int *const mask = atom->mask;
+    const double dt = dtv;
+    const auto factors = kick_factors.table(S == Stage::constrain ? 0 : nlocal);
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    v[i][2] = 0.0;
-    omega[i][0] = omega[i][1] = 0.0;
-    if constexpr (S != Stage::kick_drift) {
-      // the step's forces are used up from here: outputs see them in the plane
-      f[i][2] = 0.0;
-      torque[i][0] = torque[i][1] = 0.0;
+    // each disk's values go through locals, so nothing is stored and loaded back
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const int k = 3 * i;
+      v[k + 2] = 0.0;
+      omega[k] = omega[k + 1] = 0.0;
+      if constexpr (S != Stage::kick_drift) {
+        // the step's forces are used up from here: outputs see them in the plane
+        f[k + 2] = 0.0;
+        torque[k] = torque[k + 1] = 0.0;
+      }
+      if constexpr (S == Stage::constrain) continue;
+      const auto &kick = factors.of(i, rmass[i], radius[i]);
+      const double velocity[2] = {v[k] + kick.translation * f[k],
+                                  v[k + 1] + kick.translation * f[k + 1]};
+      v[k] = velocity[0];
+      v[k + 1] = velocity[1];
+      if constexpr (S == Stage::kick_drift) {
+        double position[2] = {x[k] + dt * velocity[0], x[k + 1] + dt * velocity[1]};
+        if constexpr (FOLD) remap.apply(position);
+        x[k] = position[0];
+        x[k + 1] = position[1];
+      }
+      if constexpr (FOLD && S == Stage::kick) {
+        kinetic_x += rmass[i] * velocity[0] * velocity[0];
+        kinetic_y += rmass[i] * velocity[1] * velocity[1];
+      }
+      omega[k + 2] += kick.rotation * torque[k + 2];
     }
-    if constexpr (S == Stage::constrain) continue;
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    if constexpr (S == Stage::kick_drift) {
-      x[i][0] += dtv * v[i][0];
-      x[i][1] += dtv * v[i][1];
-      if constexpr (FOLD) remap->apply(x[i]);
-    }
-    if constexpr (FOLD && S == Stage::kick)
-      for (int a = 0; a < 2; a++)
-        kinetic[a] += rmass[i] * v[i][a] * v[i][a];
-    const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
-    omega[i][2] += dtirotate * torque[i][2];
   }
-  if constexpr (FOLD && S == Stage::kick) cell->take_kinetic_sums(kinetic);
+  if constexpr (FOLD && S == Stage::kick) {
+    const double kinetic[2] = {kinetic_x, kinetic_y};
+    cell->take_kinetic_sums(kinetic);
+  }
 }

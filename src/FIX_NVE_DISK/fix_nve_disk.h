@@ -17,6 +17,7 @@ FixStyle(nve/disk,FixNVEDisk);
 #define LMP_FIX_NVE_DISK_H
 
 #include "fix.h"
+#include "kick_factors.h"
 
 namespace CohesiveDisk {
 class DeformingCell;
@@ -41,6 +42,8 @@ class FixNVEDisk : public Fix {
   // the cell fix (fix pr/baro) whose remap and kinetic sums this fix folds into its passes,
   // or null (deforming_cell.h)
   CohesiveDisk::DeformingCell *cell;
+  // dt/2 / m and dt/2 / I of each disk, kept while its mass and radius stay (kick_factors.h)
+  CohesiveDisk::KickFactors kick_factors;
 
   // the stages of a step, one loop each: what they advance and which planar constraint they set
   enum class Stage { kick_drift, kick, constrain };

@@ -72,6 +72,27 @@ def test_trajectory_is_that_of_nve_sphere_disc_with_enforce2d(tmp_path, collidin
         assert np.all(fused[k] == 0.0), k
 
 
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_kick_factors_follow_sorting_and_changing_sizes(tmp_path, colliding_packing, nprocs):
+    """nve/disk keeps each disk's dt/2m and dt/2I from step to step (kick_factors.h): they must
+    follow the disks when LAMMPS sorts them (every 50 steps) or moves them between ranks, and
+    change when fix adapt grows every diameter (and with it every mass) every 7 steps, between
+    reneighbourings.  The trajectory must stay that of nve/sphere disc + enforce2d, which
+    divides afresh at every step; a stale factor would part them at the first change."""
+    grow = ("atom_modify sort 50 0.5\n"
+            "variable s equal ramp(1.0,1.03)\n"
+            "fix grow all adapt 7 atom diameter/disc v_s scale yes\n")
+    states = {}
+    for name, integrator in (("lammps", LAMMPS_INTEGRATOR), ("fused", FUSED_INTEGRATOR)):
+        script = cohesive_run(colliding_packing, grow + integrator,
+                              "fix baro all pr/baro aniso 0.01\n")
+        script = script.replace("atom_style sphere\n", "atom_style sphere 1\n")    # radii change
+        states[name] = final_state(run_lammps(script, tmp_path / name, nprocs))
+    (_, ref), (_, fused) = states["lammps"], states["fused"]
+    for k in ("x", "y", "vx", "vy", "omegaz"):
+        assert np.array_equal(fused[k], ref[k]), k
+
+
 def test_constant_force_gives_the_closed_form_of_velocity_verlet(tmp_path):
     """One disk of mass m under a constant force F (fix addforce): velocity Verlet is exact,
     x(t) = x0 + v0 t + F t^2 / (2 m) and v(t) = v0 + F t / m; the force's z component and the
