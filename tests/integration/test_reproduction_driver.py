@@ -312,12 +312,16 @@ def test_seeds_picks_the_seeds_to_run(tmp_path):
 
 
 def test_status_and_checkpoint_take_every_set_by_default_and_refuse_unknown_ones(tmp_path):
-    """No set named: every set (argparse's choices= would refuse the empty list); an unknown
-    name is refused with its name."""
+    """No set named: every set (argparse's choices= would refuse the empty list), and with no
+    unfinished sample checkpoint says that it has nothing to do; an unknown name is refused with
+    its name."""
     out = drive(tmp_path, "status")
     assert "smoke: 0 of 3 samples equilibrated" in out and "seriesA_k1e5:" in out
     out = drive(tmp_path, "checkpoint", "--to", str(tmp_path / "ck"))
-    assert out == "" and os.listdir(tmp_path / "ck") == []
+    assert "nothing to checkpoint" in out and "any case set" in out
+    assert os.listdir(tmp_path / "ck") == []
+    out = drive(tmp_path, "checkpoint", "smoke", "--to", str(tmp_path / "ck"))
+    assert "for the sets smoke: nothing to checkpoint" in out
     for cmd in ("status", "checkpoint"):
         proc = driver_call(files_env(tmp_path), cmd, "nosuch")
         assert proc.returncode == 2 and "'nosuch' is not a case set" in proc.stderr, proc.stderr

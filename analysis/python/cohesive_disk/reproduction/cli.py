@@ -195,9 +195,14 @@ def command(a):
         run_sets(a.sets, records, runs, a.jobs, a.budget_min, a.nprocs, a.reverse,
                  a.retry_failed, a.retry_unequilibrated, a.seeds)
     elif a.cmd == "checkpoint":
-        for path, stage in checkpoints.pack(records.load(), a.sets or list(CASE_SETS), runs,
-                                            a.to):
+        sets = a.sets or list(CASE_SETS)
+        written = checkpoints.pack(records.load(), sets, runs, a.to)
+        for path, stage in written:
             print(f"{os.path.relpath(path)}: continues from {stage}")
+        if not written:
+            print(f"no unfinished sample with a run folder in {runs.root} for "
+                  f"{'the sets ' + ', '.join(sets) if a.sets else 'any case set'}: "
+                  f"nothing to checkpoint (checkpoints of finished samples removed from {a.to})")
     elif a.cmd == "restore":
         for case, seed, unpacked in checkpoints.unpack(a.frm, runs):
             print(f"{case}/s{seed}: " + ("unpacked" if unpacked else
