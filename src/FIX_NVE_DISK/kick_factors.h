@@ -2,11 +2,12 @@
    cohesive-disk: the half-step kick factors of a disk, dt/2 / m and dt/2 / I with I = m R^2/2,
    memoised per local index by the mass and radius they were computed from.
 
-   Two divisions per disk and half step were the larger part of fix nve/disk's passes.  The
-   memo keeps, for each local index, the mass and radius it last saw there and the two factors
-   computed from them with the integrator's own expressions; a disk whose mass and radius are
-   those of its slot reuses them, any other (atoms sorted or migrated, a mass or diameter set
-   or adapted) recomputes them.  The factors are functions of (dt, m, R) alone, so a reused
+   Two divisions per disk and half step cost about a sixth of fix nve/disk's time (method 1,
+   N = 1400: Modify 3.36 s with them, 2.85 s with the memo, over 4e5 steps).  The memo keeps,
+   for each local index, the mass and radius it last saw there and the two factors computed
+   from them with the integrator's own expressions; a disk whose mass and radius are those of
+   its slot reuses them, any other (atoms sorted or migrated, a mass or diameter set or
+   adapted) recomputes them.  The factors are functions of (dt, m, R) alone, so a reused
    factor is the one the division would give, bit for bit, whichever atom sits in the slot.
 ------------------------------------------------------------------------- */
 
@@ -33,6 +34,7 @@ class KickFactors {
     slots.assign(slots.size(), Slot{});
   }
 
+ private:
   struct Slot {
     // NaN compares unequal to every mass: an empty slot always computes
     double mass = std::numeric_limits<double>::quiet_NaN();
@@ -40,6 +42,7 @@ class KickFactors {
     Factors factors{0.0, 0.0};
   };
 
+ public:
   // a pass's view of the memo, for local indices below n: a value to keep in registers
   class Table {
    public:
