@@ -169,3 +169,34 @@ def test_an_observable_one_reference_seed_gives_has_no_spread():
     fast = rows[("series A, RR, P* = 0.01", "dt_divisor20")]
     assert "Rw" not in fast["deviation"] and "z" in fast["deviation"]
     assert fast["within"] and fast["worst"] < 2
+
+
+def test_welch_p_is_that_of_scipys_welch_test_and_handles_no_spread():
+    """welch_p against scipy.stats.ttest_ind(equal_var=False), an independent implementation;
+    no spread on either side: 1 for equal means, 0 otherwise; fewer than two values: None."""
+    from scipy import stats
+    a, b = [0.70, 0.72, 0.71], [0.75, 0.76, 0.74, 0.78]
+    assert tradeoff.welch_p(a, b) == pytest.approx(
+        stats.ttest_ind(a, b, equal_var=False).pvalue, rel=1e-12)
+    assert tradeoff.welch_p([1.0, 1.0], [1.0, 1.0, None]) == 1.0
+    assert tradeoff.welch_p([1.0, 1.0], [2.0, 2.0]) == 0.0
+    assert tradeoff.welch_p([1.0], [1.0, 2.0]) is None
+
+
+def test_distinguishable_corrects_for_the_number_of_observables():
+    """Bonferroni: with ten observables a p of 0.01 is not enough at 0.05 (0.01 > 0.005), one
+    of 0.001 is; with one observable 0.01 is."""
+    ten = {f"o{k}": 0.5 for k in range(9)}
+    assert tradeoff.distinguishable(dict(ten, x=0.01)) is False
+    assert tradeoff.distinguishable(dict(ten, x=0.001)) is True
+    assert tradeoff.distinguishable({"x": 0.01}) is True
+    assert tradeoff.distinguishable({}) is None
+
+
+def test_the_study_reports_whether_welchs_test_tells_a_setting_apart():
+    """kappa 1e4 (0.75 +- 0.01 against 0.71 +- 0.01) differs; dt/50 (0.71 +- 0.005) does not;
+    the reference does not differ from itself."""
+    rows = tradeoff.comparison(study())
+    assert row(rows, "kappa10000")["distinguishable"] is True
+    assert row(rows, "dt_divisor50")["distinguishable"] is False
+    assert row(rows, "reference")["distinguishable"] is False

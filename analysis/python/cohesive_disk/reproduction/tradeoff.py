@@ -6,7 +6,10 @@ with and without RR, at P* = 0 and 0.01, from the trade_sA records) and setting:
 of each observable over the seeds, its deviation from the reference in units of the
 reference's seed-to-seed standard deviation, and the cost (disk-steps, wall time and steps to
 equilibrium).  A setting is "within" when every observable deviates by less than 2 standard
-deviations; a knob is "free speed" when all its settings are within and cheaper.  The N
+deviations; a knob is "free speed" when all its settings are within and cheaper.  (An
+alternative reading is reported beside it, for information: whether a two-sample test tells
+the setting from the reference at all, Welch's t per observable with a Bonferroni correction
+for the number of observables; see distinguishable().)  The N
 settings are compared with the reference at their own N where the study has one (kappa 1e6
 is run at N = 400 and compared with the N = 400 setting).  Series A's "paper" setting is the
 reproduction's own series A at kappa = 1e5 (the same I-states, dt = tau/50 and the paper's
@@ -26,6 +29,8 @@ OBSERVABLES = [("phi", "Φ"), ("z", "z"), ("z_zero", "z0"), ("x2", "x_2"), ("x3"
                ("h_per_n", "h/N")]
 SERIES_A_OBSERVABLES = OBSERVABLES + [("dF", "d_F"), ("xi", "ξ"), ("Rw", "⟨R⟩_w")]
 WITHIN = 2.0   # standard deviations
+# family-wise level of the alternative reading (Welch's t, Bonferroni over the observables)
+SIGNIFICANCE = 0.05
 # seeds a reference needs for its seed-to-seed spread, the unit of every deviation
 MIN_REFERENCE_SEEDS = 2
 _CASE = re.compile(r"^trade_m1_phi(?P<phi>[0-9.]+)_(?P<label>.+)_N(?P<n>\d+)$")
@@ -110,6 +115,34 @@ def _sd(v):
     return float(np.std(v, ddof=1)) if len(v) > 1 else None
 
 
+def welch_p(a, b):
+    """Two-sided p-value of Welch's t test that the values a and b (at least two each, None
+    dropped) have the same mean; None with fewer.  Without spread on either side: 1 if the
+    means agree, else 0."""
+    a = [x for x in a if x is not None]
+    b = [x for x in b if x is not None]
+    if len(a) < 2 or len(b) < 2:
+        return None
+    # the squared standard errors of the two means, and the Welch-Satterthwaite dof
+    ea, eb = np.var(a, ddof=1) / len(a), np.var(b, ddof=1) / len(b)
+    diff = abs(np.mean(a) - np.mean(b))
+    if ea + eb == 0.0:
+        return 1.0 if diff == 0.0 else 0.0
+    dof = (ea + eb) ** 2 / (ea ** 2 / (len(a) - 1) + eb ** 2 / (len(b) - 1))
+    from scipy import stats
+    return float(2.0 * stats.t.sf(diff / math.sqrt(ea + eb), dof))
+
+
+def distinguishable(p_values, significance=SIGNIFICANCE):
+    """Whether a setting differs from its reference on some observable: the smallest p-value
+    below significance / (number of observables tested), i.e. Welch's t per observable with
+    a Bonferroni correction, a family-wise level of `significance`; None with no p-value.
+    With 3 seeds a side it detects only large differences: "not distinguishable" says the
+    seeds cannot tell, not that the setting is accurate."""
+    p = [v for v in p_values.values() if v is not None]
+    return (min(p) < significance / len(p)) if p else None
+
+
 def reference_for(key, by_setting):
     """The reference of setting `key`: the 'reference' label in the same case and N, else the
     N = ... setting ('n<N>') at that N, else None."""
@@ -160,11 +193,18 @@ def comparison(records):
                 else:
                     dev[k] = math.inf
         worst = max(dev.values()) if dev else None
+        p_values = {}
+        if judged:
+            ref_obs = [observables(r) for r in by[ref_key]]
+            obs = [observables(r) for r in rs]
+            for k in dev:    # the observables the 2-sd rule compares
+                p_values[k] = welch_p([o[k] for o in obs], [o[k] for o in ref_obs])
         phi_I = _CASE.match(rs[0]["case"])
         rows.append(dict(group=key[0], phi_I=float(phi_I["phi"]) if phi_I else None,
                          label=key[1], N=key[2], seeds=len(rs), mean=mean,
                          deviation=dev, worst=worst, reference=ref_key,
                          within=(worst is not None and worst < WITHIN) if judged else None,
+                         p_values=p_values, distinguishable=distinguishable(p_values),
                          wall=wall, steps=steps,
                          cost=cost, speedup=(ref_cost / cost) if ref_cost and cost else None,
                          equilibrated=sum(bool(r.get("equilibrated")) for r in rs)))
@@ -279,10 +319,10 @@ def series_a_table(rows):
 
 def study_table(rows, names, first, first_cell):
     """The Markdown table of comparison rows: the case, setting, N, seeds, equilibrated count,
-    each observable's mean (deviation in sd), the worst deviation, within, wall, steps and
-    speed-up."""
+    each observable's mean (deviation in sd), the worst deviation, within, whether Welch's
+    test tells it from the reference, wall, steps and speed-up."""
     head = [first, "setting", "N", "seeds", "eq"] + [name for _, name in names] + [
-        "worst (sd)", "within 2 sd", "wall (s)", "steps", "speed-up"]
+        "worst (sd)", "within 2 sd", "Welch: differs", "wall (s)", "steps", "speed-up"]
     cells = []
     for r in rows:
         cells.append([first_cell(r), r["label"], r["N"], r["seeds"], r["equilibrated"]]
@@ -291,6 +331,8 @@ def study_table(rows, names, first, first_cell):
                         for k, _ in names]
                      + ["—" if r["worst"] is None else f"{r['worst']:.1f}",
                         "—" if r["within"] is None else "yes" if r["within"] else "no",
+                        "—" if r["distinguishable"] is None else
+                        "yes" if r["distinguishable"] else "no",
                         "—" if r["wall"] is None else f"{r['wall']:.0f}",
                         "—" if r["steps"] is None else f"{r['steps']:.3g}",
                         "—" if r["speedup"] is None else f"{r['speedup']:.2f}"])
@@ -323,6 +365,9 @@ def write_tradeoff(records, path=REPORT, presets_folder=None):
         pareto_figure(rows, os.path.join(folder, "tradeoff_pareto.png"))
         figure = "![cost against deviation](img/tradeoff_pareto.png)\n\n"
     free = free_knobs(rows)
+    # the alternative reading: "within" wherever the seeds cannot tell the setting apart
+    fast_welch = presets.fast_setting([dict(r, within=None if r["distinguishable"] is None
+                                            else not r["distinguishable"]) for r in rows])
     text = f"""# What accuracy costs: the speed–accuracy study (issue 14)
 
 Generated by `examples/reproduction/driver.py tradeoff` from the records of the `trade_*`
@@ -350,6 +395,17 @@ sample.
 - "converged": the reference.
 - "paper": the paper's parameters (κ = 1e5, tolerance 1e-4 F1; Δt = τ/50, the paper gives none).
 - "fast": {fast_sentence(fast)}
+
+Another reading of "within", reported for information (the presets follow the one above): the
+column "Welch: differs" says whether a two-sample test tells the setting from the reference
+on some observable, Welch's t test per observable (the setting's seeds against the
+reference's) with a Bonferroni correction for the number of observables compared, at a
+family-wise level of {SIGNIFICANCE:g}.  The 2-sd rule asks more than that test: it compares a
+mean of 3 seeds with the single-seed spread, so with about ten observables chance alone makes
+some deviation exceed 2 sd more often than not; the test controls that chance, but with 3 seeds
+a side it detects only large differences, so "no" means the seeds cannot tell, not that the
+setting is accurate.  Under this reading the cheapest numerical setting no case tells apart
+{"would be " + fast_welch[0] + f" ({fast_welch[2]:.2f}× faster than the reference in the slower case)" if fast_welch else "would be none"}.
 
 {figure}{study_table(m1_rows, OBSERVABLES, "Φ_I", lambda r: f"{r['phi_I']:g}") if m1_rows else "No records of the trade_m1 sets yet: run `driver.py run trade_method1`."}
 
