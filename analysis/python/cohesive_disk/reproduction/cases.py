@@ -125,11 +125,18 @@ def trade_method1_set(seeds=(1, 2, 3), phis=(0.13, 0.36)):
 # "paper" setting is the reproduction's series A at kappa = 1e5 (seriesA_k1e5: same I-states)
 TRADE_SERIES_A_LABELS = ("reference", "dt_divisor20", "dt_divisor50", "kappa10000",
                          "tolerance0.001")
+# settings run with two more seeds: with 3, series A without RR at P* = 0.01 puts tau/20 and
+# tau/50 4.5 and 5.5 reference sd away (outside 2 sd), while Welch's test cannot tell either
+# from the reference (docs/tradeoff.md); the spread of 5 seeds says which reading holds
+TRADE_SERIES_A_MORE_SEEDS = {"reference": (4, 5), "dt_divisor20": (4, 5),
+                             "dt_divisor50": (4, 5)}
 
 
-def trade_series_a_set(seeds=(1, 2, 3), max_steps=4700000):
+def trade_series_a_set(seeds=(1, 2, 3), max_steps=4700000,
+                       more_seeds=TRADE_SERIES_A_MORE_SEEDS):
     """Series A (mu = 0.5, without and with RR, N = 1400) for the settings
-    TRADE_SERIES_A_LABELS of trade_settings().  max_steps is series A's per-stage cap at
+    TRADE_SERIES_A_LABELS of trade_settings(), with the seeds `seeds` and, for the settings
+    of `more_seeds`, those too.  max_steps is series A's per-stage cap at
     kappa = 1e5 and dt = tau/50; other kappa get the cap that lasts as long in time units
     (the driver scales it with the time step's divisor)."""
     known = dict(trade_settings())
@@ -140,7 +147,8 @@ def trade_series_a_set(seeds=(1, 2, 3), max_steps=4700000):
         for with_rr in (False, True):
             out.append(case(f"trade_sA_{'rr' if with_rr else 'norr'}_{label}_N{st['n']}", 2,
                             0.36, 0.5, rr(0.5) if with_rr else 0.0, series="A", n=st["n"],
-                            seeds=seeds, max_steps=steps, kappa=st["kappa"],
+                            seeds=tuple(seeds) + tuple(more_seeds.get(label, ())),
+                            max_steps=steps, kappa=st["kappa"],
                             dt_divisor=st["dt_divisor"], tolerance=st["tolerance"]))
     return out
 

@@ -21,7 +21,7 @@ import re
 
 import numpy as np
 
-from . import presets
+from . import cases, presets
 from .folders import ROOT
 from .tables import table
 
@@ -412,7 +412,7 @@ setting is accurate.  Under this reading the cheapest numerical setting no case 
 ## Series A, the numerical knobs
 
 `driver.py run trade_seriesA` (`cases.trade_series_a_set`): series A (Φ_I = 0.36, V0 = 9.48 V*,
-μ = 0.5, N = 1400, 3 seeds, with and without RR), the reference and the numerical knobs Δt
+μ = 0.5, N = 1400, 3 seeds and 2 more for {", ".join(sorted(cases.TRADE_SERIES_A_MORE_SEEDS))}: the table's seeds column says how many have run, with and without RR), the reference and the numerical knobs Δt
 (τ/20, τ/50), κ = 1e4 and the tolerance 1e-3, each stage's step cap lasting as long in time
 units as series A's; "paper" is the reproduction's series A at κ = 1e5 (Δt = τ/50, the paper's
 tolerance; the same I-states).  Observables at each stage's end, d_F, ξ and ⟨R⟩_w from the
