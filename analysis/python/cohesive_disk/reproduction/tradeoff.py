@@ -401,10 +401,10 @@ column "Welch: differs" says whether a two-sample test tells the setting from th
 on some observable, Welch's t test per observable (the setting's seeds against the
 reference's) with a Bonferroni correction for the number of observables compared, at a
 family-wise level of {SIGNIFICANCE:g}.  The 2-sd rule asks more than that test: it compares a
-mean of 3 seeds with the single-seed spread, so with about ten observables chance alone makes
-some deviation exceed 2 sd more often than not; the test controls that chance, but with 3 seeds
-a side it detects only large differences, so "no" means the seeds cannot tell, not that the
-setting is accurate.  Under this reading the cheapest numerical setting no case tells apart
+mean over the seeds with one seed's spread, so with about ten observables chance alone makes
+some deviation exceed 2 sd more often than not; the test controls that chance, but with 3 to 5
+seeds a side it detects only large differences, so "no" means the seeds cannot tell, not that
+the setting is accurate.  Under this reading the cheapest numerical setting no case tells apart
 {"would be " + fast_welch[0] + f" ({fast_welch[2]:.2f}× faster than the reference in the slower case)" if fast_welch else "would be none"}.
 
 {figure}{study_table(m1_rows, OBSERVABLES, "Φ_I", lambda r: f"{r['phi_I']:g}") if m1_rows else "No records of the trade_m1 sets yet: run `driver.py run trade_method1`."}
