@@ -6,6 +6,8 @@ A driver stopped by SIGINT (Ctrl-C) or SIGTERM leaves no LAMMPS running and reco
 the samples it stopped, so a plain restart runs them; a second driver on the same set skips
 the samples the first one is running; a results.json that is not a list of records stops the
 driver, with the file's name, before anything is run or written."""
+import fcntl
+import glob
 import json
 import os
 import re
@@ -67,6 +69,52 @@ def lammps_children(pid):
     return out
 
 
+def lock_holders(path):
+    """The live processes with `path` open (pid, state, command line): who holds a lock."""
+    holders = []
+    for entry in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            fds = os.listdir(f"/proc/{entry}/fd")
+            if not any(os.readlink(f"/proc/{entry}/fd/{fd}") == path for fd in fds):
+                continue
+            with open(f"/proc/{entry}/cmdline", "rb") as fh:
+                cmdline = fh.read().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            continue  # gone meanwhile, or not ours to read
+        holders.append((int(entry), (proc_stat(entry) or ("gone",))[0], cmdline[:300]))
+    return holders
+
+
+def wait_unlocked(folder, timeout=30.0):
+    """Wait until no process holds a sample lock under `folder` (a killed run releases its lock
+    when the kernel has torn it down, not when kill() returns); fail naming the holders."""
+    deadline = time.time() + timeout
+    for path in glob.glob(os.path.join(folder, "**", "lock"), recursive=True):
+        while True:
+            fd = os.open(path, os.O_RDONLY)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.time() > deadline:
+                    raise AssertionError(f"{path} still locked {timeout} s after the driver "
+                                         f"ended, held by {lock_holders(path)}") from None
+                time.sleep(0.05)
+            finally:
+                os.close(fd)
+
+
+def wait_gone(pids, timeout=30.0):
+    """Wait until none of `pids` is alive (zombies count as gone: their files are closed)."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if all((proc_stat(pid) or ("Z",))[0] == "Z" for pid in pids):
+            return
+        time.sleep(0.05)
+    raise AssertionError(f"still running {timeout} s after SIGKILL: "
+                         f"{[(pid, proc_stat(pid)) for pid in pids]}")
+
+
 def alive_in_groups(pgids):
     """The processes, zombies aside, still in any of the process groups pgids."""
     stats = {int(e): proc_stat(e) for e in filter(str.isdigit, os.listdir("/proc"))}
@@ -77,8 +125,9 @@ def stop_mid_run(tmp_path, signum, while_running=lambda: None):
     """Start the driver on the smoke set, all samples at once; once its LAMMPS runs are up,
     freeze them (SIGSTOP: none can end first), call while_running(), send signum to the driver
     alone, let the runs go on (SIGCONT) and wait for the driver.  Returns its exit code and
-    output, the LAMMPS pids and process groups, what while_running returned and the records
-    then in the results file (None: no file)."""
+    output, the LAMMPS pids and process groups, those of them still running when the driver had
+    ended (left, left_in_groups: then killed, and their locks waited for), what while_running
+    returned and the records then in the results file (None: no file)."""
     driver = subprocess.Popen([PYTHON, DRIVER, "run", "smoke", "--jobs", str(SMOKE_SAMPLES)],
                               env=files_env(tmp_path), stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, text=True)
@@ -97,6 +146,9 @@ def stop_mid_run(tmp_path, signum, while_running=lambda: None):
             if proc_stat(pid):
                 os.kill(pid, signal.SIGCONT)
         output = driver.communicate(timeout=120)[0]
+        # what outlived the driver, seen before the cleanup below kills it
+        left = [pid for pid in lammps if (proc_stat(pid) or ("Z",))[0] != "Z"]
+        left_in_groups = alive_in_groups(groups)
     finally:
         if driver.poll() is None:
             driver.kill()
@@ -104,10 +156,12 @@ def stop_mid_run(tmp_path, signum, while_running=lambda: None):
         for pid in lammps:  # what a driver that does not stop its runs left behind
             if proc_stat(pid):
                 os.kill(pid, signal.SIGKILL)
+        wait_gone(lammps)
+    wait_unlocked(str(tmp_path / "out"))
     results = tmp_path / "results.json"
     records = json.load(open(results)) if results.exists() else None
     return dict(returncode=driver.returncode, output=output, lammps=lammps, groups=groups,
-                during=during, records=records)
+                left=left, left_in_groups=left_in_groups, during=during, records=records)
 
 
 @pytest.fixture(scope="module")
@@ -227,8 +281,8 @@ def test_a_stopped_driver_stops_its_lammps_runs_and_records_nothing_of_them(smok
     assert len(stopped["lammps"]) == 3, stopped["output"]
     assert stopped["groups"] == set(stopped["lammps"])  # each the leader of its own group
     assert stopped["returncode"] == -signum, stopped["output"]
-    assert [pid for pid in stopped["lammps"] if proc_stat(pid)] == []
-    assert alive_in_groups(stopped["groups"]) == []
+    assert stopped["left"] == []
+    assert stopped["left_in_groups"] == []
     assert len(re.findall(r"^  interrupted \S+: nothing recorded$", stopped["output"],
                           re.M)) == 3, stopped["output"]
     assert f"stopped by {signal.Signals(signum).name}: 3 samples interrupted" in stopped["output"]
