@@ -27,7 +27,9 @@ transport and with its eager limit raised to 64 KiB (TRANSPORTS below; bench/REA
 With --whole-run N, instead: one method-1 sample of N disks (--sample-vars) run to equilibrium
 on each of --ranks and --transport: its wall time, steps and time per step, and the 2-rank
 efficiency of whole runs, per step (the trajectories on 1 and 2 ranks part after a while, so
-they take different numbers of steps).
+they take different numbers of steps).  With --whole-run N --series-a norr|rr, one series-A
+sample of N disks instead (the driver's seriesA_k1e5_N<N>_norr|rr case, seed 1, through its
+three stages).
 
 With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
 Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
@@ -223,20 +225,20 @@ def time_to_equilibrium(trees, script_args, stages, state, cwd, title):
               f"{states[0] == states[1]}")
 
 
-def whole_runs(tree, data, variables, ranks, transports, cwd, title):
-    """Method 1 to equilibrium on `data` at each number of ranks and transport: wall time,
-    steps, time per step and the efficiency t1/(p tp) per step against the first rank count."""
+def whole_runs(tree, script_args, stage, ranks, transports, cwd, title):
+    """One sample to equilibrium (script_args(tree, run_dir): its command line; `stage`: the
+    EQUILIBRIUM line that ends it) at each number of ranks and transport: wall time, steps,
+    time per step and the efficiency t1/(p tp) per step against the first rank count."""
     print(f"\n{title}:")
     serial = None
     for nprocs in ranks:
         for transport in (["default"] if nprocs == 1 else transports):
             run_dir = os.path.join(cwd, f"np{nprocs}_{transport}")
             start = time.perf_counter()
-            log = tree.lammps(method1_args(data, variables)(tree, run_dir), run_dir, nprocs,
-                              transport)
+            log = tree.lammps(script_args(tree, run_dir), run_dir, nprocs, transport)
             wall = time.perf_counter() - start
             loop, steps, sec = run_totals(timer_breakdowns(log))
-            eq = equilibrium_lines(log)["METHOD1"]
+            eq = equilibrium_lines(log)[stage]
             per_step = loop / steps
             if serial is None:
                 serial = (nprocs, per_step)
@@ -244,8 +246,9 @@ def whole_runs(tree, data, variables, ranks, transports, cwd, title):
             print(f"  {nprocs} rank(s), {transport:7s}: wall {wall:7.1f} s, runs {loop:7.1f} s, "
                   f"{steps} steps, {1e6 * per_step:.1f} us/step, whole/Pair "
                   f"{loop / sec['Pair']:.2f}, Comm {100 * sec['Comm'] / loop:.1f} %, "
-                  f"efficiency per step {eff:.2f}; phi {eq['phi']!r} z {eq['z']!r} "
-                  f"equilibrated {eq['eq']}")
+                  f"Modify {100 * sec['Modify'] / loop:.1f} %, "
+                  f"efficiency per step {eff:.2f}; {stage} phi {eq['phi']!r} z {eq['z']!r} "
+                  f"equilibrated {eq['eq']}", flush=True)
 
 
 def method1_args(data, variables):
@@ -255,14 +258,22 @@ def method1_args(data, variables):
                                    os.path.join(run_dir, "m1")] + variables)
 
 
-def series_a_args(out, rolling):
-    """script_args of one series-A sample at the paper's kappa (the driver's seriesA_k1e5
-    case, seed 1, its I-state and command line) with each tree's examples/method2/in.method2."""
+def series_a_args(out, rolling, n=1400):
+    """script_args of one series-A sample of n disks at the paper's kappa (the driver's case of
+    seriesA_k1e5, or of seriesA_k1e5_N<n>_norr|rr, seed 1, its I-state and command line) with
+    each tree's examples/method2/in.method2."""
     from cohesive_disk.reproduction import cases, run
-    c = cases.CASE_SETS["seriesA_k1e5"]()[1 if rolling else 0]
+    if n == 1400:
+        c = cases.CASE_SETS["seriesA_k1e5"]()[1 if rolling else 0]
+    else:
+        name = f"seriesA_k1e5_N{n}_{'rr' if rolling else 'norr'}"
+        if name not in cases.CASE_SETS:
+            sys.exit(f"--series-a with N = {n}: the driver has no case set {name}")
+        c = cases.CASE_SETS[name]()[0]
     pos, diam, side = make_istate(c["N"], c["phi_I"], 1)
     vel = maxwell_velocities(diam, c["v0"] * cases.VSTAR, np.random.default_rng([1, 2]))
-    data = os.path.join(out, f"istate_seriesA_{'rr' if rolling else 'norr'}.data")
+    suffix = "" if n == 1400 else f"_N{n}"
+    data = os.path.join(out, f"istate_seriesA_{'rr' if rolling else 'norr'}{suffix}.data")
     write_data(data, pos, diam, side, velocities=vel)
     command = run.lammps_command(c, data, "OUT", cell_mass=run.default_cell_mass(diam, side))
     args, k = [], 1
@@ -301,8 +312,9 @@ def main():
                     help="time one method-1 sample of N disks to equilibrium on each of --ranks "
                          "and --transport instead")
     ap.add_argument("--series-a", choices=("norr", "rr"),
-                    help="with --equilibrium: one series-A sample at kappa = 1e5 (the driver's "
-                         "seriesA_k1e5 case, seed 1) instead of the method-1 one")
+                    help="with --equilibrium or --whole-run: one series-A sample at kappa = 1e5 "
+                         "(the driver's seriesA_k1e5 case, or seriesA_k1e5_N<N>_norr|rr with "
+                         "--whole-run N, seed 1) instead of the method-1 one")
     args = ap.parse_args()
     if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
         sys.exit("source build/env.sh first")
@@ -319,8 +331,16 @@ def main():
     if any(t not in TRANSPORTS for t in transports):
         sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
     if args.whole_run:
+        ranks = [int(r) for r in args.ranks.split(",")]
+        if args.series_a:
+            name, script_args = series_a_args(out, args.series_a == "rr", args.whole_run)
+            whole_runs(this, script_args, "P001", ranks, transports,
+                       os.path.join(out, f"whole_runs_{name}"),
+                       f"series A to equilibrium ({name}, seed 1: aggregation, P* = 0, "
+                       "P* = 0.01)")
+            return
         data = build_states(args.whole_run, out, this)[f"method1 N={args.whole_run}"][1]
-        whole_runs(this, data, variables, [int(r) for r in args.ranks.split(",")], transports,
+        whole_runs(this, method1_args(data, variables), "METHOD1", ranks, transports,
                    os.path.join(out, f"whole_runs_{args.whole_run}"),
                    f"method 1 to equilibrium, N = {args.whole_run} ({' '.join(variables)})")
         return
