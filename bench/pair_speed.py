@@ -13,6 +13,9 @@ which does not depend on the machine's load.
 
     source build/env.sh && /usr/bin/python3 bench/pair_speed.py [--n 10000] [--steps 1000]
 
+With --portable the full model is also timed with the portable build of the kernels
+(COHESIVE_DISK_PORTABLE=1; src/cohesive_disk_hot.h), beside the AVX2 build the processor picks.
+
 The packings are built once and cached in bench/out/ (a few minutes).
 """
 import argparse
@@ -62,7 +65,12 @@ STYLES = {
 }
 
 
-def lammps(script, cwd, nprocs=1, wrapper=()):
+# a style run with the portable build of the kernels (src/cohesive_disk_hot.h), beside the AVX2
+# one the processor picks: the same forces, the time each build takes
+PORTABLE = "cohesive/disk full, portable"
+
+
+def lammps(script, cwd, nprocs=1, wrapper=(), extra_env=None):
     os.makedirs(cwd, exist_ok=True)
     with open(os.path.join(cwd, "in.bench"), "w") as fh:
         fh.write(script)
@@ -70,7 +78,7 @@ def lammps(script, cwd, nprocs=1, wrapper=()):
                            "-var", "plugin", PLUGIN]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    env = dict(os.environ)
+    env = dict(os.environ, **(extra_env or {}))
     env.pop("LAMMPS_PLUGIN_PATH", None)
     subprocess.run(cmd, cwd=cwd, check=True, env=env)
     with open(os.path.join(cwd, "log.lammps")) as fh:
@@ -116,7 +124,7 @@ def pair_time(log):
     return timer_breakdowns(log)[-1]["sections"]["Pair"]
 
 
-def measure(data, style, steps, nprocs, cwd, wrapper=()):
+def measure(data, style, steps, nprocs, cwd, wrapper=(), extra_env=None):
     log = lammps(frozen(data) + style + f"""
 compute z all contact/atom
 compute zsum all reduce sum c_z
@@ -124,7 +132,7 @@ thermo_style custom step c_zsum
 thermo_modify norm no
 run 10
 run {steps}
-""", cwd, nprocs, wrapper)
+""", cwd, nprocs, wrapper, extra_env)
     contacts = float(re.findall(r"^\s+\d+\s+([0-9.e+-]+)\s*$", log, re.M)[-1]) / 2
     natoms = int(re.search(r"with (\d+) atoms", log).group(1))
     return pair_time(log), natoms, contacts
@@ -148,6 +156,9 @@ def main():
     ap.add_argument("--ranks", default="1,2")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--callgrind", action="store_true", help="also count instructions (slow)")
+    ap.add_argument("--portable", action="store_true",
+                    help="also time the full model with the portable build of the kernels "
+                         "(COHESIVE_DISK_PORTABLE=1), beside the one the processor picks")
     args = ap.parse_args()
     if not (LMP and PLUGIN):
         sys.exit("source build/env.sh first")
@@ -155,13 +166,17 @@ def main():
     os.makedirs(out, exist_ok=True)
     packings = build_packings(args.n, out)
     rows = []
+    styles = dict(STYLES)
+    if args.portable:
+        styles[PORTABLE] = STYLES["cohesive/disk full"]
     for name, data in packings.items():
         for nprocs in [int(r) for r in args.ranks.split(",")]:
             best = {}
             for _ in range(args.repeat):
-                for style_name, style in STYLES.items():
+                for style_name, style in styles.items():
+                    env = {"COHESIVE_DISK_PORTABLE": "1"} if style_name == PORTABLE else None
                     t, natoms, contacts = measure(data, style, args.steps, nprocs,
-                                                  os.path.join(out, "runs"))
+                                                  os.path.join(out, "runs"), extra_env=env)
                     if style_name not in best or t < best[style_name][0]:
                         best[style_name] = (t, natoms, contacts)
             for style_name, (t, natoms, contacts) in best.items():
@@ -187,7 +202,9 @@ def main():
                   f"   granular/full = {sel['granular hooke+rolling'] / full:.2f}"
                   f"   elastic-only/full = {sel['cohesive/disk elastic only'] / full:.2f}"
                   f"   no-friction/full = {sel['cohesive/disk no friction'] / full:.2f}"
-                  f"   no-RR/full = {sel['cohesive/disk no RR'] / full:.2f}")
+                  f"   no-RR/full = {sel['cohesive/disk no RR'] / full:.2f}"
+                  + (f"   portable/gran-hooke-history = {sel[PORTABLE] / sel['gran/hooke/history']:.3f}"
+                     if PORTABLE in sel else ""))
 
 
 if __name__ == "__main__":

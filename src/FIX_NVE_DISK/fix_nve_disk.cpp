@@ -19,9 +19,11 @@
 
 #include "fix_nve_disk.h"
 
+#include "cohesive_disk_hot.h"
 #include "deforming_cell.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -37,9 +39,10 @@ static constexpr double DISK_INERTIA = 0.5;
 /* ---------------------------------------------------------------------- */
 
 FixNVEDisk::FixNVEDisk(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), cell(nullptr)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), cell(nullptr), avx2(CohesiveDisk::use_avx2())
 {
   if (narg > 3) error->all(FLERR, "Fix nve/disk takes no arguments, got '{}'", arg[3]);
+  if (comm->me == 0) utils::logmesg(lmp, "Fix nve/disk: {} passes\n", avx2 ? "AVX2" : "portable");
   if (domain->dimension != 2)
     error->all(FLERR, "Fix nve/disk requires 'dimension 2' (it integrates disks in the plane)");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -112,17 +115,17 @@ void FixNVEDisk::reset_dt()
 
 void FixNVEDisk::setup(int /*vflag*/)
 {
-  advance<Stage::constrain, false>();
+  pass<Stage::constrain, false>();
 }
 
 void FixNVEDisk::min_setup(int /*vflag*/)
 {
-  advance<Stage::constrain, false>();
+  pass<Stage::constrain, false>();
 }
 
 void FixNVEDisk::min_post_force(int /*vflag*/)
 {
-  advance<Stage::constrain, false>();
+  pass<Stage::constrain, false>();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -130,17 +133,17 @@ void FixNVEDisk::min_post_force(int /*vflag*/)
 void FixNVEDisk::initial_integrate(int /*vflag*/)
 {
   if (cell)
-    advance<Stage::kick_drift, true>();
+    pass<Stage::kick_drift, true>();
   else
-    advance<Stage::kick_drift, false>();
+    pass<Stage::kick_drift, false>();
 }
 
 void FixNVEDisk::final_integrate()
 {
   if (cell)
-    advance<Stage::kick, true>();
+    pass<Stage::kick, true>();
   else
-    advance<Stage::kick, false>();
+    pass<Stage::kick, false>();
 }
 
 /* ----------------------------------------------------------------------
@@ -149,7 +152,24 @@ void FixNVEDisk::final_integrate()
    cell's remap after the drift and its kinetic sums after the second half kick
 ------------------------------------------------------------------------- */
 
-template <FixNVEDisk::Stage S, bool FOLD> void FixNVEDisk::advance()
+template <FixNVEDisk::Stage S, bool FOLD> void FixNVEDisk::pass()
+{
+  if constexpr (CohesiveDisk::AVX2_VARIANT)
+    if (avx2) return advance_avx2<S, FOLD>();
+  advance_portable<S, FOLD>();
+}
+
+template <FixNVEDisk::Stage S, bool FOLD> void FixNVEDisk::advance_portable()
+{
+  advance<S, FOLD>();
+}
+
+template <FixNVEDisk::Stage S, bool FOLD> COHESIVE_DISK_AVX2 void FixNVEDisk::advance_avx2()
+{
+  advance<S, FOLD>();
+}
+
+template <FixNVEDisk::Stage S, bool FOLD> COHESIVE_DISK_BODY void FixNVEDisk::advance()
 {
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   CohesiveDisk::CellRemap remap{};

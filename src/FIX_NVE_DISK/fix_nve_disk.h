@@ -16,6 +16,7 @@ FixStyle(nve/disk,FixNVEDisk);
 #ifndef LMP_FIX_NVE_DISK_H
 #define LMP_FIX_NVE_DISK_H
 
+#include "cohesive_disk_hot.h"
 #include "fix.h"
 #include "kick_factors.h"
 
@@ -48,6 +49,12 @@ class FixNVEDisk : public Fix {
   // the stages of a step, one loop each: what they advance and which planar constraint they set
   enum class Stage { kick_drift, kick, constrain };
   template <Stage S, bool FOLD> void advance();
+  // advance() built for the plugin's target and for AVX2 (cohesive_disk_hot.h), and the one of
+  // them this processor runs
+  template <Stage S, bool FOLD> void advance_portable();
+  template <Stage S, bool FOLD> COHESIVE_DISK_AVX2 void advance_avx2();
+  template <Stage S, bool FOLD> void pass();
+  bool avx2;
   CohesiveDisk::DeformingCell *find_cell() const;
 };
 

@@ -13,6 +13,7 @@
 #ifndef COHESIVE_DISK_CONTACT_KERNEL_H
 #define COHESIVE_DISK_CONTACT_KERNEL_H
 
+#include "cohesive_disk_hot.h"
 #include "contact_history.h"
 #include "contact_law.h"
 #include "elastic_plastic_spring.h"
@@ -85,8 +86,9 @@ template <class F> inline void forget_history(double *tangential_spring, double 
 // not in contact.  `tangential_spring` and `rolling_spring` may be null when the feature is off.
 // The potential energy is evaluated only when ENERGY is set (when LAMMPS tallies it).
 template <class F, bool ENERGY = true, class State>
-inline Interaction interact(const ContactCoefficients &c, const State &p, double dt, bool advance,
-                            double *tangential_spring, double *rolling_spring)
+COHESIVE_DISK_BODY Interaction interact(const ContactCoefficients &c, const State &p, double dt,
+                                        bool advance, double *tangential_spring,
+                                        double *rolling_spring)
 {
   Interaction out;
   const double r = std::sqrt(p.rsq);

@@ -6,6 +6,7 @@
 #include "pair_cohesive_disk.h"
 
 #include "cohesive_disk_citation.h"
+#include "cohesive_disk_hot.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -60,7 +61,8 @@ template <class Integrator> struct InertiaPrefactor : Integrator {
 
 // kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
 // rolling 8), tallies Tally(I / 16 % 3), advances the history if I / 48 % 2 (a step, not a
-// setup), adds to ghost disks if I / 96 % 2 (newton_pair) and takes one law if I / 192
+// setup), adds to ghost disks if I / 96 % 2 (newton_pair) and takes one law if I / 192 % 2;
+// kernels NKERNELS and up are the same built for AVX2 (cohesive_disk_hot.h)
 template <int I>
 using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
 static constexpr int NKERNELS = 16 * 3 * 2 * 2 * 2;
@@ -69,15 +71,38 @@ template <std::size_t... I>
 std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
 PairCohesiveDisk::kernels(std::index_sequence<I...>)
 {
-  return {&PairCohesiveDisk::eval<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
-                                  (I / 48 % 2) != 0, (I / 96 % 2) != 0, (I / 192) != 0>...};
+  constexpr int N = NKERNELS;
+  if constexpr (AVX2_VARIANT)
+    return {
+        (I < N ? &PairCohesiveDisk::eval_portable<FeaturesOf<I % 16>,
+                                                  static_cast<Tally>(I / 16 % 3), (I / 48 % 2) != 0,
+                                                  (I / 96 % 2) != 0, (I / 192 % 2) != 0>
+               : &PairCohesiveDisk::eval_avx2<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
+                                              (I / 48 % 2) != 0, (I / 96 % 2) != 0,
+                                              (I / 192 % 2) != 0>)...};
+  else
+    return {&PairCohesiveDisk::eval_portable<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
+                                             (I / 48 % 2) != 0, (I / 96 % 2) != 0,
+                                             (I / 192 % 2) != 0>...};
+}
+
+template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
+void PairCohesiveDisk::eval_portable()
+{
+  eval<F, T, ADVANCE, NEWTON, ONE_LAW>();
+}
+
+template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
+COHESIVE_DISK_AVX2 void PairCohesiveDisk::eval_avx2()
+{
+  eval<F, T, ADVANCE, NEWTON, ONE_LAW>();
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    one_law(false), history(history_layout(false, false)), fix_history(nullptr)
+    one_law(false), avx2(use_avx2()), history(history_layout(false, false)), fix_history(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -89,6 +114,9 @@ PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
   nondefault_history_transfer = 1;
   for (auto &array : input)
     array = nullptr;
+
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Pair cohesive/disk: {} kernels\n", avx2 ? "AVX2" : "portable");
 
   // placeholder for the history fix, so that the fix keeps its place in the input order
   history_id = "NEIGH_HISTORY_CD" + std::to_string(instance_me);
@@ -113,21 +141,21 @@ PairCohesiveDisk::~PairCohesiveDisk()
 
 void PairCohesiveDisk::compute(int eflag, int vflag)
 {
-  static const auto table = kernels(std::make_index_sequence<NKERNELS>());
+  static const auto table = kernels(std::make_index_sequence<2 * NKERNELS>());
   ev_init(eflag, vflag);
   select_features();
-  const Tally tally = !evflag ? Tally::none
-      : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
-                                                     : Tally::virial;
+  const Tally tally = !evflag                                       ? Tally::none
+                      : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
+                                                                    : Tally::virial;
   const int index = (cohesion ? 1 : 0) + (damping ? 2 : 0) + (friction ? 4 : 0) +
                     (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
                     48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0) +
-                    192 * (one_law ? 1 : 0);
+                    192 * (one_law ? 1 : 0) + (avx2 ? NKERNELS : 0);
   (this->*table[index])();
 }
 
 template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
-void PairCohesiveDisk::eval()
+COHESIVE_DISK_BODY void PairCohesiveDisk::eval()
 {
   double **x = atom->x;
   double **v = atom->v;

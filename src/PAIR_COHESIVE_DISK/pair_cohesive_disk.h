@@ -8,6 +8,7 @@
 #ifndef LMP_PAIR_COHESIVE_DISK_H
 #define LMP_PAIR_COHESIVE_DISK_H
 
+#include "cohesive_disk_hot.h"
 #include "contact_history.h"
 #include "contact_kernel.h"
 #include "pair.h"
@@ -55,6 +56,8 @@ class PairCohesiveDisk : public Pair {
   // every type pair follows the same law (one type, or identical coefficients): the force
   // loop then reads no type and keeps the coefficients in registers
   bool one_law;
+  // the force loop built for AVX2 runs (cohesive_disk_hot.h), chosen once
+  bool avx2;
   // history layout (contact_history.h), fixed when the history fix is created
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
@@ -79,6 +82,10 @@ class PairCohesiveDisk : public Pair {
   // the force loop, specialised for the features on, for what is tallied, for a step (the
   // history advances) or a setup, for newton_pair and for one law
   template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW> void eval();
+  // eval() built for the plugin's target and for AVX2 (cohesive_disk_hot.h)
+  template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW> void eval_portable();
+  template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
+  COHESIVE_DISK_AVX2 void eval_avx2();
   using Kernel = void (PairCohesiveDisk::*)();
   template <std::size_t... I>
   static std::array<Kernel, sizeof...(I)> kernels(std::index_sequence<I...>);
