@@ -98,8 +98,8 @@ def settings(records):
     return out
 
 
-def _stats(rs, names=OBSERVABLES):
-    obs = [observables(r) for r in rs]
+def _stats(obs, names=OBSERVABLES):
+    """Mean and seed-to-seed sd of each observable over `obs` (observables() of each record)."""
     mean = {k: _mean([o[k] for o in obs]) for k, _ in names}
     sd = {k: _sd([o[k] for o in obs]) for k, _ in names}
     return mean, sd
@@ -169,7 +169,8 @@ def comparison(records):
     for key in sorted(by):
         rs = by[key]
         names = group_observables(key[0])
-        mean, _ = _stats(rs, names)
+        obs = [observables(r) for r in rs]
+        mean, _ = _stats(obs, names)
         wall = _mean([r.get("wall_s") for r in rs])
         cost = _mean([disk_steps(r) for r in rs])
         steps = _mean([r.get("steps") for r in rs])
@@ -180,7 +181,8 @@ def comparison(records):
         if ref_key is not None:
             ref_cost = _mean([disk_steps(r) for r in by[ref_key]])
         if judged:
-            ref_mean, ref_sd = _stats(by[ref_key], names)
+            ref_obs = [observables(r) for r in by[ref_key]]
+            ref_mean, ref_sd = _stats(ref_obs, names)
             for k, _ in names:
                 # an observable fewer than two reference seeds give (<R>_w, undefined where the
                 # holes percolate the cell) has no spread either: no deviation
@@ -195,8 +197,6 @@ def comparison(records):
         worst = max(dev.values()) if dev else None
         p_values = {}
         if judged:
-            ref_obs = [observables(r) for r in by[ref_key]]
-            obs = [observables(r) for r in rs]
             for k in dev:    # the observables the 2-sd rule compares
                 p_values[k] = welch_p([o[k] for o in obs], [o[k] for o in ref_obs])
         phi_I = _CASE.match(rs[0]["case"])
