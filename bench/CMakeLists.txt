@@ -2,3 +2,9 @@
 add_executable(cd-bench-mpi-exchange mpi_exchange.cpp)
 target_link_libraries(cd-bench-mpi-exchange PRIVATE MPI::MPI_CXX)
 target_compile_options(cd-bench-mpi-exchange PRIVATE -Wall -Wextra)
+
+# bench/mpi_calls.cpp: MPI calls of a run counted and timed, loaded with LD_PRELOAD (bench/README.md)
+add_library(cd-mpi-calls SHARED mpi_calls.cpp)
+target_link_libraries(cd-mpi-calls PRIVATE MPI::MPI_CXX)
+target_compile_options(cd-mpi-calls PRIVATE -Wall -Wextra)
+set_target_properties(cd-mpi-calls PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

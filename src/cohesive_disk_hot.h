@@ -33,6 +33,15 @@
 #define COHESIVE_DISK_BODY inline
 #endif
 
+// A condition a hot loop almost never meets: its branch laid out of the way (a value computed
+// once per neighbor list build, ListPair::motion(); without the hint GCC's layout cost the
+// jammed packing's pair loop 3 %).
+#if defined(__GNUC__) || defined(__clang__)
+#define COHESIVE_DISK_RARELY(condition) __builtin_expect(static_cast<bool>(condition), false)
+#else
+#define COHESIVE_DISK_RARELY(condition) (condition)
+#endif
+
 // clang-format off
 #if defined(COHESIVE_DISK_AVX2_VARIANT) && (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define COHESIVE_DISK_HAS_AVX2_BUILD 1

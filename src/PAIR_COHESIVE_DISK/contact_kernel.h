@@ -35,7 +35,7 @@ enum class PairKind : int { none = -1, distant = 0, contact = 1 };
 
 // Kinematics of a pair, which only a contact reads.
 struct PairMotion {
-  double mass_i, mass_j;
+  double root_mass;           // sqrt(m_i m_j / (m_i + m_j)), root_effective_mass()
   double dvx, dvy;            // v_j - v_i
   double omega_i, omega_j;    // angular velocities about z
 };
@@ -134,7 +134,7 @@ COHESIVE_DISK_BODY Interaction interact(const ContactCoefficients &c, const Stat
   }
   out.viscous_normal = 0.0;
   if constexpr (F::damping) {
-    const double eta = damping_coefficient(c.damping_prefactor, m.mass_i, m.mass_j);
+    const double eta = damping_coefficient(c.damping_prefactor, m.root_mass);
     out.viscous_normal = viscous_normal(eta, nx * m.dvx + ny * m.dvy);
     normal += out.viscous_normal;
   }

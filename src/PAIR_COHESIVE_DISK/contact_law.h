@@ -105,9 +105,14 @@ inline double contact_normal_energy(double h, double kn, double f0, double d0)
 
 // Damping coefficient, a fraction zeta of the critical one:
 // eta = zeta sqrt(4 K_N m_i m_j / (m_i + m_j)) = damping_prefactor sqrt(m_eff).  eq. (damping)
-inline double damping_coefficient(double damping_prefactor, double mi, double mj)
+// Its mass part, sqrt(m_eff), fixed for a pair (the pair style keeps it per neighbor):
+inline double root_effective_mass(double mi, double mj)
 {
-  return damping_prefactor * std::sqrt(mi * mj / (mi + mj));
+  return std::sqrt(mi * mj / (mi + mj));
+}
+inline double damping_coefficient(double damping_prefactor, double root_effective_mass)
+{
+  return damping_prefactor * root_effective_mass;
 }
 
 // Viscous normal force opposing the normal relative (receding) velocity n.(v_j - v_i).
@@ -124,8 +129,8 @@ inline double coulomb_limit(double mu, double elastic_normal_force)
 
 // Rate of the relative tangential displacement of the contact points, j's relative to i's,
 // along t: d(Delta u^T)/dt = t.(v_j - v_i) - (omega_i R_i + omega_j R_j).      section II.B
-inline double slip_rate(double tangential_velocity, double omega_i, double radius_i,
-                        double omega_j, double radius_j)
+inline double slip_rate(double tangential_velocity, double omega_i, double radius_i, double omega_j,
+                        double radius_j)
 {
   return tangential_velocity - (omega_i * radius_i + omega_j * radius_j);
 }

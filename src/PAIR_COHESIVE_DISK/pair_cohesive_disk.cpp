@@ -35,20 +35,29 @@ const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "ze
 
 // Pair (i,j) of the per-atom arrays, r_ij = (dx, dy): its geometry, and its kinematics read by
 // interact() on the contact path only.  The relative velocity includes the affine part
-// (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).
+// (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).  With DAMPING, root_mass points at
+// the pair's sqrt(m_eff) kept per neighbor (mass_roots), 0 until a contact first needs it, when
+// it is computed from the masses and stored; without, no mass is read.
 namespace {
-struct ListPair {
+template <bool DAMPING> struct ListPair {
   double dx, dy, rsq, radius_i, radius_j;
   double *const *v;
   double *const *omega;
   const double *rmass;
+  double *root_mass;
   int i, j;
   double rate_x, rate_y;
   PairMotion motion() const
   {
     const double dvx = v[j][0] - v[i][0] + rate_x * dx;
     const double dvy = v[j][1] - v[i][1] + rate_y * dy;
-    return PairMotion{rmass[i], rmass[j], dvx, dvy, omega[i][2], omega[j][2]};
+    double root = 0.0;
+    if constexpr (DAMPING) {
+      root = *root_mass;
+      if (COHESIVE_DISK_RARELY(!(root > 0.0)))
+        root = *root_mass = root_effective_mass(rmass[i], rmass[j]);
+    }
+    return PairMotion{root, dvx, dvy, omega[i][2], omega[j][2]};
   }
 };
 }    // namespace
@@ -102,7 +111,8 @@ COHESIVE_DISK_AVX2 void PairCohesiveDisk::eval_avx2()
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    one_law(false), avx2(use_avx2()), history(history_layout(false, false)), fix_history(nullptr)
+    one_law(false), avx2(use_avx2()), mass_roots_stale(true), masses_may_change(false),
+    history(history_layout(false, false)), fix_history(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -151,7 +161,22 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
                     (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
                     48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0) +
                     192 * (one_law ? 1 : 0) + (avx2 ? NKERNELS : 0);
+  if (damping) keep_mass_roots();
   (this->*table[index])();
+}
+
+/* ----------------------------------------------------------------------
+   the damping's sqrt(m_eff) of the pairs of the list, forgotten when the list was built (new,
+   deleted or sorted atoms, new ghosts), after an init (set, pair_coeff, read_restart) and on
+   every step while a fix adapt may change masses; the force loop computes each one again when
+   the pair is first in contact (ListPair::motion())
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::keep_mass_roots()
+{
+  if (!(neighbor->ago == 0 || mass_roots_stale || masses_may_change)) return;
+  mass_roots.reset(list);
+  mass_roots_stale = false;
 }
 
 template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
@@ -198,6 +223,7 @@ COHESIVE_DISK_BODY void PairCohesiveDisk::eval()
     const int jnum = numneigh[i];
     int *touch = with_history ? firsttouch[i] : nullptr;
     double *values = with_history ? firstvalue[i] : nullptr;
+    double *roots = F::damping ? mass_roots.first(i) : nullptr;
     double fxi = 0.0, fyi = 0.0, torque_i = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
@@ -223,7 +249,9 @@ COHESIVE_DISK_BODY void PairCohesiveDisk::eval()
       }
       if (!(rsq > 0.0)) singular_pair(i, j, rsq);
 
-      const ListPair p{dx, dy, rsq, radius_i, radius[j], v, omega, rmass, i, j, rate_x, rate_y};
+      double *root_mass = F::damping ? roots + jj : nullptr;
+      const ListPair<F::damping> p{dx,    dy,        rsq, radius_i, radius[j], v,     omega,
+                                   rmass, root_mass, i,   j,        rate_x,    rate_y};
       const Interaction it =
           interact<F, T == Tally::all>(c, p, dt, advance, tangential_spring, rolling_spring);
       if constexpr (with_history) touch[jj] = (it.kind == PairKind::contact);
@@ -466,6 +494,11 @@ void PairCohesiveDisk::init_style()
   maxrad.assign(atom->ntypes + 1, 0.0);
   MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
+  // the damping's sqrt(m_eff) per pair (keep_mass_roots()): computed anew at the next force
+  // evaluation, and on every step if a fix adapt may change masses between list builds
+  mass_roots_stale = true;
+  masses_may_change = !modify->get_fix_by_style("^adapt").empty();
+
   warn_about_time_step();
   warn_about_sphere_inertia();
   warn_about_skin();
@@ -639,8 +672,10 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
   if (!(rsq > 0.0)) singular_pair(i, j, rsq);
   const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
-  const ListPair p{dx,          dy, rsq, atom->radius[i], atom->radius[j], atom->v, atom->omega,
-                   atom->rmass, i,  j,   rate_x,          rate_y};
+  double root_mass = 0.0;    // computed by motion()
+  const ListPair<true> p{dx,      dy,          rsq,         atom->radius[i], atom->radius[j],
+                         atom->v, atom->omega, atom->rmass, &root_mass,      i,
+                         j,       rate_x,      rate_y};
 
   // the stored history, seen from i to j
   double tangential = 0.0, rolling_part = 0.0;
@@ -719,5 +754,6 @@ void *PairCohesiveDisk::extract(const char *str, int &dim)
 double PairCohesiveDisk::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return NCOEFF * n * n * sizeof(double) + law.size() * sizeof(ContactCoefficients);
+  return NCOEFF * n * n * sizeof(double) + law.size() * sizeof(ContactCoefficients) +
+         mass_roots.memory_usage();
 }

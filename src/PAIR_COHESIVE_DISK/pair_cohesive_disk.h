@@ -11,6 +11,7 @@
 #include "cohesive_disk_hot.h"
 #include "contact_history.h"
 #include "contact_kernel.h"
+#include "neighbor_values.h"
 #include "pair.h"
 
 #include <array>
@@ -58,6 +59,10 @@ class PairCohesiveDisk : public Pair {
   bool one_law;
   // the force loop built for AVX2 runs (cohesive_disk_hot.h), chosen once
   bool avx2;
+  // the damping's sqrt(m_eff) of each pair of the list (neighbor_values.h), filled when the
+  // list is built, after an init and, while a fix adapt is defined, on every step
+  CohesiveDisk::NeighborValues mass_roots;
+  bool mass_roots_stale, masses_may_change;
   // history layout (contact_history.h), fixed when the history fix is created
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
@@ -65,6 +70,7 @@ class PairCohesiveDisk : public Pair {
 
   void allocate();
   void select_features();
+  void keep_mass_roots();
   double affine_strain_rate(int axis) const;
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;

@@ -1,5 +1,6 @@
 """Two-disk facts of the interaction law, against analytic results (SPEC, paper section II.B)."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -99,6 +100,50 @@ print "NV ${{nv}}"
     nv = run_lammps(script, tmp_path).printed("NV")[0, 0]
     m1, m2 = d1 ** 2, d2 ** 2
     assert nv == pytest.approx(-zeta * math.sqrt(4 * KN * m1 * m2 / (m1 + m2)) * vrel, rel=1e-9)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_damping_follows_masses_that_change_between_list_builds(tmp_path, nprocs):
+    """The force loop keeps sqrt(m_eff) per pair of the neighbor list: while fix adapt grows
+    disk 2 (diameter and mass) on every step without a rebuild of the list, the force applied
+    must still be the law's with the masses of that step, recomputed here from the dumped
+    state (positions, velocities, radii and masses of the same step)."""
+    zeta, d1, d2, DT = 0.8, 1.0, 0.6, 1e-4
+    head = two_disks(-0.4, -0.4 + 0.5 * (d1 + d2) - 5e-5, d1=d1, d2=d2)
+    assert "atom_style sphere\n" in head
+    script = head.replace("atom_style sphere\n", "atom_style sphere 1\n") + f"""
+velocity all set 0 0 0
+set atom 2 vx -0.002
+group two id 2
+pair_style cohesive/disk
+pair_coeff * * kn {KN} kt 0 zeta {zeta} mu 0 f0 {F0} d0 {D0}
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+variable d equal {d2}*(1.0+0.002*step)
+fix grow two adapt 1 atom diameter v_d reset no
+timestep {DT}
+dump d all custom 1 state.dump id x y vx vy radius mass fx fy
+dump_modify d sort id format float %.17g
+run 20
+"""
+    run = run_lammps(script, tmp_path, nprocs=nprocs)
+    assert re.search(r"Neighbor list builds\s*=\s*0\b", run.output)
+    frames = read_dump(run.path("state.dump"))
+    masses = {float(cols["mass"][1]) for _, _, cols in frames}
+    assert len(masses) == len(frames)  # disk 2's mass changed on every step
+    for step, _, cols in frames[1:]:
+        x = np.asarray(cols["x"], float)
+        v = np.asarray(cols["vx"], float)
+        r = np.asarray(cols["radius"], float)
+        m = np.asarray(cols["mass"], float)
+        dist = x[1] - x[0]
+        h = dist - r.sum()
+        assert h < 0, step
+        f = np.asarray(cols["fx"], float)
+        v_half = v - 0.5 * DT * f / m  # the force saw the velocities before the second half kick
+        eta = zeta * math.sqrt(4 * KN * m[0] * m[1] / (m[0] + m[1]))
+        normal = -KN * h - F0 - eta * (v_half[1] - v_half[0])  # on 2 along +x, repulsive > 0
+        assert f[1] == pytest.approx(normal, rel=1e-10), step
 
 
 def restitution(tmp_path, zeta, steps_per_period):

@@ -19,7 +19,8 @@ ContactCoefficients paper_coefficients()
 PairState at_rest(double gap, double ri = 0.5, double rj = 0.5)
 {
   const double r = ri + rj + gap;
-  return PairState{r, 0.0, r * r, ri, rj, 4 * ri * ri, 4 * rj * rj, 0.0, 0.0, 0.0, 0.0};
+  return PairState{r,  0.0, r * r,
+                   ri, rj,  {root_effective_mass(4 * ri * ri, 4 * rj * rj), 0.0, 0.0, 0.0, 0.0}};
 }
 
 using All = Features<true, true, true, true>;
@@ -69,7 +70,7 @@ TEST(ContactLaw, equilibrium_deflection_is_F0_over_KN)
 TEST(ContactLaw, damping_uses_reduced_mass)
 {
   const double zeta = 0.8, kn = 1e4, mi = 1.0, mj = 0.25;
-  EXPECT_DOUBLE_EQ(damping_coefficient(2 * zeta * std::sqrt(kn), mi, mj),
+  EXPECT_DOUBLE_EQ(damping_coefficient(2 * zeta * std::sqrt(kn), root_effective_mass(mi, mj)),
                    zeta * std::sqrt(4 * kn * mi * mj / (mi + mj)));
   auto c = paper_coefficients();
   PairState p = at_rest(-1e-4, 0.5, 0.25);
@@ -180,7 +181,7 @@ TEST(ContactLaw, derived_coefficients_follow_the_paper)
 {
   const auto c = paper_coefficients();
   // eta = zeta sqrt(4 K_N m_eff): the prefactor of sqrt(m_eff) is 2 zeta sqrt(K_N)
-  EXPECT_DOUBLE_EQ(damping_coefficient(c.damping_prefactor, 2.0, 2.0),
+  EXPECT_DOUBLE_EQ(damping_coefficient(c.damping_prefactor, root_effective_mass(2.0, 2.0)),
                    0.8 * std::sqrt(4.0 * 1e4 * 1.0));
   EXPECT_DOUBLE_EQ(c.tangential_compliance, 1e-4);
   EXPECT_DOUBLE_EQ(c.rolling_compliance, 1.0);
@@ -193,7 +194,9 @@ TEST(ContactLaw, shortest_period_counts_every_stiffness)
 {
   // equal disks m = 1, R = 1/2: m_eff = 1/2, 1/I_i + 1/I_j = 2 * 2 / (m R^2) = 16
   const double m = 1.0, r = 0.5;
-  auto period = [&](double omega_sq) { return 2.0 * M_PI / std::sqrt(omega_sq); };
+  auto period = [&](double omega_sq) {
+    return 2.0 * M_PI / std::sqrt(omega_sq);
+  };
   // normal only (no friction, no rolling): omega^2 = K_N / m_eff
   EXPECT_DOUBLE_EQ(shortest_period(make_coefficients(1e4, 1e8, 0, 0, 0, 0, 0, 0), m, m, r, r),
                    period(2e4));
@@ -224,8 +227,7 @@ TEST(ContactHistory, layout_packs_the_parts_a_scene_keeps)
 TEST(ContactHistory, swap_signs_follow_from_the_kinematics_of_the_exchange)
 {
   // exchange i <-> j: n, t -> -n, -t, v_j - v_i -> -(v_j - v_i), omega_i <-> omega_j
-  const double tx = 0.6, ty = 0.8, dvx = 0.3, dvy = -0.2, wi = 1.5, wj = -0.7, ri = 0.4,
-               rj = 0.25;
+  const double tx = 0.6, ty = 0.8, dvx = 0.3, dvy = -0.2, wi = 1.5, wj = -0.7, ri = 0.4, rj = 0.25;
   const double forward = slip_rate(tx * dvx + ty * dvy, wi, ri, wj, rj);
   const double backward = slip_rate((-tx) * (-dvx) + (-ty) * (-dvy), wj, rj, wi, ri);
   EXPECT_DOUBLE_EQ(backward, SWAP_SIGN[static_cast<int>(HistoryPart::tangential)] * forward);
