@@ -7,9 +7,15 @@
 // in a blocking call includes waiting for the other rank.
 //
 //     mpirun -np 2 -x LD_PRELOAD=build/lib/libcd-mpi-calls.so $LMP -in in.run 2> calls.txt
+//
+// With CD_MPI_CALLS_EVERY=S (seconds) it also prints, every S seconds of the run and per rank,
+// the calls and microseconds per call of MPI_Send and MPI_Allreduce in that interval: a time
+// series that shows when the transport got slower or faster during a long run (on a virtual
+// machine, when the host moved the ranks' CPUs; cd-bench-core-latency).
 #include <mpi.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -24,6 +30,51 @@ struct Tally {
 };
 Tally tally[NCALLS];
 
+// the time series (CD_MPI_CALLS_EVERY): the tallies of the current interval, its end
+struct Series {
+  double every = -1.0;    // < 0: not read yet; 0: off
+  double origin = 0.0, next = 0.0;
+  Tally interval[NCALLS];
+};
+Series series;
+
+void report_interval(double now)
+{
+  int rank = 0;
+  PMPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const Tally &send = series.interval[SEND], &reduce = series.interval[ALLREDUCE];
+  std::fprintf(stderr,
+               "cd-mpi-calls-every rank %d t %9.2f s Send %8ld calls %7.3f us/call Allreduce %8ld "
+               "calls %7.3f us/call\n",
+               rank, now - series.origin, send.calls,
+               send.calls ? 1e6 * send.seconds / send.calls : 0.0, reduce.calls,
+               reduce.calls ? 1e6 * reduce.seconds / reduce.calls : 0.0);
+  for (Tally &t : series.interval)
+    t = Tally{};
+}
+
+void add_to_series(Call which, long bytes, double start, double seconds)
+{
+  if (series.every < 0.0) {
+    const char *every = std::getenv("CD_MPI_CALLS_EVERY");
+    series.every = every ? std::atof(every) : 0.0;
+    if (!(series.every > 0.0)) series.every = 0.0;
+    series.origin = start;
+    series.next = start + series.every;
+  }
+  if (series.every == 0.0) return;
+  Tally &t = series.interval[which];
+  t.seconds += seconds;
+  t.calls++;
+  t.bytes += bytes;
+  const double now = start + seconds;
+  if (now >= series.next) {
+    report_interval(now);
+    while (series.next <= now)
+      series.next += series.every;
+  }
+}
+
 long size_of(MPI_Datatype type, int count)
 {
   int size = 0;
@@ -36,10 +87,12 @@ template <class F> int counted(Call which, long bytes, F call)
 {
   const double start = PMPI_Wtime();
   const int result = call();
+  const double seconds = PMPI_Wtime() - start;
   Tally &t = tally[which];
-  t.seconds += PMPI_Wtime() - start;
+  t.seconds += seconds;
   t.calls++;
   t.bytes += bytes;
+  add_to_series(which, bytes, start, seconds);
   return result;
 }
 
@@ -126,6 +179,7 @@ int MPI_Barrier(MPI_Comm comm)
 
 int MPI_Finalize()
 {
+  if (series.every > 0.0) report_interval(PMPI_Wtime());    // the last, shorter interval
   int rank = 0;
   PMPI_Comm_rank(MPI_COMM_WORLD, &rank);
   for (int k = 0; k < NCALLS; k++) {

@@ -15,7 +15,7 @@ on the machine only ever adds time.
 
     source build/env.sh && /usr/bin/python3 bench/step_speed.py [--n 1400,5600] [--steps 20000]
         [--baseline /tmp/cd-main] [--repeat 3] [--markdown] [--newton on,off]
-        [--transport default,eager] [--whole-run 5600]
+        [--transport default,eager] [--whole-run 5600] [--by-latency 30]
 
 --newton on,off runs the multi-rank cases with the pair's newton flag on (forces of pairs across
 ranks computed once and sent back) and off (computed on both ranks, no reverse communication;
@@ -37,6 +37,17 @@ change), its wall time, steps and EQUILIBRIUM line (Phi, z, the criteria) side b
 --series-a norr|rr too, one series-A sample (the driver's seriesA_k1e5 case and command line,
 seed 1: aggregation, P* = 0 and P* = 0.01 with their settling), its three stages side by side.
 
+Before and after each run on more than one rank, cd-bench-core-latency (built beside the
+plugin, build/bin) times a cache line's round trip between CPUs 0 and 1: on a virtual machine the
+host may run the two ranks' CPUs close together (a short round trip) or far apart (several times
+longer), and it moves them at will; the message times of every 2-rank run follow (bench/README.md).
+The tables print it as "core RTT ns" (before/after).  With --by-latency K, instead: the loose
+aggregate of the first --n on 2 ranks, K runs of --steps steps, each with the round trip before
+and after, grouped by it (both below --near-ns: "near"; both above: "far"; else "moved").
+With --mpi-calls-every S, the runs on more than one rank go under libcd-mpi-calls.so
+(bench/mpi_calls.cpp) with its time series every S seconds, kept as mpi_calls.txt in the run's
+folder: how the message times moved during a long run.
+
 The I-states and the aggregates are built once and cached in bench/out/ (the aggregate: the
 I-state at Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, 50000 steps in the
 fixed cell with this tree's scene).
@@ -55,6 +66,8 @@ from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
 from cohesive_disk.log import equilibrium_lines, error_line, timer_breakdowns
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# a round trip between the CPUs at or below this is "near" (--by-latency)
+NEAR_NS = 220.0
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 
 # MPI transport settings (environment of mpirun; None: unset) of --transport.  "default": Open
@@ -100,15 +113,21 @@ write_data ${result}
 class Tree:
     """A source tree (its examples' scripts) and the plugin built from it."""
 
-    def __init__(self, label, root, plugin):
+    def __init__(self, label, root, plugin, mpi_calls_every=None):
         self.label, self.root, self.plugin = label, root, plugin
+        self.mpi_calls_every = mpi_calls_every
 
     def lammps(self, args, cwd, nprocs=1, transport="default"):
         os.makedirs(cwd, exist_ok=True)
         cmd = [os.environ["LMP"], "-log", "log.lammps", "-screen", "none"] + list(args)
-        if nprocs > 1:
-            cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
         env = dict(os.environ, COHESIVE_DISK_ROOT=self.root, COHESIVE_DISK_PLUGIN=self.plugin)
+        if nprocs > 1:
+            calls = []
+            if self.mpi_calls_every:
+                # libcd-mpi-calls.so's time series of the run (bench/mpi_calls.cpp)
+                env["CD_MPI_CALLS_EVERY"] = str(self.mpi_calls_every)
+                calls = ["-x", f"LD_PRELOAD={mpi_calls_library()}", "-x", "CD_MPI_CALLS_EVERY"]
+            cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + calls + cmd
         env.pop("LAMMPS_PLUGIN_PATH", None)
         for key, value in TRANSPORTS[transport].items():
             if value is None:
@@ -116,11 +135,48 @@ class Tree:
             else:
                 env[key] = value
         proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+        if nprocs > 1 and self.mpi_calls_every:
+            with open(os.path.join(cwd, "mpi_calls.txt"), "w") as fh:
+                fh.write(proc.stderr)
         with open(os.path.join(cwd, "log.lammps")) as fh:
             log = fh.read()
         if proc.returncode != 0:
             sys.exit(f"{self.label}: {' '.join(cmd)} failed in {cwd}: {error_line(log)}")
         return log
+
+
+def core_round_trip():
+    """ns per round trip of a cache line between CPUs 0 and 1 (cd-bench-core-latency, in build/bin
+    beside the plugin), or None where it is not built or cannot pin."""
+    probe = os.path.join(os.path.dirname(os.environ["COHESIVE_DISK_PLUGIN"]), "bin",
+                         "cd-bench-core-latency")
+    if not os.access(probe, os.X_OK):
+        return None
+    proc = subprocess.run([probe], capture_output=True, text=True)
+    return float(proc.stdout.split()[0]) if proc.returncode == 0 else None
+
+
+def mpi_calls_library():
+    path = os.path.join(os.path.dirname(os.environ["COHESIVE_DISK_PLUGIN"]), "lib",
+                        "libcd-mpi-calls.so")
+    if not os.path.exists(path):
+        sys.exit(f"--mpi-calls-every: {path} is not built")
+    return path
+
+
+def send_time_series(path):
+    """Rank 0's microseconds per MPI_Send in each interval of libcd-mpi-calls.so's time series
+    (the file of a run made with --mpi-calls-every)."""
+    with open(path) as fh:
+        return [float(m.group(1)) for m in re.finditer(
+            r"^cd-mpi-calls-every rank 0 t\s+\S+ s Send\s+\d+ calls\s+(\S+) us/call", fh.read(),
+            re.M)]
+
+
+def round_trips_text(before, after):
+    if before is None or after is None:
+        return ""
+    return f"{before:.0f}/{after:.0f}"
 
 
 def write_script(path, text):
@@ -158,8 +214,11 @@ def run_case(tree, kind, data, steps, nprocs, cwd, newton="on", transport="defau
                 "-var", "out", os.path.join(cwd, "m1")] + common
     else:
         args = ["-in", write_script(os.path.join(cwd, "in.loose"), LOOSE_AT_ZERO_STRESS)] + common
+    before = core_round_trip() if nprocs > 1 else None
     log = tree.lammps(args, cwd, nprocs, transport)
+    after = core_round_trip() if nprocs > 1 else None
     run = max(timer_breakdowns(log), key=lambda r: r["steps"])    # the equilibration run
+    run["round_trips"] = (before, after)
     if run["steps"] != steps:
         sys.exit(f"{tree.label} {kind}: the run stopped after {run['steps']} of {steps} steps "
                  f"(fix halt): use fewer --steps")
@@ -234,9 +293,20 @@ def whole_runs(tree, script_args, stage, ranks, transports, cwd, title):
     for nprocs in ranks:
         for transport in (["default"] if nprocs == 1 else transports):
             run_dir = os.path.join(cwd, f"np{nprocs}_{transport}")
+            before = core_round_trip() if nprocs > 1 else None
             start = time.perf_counter()
             log = tree.lammps(script_args(tree, run_dir), run_dir, nprocs, transport)
             wall = time.perf_counter() - start
+            after = core_round_trip() if nprocs > 1 else None
+            rtt = round_trips_text(before, after)
+            series = ""
+            if nprocs > 1 and tree.mpi_calls_every:
+                sends = send_time_series(os.path.join(run_dir, "mpi_calls.txt"))
+                if sends:
+                    q = np.percentile(sends, [10, 50, 90])
+                    series = (f"; MPI_Send per {tree.mpi_calls_every:g} s interval (rank 0): "
+                              f"p10 {q[0]:.2f}, median {q[1]:.2f}, p90 {q[2]:.2f} us/call over "
+                              f"{len(sends)} intervals")
             loop, steps, sec = run_totals(timer_breakdowns(log))
             eq = equilibrium_lines(log)[stage]
             per_step = loop / steps
@@ -248,7 +318,41 @@ def whole_runs(tree, script_args, stage, ranks, transports, cwd, title):
                   f"{loop / sec['Pair']:.2f}, Comm {100 * sec['Comm'] / loop:.1f} %, "
                   f"Modify {100 * sec['Modify'] / loop:.1f} %, "
                   f"efficiency per step {eff:.2f}; {stage} phi {eq['phi']!r} z {eq['z']!r} "
-                  f"equilibrated {eq['eq']}", flush=True)
+                  f"equilibrated {eq['eq']}" + (f"; core RTT {rtt} ns" if rtt else "") + series,
+                  flush=True)
+
+
+def by_latency(tree, data, steps, repeats, near_ns, transport, cwd, title):
+    """The loose aggregate on 2 ranks, `repeats` runs of `steps` steps, grouped by the CPUs'
+    round trip before and after each run (near: both <= near_ns; far: both above; moved)."""
+    print(f"\n{title}:")
+    groups = {"near": [], "far": [], "moved": []}
+    for k in range(repeats):
+        run = run_case(tree, "loose", data, steps, 2, cwd, "on", transport)
+        before, after = run["round_trips"]
+        if before is None or after is None:
+            sys.exit("--by-latency needs build/bin/cd-bench-core-latency (built with the plugin)")
+        group = "near" if max(before, after) <= near_ns else \
+            "far" if min(before, after) > near_ns else "moved"
+        per_step = {s: 1e6 * run["sections"].get(s, 0.0) / steps for s in SECTIONS}
+        row = dict(step=1e6 * run["loop"] / steps, ratio=run["loop"] / run["sections"]["Pair"],
+                   **per_step)
+        groups[group].append(row)
+        print(f"  run {k + 1:3d}: core RTT {before:6.1f}/{after:6.1f} ns ({group:5s}) "
+              f"{row['step']:6.2f} us/step: Pair {row['Pair']:5.2f}, Comm {row['Comm']:5.2f}, "
+              f"Modify {row['Modify']:5.2f}, Other {row['Other']:5.2f}; whole/Pair "
+              f"{row['ratio']:.3f}", flush=True)
+    print(f"  medians per group (near: core RTT <= {near_ns:.0f} ns before and after):")
+    for group, rows in groups.items():
+        if not rows:
+            print(f"    {group:5s}: no run")
+            continue
+        med = {key: float(np.median([r[key] for r in rows])) for key in rows[0]}
+        ratios = [r["ratio"] for r in rows]
+        print(f"    {group:5s}: {len(rows):3d} runs, {med['step']:6.2f} us/step, Pair "
+              f"{med['Pair']:5.2f}, Comm {med['Comm']:5.2f}, Modify {med['Modify']:5.2f}, Other "
+              f"{med['Other']:5.2f} us; whole/Pair {med['ratio']:.3f} "
+              f"({min(ratios):.3f}-{max(ratios):.3f})")
 
 
 def method1_args(data, variables):
@@ -315,10 +419,20 @@ def main():
                     help="with --equilibrium or --whole-run: one series-A sample at kappa = 1e5 "
                          "(the driver's seriesA_k1e5 case, or seriesA_k1e5_N<N>_norr|rr with "
                          "--whole-run N, seed 1) instead of the method-1 one")
+    ap.add_argument("--by-latency", type=int, metavar="K",
+                    help="K runs of the loose aggregate (first --n) on 2 ranks, grouped by the "
+                         "CPUs' round trip before and after each (first --transport)")
+    ap.add_argument("--mpi-calls-every", type=float, metavar="S",
+                    help="multi-rank runs under libcd-mpi-calls.so with its time series every S "
+                         "seconds (mpi_calls.txt in the run's folder; --whole-run prints rank 0's "
+                         "MPI_Send times per interval)")
+    ap.add_argument("--near-ns", type=float, default=NEAR_NS,
+                    help="with --by-latency: the largest round trip called near (ns)")
     args = ap.parse_args()
     if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
         sys.exit("source build/env.sh first")
-    this = Tree("this tree", os.environ["COHESIVE_DISK_ROOT"], os.environ["COHESIVE_DISK_PLUGIN"])
+    this = Tree("this tree", os.environ["COHESIVE_DISK_ROOT"], os.environ["COHESIVE_DISK_PLUGIN"],
+                args.mpi_calls_every)
     trees = [this]
     if args.baseline:
         base = os.path.abspath(args.baseline)
@@ -330,6 +444,14 @@ def main():
     transports = args.transport.split(",")
     if any(t not in TRANSPORTS for t in transports):
         sys.exit(f"--transport: {' and/or '.join(TRANSPORTS)}, got {args.transport}")
+    if args.by_latency:
+        n = int(args.n.split(",")[0])
+        data = build_states(n, out, this)[f"aggregate P*=0 N={n}"][1]
+        by_latency(this, data, args.steps, args.by_latency, args.near_ns, transports[0],
+                   os.path.join(out, "latency_runs"),
+                   f"loose aggregate, N = {n}, 2 ranks, {args.steps} steps, transport "
+                   f"{transports[0]}, grouped by the CPUs' round trip")
+        return
     if args.whole_run:
         ranks = [int(r) for r in args.ranks.split(",")]
         if args.series_a:
@@ -380,7 +502,7 @@ def main():
                         best[key] = run
 
     header = ["case", "ranks", "newton", "transport", "tree", "ns/disk-step"] + \
-             [f"{s} %" for s in SECTIONS] + ["whole/Pair", "2-rank eff", "speed-up"]
+             [f"{s} %" for s in SECTIONS] + ["whole/Pair", "2-rank eff", "speed-up", "core RTT ns"]
     rows = []
     for case in cases:
         for nprocs, flag, transport in layouts:
@@ -396,7 +518,8 @@ def main():
                              f"{1e9 * loop * nprocs / (run['atoms'] * run['steps']):.1f}"] +
                             [f"{100 * sec.get(s, 0.0) / loop:.1f}" for s in SECTIONS] +
                             [f"{loop / sec['Pair']:.2f}", f"{eff:.2f}" if eff else "",
-                             f"{speedup:.2f}" if speedup else ""])
+                             f"{speedup:.2f}" if speedup else "",
+                             round_trips_text(*run["round_trips"])])
     print(f"\nwhole runs of {args.steps} steps, best of {args.repeat} "
           "(ns/disk-step: wall time x ranks / (disks x steps); whole/Pair: loop time / pair time; "
           "2-rank eff: t1 / (2 t2); speed-up: baseline / this tree)")
