@@ -16,8 +16,8 @@ EXCHANGE = os.path.join(BUILD, "bin", "cd-bench-mpi-exchange")
 
 @pytest.mark.skipif(not os.access(PROBE, os.X_OK), reason="cd-bench-core-latency not built")
 def test_core_latency_prints_a_round_trip_and_rejects_bad_arguments():
-    if os.cpu_count() < 2:
-        pytest.skip("one CPU")
+    if not {0, 1} <= os.sched_getaffinity(0):
+        pytest.skip("CPUs 0 and 1 are not both available to this process")
     out = subprocess.run([PROBE, "0", "1", "20000"], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     m = re.fullmatch(r"(\S+) ns per round trip \(CPUs 0 and 1, 20000 round trips\)\n", out.stdout)
