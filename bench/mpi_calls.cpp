@@ -30,7 +30,7 @@ struct Tally {
 };
 Tally tally[NCALLS];
 
-// the time series (CD_MPI_CALLS_EVERY): the tallies of the current interval, its end
+// the time series (CD_MPI_CALLS_EVERY): the calls and seconds of the current interval, its end
 struct Series {
   double every = -1.0;    // < 0: not read yet; 0: off
   double origin = 0.0, next = 0.0;
@@ -53,7 +53,7 @@ void report_interval(double now)
     t = Tally{};
 }
 
-void add_to_series(Call which, long bytes, double start, double seconds)
+void add_to_series(Call which, double start, double seconds)
 {
   if (series.every < 0.0) {
     const char *every = std::getenv("CD_MPI_CALLS_EVERY");
@@ -66,7 +66,6 @@ void add_to_series(Call which, long bytes, double start, double seconds)
   Tally &t = series.interval[which];
   t.seconds += seconds;
   t.calls++;
-  t.bytes += bytes;
   const double now = start + seconds;
   if (now >= series.next) {
     report_interval(now);
@@ -92,7 +91,7 @@ template <class F> int counted(Call which, long bytes, F call)
   t.seconds += seconds;
   t.calls++;
   t.bytes += bytes;
-  add_to_series(which, bytes, start, seconds);
+  add_to_series(which, start, seconds);
   return result;
 }
 

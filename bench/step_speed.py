@@ -173,6 +173,16 @@ def send_time_series(path):
             re.M)]
 
 
+def with_round_trips(nprocs, run):
+    """run()'s result and the CPUs' round trips (core_round_trip()) just before and after it, on
+    more than one rank; (None, None) on one."""
+    if nprocs == 1:
+        return run(), (None, None)
+    before = core_round_trip()
+    result = run()
+    return result, (before, core_round_trip())
+
+
 def round_trips_text(before, after):
     if before is None or after is None:
         return ""
@@ -214,11 +224,9 @@ def run_case(tree, kind, data, steps, nprocs, cwd, newton="on", transport="defau
                 "-var", "out", os.path.join(cwd, "m1")] + common
     else:
         args = ["-in", write_script(os.path.join(cwd, "in.loose"), LOOSE_AT_ZERO_STRESS)] + common
-    before = core_round_trip() if nprocs > 1 else None
-    log = tree.lammps(args, cwd, nprocs, transport)
-    after = core_round_trip() if nprocs > 1 else None
+    log, round_trips = with_round_trips(nprocs, lambda: tree.lammps(args, cwd, nprocs, transport))
     run = max(timer_breakdowns(log), key=lambda r: r["steps"])    # the equilibration run
-    run["round_trips"] = (before, after)
+    run["round_trips"] = round_trips
     if run["steps"] != steps:
         sys.exit(f"{tree.label} {kind}: the run stopped after {run['steps']} of {steps} steps "
                  f"(fix halt): use fewer --steps")
@@ -293,12 +301,11 @@ def whole_runs(tree, script_args, stage, ranks, transports, cwd, title):
     for nprocs in ranks:
         for transport in (["default"] if nprocs == 1 else transports):
             run_dir = os.path.join(cwd, f"np{nprocs}_{transport}")
-            before = core_round_trip() if nprocs > 1 else None
             start = time.perf_counter()
-            log = tree.lammps(script_args(tree, run_dir), run_dir, nprocs, transport)
+            log, round_trips = with_round_trips(
+                nprocs, lambda: tree.lammps(script_args(tree, run_dir), run_dir, nprocs, transport))
             wall = time.perf_counter() - start
-            after = core_round_trip() if nprocs > 1 else None
-            rtt = round_trips_text(before, after)
+            rtt = round_trips_text(*round_trips)
             series = ""
             if nprocs > 1 and tree.mpi_calls_every:
                 sends = send_time_series(os.path.join(run_dir, "mpi_calls.txt"))
