@@ -13,7 +13,8 @@ log() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ make pkg-config xz-utils ca-certificates openmpi-bin libopenmpi-dev
   libfftw3-dev libeigen3-dev libspectra-dev libsuitesparse-dev nlohmann-json3-dev libgtest-dev
-  python3-numpy python3-scipy python3-matplotlib python3-pytest python3-sphinx)
+  python3-numpy python3-scipy python3-matplotlib python3-pytest python3-sphinx
+  python3-myst-parser furo snakemake)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
