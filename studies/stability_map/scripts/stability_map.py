@@ -13,12 +13,15 @@ tangential 3 K_T / m_eff, rolling K_r (1/I_i + 1/I_j), on the lightest disks), a
   largest kinetic energy (velocity Verlet's own error in the sticky contacts reaches a few
   1e-5 of it at tau/50: a blow-up is what this looks for).
 
-Each setting changes one knob of the reference (kappa = 1e4, zeta = 0.8, mu_r = 0.005 a,
-D0 = 1e-3 a, diameters in [a/2, a], P* = 0).  The time steps tried are tau/500 ... tau/2;
-the answer is the largest one at which that test and every smaller one passed.
+Each setting (the Snakefile's SETTINGS) changes one knob of the reference (kappa = 1e4,
+zeta = 0.8, mu_r = 0.005 a, D0 = 1e-3 a, diameters in [a/2, a], P* = 0).  The time steps tried
+are tau/500 ... tau/2; the answer is the largest one at which that test and every smaller one
+passed.
 
-    source build/env.sh && /usr/bin/python3 bench/stability_map.py [--steps 100000] [--n 150]
-        [--markdown docs/stability.md]
+    source build/env.sh
+    /usr/bin/python3 scripts/stability_map.py measure --setting "kappa 100" --change kappa=100 \
+        --json records/kappa_100.json [--steps 100000] [--n 150]
+    /usr/bin/python3 scripts/stability_map.py report records/*.json --markdown report.md
 """
 import argparse
 import json
@@ -27,12 +30,8 @@ import os
 import re
 import subprocess
 import tempfile
-import time
 
 import numpy as np
-
-from cohesive_disk.istate import place, relax, write_data
-from cohesive_disk.lammps_input import HEAD_2D
 
 LMP = os.environ.get("LMP")
 PLUGIN = os.environ.get("COHESIVE_DISK_PLUGIN")
@@ -40,13 +39,6 @@ RUN_TIMEOUT = 300  # s; a stable run of the default size takes 2-20 s
 FRACTIONS = [500, 200, 100, 50, 30, 20, 14, 10, 7, 5, 3, 2]  # dt = tau / fraction
 
 REFERENCE = dict(kappa=1e4, zeta=0.8, mur=0.005, d0=1e-3, dmin=0.5, pstar=0.0)
-SETTINGS = ([("reference", {})]
-            + [(f"kappa {k:g}", dict(kappa=k)) for k in (1e2, 1e3, 1e5, 1e6)]
-            + [(f"zeta {z:g}", dict(zeta=z)) for z in (0.0, 0.5, 0.99, 1.5)]
-            + [("mu_r 0.5 a", dict(mur=0.5))]
-            + [(f"D0 {d:g} a", dict(d0=d)) for d in (1e-5, 1e-1)]
-            + [("sizes 1:10", dict(dmin=0.1))]
-            + [(f"P* {p:g}", dict(pstar=p)) for p in (0.01, 1.0, 100.0)])
 
 
 def shortest_period(s, m_min, mr2_min, conservative):
@@ -64,6 +56,7 @@ def shortest_period(s, m_min, mr2_min, conservative):
 
 
 def gas(folder, s, n, seed=7):
+    from cohesive_disk.istate import place, relax, write_data  # measuring needs the build
     rng = np.random.default_rng(seed)
     diam = rng.uniform(s["dmin"], 1.0, n)
     side = math.sqrt(np.sum(math.pi * diam ** 2 / 4) / 0.4)
@@ -78,6 +71,7 @@ def gas(folder, s, n, seed=7):
 
 
 def script(data, s, dt, steps, conservative):
+    from cohesive_disk.lammps_input import HEAD_2D
     kn = s["kappa"]
     if conservative:
         law = f"kn {kn} kt {kn} zeta 0 mu 0 f0 1 d0 {s['d0']}"
@@ -156,55 +150,38 @@ def largest_stable(folder, s, n, steps, conservative):
     return tau, best
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--steps", type=int, default=100000)
-    ap.add_argument("--n", type=int, default=150)
-    ap.add_argument("--only", default=None, help="run the settings whose name contains this")
-    ap.add_argument("--json", default=None, help="write the results as JSON")
-    ap.add_argument("--markdown", default=None, help="write the table as Markdown")
-    a = ap.parse_args()
-    if not (LMP and PLUGIN):
-        ap.error("source build/env.sh first (LMP, COHESIVE_DISK_PLUGIN)")
-    results = []
-    start = time.time()
-    for name, change in SETTINGS:
-        if a.only and a.only not in name:
-            continue
-        s = dict(REFERENCE, **change)
-        row = dict(setting=name, **s)
-        for conservative in (True, False):
-            if conservative and change.keys() & {"zeta", "pstar", "mur"}:
-                continue  # the conservative gas does not depend on these knobs
-            with tempfile.TemporaryDirectory() as folder:
-                tau, best = largest_stable(folder, s, a.n, a.steps, conservative)
-            row["tau_gas" if conservative else "tau_packing"] = tau
-            row["gas" if conservative else "packing"] = best
-        results.append(row)
-        print(f"{name:14s} gas: tau/{row.get('gas', '-')} (tau {row.get('tau_gas', 0):.4g})  "
-              f"packing: tau/{row['packing']} (tau {row['tau_packing']:.4g})  "
-              f"({time.time() - start:.0f} s)", flush=True)
-    if a.json:  # rows of settings run again replace the stored ones
-        stored = []
-        if os.path.exists(a.json):
-            stored = [r for r in json.load(open(a.json))["results"]
-                      if r["setting"] not in {row["setting"] for row in results}]
-        order = [name for name, _ in SETTINGS]
-        results = sorted(stored + results, key=lambda r: order.index(r["setting"]))
-        with open(a.json, "w") as fh:
-            json.dump(dict(steps=a.steps, n=a.n, results=results), fh, indent=1)
-    if a.markdown:
-        write_markdown(a.markdown, results, a.steps, a.n)
+def measure_setting(name, change, steps, n):
+    """The record of one setting: its coefficients, tau and the largest stable tau/k of the
+    conservative gas (not for the knobs it does not have) and of the dissipative packing."""
+    s = dict(REFERENCE, **change)
+    row = dict(setting=name, **s)
+    for conservative in (True, False):
+        if conservative and change.keys() & {"zeta", "pstar", "mur"}:
+            continue  # the conservative gas does not depend on these knobs
+        with tempfile.TemporaryDirectory() as folder:
+            tau, best = largest_stable(folder, s, n, steps, conservative)
+        row["tau_gas" if conservative else "tau_packing"] = tau
+        row["gas" if conservative else "packing"] = best
+    return dict(steps=steps, n=n, result=row)
 
 
-def write_markdown(path, results, steps, n):
+def write_markdown(path, records):
+    """The report: one line per record, in the order given."""
+    sizes = {(r["n"], r["steps"]) for r in records}
+    if len(sizes) != 1:
+        raise SystemExit(f"stability_map.py: the records mix run sizes (n, steps) {sorted(sizes)}")
+    (n, steps), = sizes
+
     def cell(v):
         return "-" if v is None else f"τ/{v}"
+
     def tau(v):
         return "" if v is None else f" (τ = {v:.3g})"
-    lines = ["| setting | conservative gas | dissipative packing |", "|---|---|---|"]
-    for r in results:
+    lines = ["<!-- Generated by studies/stability_map/scripts/stability_map.py report from "
+             "records/*.json; do not edit by hand. -->", "",
+             "# Stability map: the largest stable time step of cohesive/disk", "",
+             "| setting | conservative gas | dissipative packing |", "|---|---|---|"]
+    for r in (record["result"] for record in records):
         lines.append(f"| {r['setting']} | {cell(r.get('gas'))}{tau(r.get('tau_gas'))} | "
                      f"{cell(r.get('packing'))}{tau(r.get('tau_packing'))} |")
     with open(path, "w") as fh:
@@ -213,6 +190,46 @@ def write_markdown(path, results, steps, n):
                  "smaller one; '-': failed even at τ/500, or not applicable (the conservative "
                  "gas has no damping, friction, rolling resistance or pressure).  τ is the "
                  "shortest period the pair style computes for the law of the test.\n")
+
+
+def change_value(text):
+    key, _, value = text.partition("=")
+    if key not in REFERENCE or not value:
+        raise argparse.ArgumentTypeError(f"--change {text}: expected KNOB=VALUE with KNOB one of "
+                                         f"{', '.join(REFERENCE)}")
+    return key, float(value)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    m = sub.add_parser("measure", help="measure one setting into a record")
+    m.add_argument("--setting", required=True, help="the setting's name (the report's first column)")
+    m.add_argument("--change", type=change_value, nargs="*", default=[],
+                   help="KNOB=VALUE changes to the reference " + str(REFERENCE))
+    m.add_argument("--steps", type=int, default=100000)
+    m.add_argument("--n", type=int, default=150)
+    m.add_argument("--json", required=True, help="the record to write")
+    r = sub.add_parser("report", help="write the table of the records, in their order")
+    r.add_argument("records", nargs="+")
+    r.add_argument("--markdown", required=True)
+    a = ap.parse_args()
+    if a.command == "report":
+        records = []
+        for path in a.records:
+            with open(path) as fh:
+                records.append(json.load(fh))
+        write_markdown(a.markdown, records)
+        return
+    if not (LMP and PLUGIN):
+        ap.error("source build/env.sh first (LMP, COHESIVE_DISK_PLUGIN)")
+    record = measure_setting(a.setting, dict(a.change), a.steps, a.n)
+    row = record["result"]
+    print(f"{a.setting:14s} gas: tau/{row.get('gas', '-')} (tau {row.get('tau_gas', 0):.4g})  "
+          f"packing: tau/{row['packing']} (tau {row['tau_packing']:.4g})", flush=True)
+    with open(a.json, "w") as fh:
+        json.dump(record, fh, indent=1)
 
 
 if __name__ == "__main__":
