@@ -1,25 +1,71 @@
-# Sphinx configuration of the cohesive-disk documentation (Debian's python3-sphinx 5.3 is
-# enough; no extension outside Sphinx itself):  sphinx-build -b html docs /tmp/cd-docs
-# The pages follow LAMMPS's documentation style: their LAMMPS links are URLs of
-# https://docs.lammps.org/, their `:doc:` links point to pages of this folder.
+# Sphinx configuration of the cohesive-disk documentation site (Debian's python3-sphinx 5.3,
+# python3-myst-parser 0.18, furo):  sphinx-build -W -b html docs build/docs
+# The site holds the hand-written pages of this folder (LAMMPS-style RST: LAMMPS links are
+# URLs of https://docs.lammps.org/, `:doc:` links point to pages of this folder), the Python
+# API of the cohesive_disk package (autodoc of every public module, see api.rst), and the
+# generated report of every study: docs/studies is a committed symbolic link to ../studies,
+# and include_patterns admits only the reports (studies/NAME/report.md) from it, so a new
+# study's report is on the site without an edit here, and nothing is copied into docs/.
+# Building writes only into the output folder: no bytecode of the imported package.
 import re
+import sys
 from pathlib import Path
+
+sys.dont_write_bytecode = True  # autodoc imports cohesive_disk from the checkout
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "analysis" / "python"
+sys.path.insert(0, str(PACKAGE))
 
 project = "cohesive-disk"
 author = "cohesive-disk developers"
 release = re.search(r'__version__ = "([^"]+)"',
-                    (Path(__file__).resolve().parents[1] / "analysis" / "python" / "cohesive_disk"
-                     / "_version.py").read_text()).group(1)
+                    (PACKAGE / "cohesive_disk" / "_version.py").read_text()).group(1)
 version = release
 root_doc = "index"
-extensions = ["sphinx.ext.mathjax"]
-exclude_patterns = ["_build", "reproduction"]  # reproduction/: Markdown written by the driver
-html_theme = "alabaster"
+extensions = ["sphinx.ext.mathjax", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "myst_parser"]
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+include_patterns = ["*.rst", "studies/*/report.md"]
+exclude_patterns = []
+myst_heading_anchors = 3  # a report's sections are link targets: [text](report.md#a-section)
+html_theme = "furo"
+html_title = f"cohesive-disk {release}"
 highlight_language = "none"
+autodoc_default_options = {"members": True, "show-inheritance": True}
+autodoc_member_order = "bysource"
+# Subpackages that are not the product's API (the paper campaign, leaving the package).
+API_SKIP = {"cohesive_disk.reproduction"}
+
+
+def api_modules():
+    """The public modules of cohesive_disk, sorted: every module not starting with _."""
+    import pkgutil
+    import cohesive_disk
+    return sorted(m.name for m in pkgutil.iter_modules(cohesive_disk.__path__, "cohesive_disk.")
+                  if not m.name.rsplit(".", 1)[1].startswith("_") and m.name not in API_SKIP)
+
+
+def append_api(app, docname, source):
+    """api.rst ends with one section per module (its automodule), so that a module added to
+    the package is documented without an edit here."""
+    if docname != "api":
+        return
+    for name in api_modules():
+        source[0] += f"\n\n``{name}``\n{'-' * (len(name) + 4)}\n\n.. automodule:: {name}\n"
+
+
+def plain_bars(app, what, name, obj, options, lines):
+    """The package's docstrings are plain text in which |x| is an absolute value, not an RST
+    substitution: escape the bars, except in doctest blocks (shown verbatim)."""
+    in_doctest = False
+    for n, line in enumerate(lines):
+        in_doctest = line.lstrip().startswith(">>>") or (in_doctest and line.strip() != "")
+        if not in_doctest:
+            lines[n] = line.replace("|", "\\|")
 
 
 def setup(app):
-    """The LAMMPS input language of the code blocks: comments, commands and variables."""
+    """The LAMMPS input language of the code blocks (comments, commands and variables) and the
+    API page's module list."""
     from pygments.lexer import RegexLexer
     from pygments import token
 
@@ -31,3 +77,5 @@ def setup(app):
                            (r"\s+|.", token.Text)]}
 
     app.add_lexer("LAMMPS", LammpsLexer)
+    app.connect("source-read", append_api)
+    app.connect("autodoc-process-docstring", plain_bars)
