@@ -20,12 +20,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(COHESIVE_DISK_PLUGIN "Build the LAMMPS plugin (needs LAMMPS_SOURCE_DIR)" ON)
 option(COHESIVE_DISK_TESTS "Build the C++ unit tests" ON)
+option(COHESIVE_DISK_BENCH_PROBES
+       "Build the benchmarks' machine probes (bench/: cd-bench-mpi-exchange, libcd-mpi-calls.so, cd-bench-core-latency)" OFF)
 
 enable_testing()
 
 if(COHESIVE_DISK_PLUGIN)
   include(cmake/LammpsPlugin.cmake)
   add_subdirectory(src)
+endif()
+if(COHESIVE_DISK_BENCH_PROBES)
   add_subdirectory(bench)
 endif()
 add_subdirectory(analysis)

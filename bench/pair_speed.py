@@ -23,18 +23,14 @@ import math
 import os
 import re
 import subprocess
-import sys
 
 import numpy as np
 
+import harness
 from cohesive_disk.istate import make_istate, write_data
 from cohesive_disk.lammps_input import HEAD_2D  # the tests' 2D head; plugin via -var plugin
 from cohesive_disk.log import timer_breakdowns
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-LMP = os.environ.get("LMP")
-PLUGIN = os.environ.get("COHESIVE_DISK_PLUGIN")
 KN = 1.0e4
 TAU = 2 * math.pi * math.sqrt(0.125 / KN)  # shortest contact period, m_eff = m_min / 2
 DT = TAU / 50
@@ -71,18 +67,13 @@ PORTABLE = "cohesive/disk full, portable"
 
 
 def lammps(script, cwd, nprocs=1, wrapper=(), extra_env=None):
+    """The log of `script` (written to cwd/in.bench) run with the plugin (-var plugin)."""
     os.makedirs(cwd, exist_ok=True)
     with open(os.path.join(cwd, "in.bench"), "w") as fh:
         fh.write(script)
-    cmd = list(wrapper) + [LMP, "-in", "in.bench", "-log", "log.lammps", "-screen", "none",
-                           "-var", "plugin", PLUGIN]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
-    env = dict(os.environ, **(extra_env or {}))
-    env.pop("LAMMPS_PLUGIN_PATH", None)
-    subprocess.run(cmd, cwd=cwd, check=True, env=env)
-    with open(os.path.join(cwd, "log.lammps")) as fh:
-        return fh.read()
+    _, plugin = harness.environment()
+    return harness.lammps(["-in", "in.bench", "-var", "plugin", plugin], cwd, nprocs,
+                          extra_env, wrapper, label="pair_speed")[0]
 
 
 def build_packings(n, out):
@@ -160,10 +151,8 @@ def main():
                     help="also time the full model with the portable build of the kernels "
                          "(COHESIVE_DISK_PORTABLE=1), beside the one the processor picks")
     args = ap.parse_args()
-    if not (LMP and PLUGIN):
-        sys.exit("source build/env.sh first")
-    out = os.path.join(HERE, "out")
-    os.makedirs(out, exist_ok=True)
+    harness.environment()
+    out = harness.out_folder()
     packings = build_packings(args.n, out)
     rows = []
     styles = dict(STYLES)

@@ -28,14 +28,14 @@ With --whole-run N, instead: one method-1 sample of N disks (--sample-vars) run 
 on each of --ranks and --transport: its wall time, steps and time per step, and the 2-rank
 efficiency of whole runs, per step (the trajectories on 1 and 2 ranks part after a while, so
 they take different numbers of steps).  With --whole-run N --series-a norr|rr, one series-A
-sample of N disks instead (the driver's seriesA_k1e5_N<N>_norr|rr case, seed 1, through its
-three stages).
+sample of N disks instead (SERIES_A below, seed 1, through its three stages).
 
 With --equilibrium, instead: one method-1 sample run to equilibrium by each tree (N = 1400,
 Phi_I = 0.13, kappa = 1e4, mu = 0.15, no rolling resistance by default; --sample-vars to
 change), its wall time, steps and EQUILIBRIUM line (Phi, z, the criteria) side by side; with
---series-a norr|rr too, one series-A sample (the driver's seriesA_k1e5 case and command line,
-seed 1: aggregation, P* = 0 and P* = 0.01 with their settling), its three stages side by side.
+--series-a norr|rr too, one series-A sample (SERIES_A below, N = 1400, seed 1, in.method2's
+command line from cohesive_disk.scene: aggregation, P* = 0 and P* = 0.01 with their settling),
+its three stages side by side.
 
 Before and after each run on more than one rank, cd-bench-core-latency (built beside the
 plugin, build/bin) times a cache line's round trip between CPUs 0 and 1: on a virtual machine the
@@ -62,10 +62,9 @@ import time
 
 import numpy as np
 
+import harness
 from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
-from cohesive_disk.log import equilibrium_lines, error_line, timer_breakdowns
-
-HERE = os.path.dirname(os.path.abspath(__file__))
+from cohesive_disk.log import equilibrium_lines, timer_breakdowns
 # a round trip between the CPUs at or below this is "near" (--by-latency)
 NEAR_NS = 220.0
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
@@ -118,49 +117,39 @@ class Tree:
         self.mpi_calls_every = mpi_calls_every
 
     def lammps(self, args, cwd, nprocs=1, transport="default"):
-        os.makedirs(cwd, exist_ok=True)
-        cmd = [os.environ["LMP"], "-log", "log.lammps", "-screen", "none"] + list(args)
-        env = dict(os.environ, COHESIVE_DISK_ROOT=self.root, COHESIVE_DISK_PLUGIN=self.plugin)
-        if nprocs > 1:
-            calls = []
-            if self.mpi_calls_every:
-                # libcd-mpi-calls.so's time series of the run (bench/mpi_calls.cpp)
-                env["CD_MPI_CALLS_EVERY"] = str(self.mpi_calls_every)
-                calls = ["-x", f"LD_PRELOAD={mpi_calls_library()}", "-x", "CD_MPI_CALLS_EVERY"]
-            cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + calls + cmd
-        env.pop("LAMMPS_PLUGIN_PATH", None)
-        for key, value in TRANSPORTS[transport].items():
-            if value is None:
-                env.pop(key, None)
-            else:
-                env[key] = value
-        proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+        """The log of `$LMP ARGS` run in cwd with this tree's scripts and plugin, on `nprocs`
+        ranks with the MPI `transport`; with mpi_calls_every, the multi-rank runs go under
+        libcd-mpi-calls.so and its output is kept as cwd/mpi_calls.txt."""
+        env = dict(TRANSPORTS[transport], COHESIVE_DISK_ROOT=self.root,
+                   COHESIVE_DISK_PLUGIN=self.plugin)
+        calls = []
         if nprocs > 1 and self.mpi_calls_every:
+            # libcd-mpi-calls.so's time series of the run (bench/mpi_calls.cpp)
+            env["CD_MPI_CALLS_EVERY"] = str(self.mpi_calls_every)
+            calls = ["-x", f"LD_PRELOAD={mpi_calls_library()}", "-x", "CD_MPI_CALLS_EVERY"]
+        log, proc = harness.lammps(args, cwd, nprocs, env, mpirun_options=calls,
+                                   label=self.label)
+        if calls:
             with open(os.path.join(cwd, "mpi_calls.txt"), "w") as fh:
                 fh.write(proc.stderr)
-        with open(os.path.join(cwd, "log.lammps")) as fh:
-            log = fh.read()
-        if proc.returncode != 0:
-            sys.exit(f"{self.label}: {' '.join(cmd)} failed in {cwd}: {error_line(log)}")
         return log
 
 
 def core_round_trip():
     """ns per round trip of a cache line between CPUs 0 and 1 (cd-bench-core-latency, in build/bin
     beside the plugin), or None where it is not built or cannot pin."""
-    probe = os.path.join(os.path.dirname(os.environ["COHESIVE_DISK_PLUGIN"]), "bin",
-                         "cd-bench-core-latency")
-    if not os.access(probe, os.X_OK):
+    probe = harness.probe("cd-bench-core-latency")
+    if probe is None:
         return None
     proc = subprocess.run([probe], capture_output=True, text=True)
     return float(proc.stdout.split()[0]) if proc.returncode == 0 else None
 
 
 def mpi_calls_library():
-    path = os.path.join(os.path.dirname(os.environ["COHESIVE_DISK_PLUGIN"]), "lib",
-                        "libcd-mpi-calls.so")
-    if not os.path.exists(path):
-        sys.exit(f"--mpi-calls-every: {path} is not built")
+    path = harness.probe("libcd-mpi-calls.so", "lib")
+    if path is None:
+        sys.exit(f"--mpi-calls-every: libcd-mpi-calls.so is not built (configure with "
+                 f"{harness.PROBES_OPTION})")
     return path
 
 
@@ -369,36 +358,47 @@ def method1_args(data, variables):
                                    os.path.join(run_dir, "m1")] + variables)
 
 
+# The series-A sample the benchmark times (the paper study's seriesA_k1e5 case, seed 1):
+# method 2 from Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, kappa = 1e5,
+# mu = 0.5, aggregation at the same kappa, the settling of examples/common/equilibrate.lmp
+# (caps counted at kappa = 1e4, dt = tau/50, scaled to the sample's time step).
+SERIES_A = dict(phi_I=0.36, v0=9.48, kappa=1e5, mu=0.5, mur_rr=0.005, max_steps=4700000,
+                ramp_time=100.0)
+SETTLE_AT_1E4 = dict(settle_damping=1.0, settle_steps=100000, settle_check_steps=20000,
+                     settle_cycles=4)
+VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0 / m), D0 = 1e-3 a
+
+
 def series_a_args(out, rolling, n=1400):
-    """script_args of one series-A sample of n disks at the paper's kappa (the driver's case of
-    seriesA_k1e5, or of seriesA_k1e5_N<n>_norr|rr, seed 1, its I-state and command line) with
-    each tree's examples/method2/in.method2."""
-    from cohesive_disk.reproduction import cases, run
-    if n == 1400:
-        c = cases.CASE_SETS["seriesA_k1e5"]()[1 if rolling else 0]
-    else:
-        name = f"seriesA_k1e5_N{n}_{'rr' if rolling else 'norr'}"
-        if name not in cases.CASE_SETS:
-            sys.exit(f"--series-a with N = {n}: the driver has no case set {name}")
-        c = cases.CASE_SETS[name]()[0]
-    pos, diam, side = make_istate(c["N"], c["phi_I"], 1)
-    vel = maxwell_velocities(diam, c["v0"] * cases.VSTAR, np.random.default_rng([1, 2]))
-    suffix = "" if n == 1400 else f"_N{n}"
-    data = os.path.join(out, f"istate_seriesA_{'rr' if rolling else 'norr'}{suffix}.data")
+    """(name, script_args) of one series-A sample of n disks, seed 1 (SERIES_A: its I-state and
+    in.method2's command line from cohesive_disk.scene) with each tree's
+    examples/method2/in.method2."""
+    from cohesive_disk.scene import method2_command, step_scale
+    c = SERIES_A
+    pos, diam, side = make_istate(n, c["phi_I"], 1)
+    vel = maxwell_velocities(diam, c["v0"] * VSTAR, np.random.default_rng([1, 2]))
+    name = f"seriesA_k1e5_N{n}_{'rr' if rolling else 'norr'}"
+    data = os.path.join(out, f"istate_{name}.data")
     write_data(data, pos, diam, side, velocities=vel)
-    command = run.lammps_command(c, data, "OUT", cell_mass=run.default_cell_mass(diam, side))
-    args, k = [], 1
-    while k < len(command):                         # drop lmp itself, -log and -screen
-        if command[k] in ("-log", "-screen"):
-            k += 2
-            continue
-        args.append(command[k])
-        k += 1
+    scale = step_scale(c["kappa"])
+    settle = {k: (v if k in ("settle_damping", "settle_cycles") else int(round(v * scale)))
+              for k, v in SETTLE_AT_1E4.items()}
 
     def script_args(tree, run_dir):
-        mine = [a.replace(run.ROOT, tree.root) if a.endswith("in.method2") else a for a in args]
-        return [os.path.join(run_dir, "s") if a == "OUT" else a for a in mine]
-    return c["case"], script_args
+        command = method2_command(
+            examples=os.path.join(tree.root, "examples"), lmp="lmp", data=data,
+            out=os.path.join(run_dir, "s"), kappa=c["kappa"], mu=c["mu"],
+            mur=c["mur_rr"] if rolling else 0.0, cohesive=True, max_steps=c["max_steps"],
+            settle=settle, kappa_agg=c["kappa"], ramp_time=c["ramp_time"], stop_unaggregated=1)
+        args, k = [], 1
+        while k < len(command):                         # drop lmp itself, -log and -screen
+            if command[k] in ("-log", "-screen"):
+                k += 2
+                continue
+            args.append(command[k])
+            k += 1
+        return args
+    return name, script_args
 
 
 def main():
@@ -424,8 +424,8 @@ def main():
                          "and --transport instead")
     ap.add_argument("--series-a", choices=("norr", "rr"),
                     help="with --equilibrium or --whole-run: one series-A sample at kappa = 1e5 "
-                         "(the driver's seriesA_k1e5 case, or seriesA_k1e5_N<N>_norr|rr with "
-                         "--whole-run N, seed 1) instead of the method-1 one")
+                         "(N = 1400, or N of --whole-run; seed 1; without or with rolling "
+                         "resistance) instead of the method-1 one")
     ap.add_argument("--by-latency", type=int, metavar="K",
                     help="K runs of the loose aggregate (first --n) on 2 ranks, grouped by the "
                          "CPUs' round trip before and after each (first --transport)")
@@ -436,16 +436,20 @@ def main():
     ap.add_argument("--near-ns", type=float, default=NEAR_NS,
                     help="with --by-latency: the largest round trip called near (ns)")
     args = ap.parse_args()
-    if not (os.environ.get("LMP") and os.environ.get("COHESIVE_DISK_PLUGIN")):
-        sys.exit("source build/env.sh first")
+    harness.environment()
+    if args.by_latency and harness.probe("cd-bench-core-latency") is None:
+        sys.exit(f"--by-latency: cd-bench-core-latency is not built (configure with "
+                 f"{harness.PROBES_OPTION})")
+    if core_round_trip() is None:
+        print("core RTT ns: not measured (cd-bench-core-latency is built with "
+              f"{harness.PROBES_OPTION})", flush=True)
     this = Tree("this tree", os.environ["COHESIVE_DISK_ROOT"], os.environ["COHESIVE_DISK_PLUGIN"],
                 args.mpi_calls_every)
     trees = [this]
     if args.baseline:
         base = os.path.abspath(args.baseline)
         trees.insert(0, Tree("baseline", base, os.path.join(base, "build", "cohesivediskplugin.so")))
-    out = os.path.join(HERE, "out")
-    os.makedirs(out, exist_ok=True)
+    out = harness.out_folder()
     words = args.sample_vars.split()
     variables = [w for k in range(0, len(words), 2) for w in ("-var", words[k], words[k + 1])]
     transports = args.transport.split(",")
