@@ -53,14 +53,15 @@ def append_api(app, docname, source):
         source[0] += f"\n\n``{name}``\n{'-' * (len(name) + 4)}\n\n.. automodule:: {name}\n"
 
 
-def plain_bars(app, what, name, obj, options, lines):
-    """The package's docstrings are plain text in which |x| is an absolute value, not an RST
-    substitution: escape the bars, except in doctest blocks (shown verbatim)."""
+def plain_text(app, what, name, obj, options, lines):
+    """The package's docstrings are plain text in which |x| is an absolute value and
+    f(**kwargs) a call, not RST substitutions or emphasis: escape bars and stars, except in
+    doctest blocks (shown verbatim)."""
     in_doctest = False
     for n, line in enumerate(lines):
         in_doctest = line.lstrip().startswith(">>>") or (in_doctest and line.strip() != "")
         if not in_doctest:
-            lines[n] = line.replace("|", "\\|")
+            lines[n] = line.replace("|", "\\|").replace("*", "\\*")
 
 
 def setup(app):
@@ -78,4 +79,4 @@ def setup(app):
 
     app.add_lexer("LAMMPS", LammpsLexer)
     app.connect("source-read", append_api)
-    app.connect("autodoc-process-docstring", plain_bars)
+    app.connect("autodoc-process-docstring", plain_text)
