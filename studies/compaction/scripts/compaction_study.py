@@ -2,130 +2,52 @@
 """Issue 12, the compaction dynamics of method 1: which reading of the cell dynamics gives the
 paper's sign of dPhi/d(eps_dot)?  Runs examples/method1/in.method1 for each reading (fix
 pr/baro keywords strain, inertia, kinetic; docs/fix_pr_baro.rst), uncapped and with erate 0.015
-(and 0.05), records peak strain rate, Phi and z per sample in docs/reproduction/compaction_study.json, and
-writes docs/compaction.md from those records.
+(and 0.05), records peak strain rate, Phi and z of each sample in records/NAME.json (the design:
+design.py), and writes report.md and figures/ from those records.  The Snakefile runs it:
 
     source build/env.sh
-    /usr/bin/python3 examples/reproduction/compaction_study.py run main --jobs 2 --budget-min 40
-    /usr/bin/python3 examples/reproduction/compaction_study.py watch      # the collapse, seen
-    /usr/bin/python3 examples/reproduction/compaction_study.py run momentum caps seed2_0.36 \
-        phi0.52 mass2d k1e5                                                # further sets
-    /usr/bin/python3 examples/reproduction/compaction_study.py remeasure  # records from runs
-    /usr/bin/python3 examples/reproduction/compaction_study.py report     # docs/compaction.md
+    snakemake -s studies/compaction/Snakefile -n             # the samples not yet recorded
+    snakemake -s studies/compaction/Snakefile --cores 2      # run them, then the report
 
-Resumable: a sample already in the JSON is skipped.  Each run is the paper's (undamped)
-dynamics for max_steps steps, no settling stage: Phi and z are those at the end (with the
-equilibrium flag), which is what the compaction made.  Runs go to
-examples/reproduction/out/compaction/.
+by hand, from studies/compaction (what the Snakefile's rules call):
+
+    /usr/bin/python3 scripts/compaction_study.py sample NAME       # records/NAME.json
+    /usr/bin/python3 scripts/compaction_study.py watch NAME        # records/watch_NAME.json
+    /usr/bin/python3 scripts/compaction_study.py snapshots         # figures/compaction_snapshots.png
+    /usr/bin/python3 scripts/compaction_study.py remeasure         # records from their runs
+    /usr/bin/python3 scripts/compaction_study.py report            # report.md, figures/compaction_watch.png
+
+Each run is the paper's (undamped) dynamics for max_steps steps, no settling stage: Phi and z
+are those at the end (with the equilibrium flag), which is what the compaction made.  A capped
+sample whose uncapped twin never reached the cap is not run (it would repeat the twin bit for
+bit): its record says so and the report counts it as not run.  Runs go to out/ (git-ignored).
 """
 import argparse
-import fcntl
-import itertools
+import glob
 import json
 import math
 import os
 import re
-import subprocess
-import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from cohesive_disk import read_frames
 from cohesive_disk.istate import make_istate, write_data
-from cohesive_disk.reproduction.cases import scene_timestep
+from cohesive_disk.lammps_run import run_lammps
+from cohesive_disk.log import error_line
+from cohesive_disk.scene import method_script, scene_timestep
+from cohesive_disk.stats import summarize
+from design import CAPS, SETS, VARIANTS, WATCHED, cap_cannot_engage, samples, uncapped_twin
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-RECORDS = os.path.join(ROOT, "docs", "reproduction", "compaction_study.json")
-REPORT = os.path.join(ROOT, "docs", "compaction.md")
-RUNS = os.path.join(HERE, "out", "compaction")
+STUDY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # studies/compaction
+RECORDS = os.path.join(STUDY, "records")
+REPORT = os.path.join(STUDY, "report.md")
+FIGURES = os.path.join(STUDY, "figures")
+RUNS = os.path.join(STUDY, "out")
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 SERIES_EVERY = 20
-
-# the readings of the cell dynamics: name -> fix pr/baro keywords (docs/fix_pr_baro.rst)
-VARIANTS = {
-    "remap": "",                                 # the default: main as it is
-    "pr": "inertia pr",                          # Parrinello-Rahman peculiar velocities
-    "lab": "inertia lab",                        # disks keep their lab momentum
-    "lab_nokin": "inertia lab kinetic no",       # the same, no kinetic term in sigma^M
-    "true": "strain true",                       # eps_dot = -Ldot/L
-    "mass2d": "mass 246",                        # M = 0.3 sum(m) (N = 1400: sum m = 820..825)
-    "mass0.1x": "mass 0.35",                     # M/10 (Phi_I = 0.13)
-    "mass10x": "mass 35",                        # 10 M (Phi_I = 0.13)
-}
-MAIN_VARIANTS = ("remap", "pr", "lab", "lab_nokin", "true")
-FRICTION = {"mu0.15_norr": (0.15, 0.0), "mu0.5_rr": (0.5, 0.005)}  # mu_r = 1e-2 mu a
-# erate caps |eps_dot| of each axis; 0.05 (the paper's) is above the default's free-fall peak
-# (0.045) and does not engage, so it is run once per friction as a check and 0.015 (the
-# paper's lowest) is the slow compaction of the table
-CAPS = {"uncapped": "", "cap0.05": "erate 0.05", "cap0.03": "erate 0.03",
-        "cap0.015": "erate 0.015", "cap0.005": "erate 0.005", "cap0.0045": "erate 0.0045"}
-
-
-def sample(variant, phi_I, seed, friction, cap, kappa=1e4, n=1400, max_steps=200000):
-    mu, mur = FRICTION[friction]
-    name = f"{variant}_phi{phi_I}_{friction}_{cap}_k{kappa:.0e}_N{n}_s{seed}"
-    return dict(name=name, variant=variant, keywords=VARIANTS[variant], phi_I=phi_I, seed=seed,
-                friction=friction, mu=mu, mur=mur, cap=cap, kappa=kappa, N=n,
-                max_steps=max_steps)
-
-
-def main_set():
-    """Seed 1 first, all readings x (uncapped, cap 0.015) on each condition, then seed 2; cap
-    0.05 on seed 1, Phi_I = 0.13 only."""
-    return [sample(v, phi, seed, fr, cap)
-            for seed, phi, fr, v, cap in itertools.product((1, 2), (0.13, 0.36), FRICTION,
-                                                          MAIN_VARIANTS,
-                                                          ("uncapped", "cap0.05", "cap0.015"))
-            if cap != "cap0.05" or (seed == 1 and phi == 0.13)]
-
-
-def caps_set():
-    """The paper's caps read as areal true rates -Adot/A (its 'uncapped 0.15' is the default's
-    peak -Adot/A): 0.10 and 0.015 areal are ~0.03 and ~0.005 per axis near the jamming."""
-    return [sample("remap", 0.13, seed, fr, cap, max_steps=400000 if cap == "cap0.005" else 200000)
-            for seed, fr, cap in itertools.product((1, 2), FRICTION, ("cap0.03", "cap0.005"))]
-
-
-def k1e5_set():
-    """The paper's kappa for the two readings that matter most (steps scaled by sqrt(10))."""
-    return [sample(v, 0.13, 1, fr, cap, kappa=1e5, max_steps=630000)
-            for v, fr, cap in itertools.product(("remap", "lab"), FRICTION,
-                                                ("uncapped", "cap0.015"))]
-
-
-def mass_set():
-    """The 2D reading of the paper's M: a mass, 0.3 sum(m) (= 246 here, 70x the default 0.3
-    sum(m)/L, the 3D expression): the free fall is sqrt(70) times longer."""
-    return [dict(sample("mass2d", 0.13, seed, fr, "uncapped", max_steps=800000))
-            for seed, fr in itertools.product((1,), FRICTION)]
-
-
-def seed2_036_set():
-    """The second seed of Phi_I = 0.36 for the default (the main set's budget ended before)."""
-    return [sample("remap", 0.36, 2, fr, cap) for fr in FRICTION for cap in ("uncapped",
-                                                                            "cap0.015")]
-
-
-def phi052_set():
-    return [sample(v, 0.52, seed, "mu0.15_norr", "uncapped")
-            for seed, v in itertools.product((1, 2), ("remap", "lab", "pr"))]
-
-
-def momentum_set():
-    """Is it the rate or the cell's momentum M eps_dot at the jamming?  10 M capped at 0.0045
-    has the default's peak momentum (3.5 x 0.045 = 0.158) at a tenth of its rate; 10 M uncapped
-    three times it; M/10 a quarter."""
-    return [sample(v, 0.13, seed, "mu0.15_norr", cap, max_steps=400000)
-            for seed, (v, cap) in itertools.product((1, 2), (("mass10x", "cap0.0045"),
-                                                             ("mass10x", "uncapped"),
-                                                             ("mass0.1x", "uncapped")))]
-
-
-SETS = {"main": main_set, "k1e5": k1e5_set, "phi0.52": phi052_set, "mass2d": mass_set,
-        "caps": caps_set, "momentum": momentum_set, "seed2_0.36": seed2_036_set}
-
+SKIPPED = "skipped"  # the key of a record of a sample not run (its reason)
 
 # --------------------------------------------------------------------------------------------
 # one run
@@ -140,6 +62,7 @@ def istate(folder, phi_I, seed, n):
 
 
 def run_method1(s, folder, extra_vars=None):
+    """Run in.method1 on the sample `s` in `folder`: (LammpsRun, wall time in s)."""
     os.makedirs(folder, exist_ok=True)
     data = istate(folder, s["phi_I"], s["seed"], s["N"])
     keywords = " ".join(k for k in (s["keywords"], CAPS[s["cap"]]) if k)
@@ -147,16 +70,11 @@ def run_method1(s, folder, extra_vars=None):
            "mur": s["mur"], "max_steps": s["max_steps"], "settle_damping": 0,
            "thermo_every": 20000, "series_every": SERIES_EVERY}
     var.update(extra_vars or {})
-    cmd = ["nice", "-n", "5", os.environ["LMP"], "-in",
-           os.path.join(ROOT, "examples", "method1", "in.method1"), "-log",
-           os.path.join(folder, "log.lammps"), "-screen", "none"]
-    for k, v in var.items():
-        cmd += ["-var", k, str(v)]
     if keywords:
-        cmd += ["-var", "baro_extra", keywords]
+        var["baro_extra"] = keywords
     start = time.time()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    return proc, time.time() - start
+    run = run_lammps(method_script(1), var, folder)
+    return run, time.time() - start
 
 
 def read_series(folder):
@@ -164,13 +82,13 @@ def read_series(folder):
     return np.loadtxt(os.path.join(folder, "state.series"), comments="#")
 
 
-def measure(s, folder, proc, wall):
+def measure(s, folder, returncode, wall):
+    """The record of sample `s` from its run folder (the run's exit code `returncode`)."""
     r = dict(s, wall_s=round(wall, 1))
     log = open(os.path.join(folder, "log.lammps")).read()
     m = re.search(r"^EQUILIBRIUM METHOD1 (.*)$", log, re.M)
-    if proc.returncode != 0 or not m:
-        e = re.search(r"^ERROR.*$", log + proc.stderr, re.M)
-        r["error"] = e.group(0) if e else f"exit {proc.returncode}"
+    if returncode != 0 or not m:
+        r["error"] = error_line(log) or f"exit {returncode}"
         return r
     v = [float(x) for x in m.group(1).split()]
     r.update(steps=int(v[0]), time=v[1], phi=v[2], z=v[3], equilibrated=bool(v[8]))
@@ -203,85 +121,68 @@ def measure(s, folder, proc, wall):
 
 
 # --------------------------------------------------------------------------------------------
-# records: a JSON list, rewritten atomically under a lock
-
-_lock = threading.Lock()
+# records: one JSON file per sample, records/NAME.json (the Snakefile's job outputs)
 
 
-def load(path=RECORDS):
-    if not os.path.exists(path):
-        return []
-    with open(path) as fh:
-        return json.load(fh)
+def record_path(name):
+    return os.path.join(RECORDS, f"{name}.json")
 
 
-def store(record, path=RECORDS):
-    with _lock, open(path + ".lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        records = [r for r in load(path) if r["name"] != record["name"]] + [record]
-        tmp = path + ".tmp"
-        with open(tmp, "w") as fh:
-            json.dump(records, fh, indent=1, sort_keys=True)
-            fh.write("\n")
-        os.replace(tmp, path)
+def write_record(record, path=None):
+    with open(path or record_path(record["name"]), "w") as fh:
+        json.dump(record, fh, indent=1, sort_keys=True)
+        fh.write("\n")
 
 
-CAP_VALUE = {"cap0.05": 0.05, "cap0.015": 0.015, "cap0.03": 0.03, "cap0.005": 0.005,
-             "cap0.0045": 0.0045}
+def load(folder=RECORDS):
+    """The records of the samples that were run (not the ones skipped), in the design's order
+    (the sets, then the watched runs, then any other by name)."""
+    order = list(samples()) + ["watch_" + s["name"] for s in WATCHED]
+    records = []
+    for path in glob.glob(os.path.join(folder, "*.json")):
+        with open(path) as fh:
+            record = json.load(fh)
+        if SKIPPED not in record:
+            records.append(record)
+    return sorted(records, key=lambda r: (order.index(r["name"]) if r["name"] in order
+                                          else len(order), r["name"]))
 
 
-def cap_cannot_engage(s, records):
-    """A capped sample whose uncapped twin (same I-state, reading, friction) never reached the
-    cap would run bit for bit the same: it is not run (the report says so)."""
-    if s["cap"] == "uncapped":
-        return False
-    twin = s["name"].replace(f"_{s['cap']}_", "_uncapped_")
-    return any(r["name"] == twin and "error" not in r and r["peak_rate"] < CAP_VALUE[s["cap"]]
-               for r in records)
-
-
-def run_set(samples, jobs, budget_min):
-    done = {r["name"] for r in load() if "error" not in r}
-    todo = [s for s in samples if s["name"] not in done]
-    deadline = time.time() + 60 * budget_min
-    print(f"{len(todo)} samples to run ({len(samples) - len(todo)} already recorded)")
-
-    def one(s):
-        if time.time() > deadline or cap_cannot_engage(s, load()):
-            return
-        folder = os.path.join(RUNS, s["name"])
-        proc, wall = run_method1(s, folder)
-        r = measure(s, folder, proc, wall)
-        store(r)
-        print(f"{s['name']}: peak {r.get('peak_rate')} phi {r.get('phi')} z {r.get('z')} "
-              f"{wall:.0f} s {r.get('error', '')}", flush=True)
-
-    with ThreadPoolExecutor(jobs) as pool:
-        list(pool.map(one, todo))
+def run_sample(s):
+    """The record of sample `s`: its run and measurement, or why it is not run."""
+    twin = uncapped_twin(s)
+    if twin and os.path.exists(record_path(twin)):
+        with open(record_path(twin)) as fh:
+            if cap_cannot_engage(s, [json.load(fh)]):
+                return dict(name=s["name"], **{SKIPPED: f"the cap cannot engage: {twin} "
+                                                        "never reached it"})
+    folder = os.path.join(RUNS, s["name"])
+    run, wall = run_method1(s, folder)
+    return measure(s, folder, run.returncode, wall)
 
 
 # --------------------------------------------------------------------------------------------
 # watching the collapse: contacts formed and broken per unit strain, approach speeds
 
 
-def read_frames(path, columns):
-    """Frames of a LAMMPS dump (custom or local): [(step, box (2x2), array)]."""
-    frames = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    k = 0
-    while k < len(lines):
-        step = int(lines[k + 1])
-        count = int(lines[k + 3])
-        if lines[k + 4].startswith("ITEM: BOX"):
-            box = np.array([[float(x) for x in lines[k + 5 + a].split()[:2]] for a in range(2)])
-            start = k + 9
-        else:
-            box, start = None, k + 5
-        data = np.array([[float(x) for x in line.split()] for line in lines[start:start + count]])
-        frames.append((step, box, data.reshape(count, columns)))
-        k = start + count
-    return frames
+def watch_frames(folder):
+    """[(step, box (2x2: lo, hi per axis), atoms (id x y vx vy, by id), pairs (id1 id2 kind))]
+    of the watch dumps of a run (cohesive_disk.read_frames)."""
+    atoms = read_frames(os.path.join(folder, "state_watch.atoms"))
+    pairs = read_frames(os.path.join(folder, "state_watch.contacts"))
+    out = []
+    for a, p in zip(atoms, pairs):
+        table = np.column_stack([a.columns[c] for c in ("id", "x", "y", "vx", "vy")])
+        kinds = np.column_stack(list(p.columns.values()))  # id1 id2 kind, in the dump's order
+        box = np.column_stack([a.box.lo, a.box.hi])
+        out.append((a.timestep, box, table[np.argsort(table[:, 0])], kinds))
+    return out
+
+
+def istate_diameters(folder):
+    """The diameters of the I-state of a run folder, in the order of its Atoms section."""
+    data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
+    return np.array([float(line.split()[2]) for line in data if len(line.split()) >= 7])
 
 
 def approach_speeds(atoms, box, diameters, gap=0.1):
@@ -314,29 +215,31 @@ def centre_and_border_fractions(atoms, box, diameters):
             float(area[~centre].sum() / (0.75 * cell_area)))
 
 
-def watch(s, watch_every, run=True):
-    folder = os.path.join(RUNS, "watch_" + s["name"])
+def watch(s, watch_every, run=True, runs=RUNS):
+    """The watched record of sample `s` (frames every `watch_every` steps: contacts formed and
+    broken, approach speeds; Phi(t) and the strain rate), from a run made now or, with
+    run=False, from the one already in its folder."""
+    name = "watch_" + s["name"]
+    folder = os.path.join(runs, name)
     if run:
-        proc, wall = run_method1(s, folder, {"watch_every": watch_every})
+        lammps_run, wall = run_method1(s, folder, {"watch_every": watch_every})
+        returncode = lammps_run.returncode
     else:  # analyse the run already in the folder again
-        proc = type("Done", (), {"returncode": 0, "stderr": ""})()
-        wall = next((r["wall_s"] for r in load() if r["name"] == "watch_" + s["name"]), None)
-    r = measure(s, folder, proc, wall)
-    r["name"] = "watch_" + s["name"]
+        returncode = 0
+        wall = next((r["wall_s"] for r in load() if r["name"] == name), None)
+    r = measure(s, folder, returncode, wall)
+    r["name"] = name
     r["watch_every"] = watch_every
     if "error" in r:
         return r
     series = read_series(folder)
-    atoms = read_frames(os.path.join(folder, "state_watch.atoms"), 5)
-    pairs = read_frames(os.path.join(folder, "state_watch.contacts"), 3)
-    data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
-    diam = np.array([float(line.split()[2]) for line in data if len(line.split()) >= 7])
+    watched = watch_frames(folder)
+    diam = istate_diameters(folder)
     dt = scene_timestep(s["kappa"])
     rate_at = dict(zip(series[:, 0].astype(int), series[:, 1:3]))
     frames = []
     previous = None
-    for (step, box, a), (_, _, p) in zip(atoms, pairs):
-        a = a[np.argsort(a[:, 0])]
+    for step, box, a, p in watched:
         side = box[:, 1] - box[:, 0]
         contacts = {(int(min(i, j)), int(max(i, j))) for i, j, kind in p if kind >= 0}
         frame = dict(step=int(step), t=step * dt, phi=None, strain=None, contacts=len(contacts),
@@ -371,8 +274,8 @@ def watch(s, watch_every, run=True):
     for f in frames:
         f.pop("side", None)
     r["frames"] = frames
-    last = atoms[-1][2][np.argsort(atoms[-1][2][:, 0])]
-    r["phi_centre"], r["phi_border"] = centre_and_border_fractions(last, atoms[-1][1], diam)
+    r["phi_centre"], r["phi_border"] = centre_and_border_fractions(watched[-1][2], watched[-1][1],
+                                                                   diam)
     # Phi(t) and eps_dot(t), every 10th sample, for the figure
     thin = series[::10]
     r["series"] = dict(t=[round(x * dt, 4) for x in thin[:, 0]],
@@ -381,20 +284,14 @@ def watch(s, watch_every, run=True):
     return r
 
 
-WATCHED = [sample("remap", 0.13, 1, "mu0.15_norr", "uncapped"),
-           sample("remap", 0.13, 1, "mu0.15_norr", "cap0.015"),
-           sample("lab", 0.13, 1, "mu0.15_norr", "uncapped"),
-           sample("lab", 0.13, 1, "mu0.15_norr", "cap0.015")]
-
-
 # --------------------------------------------------------------------------------------------
 # the report
 
 def mean_std(values):
-    values = [v for v in values if v is not None]
-    if not values:
-        return None, None
-    return float(np.mean(values)), (float(np.std(values, ddof=1)) if len(values) > 1 else None)
+    """(mean, sample standard deviation) of the values (cohesive_disk.stats: None and NaN are
+    missing; None where undefined)."""
+    summary = summarize(values)
+    return summary.mean, summary.std
 
 
 def fmt(mean, std, digits=3):
@@ -513,8 +410,8 @@ def watch_section(records):
     return "\n\n".join(parts)
 
 
-def figure(records):
-    """docs/img/compaction_watch.png: Phi(t) and eps_dot(t) of the watched runs."""
+def figure(records, figures=FIGURES):
+    """figures/compaction_watch.png: Phi(t) and eps_dot(t) of the watched runs."""
     watched = [r for r in records if "series" in r]
     if not watched:
         return ""
@@ -531,13 +428,13 @@ def figure(records):
     a.set_xlim(0, 80), b.set_xlim(0, 80)
     a.legend(fontsize=8)
     fig.tight_layout()
-    path = os.path.join(ROOT, "docs", "img", "compaction_watch.png")
+    path = os.path.join(figures, "compaction_watch.png")
     fig.savefig(path, dpi=90)
-    text = "![Φ(t) and ε̇(t) of the watched runs](img/compaction_watch.png)"
-    if os.path.exists(os.path.join(ROOT, "docs", "img", "compaction_snapshots.png")):
+    text = "![Φ(t) and ε̇(t) of the watched runs](figures/compaction_watch.png)"
+    if os.path.exists(os.path.join(FIGURES, "compaction_snapshots.png")):
         text += ("\n\n![The watched sample compacted uncapped (top) and with the cap 0.015 per "
                  "axis (bottom), at Φ ≈ 0.2, 0.35, 0.5 and at the end (`compaction_study.py "
-                 "snapshots`)](img/compaction_snapshots.png)")
+                 "snapshots`)](figures/compaction_snapshots.png)")
     return text
 
 
@@ -545,7 +442,7 @@ SNAPSHOT_PHI = (0.2, 0.35, 0.5)   # the instants drawn, by solid fraction, and t
 
 
 def snapshots(every=2000):
-    """docs/img/compaction_snapshots.png: the fast (uncapped) and the slow (cap 0.015 per axis)
+    """figures/compaction_snapshots.png: the fast (uncapped) and the slow (cap 0.015 per axis)
     compaction of the watched sample seen at a few instants: disks coloured by their number of
     interactions, the interacting pairs as lines (the runs are made again if their folders
     are gone: the paper's dynamics, 2e5 steps, pairs dumped every `every` steps)."""
@@ -559,11 +456,12 @@ def snapshots(every=2000):
     for row, s in zip(axes, picked):
         folder = os.path.join(RUNS, "snap_" + s["name"])
         if not os.path.exists(os.path.join(folder, "state_watch.contacts")):
-            proc, _ = run_method1(s, folder, {"watch_every": every})
-            if proc.returncode:
-                raise RuntimeError(proc.stderr[-2000:])
-        atoms = read_frames(os.path.join(folder, "state_watch.atoms"), 5)
-        pairs = read_frames(os.path.join(folder, "state_watch.contacts"), 3)
+            lammps_run, _ = run_method1(s, folder, {"watch_every": every})
+            if lammps_run.returncode:
+                raise RuntimeError(lammps_run.error)
+        watched = watch_frames(folder)
+        atoms = [(step, box, a) for step, box, a, _ in watched]
+        pairs = [(step, box, p) for step, box, _, p in watched]
         data = open(os.path.join(folder, "istate.data")).read().split("Atoms")[1].split("\n")
         rows = [line.split() for line in data if len(line.split()) >= 7]
         diam = dict((int(r[0]), float(r[2])) for r in rows)
@@ -602,10 +500,10 @@ def snapshots(every=2000):
     mappable = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(0, 4))
     bar = fig.colorbar(mappable, cax=fig.add_axes([0.9, 0.25, 0.015, 0.5]), ticks=range(5))
     bar.set_label("interactions per disk (4: ≥ 4)")
-    path = os.path.join(ROOT, "docs", "img", "compaction_snapshots.png")
+    path = os.path.join(FIGURES, "compaction_snapshots.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)
-    print(f"wrote {os.path.relpath(path, ROOT)}")
+    print(f"wrote {os.path.relpath(path, STUDY)}")
 
 
 def not_run_section(records):
@@ -626,13 +524,16 @@ def not_run_section(records):
     return "\n".join(lines) or "Every sample of every set has a record."
 
 
-def report():
+def report(path=REPORT, figures=FIGURES):
+    """report.md (and the watch figure in `figures`) from the records only."""
     records = load()
     effects, _ = effect_rows(records)
-    text = f"""# Compaction dynamics of method 1: readings of the cell equation (issue 12)
+    text = f"""<!-- Generated by studies/compaction/scripts/compaction_study.py report from records/*.json; do not edit by hand. -->
 
-Generated by `examples/reproduction/compaction_study.py report` from
-`docs/reproduction/compaction_study.json` ({len(records)} records); do not edit by hand.
+# Compaction dynamics of method 1: readings of the cell equation (issue 12)
+
+Generated by `scripts/compaction_study.py report` from the study's `records/`
+({len(records)} records); do not edit by hand.
 
 {findings(records)}
 
@@ -680,13 +581,13 @@ frames; "approach": the true normal approach speed (peculiar plus affine relativ
 the pairs whose surfaces are within 0.1 a and closing, at each frame, against V* = √(F0 D0) =
 0.0316 a/T0.  Between frames, contacts that formed and broke again are not seen.
 
-{figure(records)}
+{figure(records, figures)}
 
 {watch_section(records)}
 """
-    with open(REPORT, "w") as fh:
+    with open(path, "w") as fh:
         fh.write(text)
-    print(f"wrote {REPORT}")
+    print(f"wrote {path}")
 
 
 def cell(records, variant, phi_I, friction, cap, key="phi", kappa=1e4):
@@ -736,7 +637,9 @@ def energy_table(records):
               (variant, cap, 0.13, "mu0.15_norr", 1e4)]
         energy = [0.5 * r["cell_mass"] * r["peak_rate"] ** 2 for r in rs]
         table.append((np.mean(energy), variant, cap, rs, energy))
-    for e, variant, cap, rs, energy in sorted(table, key=lambda row: row[0]):
+    # equal energies (the capped rows) in the design's order, not a set's hash order
+    for e, variant, cap, rs, energy in sorted(table, key=lambda row: (
+            row[0], list(VARIANTS).index(row[1]), list(CAPS).index(row[2]))):
         rows.append(f"| {variant} | {cap} | {','.join(str(r['seed']) for r in rs)} | "
                     f"{np.mean([r['cell_mass'] for r in rs]):.2f} | "
                     f"{fmt(*mean_std([r['peak_rate'] for r in rs]), digits=4)} | "
@@ -938,7 +841,7 @@ and its caps are caps on −Ȧ/A, `fix pr/baro ... erate 0.05 cap area`, the def
 examples/method2/in.method2's P* = 0.01 stage (`-var cap axis` restores the literal per-axis
 cap, which never engages in method 1). Method 1 is run uncapped, the paper's "original
 procedure". The paper's own test of the caps (Φ_I = 0.13, κ = 1e5, areal caps 0.10, 0.05,
-0.015) is in docs/reproduction/README.md ("The strain-rate cap"), with the other readings
+0.015) is in the paper reproduction's report ("The strain-rate cap"), with the other readings
 reachable by keyword (docs/fix_pr_baro.rst). The Φ_I trend and the size of the cohesion
 effect are not the cell's (finding 4); the report's "paper's statements, checked" says where
 they stand at κ = 1e5."""
@@ -948,42 +851,50 @@ def cli():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run a set of samples")
-    run.add_argument("sets", nargs="*", default=["main"], choices=sorted(SETS))
-    run.add_argument("--jobs", type=int, default=2)
-    run.add_argument("--budget-min", type=float, default=60.0,
-                     help="start no sample after this many minutes")
-    w = sub.add_parser("watch", help="run the watched samples (contact dumps)")
+    one = sub.add_parser("sample", help="run one sample of the design into records/NAME.json")
+    one.add_argument("name", help="a sample of design.SETS")
+    one.add_argument("--record", help="the record to write (default: records/NAME.json)")
+    w = sub.add_parser("watch", help="run one watched sample (contact dumps) into "
+                       "records/watch_NAME.json")
+    w.add_argument("name", help="a sample of design.WATCHED")
     w.add_argument("--every", type=int, default=4000)
-    w.add_argument("--jobs", type=int, default=2)
     w.add_argument("--analyse-only", action="store_true",
-                   help="analyse the watched runs already made again")
-    sub.add_parser("report", help="write docs/compaction.md")
+                   help="analyse the watched run already made again")
+    w.add_argument("--record", help="the record to write (default: records/watch_NAME.json)")
+    r = sub.add_parser("report", help="write report.md and figures/compaction_watch.png")
+    r.add_argument("--report", default=REPORT, help="default: %(default)s")
+    r.add_argument("--figures", default=FIGURES, help="default: %(default)s")
     sub.add_parser("snapshots", help="the fast and the slow compaction at a few instants "
-                   "(docs/img/compaction_snapshots.png)")
+                   "(figures/compaction_snapshots.png)")
     sub.add_parser("remeasure", help="measure every record again from its run folder")
     a = ap.parse_args()
-    if a.command == "run":
-        run_set([s for name in a.sets for s in SETS[name]()], a.jobs, a.budget_min)
+    if a.command == "sample":
+        design = samples()
+        if a.name not in design:
+            ap.error(f"sample {a.name!r} is not in the design (design.SETS)")
+        record = run_sample(design[a.name])
+        write_record(record, a.record)
+        print(f"{a.name}: peak {record.get('peak_rate')} phi {record.get('phi')} "
+              f"z {record.get('z')} {record.get('error', '')}{record.get(SKIPPED, '')}")
     elif a.command == "watch":
-        with ThreadPoolExecutor(a.jobs) as pool:
-            for r in pool.map(lambda s: watch(s, a.every, not a.analyse_only), WATCHED):
-                store(r)
-                print(r["name"], r.get("phi"), r.get("error", ""))
+        watched = {s["name"]: s for s in WATCHED}
+        if a.name not in watched:
+            ap.error(f"sample {a.name!r} is not watched (design.WATCHED)")
+        record = watch(watched[a.name], a.every, not a.analyse_only)
+        write_record(record, a.record)
+        print(record["name"], record.get("phi"), record.get("error", ""))
     elif a.command == "snapshots":
         snapshots()
     elif a.command == "remeasure":
-        class Done:  # the run ended as recorded
-            returncode, stderr = 0, ""
         for r in load():
             if "frames" in r or "error" in r:
                 continue
             folder = os.path.join(RUNS, r["name"])
             keys = ("name", "variant", "keywords", "phi_I", "seed", "friction", "mu", "mur",
                     "cap", "kappa", "N", "max_steps")
-            store(measure({k: r[k] for k in keys}, folder, Done(), r["wall_s"]))
+            write_record(measure({k: r[k] for k in keys}, folder, 0, r["wall_s"]))
     else:
-        report()
+        report(a.report, a.figures)
 
 
 if __name__ == "__main__":
