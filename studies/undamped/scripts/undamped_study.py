@@ -1,38 +1,44 @@
 #!/usr/bin/python3
 """Issue 12, equilibrium by the paper's dynamics: why does the undamped dynamics of a method-1
 packing need more than 1e6 steps to meet the equilibrium criterion?  Each sample runs
-examples/reproduction/in.undamped_watch (method 1, the paper's dynamics only, then frames of
+scripts/in.undamped_watch (method 1, the paper's dynamics only, then frames of
 the state), and each frame is analysed: which disks carry the residual forces, where the
 kinetic energy sits (by disk coordination, translation/rotation) and, from the linearised
 dynamics (cohesive_disk.modal_damping), in which vibrational modes and how fast the contact
-law damps them.  Records: docs/reproduction/undamped_study.json; report: docs/undamped_dynamics.md.
+law damps them.  Records: records/SAMPLE.json (one per sample); report: report.md.  The
+Snakefile runs it:
 
     source build/env.sh
-    /usr/bin/python3 examples/reproduction/undamped_study.py run [--runs DIR]
-    /usr/bin/python3 examples/reproduction/undamped_study.py report
+    snakemake -s studies/undamped/Snakefile -n              # the samples not yet recorded
+    snakemake -s studies/undamped/Snakefile --cores 2       # run them, then the report
 
-Resumable: a sample already in the JSON is skipped.
+by hand, from studies/undamped (what the Snakefile's rules call):
+
+    /usr/bin/python3 scripts/undamped_study.py sample SAMPLE [--runs DIR]   # records/SAMPLE.json
+    /usr/bin/python3 scripts/undamped_study.py remeasure [--runs DIR]       # records from runs
+    /usr/bin/python3 scripts/undamped_study.py report                       # report.md
 """
 import argparse
+import glob
 import json
 import math
 import os
-import subprocess
 import time
 
 import numpy as np
 
 from cohesive_disk import modal_damping, read_frames, read_states
 from cohesive_disk.istate import make_istate, write_data
+from cohesive_disk.lammps_run import run_lammps
 from cohesive_disk.log import thermo_tables
-from cohesive_disk.reproduction.cases import scene_timestep
+from cohesive_disk.scene import scene_timestep
 from cohesive_disk.state import PairKind
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-RECORDS = os.path.join(ROOT, "docs", "reproduction", "undamped_study.json")
-REPORT = os.path.join(ROOT, "docs", "undamped_dynamics.md")
-RUNS = os.path.join(HERE, "out", "undamped")
+STUDY = os.path.dirname(HERE)  # studies/undamped
+RECORDS = os.path.join(STUDY, "records")
+REPORT = os.path.join(STUDY, "report.md")
+RUNS = os.path.join(STUDY, "out")
 SCRIPT = os.path.join(HERE, "in.undamped_watch")
 MODES = 300          # the softest modes computed (they carry > 99.9 % of the kinetic energy)
 F_TOL, KE_TOL = 1e-4, 5e-8   # the criterion: net force / F1, kinetic energy per disk / (F1 a)
@@ -45,16 +51,23 @@ CASES = [dict(name=f"phi0.36_mu0.5_{'rr' if mur else 'norr'}", phi_I=0.36, mu=0.
 SEEDS = (1, 2)
 
 
-def load(path=RECORDS):
-    return json.load(open(path)) if os.path.exists(path) else []
+def samples():
+    """{sample name: (case, seed)} of the design."""
+    return {f"{case['name']}_s{seed}": (case, seed) for case in CASES for seed in SEEDS}
 
 
-def store(record, path=RECORDS):
-    records = [r for r in load(path) if r["sample"] != record["sample"]] + [record]
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(sorted(records, key=lambda r: r["sample"]), f, indent=1)
-    os.replace(tmp, path)
+def load(folder=RECORDS):
+    """The records (records/SAMPLE.json), by sample name."""
+    records = []
+    for path in glob.glob(os.path.join(folder, "*.json")):
+        with open(path) as f:
+            records.append(json.load(f))
+    return sorted(records, key=lambda r: r["sample"])
+
+
+def write_record(record, path=None):
+    with open(path or os.path.join(RECORDS, f"{record['sample']}.json"), "w") as f:
+        json.dump(record, f, indent=1)
 
 
 def run_sample(case, seed, runs):
@@ -65,12 +78,14 @@ def run_sample(case, seed, runs):
             os.remove(os.path.join(folder, "w_watch" + ext))
     pos, diam, side = make_istate(case["n"], case["phi_I"], seed)
     write_data(os.path.join(folder, "istate.data"), pos, diam, side)
-    cmd = [os.environ["LMP"], "-in", SCRIPT, "-log", "log.lammps", "-screen", "none",
-           "-var", "data", "istate.data", "-var", "out", "w"]
-    for k in ("kappa", "mu", "mur", "max_steps", "frames", "frame_every"):
-        cmd += ["-var", k, str(case[k])]
+    variables = dict(data="istate.data", out="w",
+                     **{k: case[k] for k in ("kappa", "mu", "mur", "max_steps", "frames",
+                                             "frame_every")})
     start = time.time()
-    subprocess.run(cmd, cwd=folder, check=True)
+    run = run_lammps(SCRIPT, variables, folder)
+    if run.returncode != 0:
+        raise SystemExit(f"undamped_study.py: {case['name']} seed {seed} failed in {folder}: "
+                         f"{run.error}")
     return folder, time.time() - start
 
 
@@ -164,25 +179,12 @@ def measure(case, seed, folder, wall):
                             eq_kinetic=table["eq_kinetic"].tolist(), phi=table["phi"].tolist()))
 
 
-def run(args):
-    done = {r["sample"] for r in load()}
-    for case in CASES:
-        for seed in SEEDS:
-            name = f"{case['name']}_s{seed}"
-            if name in done:
-                print(f"{name}: already recorded")
-                continue
-            folder, wall = run_sample(case, seed, args.runs)
-            store(measure(case, seed, folder, wall))
-            print(f"{name}: {wall:.0f} s")
-
-
 def remeasure(args):
     """Measure the recorded samples again from their run folders (no LAMMPS run)."""
     for r in load():
-        case = next(c for c in CASES if c["name"] == r["name"])
-        folder = os.path.join(args.runs, case["name"], f"s{r['seed']}")
-        store(measure(case, r["seed"], folder, r["wall_s"]))
+        case, seed = samples()[r["sample"]]
+        folder = os.path.join(args.runs, case["name"], f"s{seed}")
+        write_record(measure(case, seed, folder, r["wall_s"]))
         print(f"{r['sample']}: measured again")
 
 
@@ -190,7 +192,7 @@ def fmt_share(values):
     return " / ".join(f"{100 * v:.0f}" for v in values)
 
 
-def report(_args):
+def report(args):
     records = load()
     rows, modes_rows = [], []
     for r in records:
@@ -211,7 +213,7 @@ def report(_args):
                        f"{'∞' if m['decay'] is None else format(m['decay'], '.0f')} | "
                        f"{100 * m['share']:.1f} % |" for m in last["top_modes"][:5]]
     if not records:
-        text = "No records: run `examples/reproduction/undamped_study.py run`.\n"
+        text = "No records: run the study's Snakefile.\n"
     else:
         all_frames = [f for r in records for f in r["analysed_frames"]]
         zero = [f["ke_share_zero_modes"] for f in all_frames]
@@ -275,7 +277,7 @@ frames of {len(records)} samples).
    cell equation would not change this.  Reaching the criterion
    without help means integrating the slowest of these modes for a few decay times, several
    1e6 steps per sample; the main tables use the settling stage instead and show the
-   difference on the same I-states (docs/reproduction/README.md, "The settling stage against
+   difference on the same I-states (the paper reproduction's report, "The settling stage against
    the paper's dynamics alone").
 """
         text += """
@@ -299,32 +301,43 @@ the modes slower than the run; the slowest decay time 1/(2ζω) (T0) among the c
 | sample | ω (T0⁻¹) | ζ_k | decay time (T0) | share of KE |
 |---|---|---|---|---|
 """ + "\n".join(modes_rows) + "\n"
-    head = """# Why the paper's dynamics equilibrates slowly here (issue 12)
+    head = """<!-- Generated by studies/undamped/scripts/undamped_study.py report from records/*.json; do not edit by hand. -->
 
-Generated by `examples/reproduction/undamped_study.py report` from
-`docs/reproduction/undamped_study.json`; do not edit by hand.  The linearised dynamics:
+# Why the paper's dynamics equilibrates slowly here (issue 12)
+
+Generated by `scripts/undamped_study.py report` from the study's `records/`; do not edit by
+hand.  The linearised dynamics:
 `cohesive_disk.modal_damping` (stiffness of the contact springs and of the distant attraction,
 normal viscous damping only, disk masses and inertias; the cell held fixed, prestress terms
 left out).
 
 """
-    with open(REPORT, "w") as f:
+    with open(args.report, "w") as f:
         f.write(head + text)
-    print(f"wrote {os.path.relpath(REPORT, ROOT)} ({len(records)} samples)")
+    print(f"wrote {args.report} ({len(records)} samples)")
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run and analyse the samples not yet recorded")
-    r.add_argument("--runs", default=RUNS, help=f"run folders (default {RUNS})")
-    r.set_defaults(func=run)
+    one = sub.add_parser("sample", help="run and analyse one sample into records/SAMPLE.json")
+    one.add_argument("name", choices=sorted(samples()))
+    one.add_argument("--runs", default=RUNS, help="run folders (default: %(default)s)")
+    one.add_argument("--record", help="the record to write (default: records/SAMPLE.json)")
     m = sub.add_parser("remeasure", help="measure the recorded samples again from their runs")
-    m.add_argument("--runs", default=RUNS, help=f"run folders (default {RUNS})")
+    m.add_argument("--runs", default=RUNS, help="run folders (default: %(default)s)")
     m.set_defaults(func=remeasure)
-    sub.add_parser("report", help=f"write {REPORT}").set_defaults(func=report)
+    r = sub.add_parser("report", help="write report.md from the records")
+    r.add_argument("--report", default=REPORT, help="default: %(default)s")
+    r.set_defaults(func=report)
     args = p.parse_args()
-    args.func(args)
+    if args.command == "sample":
+        case, seed = samples()[args.name]
+        folder, wall = run_sample(case, seed, args.runs)
+        write_record(measure(case, seed, folder, wall), args.record)
+        print(f"{args.name}: {wall:.0f} s")
+    else:
+        args.func(args)
 
 
 if __name__ == "__main__":
