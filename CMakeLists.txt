@@ -1,6 +1,7 @@
 # cohesive-disk: a LAMMPS plugin package for 2D cohesive powders, and its post-processors.
 cmake_minimum_required(VERSION 3.16)
-# the version is kept in one place, the Python package's _version.py
+# the version is kept in one place, the Python package's _version.py: the package's metadata
+# (pyproject.toml), the plugin (printed at `plugin load`) and the programs' --version read it
 file(STRINGS analysis/python/cohesive_disk/_version.py cohesive_disk_version_line
      REGEX "^__version__ = \"[0-9.]+\"$")
 string(REGEX MATCH "[0-9.]+" cohesive_disk_version "${cohesive_disk_version_line}")
@@ -26,9 +27,13 @@ enable_testing()
 if(COHESIVE_DISK_PLUGIN)
   include(cmake/LammpsPlugin.cmake)
   add_subdirectory(src)
+  set_property(SOURCE src/cohesivediskplugin.cpp DIRECTORY src APPEND PROPERTY
+               COMPILE_DEFINITIONS COHESIVE_DISK_VERSION="${PROJECT_VERSION}")
   add_subdirectory(bench)
 endif()
 add_subdirectory(analysis)
+set_property(SOURCE analysis/lib/command_line.cpp DIRECTORY analysis APPEND PROPERTY
+             COMPILE_DEFINITIONS COHESIVE_DISK_VERSION="${PROJECT_VERSION}")
 if(COHESIVE_DISK_TESTS)
   add_subdirectory(tests)
 endif()

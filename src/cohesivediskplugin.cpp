@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "lammps.h"
+#include "utils.h"
 #include "version.h"
 
 #include "compute_cohesive_aggregates.h"
@@ -57,6 +58,9 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
                     "cohesive-disk plugin was built for LAMMPS {} but this is LAMMPS {}: "
                     "rebuild the plugin against this LAMMPS",
                     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION, lmp->version);
+
+  utils::logmesg(lmp, "cohesive-disk {} (plugin for LAMMPS {})\n", COHESIVE_DISK_VERSION,
+                 lmp->version);
 
   auto register_style = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
   lammpsplugin_t plugin;

@@ -214,6 +214,11 @@ int run_program(const char *program, const char *usage, int argc, char **argv,
                 const std::set<std::string> &options, const std::set<std::string> &flags,
                 const std::function<void(const Arguments &)> &body)
 {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--version") {
+      std::cout << program << " (cohesive-disk " << COHESIVE_DISK_VERSION << ")\n";
+      return 0;
+    }
   try {
     std::set<std::string> all = options;
     all.insert(kStateOptions.begin(), kStateOptions.end());

@@ -82,8 +82,8 @@ double length_unit(const Arguments &args, const std::vector<State> &states);
 // Writes the JSON to --json (or standard output when absent).
 void write_json(const Arguments &args, const nlohmann::json &out);
 
-// Runs `body`, printing `usage` for --help; any exception becomes "program: error: ..." on
-// standard error and exit code 2.
+// Runs `body`, printing `usage` for --help and the program and package version for --version;
+// any exception becomes "program: error: ..." on standard error and exit code 2.
 int run_program(const char *program, const char *usage, int argc, char **argv,
                 const std::set<std::string> &options, const std::set<std::string> &flags,
                 const std::function<void(const Arguments &)> &body);

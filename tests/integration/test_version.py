@@ -1,0 +1,45 @@
+"""One version number: the plugin prints it at `plugin load`, every post-processor prints it
+for --version, the Python package has it as __version__, and CHANGELOG.md's newest entry and
+CITATION.cff name it; all from analysis/python/cohesive_disk/_version.py."""
+import os
+import re
+import subprocess
+
+import pytest
+
+import cohesive_disk
+from lammps_runner import BUILD, ROOT, requires_lammps, run_lammps
+
+
+def source_version():
+    text = open(os.path.join(ROOT, "analysis/python/cohesive_disk/_version.py")).read()
+    return re.search(r'^__version__ = "([0-9.]+)"$', text, re.M).group(1)
+
+
+def test_package_has_the_source_version():
+    assert cohesive_disk.__version__ == source_version()
+
+
+def test_changelog_and_citation_name_the_version():
+    changelog = open(os.path.join(ROOT, "CHANGELOG.md")).read()
+    newest = re.search(r"^## ([0-9.]+)", changelog, re.M).group(1)
+    assert newest == source_version()
+    citation = open(os.path.join(ROOT, "CITATION.cff")).read()
+    assert re.search(r'^version: "([0-9.]+)"$', citation, re.M).group(1) == source_version()
+
+
+@pytest.mark.parametrize("program", ["cd-forces", "cd-rigidity", "cd-structure", "cd-elastic"])
+def test_post_processor_prints_the_version(program):
+    path = os.path.join(BUILD, "bin", program)
+    if not os.path.exists(path):
+        pytest.skip(f"{program} is not built")
+    out = subprocess.run([path, "--version"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == f"{program} (cohesive-disk {source_version()})"
+
+
+@requires_lammps
+def test_plugin_prints_the_version_at_load(tmp_path):
+    run = run_lammps("plugin load ${plugin}\n", tmp_path)
+    assert f"cohesive-disk {source_version()} (plugin for LAMMPS" in run.output
+    assert f"cohesive-disk {source_version()} (plugin for LAMMPS" in open(run.path("log.lammps")).read()
