@@ -11,6 +11,9 @@ diameters column is exact.  Positions and diameters depend on the seed only.
 >>> from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
 >>> pos, diam, side = make_istate(1400, 0.36, seed=1)
 >>> write_data("istate.data", pos, diam, side)
+>>> write_data("istate_um.data", pos, diam, side, length=10.0, mass=630.0)  # units micro
+
+Command line: ``python3 -m cohesive_disk.istate --help`` (examples/common/make_istate.py).
 """
 import math
 
@@ -132,18 +135,89 @@ def solid_fraction(diameters, side):
     return float(np.sum(math.pi * diameters ** 2 / 4.0) / side ** 2)
 
 
-def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk I-state"):
-    """Write a LAMMPS data file (atom_style sphere, masses d^2 through the density column) of
-    the disks; velocities (N, 2) optional."""
+def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk I-state",
+               length=1.0, mass=1.0):
+    """Write a LAMMPS data file (atom_style sphere) of the disks.  `pos`, `diameters` and `side`
+    are in units of a (the largest diameter), as make_istate returns them; the file holds them
+    times `length` (a in the scene's length unit, e.g. 10 for a = 10 um in ``units micro``) and
+    masses `mass` (d/a)^2 (`mass` = m(a) in the scene's mass unit) through the density column.
+    Velocities (N, 2), optional, are written as given (in the scene's units)."""
     n = len(diameters)
-    mass = diameters ** 2
-    density = mass / (4.0 / 3.0 * math.pi * (diameters / 2.0) ** 3)
+    masses = mass * diameters ** 2
+    d = diameters * length
+    density = masses / (4.0 / 3.0 * math.pi * (d / 2.0) ** 3)
     with open(path, "w") as fh:
         fh.write(f"{title}\n\n{n} atoms\n1 atom types\n\n")
-        fh.write(f"0 {side!r} xlo xhi\n0 {side!r} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
+        fh.write(f"0 {side * length!r} xlo xhi\n0 {side * length!r} ylo yhi\n"
+                 f"{-0.5 * length!r} {0.5 * length!r} zlo zhi\n\nAtoms # sphere\n\n")
         for k in range(n):
-            fh.write(f"{k + 1} 1 {diameters[k]!r} {density[k]!r} {pos[k, 0]!r} {pos[k, 1]!r} 0.0\n")
+            fh.write(f"{k + 1} 1 {d[k]!r} {density[k]!r} {pos[k, 0] * length!r} "
+                     f"{pos[k, 1] * length!r} 0.0\n")
         if velocities is not None:
             fh.write("\nVelocities\n\n")
             for k in range(n):
                 fh.write(f"{k + 1} {velocities[k, 0]!r} {velocities[k, 1]!r} 0.0 0.0 0.0 0.0\n")
+
+
+USAGE = """Write an I-state: N disks at random non-overlapping positions in a periodic square cell.
+
+    python3 -m cohesive_disk.istate --n 1400 --phi 0.26 --seed 1 --out istate.data
+    python3 -m cohesive_disk.istate --n 1400 --phi 0.36 --seed 1 --v0 9.48 --out istate_v0.data
+    python3 -m cohesive_disk.istate --n 400 --phi 0.26 --a 10 --ma 630 --out istate_um.data
+
+(examples/common/make_istate.py is the same command.)  With --v0 V0 (in units of
+V* = sqrt(F0 D0 / m(a)); give --vstar if D0 != 1e-3 a or the scene is not in reduced units) the
+disks get 2D Maxwell velocities of quadratic mean V0: each component normal with variance
+V0^2/2, the total momentum removed and the set rescaled so that <v^2> = V0^2 exactly (no
+spins).  --a and --ma write the state in the scene's units (a = the largest diameter in its
+length unit, m(a) its mass in the mass unit; e.g. 10 and 630 for 10 um toner in ``units
+micro``); by default both are 1, the paper's reduced units (``units lj``).  Positions and
+diameters depend on --seed only, so the same seed gives the same I-state with or without
+velocities and in any units.
+"""
+
+
+def main(argv=None):
+    """The command line (``python3 -m cohesive_disk.istate``, examples/common/make_istate.py)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python3 -m cohesive_disk.istate", description=USAGE,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", type=int, required=True, help="number of disks")
+    ap.add_argument("--phi", type=float, required=True, help="solid fraction Phi_I")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--out", required=True, help="LAMMPS data file to write")
+    ap.add_argument("--v0", type=float, default=None,
+                    help="Maxwell velocities of quadratic mean V0, in units of V* (method 2)")
+    ap.add_argument("--vstar", type=float, default=None,
+                    help="V* in the scene's velocity unit (default sqrt(1e-3), reduced units)")
+    ap.add_argument("--a", type=float, default=1.0,
+                    help="the largest diameter a in the scene's length unit (default 1)")
+    ap.add_argument("--ma", type=float, default=1.0,
+                    help="m(a), the mass of a disk of diameter a, in the scene's mass unit "
+                         "(default 1)")
+    a = ap.parse_args(argv)
+    if a.n < 1:
+        ap.error(f"--n {a.n}: must be >= 1")
+    if not 0.0 < a.phi < 0.7:
+        ap.error(f"--phi {a.phi}: must be in (0, 0.7)")
+    if a.a <= 0.0 or a.ma <= 0.0:
+        ap.error(f"--a {a.a:g} --ma {a.ma:g}: both must be > 0")
+    reduced = a.a == 1.0 and a.ma == 1.0
+    if a.v0 is not None and a.vstar is None and not reduced:
+        ap.error("--v0 with --a/--ma: give --vstar, V* = sqrt(F0 D0 / m(a)) in the scene's units")
+    vstar = math.sqrt(1e-3) if a.vstar is None else a.vstar
+    pos, diameters, side = make_istate(a.n, a.phi, a.seed)
+    velocities = None
+    if a.v0 is not None:
+        # a separate stream, so positions do not depend on whether velocities are drawn
+        velocities = maxwell_velocities(diameters, a.v0 * vstar,
+                                        np.random.default_rng([a.seed, 2]))
+    write_data(a.out, pos, diameters, side, velocities=velocities, length=a.a, mass=a.ma)
+    extra = f" V0={a.v0:g} V* (V*={vstar:g}{'' if a.vstar else ', default'})" if a.v0 is not None else ""
+    print(f"wrote {a.out}: N={a.n} phi={solid_fraction(diameters, side):.4f} "
+          f"L={side * a.a:.6g} (a={a.a:g}, m(a)={a.ma:g}){extra}")
+
+
+if __name__ == "__main__":
+    main()
