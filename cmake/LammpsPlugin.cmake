@@ -23,4 +23,5 @@ find_program(LAMMPS_EXECUTABLE NAMES lmp lmp_mpi PATHS "${LAMMPS_ROOT}/bin" "${L
 if(NOT LAMMPS_EXECUTABLE)
   message(FATAL_ERROR "No lmp executable in LAMMPS_ROOT='${LAMMPS_ROOT}' (bin/lmp or lmp)")
 endif()
+include(${PROJECT_SOURCE_DIR}/cmake/LammpsPython.cmake)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/env.sh.in ${PROJECT_BINARY_DIR}/env.sh @ONLY)
