@@ -372,9 +372,9 @@ def test_restart_example_keeps_the_contact_history_and_the_cell_state(tmp_path):
     assert len(written["c_pairs[2]"]) > 50 and np.any(np.abs(written["c_pairs[2]"]) > 1e-6)
     for column in written:
         assert np.array_equal(written[column], read[column]), column
-    log = open(tmp_path / "in.continue.log").read()
-    first_row = re.findall(r"^\s*Step.*\n\s*(\d+.*)$", log, re.M)[-1].split()
-    assert int(first_row[0]) == 4000 and float(first_row[4]) > 0  # f_baro[1]: eps_dot restored
+    last = lammps_log.thermo_tables(open(tmp_path / "in.continue.log").read())[-1]
+    assert last["Step"][0] == 4000 and last["f_baro[1]"][0] > 0  # eps_dot restored
+    assert last["phi"][0] > 0.26  # the monitor's named columns, as in every example
 
 
 @requires_lammps
@@ -410,3 +410,43 @@ def test_examples_load_the_plugin_without_lammps_plugin_path(tmp_path):
                               timeout=120)
         assert proc.returncode == 0, proc.stdout[-2000:]
         assert "EQUILIBRIUM METHOD1" in proc.stdout
+
+
+@requires_lammps
+def test_a_capped_stage_says_so_and_require_eq_makes_it_an_error(tmp_path):
+    """A method-1 run capped before equilibrium prints a CAPPED line naming the stage and the
+    cap (exit 0: the default, which the drivers read from the EQUILIBRIUM line); with
+    -var require_eq 1 it ends with exit status 4, its state written; an equilibrated stage
+    prints no CAPPED line."""
+    pos, diam, side = make_istate(60, 0.36, 1)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method1", "in.method1"), "-var", "data",
+           "istate.data", "-var", "out", "m1", "-var", "max_steps", "300", "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    capped = [l for l in proc.stdout.splitlines() if l.startswith("CAPPED:")]
+    assert capped == ["CAPPED: stage METHOD1 ended at its cap of 300 steps without equilibrium "
+                      "(its EQUILIBRIUM line: eq 0): its state is not an equilibrium state; "
+                      "-var settle_damping 1.0 settles it (docs/compute_cohesive_equilibrium.rst,"
+                      " Settling)"]
+    os.remove(tmp_path / "m1.atoms")
+    proc = subprocess.run(cmd + ["-var", "require_eq", "1"], cwd=tmp_path, env=ENV,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 4, proc.stdout[-2000:]
+    assert "STOP: -var require_eq 1 and stage METHOD1 is not in equilibrium" in proc.stdout
+    assert (tmp_path / "m1.atoms").exists() and (tmp_path / "m1.contacts").exists()
+
+
+@requires_lammps
+def test_equilibrated_stages_print_no_capped_line_and_logs_name_their_columns(method1, method2):
+    """The method-1 and method-2 runs of this module end every stage in equilibrium: no CAPPED
+    line; every thermo table of their logs has monitor.lmp's names (method 2 adds
+    aggregates), with no LAMMPS warning that a thermo_style reset them."""
+    for prefix, extra in ((method1[1], set()), (method2[1], {"aggregates"})):
+        text = open(os.path.join(os.path.dirname(prefix), "log.lammps")).read()
+        assert not re.search(r"^CAPPED:", text, re.M)
+        assert "previous thermo_modify settings will be lost" not in text
+        tables = lammps_log.thermo_tables(text)
+        assert tables
+        for table in tables:
+            assert {"phi", "z", "eq_force", "equilibrated", "Lx"} | extra <= set(table)
