@@ -387,8 +387,8 @@ def test_a_state_prefix_in_a_missing_folder_stops_the_run_at_its_start(tmp_path)
            "istate.data", "-var", "out", "out/m1", "-log", "none"]
     proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0
-    assert "Cannot open print file out/m1.probe" in proc.stdout + proc.stderr
-    assert "-var out_dir" in proc.stdout
+    assert ("ERROR: cannot write the states out/m1.*: the folder of -var out out/m1 is missing or "
+            "not writable; give it as -var out_dir DIR") in proc.stdout
     assert "Step" not in proc.stdout  # no thermo header: nothing was run
     proc = subprocess.run(cmd + ["-var", "out_dir", "out", "-var", "max_steps", "100"],
                           cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
