@@ -2,13 +2,16 @@
 (fenced by ``` or indented by four spaces after a blank line) and reStructuredText
 ``.. code-block::`` directives (with their language and ``:caption:``).
 
-A Block is (language, caption, lines): the language is "" when a page does not say; an RST
-block captioned with a file name (``:caption: in.toner``) is a file the page asks the user to
-write, not commands to run."""
+A Block is (language, caption, lines, skip): the language is "" when a page does not say; a
+block captioned with a file name (RST ``:caption: in.toner``, Markdown ```` ```lammps
+title="in.minimal" ````) is a file the page asks the user to write, not commands to run; a
+Markdown block marked ``skip="why"`` is one the page's test does not run, for the reason
+given (a placeholder path the reader fills in)."""
 import re
 from collections import namedtuple
 
-Block = namedtuple("Block", "language caption lines")
+Block = namedtuple("Block", "language caption lines skip", defaults=("",))
+_ATTRIBUTE = re.compile(r'(\w+)="([^"]*)"')
 
 _DIRECTIVE = re.compile(r"^\.\. (?:code-block|code|sourcecode)::\s*(\S*)\s*$")
 
@@ -18,9 +21,12 @@ def markdown_blocks(text):
     blocks, lines, k = [], text.splitlines(), 0
     while k < len(lines):
         if lines[k].startswith("```"):
-            language = lines[k][3:].strip()
+            info = lines[k][3:].strip()
+            language = info.split()[0] if info else ""
+            attributes = dict(_ATTRIBUTE.findall(info))
             end = next(e for e in range(k + 1, len(lines)) if lines[e].startswith("```"))
-            blocks.append(Block(language, "", lines[k + 1:end]))
+            blocks.append(Block(language, attributes.get("title", ""), lines[k + 1:end],
+                                attributes.get("skip", "")))
             k = end + 1
         elif lines[k].startswith("    ") and (k == 0 or not lines[k - 1].strip()):
             block = []
@@ -30,7 +36,7 @@ def markdown_blocks(text):
             blocks.append(Block("", "", block))
         else:
             k += 1
-    return [Block(b.language, b.caption, [line for line in b.lines if line.strip()])
+    return [b._replace(lines=[line for line in b.lines if line.strip()])
             for b in blocks if any(line.strip() for line in b.lines)]
 
 
@@ -56,7 +62,7 @@ def rst_blocks(text):
         while body and not body[-1].strip():
             body.pop()
         indent = min((len(b) - len(b.lstrip()) for b in body if b.strip()), default=0)
-        blocks.append(Block(language, caption, [b[indent:] for b in body if b.strip() or body]))
+        blocks.append(Block(language, caption, [b[indent:] for b in body]))
     return [b for b in blocks if any(line.strip() for line in b.lines)]
 
 
