@@ -441,8 +441,8 @@ def test_a_capped_stage_says_so_and_require_eq_makes_it_an_error(tmp_path):
 def test_equilibrated_stages_print_no_capped_line_and_logs_name_their_columns(method1, method2):
     """The method-1 and method-2 runs of this module end every stage in equilibrium: no CAPPED
     line; every thermo table of their logs has monitor.lmp's names (method 2 adds
-    aggregates), with no LAMMPS warning that a thermo_style reset them."""
-    for prefix, extra in ((method1[1], set()), (method2[1], {"aggregates"})):
+    v_aggregates), with no LAMMPS warning that a thermo_style reset them."""
+    for prefix, extra in ((method1[1], set()), (method2[1], {"v_aggregates"})):
         text = open(os.path.join(os.path.dirname(prefix), "log.lammps")).read()
         assert not re.search(r"^CAPPED:", text, re.M)
         assert "previous thermo_modify settings will be lost" not in text

@@ -104,7 +104,8 @@ def test_the_contact_history_survives_the_stage_restart(full, stage_end, restart
     for k in columns:
         balance = float(end[5 + k])      # c_eq[k] of the EQUILIBRIUM line
         assert balance > 0
-        assert first[f"c_eq[{k}]"][0] == pytest.approx(balance, rel=0.05), k
+        column = ("eq_force", "eq_moment", "eq_stress", "eq_kinetic")[k - 1]  # monitor.lmp's
+        assert first[column][0] == pytest.approx(balance, rel=0.05), k
 
 
 @requires_lammps
