@@ -450,3 +450,22 @@ def test_equilibrated_stages_print_no_capped_line_and_logs_name_their_columns(me
         assert tables
         for table in tables:
             assert {"phi", "z", "eq_force", "equilibrated", "Lx"} | extra <= set(table)
+
+
+@requires_lammps
+def test_method2_with_require_eq_stops_after_the_first_capped_stage(tmp_path):
+    """in.method2 -var require_eq 1: the aggregation capped (500 steps, several aggregates,
+    stop_unaggregated 0) ends the run with exit status 4 after its state and restart file are
+    written; no later stage starts from it."""
+    pos, diam, side = make_istate(40, 0.26, 3)
+    vel = maxwell_velocities(diam, 9.48 * math.sqrt(1e-3), np.random.default_rng(1))
+    write_data(tmp_path / "is.data", pos, diam, side, velocities=vel)
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "method2", "in.method2"), "-var", "data", "is.data",
+           "-var", "out", "m2", "-var", "agg_max_steps", "500", "-var", "require_eq", "1",
+           "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 4, proc.stdout[-2000:]
+    lines = proc.stdout.splitlines()
+    assert any(l.startswith("CAPPED: stage AGGREGATE ended at its cap of 500 steps") for l in lines)
+    assert not any(l.startswith("EQUILIBRIUM P0") for l in lines)
+    assert (tmp_path / "m2_agg.atoms").exists() and (tmp_path / "m2_agg.restart").exists()
