@@ -35,7 +35,7 @@ Checked after each block: its exit status, no LAMMPS ERROR, the files and lines 
 (``PROMISES``), and that every thermo table of every LAMMPS log it wrote names its columns the
 examples' way (``phi`` ..., ``cohesive_disk.log.thermo_tables``).
 
-Measured: ~60 s for all pages on 2 shared cores (alone); the double triangle (25 runs), the V0
+Measured: 17 s for all pages on 2 shared cores; the double triangle (25 runs), the V0
 scan and the flagship take most of it.
 """
 import glob
