@@ -145,7 +145,20 @@ std::vector<State> read_states(const Arguments &args)
   std::optional<std::int64_t> timestep;
   if (args.has("a")) args.number("a", 1.0, above(0.0));    // checked before the files are read
   if (args.has("timestep")) timestep = args.integer("timestep", 0, at_least(0));
-  return read_states(args.required("atoms"), args.required("contacts"), timestep);
+  const std::string atoms = args.required("atoms"), contacts = args.required("contacts");
+  // the columns are checked against the F0 and D0 the state was written with, when described
+  const StateDescription description = read_description(args);
+  PairLaw law;
+  law.source = description.path;
+  const auto value = [&](const char *name) -> std::optional<double> {
+    const auto it = description.coefficients.find(name);
+    if (it == description.coefficients.end()) return std::nullopt;
+    return it->second;
+  };
+  law.f0 = value("f0");
+  law.d0 = value("d0");
+  if (law.d0 && !(*law.d0 > 0.0)) law.d0.reset();    // no attraction: D0 unused
+  return read_states(atoms, contacts, timestep, law);
 }
 
 StateDescription read_description(const Arguments &args)

@@ -56,7 +56,8 @@ class Arguments {
 // Options every program takes: --atoms --contacts --json --timestep --a --help.
 extern const std::set<std::string> kStateOptions;
 
-// Reads the states named by --atoms/--contacts (and --timestep if given).
+// Reads the states named by --atoms/--contacts (and --timestep if given), their columns checked
+// against the F0 and D0 of the state's description when there is one (dump_reader.h).
 std::vector<State> read_states(const Arguments &args);
 
 // The description write_state.lmp writes beside a state, PREFIX.json for --atoms PREFIX.atoms

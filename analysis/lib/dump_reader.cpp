@@ -62,6 +62,7 @@ class LineSource {
   explicit LineSource(const std::string &path) : path_(path), in_(path)
   {
     if (!in_) throw InputError(path + ": cannot open file");
+    require_final_newline();
   }
   // Next line; false at end of file.
   bool next(std::string &line)
@@ -78,6 +79,26 @@ class LineSource {
     return line;
   }
   InputError error(const std::string &problem) const { return InputError(path_, line_, problem); }
+  // A LAMMPS dump ends every line with a newline: a last line without one was cut.
+  void require_final_newline()
+  {
+    in_.seekg(0, std::ios::end);
+    const std::streamoff size = in_.tellg();
+    if (size > 0) {
+      in_.seekg(size - 1);
+      if (in_.get() != '\n') {
+        in_.seekg(0);
+        long lines = 1;
+        for (char c; in_.get(c);)
+          lines += c == '\n';
+        throw InputError(path_, lines,
+                         "the file does not end with a newline: it was cut (truncated, a full "
+                         "disk?) inside its last line");
+      }
+    }
+    in_.clear();
+    in_.seekg(0);
+  }
   long line() const { return line_; }
   const std::string &path() const { return path_; }
 
@@ -228,10 +249,92 @@ std::size_t column(const DumpFrame &f, const std::string &path, const std::strin
                    "missing column '" + name + "' (timestep " + std::to_string(f.timestep) + ")");
 }
 
+std::string pair_text(const State &s, const Pair &p)
+{
+  return "pair (" + std::to_string(s.disks[p.i].id) + ", " + std::to_string(s.disks[p.j].id) + ")";
+}
+
+// F0 and D0 of one pair of atom types: the description's, or implied by its first rows.
+struct TypePairLaw {
+  std::optional<double> f0, d0;
+  std::string f0_source, d0_source;
+};
+
+// The rows must satisfy the law they were written with (see dump_reader.h): in contact
+// N = Ne + Nv - F0 (eq. (totalforce)), Ne >= 0; at a distance N = -F0 (1 - h/D0) (eq. (attrac)).
+void check_pair_law(const State &s, const std::vector<long> &lines, const std::string &path,
+                    const PairLaw &law)
+{
+  std::map<std::pair<int, int>, TypePairLaw> laws;
+  const auto law_of = [&](const Pair &p) -> TypePairLaw & {
+    const int a = s.disks[p.i].type, b = s.disks[p.j].type;
+    return laws[{std::min(a, b), std::max(a, b)}];
+  };
+  const std::string described = "from " + law.source;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Pair &p = s.pairs[k];
+    TypePairLaw &g = law_of(p);
+    if (g.f0) continue;
+    if (law.f0) {
+      g.f0 = law.f0;
+      g.f0_source = described;
+    } else if (p.contact) {
+      g.f0 = p.Ne + p.Nv - p.N;
+      g.f0_source = "implied by line " + std::to_string(lines[k]);
+    }
+  }
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Pair &p = s.pairs[k];
+    TypePairLaw &g = law_of(p);
+    if (g.d0 || p.contact) continue;
+    if (law.d0) {
+      g.d0 = law.d0;
+      g.d0_source = described;
+    } else if (g.f0 && p.h > 0.0 && p.N + *g.f0 > kForceTolerance * *g.f0) {
+      g.d0 = p.h * *g.f0 / (p.N + *g.f0);
+      g.d0_source = "implied by line " + std::to_string(lines[k]);
+    }
+  }
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Pair &p = s.pairs[k];
+    const TypePairLaw &g = law_of(p);
+    const auto fail = [&](const std::string &problem) {
+      return InputError(path, lines[k],
+                        pair_text(s, p) + ": " + problem + " (a relabelled header?)");
+    };
+    const std::string f0_text =
+        g.f0 ? "F0 = " + format_number(*g.f0) + " (" + g.f0_source + ")" : std::string();
+    if (p.contact) {
+      const double f0 = *g.f0;
+      const double tol =
+          kForceTolerance * std::max({std::fabs(p.N), std::fabs(p.Ne), std::fabs(p.Nv), f0});
+      if (p.Ne < -tol)
+        throw fail("column Ne = " + format_number(p.Ne) + " < 0 in a contact (Ne = -K_N h >= 0)");
+      if (f0 < -tol)
+        throw fail("columns N, Ne, Nv imply F0 = Ne + Nv - N = " + format_computed(f0) +
+                   " < 0 (N = " + format_number(p.N) + ", Ne = " + format_number(p.Ne) +
+                   ", Nv = " + format_number(p.Nv) + ")");
+      if (!(std::fabs(p.N - (p.Ne + p.Nv - f0)) <= tol))
+        throw fail("columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = " +
+                   format_number(p.N) + ", Ne = " + format_number(p.Ne) +
+                   ", Nv = " + format_number(p.Nv) + ", " + f0_text);
+      continue;
+    }
+    const double tol = kForceTolerance * std::max(std::fabs(p.N), g.f0 ? *g.f0 : 0.0);
+    if (p.N > tol || (g.f0 && p.N < -*g.f0 - tol))
+      throw fail("column N = " + format_number(p.N) + " of a distant pair is not in [-F0, 0]" +
+                 (g.f0 ? " (" + f0_text + ")" : std::string(" (an attraction)")));
+    if (g.f0 && g.d0 && !(std::fabs(p.N + *g.f0 * (1.0 - p.h / *g.d0)) <= tol))
+      throw fail("columns N, h contradict N = -F0 (1 - h/D0) of a distant pair: N = " +
+                 format_number(p.N) + ", h = " + format_number(p.h) + ", " + f0_text +
+                 ", D0 = " + format_number(*g.d0) + " (" + g.d0_source + ")");
+  }
+}
+
 }    // namespace
 
 State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
-                 const std::string &contacts_path)
+                 const std::string &contacts_path, const PairLaw &law)
 {
   State s;
   s.timestep = atoms.timestep;
@@ -286,6 +389,7 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
   for (int k = 0; k < 9; ++k)
     c[k] = column(pairs, contacts_path, names[k]);
   std::set<std::pair<int, int>> seen;
+  std::vector<long> pair_lines;
   s.pairs.reserve(pairs.rows());
   for (std::size_t r = 0; r < pairs.rows(); ++r) {
     const long line = pairs.row_lines[r];
@@ -331,12 +435,14 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
                            " (the files do not describe the same state, or the dump has too "
                            "few digits: dump_modify format float %.17g)");
     s.pairs.push_back(p);
+    pair_lines.push_back(line);
   }
+  check_pair_law(s, pair_lines, contacts_path, law);
   return s;
 }
 
 std::vector<State> read_states(const std::string &atoms_path, const std::string &contacts_path,
-                               std::optional<std::int64_t> timestep)
+                               std::optional<std::int64_t> timestep, const PairLaw &law)
 {
   const std::vector<DumpFrame> atoms = read_dump_frames(atoms_path, "ATOMS");
   const std::vector<DumpFrame> pairs = read_dump_frames(contacts_path, "ENTRIES");
@@ -357,7 +463,7 @@ std::vector<State> read_states(const std::string &atoms_path, const std::string 
                        "timestep " + std::to_string(f.timestep) + " has no frame in " +
                            contacts_path + " (mismatched timesteps)");
     if (timestep && *timestep != f.timestep) continue;
-    states.push_back(make_state(f, atoms_path, *it->second, contacts_path));
+    states.push_back(make_state(f, atoms_path, *it->second, contacts_path, law));
   }
   for (const DumpFrame &f : pairs)
     if (!atom_steps.count(f.timestep))

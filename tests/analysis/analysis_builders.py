@@ -5,9 +5,13 @@ import numpy as np
 from cohesive_disk import Box, PairKind, State, write_state
 
 
-def make_state(x, radius, pairs, box=(100.0, 100.0), timestep=0, forces=None):
+def make_state(x, radius, pairs, box=(100.0, 100.0), timestep=0, forces=None, f0=None, d0=None):
     """State with disks at x (N, 2) and the given pairs [(i, j, contact), ...] (0-based indices).
-    forces: optional dict column -> per-pair values (N, Ne, Nv, T, Gr)."""
+    forces: optional dict column -> per-pair values (N, Ne, Nv, T, Gr).
+
+    The columns satisfy the pair law the readers check (dump_reader.h): a contact's Ne, unless
+    given, is N + F0 - Nv, F0 being f0 or the least F0 >= 0 that keeps every Ne >= 0; a distant
+    pair's N is -F0 (1 - h/D0), D0 being d0 or twice the largest distant gap."""
     x = np.asarray(x, float)
     radius = np.broadcast_to(np.asarray(radius, float), (len(x),)).copy()
     b = Box(np.zeros(2), np.asarray(box, float))
@@ -23,6 +27,19 @@ def make_state(x, radius, pairs, box=(100.0, 100.0), timestep=0, forces=None):
                "contact": np.array([p[2] for p in pairs], int)}
     for c in ("N", "Ne", "Nv", "T", "Gr"):
         s.pairs[c] = np.asarray((forces or {}).get(c, np.zeros(m)), float) * np.ones(m)
+    p = s.pairs
+    contact = p["contact"] == PairKind.CONTACT
+    if "Ne" in (forces or {}):
+        law_f0 = p["Ne"][contact] + p["Nv"][contact] - p["N"][contact]
+        f0 = f0 if f0 is not None else (law_f0[0] if law_f0.size else 0.0)
+    else:
+        if f0 is None:
+            f0 = max(0.0, float(np.max(p["Nv"] - p["N"], where=contact, initial=0.0)))
+        p["Ne"] = np.where(contact, p["N"] + f0 - p["Nv"], 0.0)
+    distant = p["contact"] == PairKind.DISTANT
+    if np.any(distant):
+        d0 = d0 if d0 is not None else 2.0 * float(np.max(gap[distant]))
+        p["N"] = np.where(distant, -f0 * (1.0 - gap / d0), p["N"])
     return s
 
 
@@ -71,5 +88,5 @@ def chain(n):
     return np.column_stack([50 + D * np.arange(n), np.full(n, 50.0)])
 
 
-def cluster_state(x, box=(100.0, 100.0)):
-    return make_state(x, 0.5, neighbour_pairs(x, 0.5, box), box)
+def cluster_state(x, box=(100.0, 100.0), f0=None):
+    return make_state(x, 0.5, neighbour_pairs(x, 0.5, box), box, f0=f0)

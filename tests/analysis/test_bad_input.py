@@ -1,6 +1,7 @@
 """A corpus of broken dumps: every program (and the Python reader) must stop with a message
 naming the file, the line and the problem, and a non-zero exit code; never crash."""
 
+import json
 from pathlib import Path
 
 import pytest
@@ -59,6 +60,14 @@ CORPUS = [
     (None, "bad/short_row.contacts", "short_row.contacts", 12, "expected 9"),
     (None, "bad/truncated.contacts", "truncated.contacts", 12, "truncated"),
     (None, "bad/inf.contacts", "inf.contacts", 10, "not finite"),
+    # cut inside the last value (a full disk): still parses, but a dump ends with a newline
+    ("bad/no_final_newline.atoms", None, "no_final_newline.atoms", 12,
+     "does not end with a newline: it was cut"),
+    (None, "bad/no_final_newline.contacts", "no_final_newline.contacts", 12,
+     "does not end with a newline: it was cut"),
+    # `Ne N` for `N Ne`: the columns contradict N = Ne + Nv - F0 (issue 33)
+    (None, "bad/relabelled_header.contacts", "relabelled_header.contacts", 10,
+     "pair (1, 2): columns N, Ne, Nv imply F0 = Ne + Nv - N = -1 < 0"),
 ]
 
 
@@ -190,3 +199,37 @@ def test_missing_files_and_help():
     for program in ("cd-rigidity", "cd-forces", "cd-structure"):
         proc = run(program, "--help")
         assert proc.returncode == 0 and proc.stdout.startswith("usage: " + program)
+
+
+# The pair law the columns must satisfy: F0 and D0 from the description PREFIX.json when there is
+# one, else implied by the rows (dump_reader.h). good.contacts implies F0 = 1, D0 = 0.00025.
+LAW_CASES = [
+    # (description's coefficients, (line, replaced by), line of the message, words of the problem)
+    ({"f0": 1.0, "d0": 1e-3}, None, 12,
+     "pair (1, 3): columns N, h contradict N = -F0 (1 - h/D0) of a distant pair: N = -0.2, "
+     "h = 0.0002, F0 = 1 (from"),
+    ({"f0": 2.0, "d0": 2.5e-4}, None, 10,
+     "pair (1, 2): columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = 0.5, Ne = 1.5, "
+     "Nv = 0, F0 = 2 (from"),
+    ({}, (11, "2 3 -1.1 -0.1 0.0 0.0 0.0 -1.0e-5 1"), 11, "column Ne = -0.1 < 0 in a contact"),
+    ({}, (12, "1 3 0.1 0.0 0.0 0.0 0.0 0.0002 0"), 12,
+     "column N = 0.1 of a distant pair is not in [-F0, 0] (F0 = 1 (implied by line 10))"),
+]
+
+
+@pytest.mark.parametrize("coefficients,row,line,problem", LAW_CASES)
+def test_columns_must_satisfy_the_pair_law(tmp_path, coefficients, row, line, problem):
+    atoms = GOOD_ATOMS.read_text()
+    contacts = GOOD_CONTACTS.read_text().splitlines()
+    if row is not None:
+        contacts[row[0] - 1] = row[1]
+    (tmp_path / "s.atoms").write_text(atoms)
+    (tmp_path / "s.contacts").write_text("\n".join(contacts) + "\n")
+    if coefficients:
+        (tmp_path / "s.json").write_text(json.dumps({"coefficients": coefficients}))
+    with pytest.raises(DumpError) as err:
+        read_states(tmp_path / "s")
+    assert f"s.contacts:{line}: " in str(err.value) and problem in str(err.value), err.value
+    proc = run("cd-forces", "--atoms", tmp_path / "s.atoms", "--contacts", tmp_path / "s.contacts",
+               check=False)
+    assert proc.returncode == 2 and proc.stderr.strip() == f"cd-forces: error: {err.value}"

@@ -220,7 +220,8 @@ def test_bad_dumps_are_rejected_like_by_the_other_programs(atoms, contacts, file
 
 def test_described_stiffness_is_the_default_and_options_win(tmp_path):
     x, box = triangular_lattice(4, 4)
-    state = make_state(x, 0.5 - 1e-7, neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6), box)
+    state = make_state(x, 0.5 - 1e-7, neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6), box,
+                       f0=1.0)
     prefix = save(tmp_path, "described", state)
     with open(f"{prefix}.json", "w") as f:
         json.dump({"format": "cohesive-disk state 1", "units": "lj", "a": 1, "pressure": None,

@@ -14,7 +14,7 @@ COEFFICIENTS = dict(kn=1e4, kt=5e3, zeta=0.8, mu=0.5, f0=2.0, d0=1e-3, kr=0.0, m
 
 
 def described(tmp_path, coefficients=COEFFICIENTS, name="s"):
-    prefix = save(tmp_path, name, cluster_state(triangle()))
+    prefix = save(tmp_path, name, cluster_state(triangle(), f0=coefficients["f0"]))
     with open(f"{prefix}.json", "w") as f:
         json.dump({"format": "cohesive-disk state 1", "units": "lj", "a": 1,
                    "coefficients": coefficients, "pressure": 0.0, "pstar": 0.0}, f)

@@ -21,6 +21,11 @@ ATOM_COLUMNS_REQUIRED = ("id", "x", "y", "radius")
 # |r_ij| - R_i - R_j from the positions (minimum image). As in dump_reader.h.
 GAP_TOLERANCE = 1e-6
 BOX_TOLERANCE = 1e-9
+# The columns must satisfy the pair law (within FORCE_TOLERANCE of the row's largest force):
+# N = Ne + Nv - F0 with Ne >= 0 in contact, N = -F0 (1 - h/D0) at a distance, F0 and D0 from the
+# description PREFIX.json or implied by the rows (one pair law per pair of types). As in
+# dump_reader.h, which explains the rule.
+FORCE_TOLERANCE = 1e-6
 
 
 class DumpError(ValueError):
@@ -46,7 +51,11 @@ def _is_integer(v, limit=9.0e15):
 def _frames(path, table_item):
     count_item = "NUMBER OF ATOMS" if table_item == "ATOMS" else "NUMBER OF ENTRIES"
     with open(path) as f:
-        lines = f.read().splitlines()
+        text = f.read()
+    lines = text.splitlines()
+    if text and not text.endswith("\n"):
+        raise DumpError(path, len(lines), "the file does not end with a newline: it was cut "
+                                          "(truncated, a full disk?) inside its last line")
     pos = 0
     frames = []
 
@@ -183,7 +192,7 @@ def _same_box(a, b):
                 and tuple(a.periodic) == tuple(b.periodic))
 
 
-def _make_state(atoms, atoms_path, pairs, contacts_path):
+def _make_state(atoms, atoms_path, pairs, contacts_path, law=None):
     """One state from matching frames, checked as make_state() in dump_reader.cpp."""
     timestep = atoms["timestep"]
     n = len(atoms["rows"])
@@ -216,7 +225,81 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
     state.pairs = {c: v[kept] for c, v in columns.items()}
     for c in ("id1", "id2", "contact"):
         state.pairs[c] = state.pairs[c].astype(np.int64)
+    _check_pair_law(state, pairs["header"] + 1 + kept, contacts_path, law or {})
     return state
+
+
+def _type_pair_laws(state, keys, lines, law):
+    """{(type, type): [F0, F0 source, D0, D0 source]} of the pairs: the description's values
+    (law: {"f0", "d0", "source"}), else implied by the first rows (see dump_reader.h)."""
+    p = state.pairs
+    laws = {}
+    described = f"from {law.get('source')}"
+    for k, key in enumerate(keys):
+        g = laws.setdefault(key, [None, "", None, ""])
+        if g[0] is None:
+            if law.get("f0") is not None:
+                g[0:2] = [float(law["f0"]), described]
+            elif p["contact"][k] == PairKind.CONTACT:
+                g[0:2] = [p["Ne"][k] + p["Nv"][k] - p["N"][k], f"implied by line {lines[k]}"]
+    for k, key in enumerate(keys):
+        g = laws[key]
+        if g[2] is not None or p["contact"][k] == PairKind.CONTACT:
+            continue
+        if law.get("d0") is not None:
+            g[2:4] = [float(law["d0"]), described]
+        elif g[0] is not None and p["h"][k] > 0.0 and p["N"][k] + g[0] > FORCE_TOLERANCE * g[0]:
+            g[2:4] = [p["h"][k] * g[0] / (p["N"][k] + g[0]), f"implied by line {lines[k]}"]
+    return laws
+
+
+def _check_pair_law(state, lines, contacts_path, law):
+    """Raise at the first pair row that contradicts the pair law, as check_pair_law() in
+    dump_reader.cpp: the row, the columns and the law's values in the message."""
+    p = state.pairs
+    if not len(p["N"]):
+        return
+    i, j = state.pair_indices()
+    keys = list(zip(np.minimum(state.types[i], state.types[j]).tolist(),
+                    np.maximum(state.types[i], state.types[j]).tolist()))
+    laws = _type_pair_laws(state, keys, lines, law)
+    nan = float("nan")
+    f0 = np.array([nan if laws[k][0] is None else laws[k][0] for k in keys])
+    d0 = np.array([nan if laws[k][2] is None else laws[k][2] for k in keys])
+    n, ne, nv, h = p["N"], p["Ne"], p["Nv"], p["h"]
+    contact = p["contact"] == PairKind.CONTACT
+    tol = FORCE_TOLERANCE * np.fmax(np.maximum(np.abs(n), np.where(
+        contact, np.maximum(np.abs(ne), np.abs(nv)), 0.0)), np.nan_to_num(f0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        bad_contact = contact & ((ne < -tol) | (f0 < -tol) | ~(np.abs(n - (ne + nv - f0)) <= tol))
+        out_of_range = (n > tol) | (n < np.where(np.isnan(f0), -np.inf, -f0) - tol)
+        law_known = ~np.isnan(f0) & ~np.isnan(d0)
+        bad_distant = ~contact & (out_of_range | (law_known & ~(np.abs(n + f0 * (1.0 - h / d0))
+                                                                <= tol)))
+    bad = np.nonzero(bad_contact | bad_distant)[0]
+    if not bad.size:
+        return
+    k = bad[0]
+    g = laws[keys[k]]
+    f0_text = f"F0 = {_format(g[0])} ({g[1]})" if g[0] is not None else ""
+    if contact[k]:
+        if ne[k] < -tol[k]:
+            problem = f"column Ne = {_format(ne[k])} < 0 in a contact (Ne = -K_N h >= 0)"
+        elif f0[k] < -tol[k]:
+            problem = (f"columns N, Ne, Nv imply F0 = Ne + Nv - N = {f0[k]:.6g} < 0 (N = "
+                       f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])})")
+        else:
+            problem = (f"columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = "
+                       f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])}, {f0_text}")
+    elif out_of_range[k]:
+        problem = (f"column N = {_format(n[k])} of a distant pair is not in [-F0, 0] "
+                   + (f"({f0_text})" if g[0] is not None else "(an attraction)"))
+    else:
+        problem = (f"columns N, h contradict N = -F0 (1 - h/D0) of a distant pair: N = "
+                   f"{_format(n[k])}, h = {_format(h[k])}, {f0_text}, D0 = {_format(g[2])} "
+                   f"({g[3]})")
+    raise DumpError(contacts_path, lines[k], f"pair ({state.ids[i[k]]}, {state.ids[j[k]]}): "
+                                             f"{problem} (a relabelled header?)")
 
 
 def _integers(v, limit=9.0e15):
@@ -330,12 +413,25 @@ def read_description(atoms_path, coefficients=None):
     return description
 
 
+def _described_law(atoms_path):
+    """F0 and D0 the files were written with, from PREFIX.json itself (the values a caller
+    overrides do not change what the columns must satisfy): {"f0", "d0", "source"}."""
+    description = read_description(atoms_path)
+    if description is None:
+        return {}
+    c = description["coefficients"]
+    path = atoms_path[:-len(".atoms")] + ".json"
+    d0 = c.get("d0")
+    return {"f0": c.get("f0"), "d0": d0 if d0 is not None and d0 > 0 else None, "source": path}
+
+
 def read_states(prefix_or_paths, coefficients=None):
     """Every state of PREFIX.atoms / PREFIX.contacts (or an (atoms, contacts) pair of paths),
     each with the description PREFIX.json if there is one (read_description; `coefficients`,
     a dict, override its values)."""
     atoms_path, contacts_path = _paths(prefix_or_paths)
     description = read_description(atoms_path, coefficients)
+    law = _described_law(atoms_path)
     atom_frames = _frames(atoms_path, "ATOMS")
     pair_frames = {}
     for f in _frames(contacts_path, "ENTRIES"):
@@ -351,7 +447,7 @@ def read_states(prefix_or_paths, coefficients=None):
         if step not in pair_frames:
             raise DumpError(atoms_path, f["first"], f"timestep {step} has no frame in "
                                                     f"{contacts_path} (mismatched timesteps)")
-        states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path))
+        states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path, law))
         states[-1].description = description
     for step, f in pair_frames.items():
         if step not in atom_steps:
