@@ -1,6 +1,7 @@
 """Force statistics on hand-made states whose answers are known."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -136,3 +137,31 @@ def test_fractions_are_exact_ratios_of_counts(tmp_path):
     out = run_json("cd-forces", save(tmp_path, "tri", state))
     assert out["rattler_fraction"] == 39 / 42 and out["x_k"][2] == 3 / 42
     assert out["z_star"] == 2 * 3 / 3  # 3 force-carrying pairs among the 3 backbone disks
+
+
+def test_z_counts_contacts_and_distant_attractions(tmp_path):
+    """3 x 3 periodic lattice: rows in contact (overlap 1e-5), columns at a gap 2e-4 < D0 held by
+    the distant attraction alone. Every disk has 2 contacts and 2 distant pairs: z = 4 =
+    z_contacts + z_distant = 2 + 2, all of them attractive (N = Ne - F0 = -0.9, and
+    N = -F0 (1 - h/D0) = -0.8 at a distance, eq. (attrac))."""
+    n, dx, dy = 3, 1.0 - 1e-5, 1.0 + 2e-4
+    x = np.array([[(i + 0.5) * dx, (j + 0.5) * dy] for j in range(n) for i in range(n)])
+    idx = lambda i, j: (j % n) * n + (i % n)  # noqa: E731
+    rows = [(idx(i, j), idx(i + 1, j), 1) for j in range(n) for i in range(n)]
+    columns = [(idx(i, j), idx(i, j + 1), 0) for j in range(n) for i in range(n)]
+    state = make_state(x, 0.5, rows + columns, (n * dx, n * dy), f0=1.0, d0=1e-3,
+                       forces={"N": np.full(18, -0.9)})
+    prefix = save(tmp_path, "mixed", state)
+    with open(f"{prefix}.json", "w") as f:
+        json.dump({"coefficients": {"kn": 1e4, "kt": 1e4, "f0": 1.0, "d0": 1e-3}}, f)
+    out = run_json("cd-forces", prefix)
+    assert (out["n_contacts"], out["n_distant"], out["n_pairs"]) == (9, 9, 18)
+    assert out["z_contacts"] == pytest.approx(2.0) and out["z_distant"] == pytest.approx(2.0)
+    assert out["z"] == pytest.approx(4.0) == out["z_contacts"] + out["z_distant"]
+    assert out["z_minus"] == pytest.approx(4.0) and out["z_plus"] == 0.0
+    assert out["N_minus_mean"] == pytest.approx(-0.85, rel=1e-9)
+    # every disk holds its 4 pairs: no rattler, z* = z
+    assert out["x_k"][4] == pytest.approx(1.0) and out["z_star"] == pytest.approx(4.0)
+    # Rumpf, eq. (rumpf2D), with z = 4 (contacts and distant pairs)
+    rumpf = 7 * np.pi / 9 * out["pressure"] / (4.0 * out["phi"])
+    assert out["rumpf_ratio"] == pytest.approx(-0.85 / rumpf, rel=1e-9)
