@@ -12,10 +12,13 @@ using namespace cohesive_disk;
 
 static const char *kUsage =
     R"(usage: cd-elastic --atoms FILE --contacts FILE [--json OUT] [options]
-  --model M        friction (default), rolling, frictionless: the rows of G, as in cd-rigidity
+  --model M        friction, rolling, frictionless: the rows of G, as in cd-rigidity (default:
+                   the described scene's: frictionless if mu = 0, rolling if kr and mur > 0,
+                   else friction; friction without a description)
   --kn K --kt K --kr K --f0 F --d0 D   contact stiffnesses (defaults as cd-rigidity: the
                    state's description PREFIX.json if any, else kn 1e5, kt = kn,
-                   kr = 1e-4 kn a^2, f0 1, d0 1e-3; a distant pair has -f0/d0)
+                   kr = 1e-4 kn a^2, f0 1, d0 1e-3; a distant pair has -f0/d0); kt 0 is
+                   accepted with the frictionless model
   --prestress      add the geometric term -N/l of the pair forces to K
   --modes N        non-zero modes wanted beyond the zero and negative ones (default 20)
   --no-modes       moduli only
@@ -27,6 +30,7 @@ static const char *kUsage =
   --csv-prefix P   write P_modes.csv, P_dos.csv, P_mode_vectors.csv (last state)
   --timestep T     analyse this timestep only (default: every state; top-level keys = last)
   --a A            length unit (default: largest diameter)
+Values not given as options are named on standard error (one line) and in parameter_sources.
 JSON: moduli{C, C_affine, bulk, shear, ...}, zero_pivots, mechanisms, modes{omega2, ...}
 (see docs/elastic.rst)
 )";
@@ -101,7 +105,8 @@ static nlohmann::json to_json(const ModeSpectrum &s, const DensityOfStates &dos)
 static void analyse(const Arguments &args)
 {
   const StateDescription description = read_description(args);
-  RigidityOptions rig = read_stiffness_options(args, description);
+  ParameterSources sources;
+  RigidityOptions rig = read_stiffness_options(args, description, sources);
   ElasticOptions eopt;
   eopt.prestress = args.has("prestress");
   eopt.zero_pivot_tolerance = args.number("pivot-tolerance", 1e-10, between(0, 1, false, false));
@@ -114,7 +119,8 @@ static void analyse(const Arguments &args)
   mopt.pivot_tolerance = eopt.zero_pivot_tolerance;
   const long bins = args.integer("dos-bins", 40, at_least(1));
   const std::vector<State> states = read_states(args);
-  complete_stiffness_options(args, states, rig);
+  complete_stiffness_options(args, states, rig, sources);
+  report_parameter_sources(sources, description.path);
   eopt.rigidity = mopt.rigidity = rig;
   const bool modes = !args.has("no-modes");
   nlohmann::json per_state = nlohmann::json::array();
@@ -137,7 +143,7 @@ static void analyse(const Arguments &args)
     }
     per_state.push_back(one);
   }
-  write_json(args, run_output(per_state, rig, args, description));
+  write_json(args, run_output(per_state, rig, args, description, sources));
 }
 
 int main(int argc, char **argv)

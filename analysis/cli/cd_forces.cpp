@@ -17,6 +17,8 @@ static const char *kUsage = R"(usage: cd-forces --atoms FILE --contacts FILE [--
   --force-unit U      unit of the p.d.f. of N: F0 (default) or mean (<N> over all pairs)
   --bins B            bins of the p.d.f. of N (default 50)
 PREFIX.json: the state's description beside --atoms PREFIX.atoms (write_state.lmp), if any.
+Values not given as options (f0, a) are named on standard error (one line) and in
+parameter_sources.
 JSON: z, z_plus, z_minus, z_zero, z_star, x_k, rattler_fraction, phi, N_plus_mean, N_minus_mean,
       N_plus_rms, N_minus_rms, F_perc, rumpf_ratio, pressure, ... (see docs/analysis.rst)
 )";
@@ -26,7 +28,8 @@ static void analyse(const Arguments &args)
 {
   ForceOptions opt;
   const StateDescription description = read_description(args);
-  opt.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0));
+  ParameterSources sources;
+  opt.f0 = coefficient(args, description, "f0", 1.0, at_least(0.0), false, &sources);
   opt.tolerance = args.has("tol") ? args.number("tol", 0.0, at_least(0.0)) : -1.0;
   const std::string unit = args.choice("force-unit", "F0", {"F0", "mean"});
   const int bins = static_cast<int>(args.integer("bins", 50, between(1, 1e6, true, true)));
@@ -34,6 +37,9 @@ static void analyse(const Arguments &args)
     throw std::invalid_argument("--force-unit F0 needs --f0 > 0, got " + format_value(opt.f0));
   const std::vector<State> states = read_states(args);
   opt.length_unit = length_unit(args, states);
+  sources.push_back({"a", format_value(opt.length_unit), args.has("a") ? "option" : "default",
+                     args.has("a") ? "" : "largest diameter"});
+  report_parameter_sources(sources, description.path);
   std::vector<ForceStatistics> stats;
   std::vector<nlohmann::json> per_state;
   std::vector<long> timesteps;
@@ -51,6 +57,7 @@ static void analyse(const Arguments &args)
   out["a"] = opt.length_unit;
   out["F0"] = opt.f0;
   out["n_states"] = states.size();
+  out["parameter_sources"] = sources_json(sources);
   if (states.size() > 1) out["states"] = per_state;
   if (args.has("csv-prefix")) {
     const double value = unit == "F0" ? opt.f0 : mean_n;

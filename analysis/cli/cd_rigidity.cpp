@@ -8,7 +8,9 @@ using namespace cohesive_disk;
 
 static const char *kUsage =
     R"(usage: cd-rigidity --atoms FILE --contacts FILE [--json OUT] [options]
-  --model M        friction (2 rows per contact, default), rolling (3), frictionless (1; no rotations)
+  --model M        friction (2 rows per contact), rolling (3), frictionless (1; no rotations);
+                   default: the described scene's (frictionless if mu = 0, rolling if kr and
+                   mur > 0, else friction), friction without a description
   --fixed-cell     no cell-strain degrees of freedom (default: 2 strains, eps_x and eps_y)
   --svd-limit L      rank by dense SVD when min(M, N_f) <= L (default 1500), else by SuiteSparseQR;
                    -1: both (they must agree for identity_holds)
@@ -17,7 +19,9 @@ static const char *kUsage =
   --kn K --kt K --kr K --f0 F --d0 D   contact stiffness for K = G^T Kc G (defaults: the
                    values of PREFIX.json, the state's description beside --atoms PREFIX.atoms
                    written by write_state.lmp, kr and d0 there only if > 0; else kn 1e5,
-                   kt = kn, kr = 1e-4 kn a^2, f0 1, d0 1e-3; distant pairs -f0/d0)
+                   kt = kn, kr = 1e-4 kn a^2, f0 1, d0 1e-3; distant pairs -f0/d0);
+                   kt 0 is accepted with the frictionless model
+Values not given as options are named on standard error (one line) and in parameter_sources.
 JSON: N_f, M, rank, h, k, positive_definite, model, identity_holds, ... (see docs/analysis.rst)
 )";
 
@@ -55,15 +59,17 @@ static nlohmann::json to_json(const RigidityResult &r, std::int64_t timestep)
 static void analyse(const Arguments &args)
 {
   const StateDescription description = read_description(args);
-  RigidityOptions opt = read_stiffness_options(args, description);
+  ParameterSources sources;
+  RigidityOptions opt = read_stiffness_options(args, description, sources);
   opt.fixed_cell = args.has("fixed-cell");
   opt.svd_limit = args.integer("svd-limit", 1500, at_least(-1));
   const std::vector<State> states = read_states(args);
-  complete_stiffness_options(args, states, opt);
+  complete_stiffness_options(args, states, opt, sources);
+  report_parameter_sources(sources, description.path);
   nlohmann::json per_state = nlohmann::json::array();
   for (const State &s : states)
     per_state.push_back(to_json(compute_rigidity(s, opt), s.timestep));
-  write_json(args, run_output(per_state, opt, args, description));
+  write_json(args, run_output(per_state, opt, args, description, sources));
 }
 
 int main(int argc, char **argv)

@@ -14,8 +14,10 @@
 using namespace cohesive_disk;
 
 static const char *kUsage =
-    R"(usage: cd-structure --atoms FILE --contacts FILE [--json OUT] [options]
+    R"(usage: cd-structure --atoms FILE [--contacts FILE] [--json OUT] [options]
        cd-structure --fit-input CSV --phi PHI [--json OUT] [--fit-kmin K --fit-kmax K]
+  --contacts FILE    optional: everything here needs the positions alone; when given, the
+                     two files are checked against each other as by the other programs
   --timestep T       one timestep (default: I(k) averaged over every state, standard errors)
   --a A              length unit (default: largest diameter)
   --spacing D        grid spacing, in (0, a/2] (default a/100)
@@ -68,7 +70,7 @@ static void analyse(const Arguments &args)
       throw std::invalid_argument("option --hole-connectivity must be 4 or 8, got " +
                                   std::to_string(opt.hole_connectivity));
     if (args.has("spacing")) args.number("spacing", 0.01, above(0.0));
-    const std::vector<State> states = read_states(args);
+    const std::vector<State> states = read_positions(args);    // I(k), holes: positions only
     a = length_unit(args, states);
     // the grid must resolve the disks: at least two nodes across the largest one
     opt.spacing = args.number("spacing", a / 100.0, between(0.0, a / 2.0, false, true));

@@ -140,11 +140,26 @@ std::string Arguments::choice(const std::string &name, const std::string &fallba
   throw std::invalid_argument("option --" + name + " must be one of " + list + ", got '" + v + "'");
 }
 
-std::vector<State> read_states(const Arguments &args)
+namespace {
+std::optional<std::int64_t> timestep_option(const Arguments &args)
 {
   std::optional<std::int64_t> timestep;
   if (args.has("a")) args.number("a", 1.0, above(0.0));    // checked before the files are read
   if (args.has("timestep")) timestep = args.integer("timestep", 0, at_least(0));
+  return timestep;
+}
+}    // namespace
+
+std::vector<State> read_positions(const Arguments &args)
+{
+  if (args.has("contacts")) return read_states(args);
+  const std::optional<std::int64_t> timestep = timestep_option(args);
+  return read_atom_states(args.required("atoms"), timestep);
+}
+
+std::vector<State> read_states(const Arguments &args)
+{
+  const std::optional<std::int64_t> timestep = timestep_option(args);
   const std::string atoms = args.required("atoms"), contacts = args.required("contacts");
   // the columns are checked against the F0 and D0 the state was written with, when described
   const StateDescription description = read_description(args);
@@ -191,16 +206,46 @@ StateDescription read_description(const Arguments &args)
 
 double coefficient(const Arguments &args, const StateDescription &description,
                    const std::string &name, double fallback, const Range &range,
-                   bool zero_is_absent)
+                   bool zero_is_absent, ParameterSources *sources)
 {
-  if (args.has(name)) return args.number(name, fallback, range);
+  const auto taken = [&](double value, const std::string &source) {
+    if (sources) sources->push_back({name, format_value(value), source, ""});
+    return value;
+  };
+  if (args.has(name)) return taken(args.number(name, fallback, range), "option");
   const auto it = description.coefficients.find(name);
   if (it == description.coefficients.end() || (zero_is_absent && it->second == 0.0))
-    return fallback;
+    return taken(fallback, "default");
   if (!range.contains(it->second))
     throw std::invalid_argument(description.path + ": " + name + " must be " + range.text() +
                                 ", got " + format_value(it->second) + " (give --" + name + ")");
-  return it->second;
+  return taken(it->second, "description");
+}
+
+namespace {
+std::string program_name = "program";
+}
+
+void report_parameter_sources(const ParameterSources &sources, const std::string &description)
+{
+  std::string line;
+  for (const ParameterSource &p : sources) {
+    if (p.source == "option") continue;
+    line += (line.empty() ? "" : ", ") + p.name + " " + p.value + " (" + p.source +
+            (p.detail.empty() ? "" : ": " + p.detail) + ")";
+  }
+  if (!line.empty())
+    std::cerr << program_name << ": values not given as options"
+              << (description.empty() ? " (no description)" : " (description " + description + ")")
+              << ": " << line << "\n";
+}
+
+nlohmann::json sources_json(const ParameterSources &sources)
+{
+  nlohmann::json out = nlohmann::json::object();
+  for (const ParameterSource &p : sources)
+    out[p.name] = p.source;
+  return out;
 }
 
 double length_unit(const Arguments &args, const std::vector<State> &states)
@@ -227,6 +272,7 @@ int run_program(const char *program, const char *usage, int argc, char **argv,
                 const std::set<std::string> &options, const std::set<std::string> &flags,
                 const std::function<void(const Arguments &)> &body)
 {
+  program_name = program;
   try {
     std::set<std::string> all = options;
     all.insert(kStateOptions.begin(), kStateOptions.end());

@@ -60,6 +60,9 @@ extern const std::set<std::string> kStateOptions;
 // against the F0 and D0 of the state's description when there is one (dump_reader.h).
 std::vector<State> read_states(const Arguments &args);
 
+// The states of --atoms with their pairs when --contacts is given, else the disks alone.
+std::vector<State> read_positions(const Arguments &args);
+
 // The description write_state.lmp writes beside a state, PREFIX.json for --atoms PREFIX.atoms
 // (the pair coefficients kn kt zeta mu f0 d0 kr mur, the units, the cell, P*): its coefficients
 // are the defaults of the programs' coefficient options. Empty when there is no such file (or
@@ -70,12 +73,28 @@ struct StateDescription {
 };
 StateDescription read_description(const Arguments &args);
 
+// Where the value of a parameter came from: "option", "description" (the file's path in the
+// notice) or "default" (with how it was made, e.g. "default: 1e-4 kn a^2").
+struct ParameterSource {
+  std::string name, value, source, detail;
+};
+using ParameterSources = std::vector<ParameterSource>;
+
 // Coefficient option --name: the option if given, else the description's value (checked against
 // `range`, the error naming the file; a zero value counts as absent when zero_is_absent: no
 // rolling resistance or no attraction, whose stiffness the program still needs), else fallback.
+// The source of the value is added to `sources` when given.
 double coefficient(const Arguments &args, const StateDescription &description,
                    const std::string &name, double fallback, const Range &range,
-                   bool zero_is_absent = false);
+                   bool zero_is_absent = false, ParameterSources *sources = nullptr);
+
+// The one line a program prints on standard error when it took values not given as options:
+// "PROGRAM: values not given as options (description PATH | no description): kn 100000
+// (default), ..." (nothing when none).
+void report_parameter_sources(const ParameterSources &sources, const std::string &description);
+
+// {"kn": "option" | "description" | "default", ...} for the JSON output.
+nlohmann::json sources_json(const ParameterSources &sources);
 
 // Length unit a: --a, or the largest diameter found in the states.
 double length_unit(const Arguments &args, const std::vector<State> &states);

@@ -333,14 +333,16 @@ void check_pair_law(const State &s, const std::vector<long> &lines, const std::s
 
 }    // namespace
 
-State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
-                 const std::string &contacts_path, const PairLaw &law)
+namespace {
+
+// The disks of one frame of PREFIX.atoms, checked (ids, types, radii).
+State make_disks(const DumpFrame &atoms, const std::string &atoms_path,
+                 std::unordered_map<std::int64_t, int> &index)
 {
   State s;
   s.timestep = atoms.timestep;
   s.box = atoms.box;
   s.atoms_file = atoms_path;
-  s.contacts_file = contacts_path;
   if (atoms.rows() == 0)
     throw InputError(atoms_path, atoms.first_line,
                      "empty state: no atoms at timestep " + std::to_string(atoms.timestep));
@@ -352,7 +354,6 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
     if (atoms.columns[c] == "mass") c_mass = c;
   }
   s.has_mass = c_mass < atoms.columns.size();
-  std::unordered_map<std::int64_t, int> index;
   s.disks.reserve(atoms.rows());
   for (std::size_t r = 0; r < atoms.rows(); ++r) {
     Disk d;
@@ -379,6 +380,17 @@ State make_state(const DumpFrame &atoms, const std::string &atoms_path, const Du
                        "atom id " + std::to_string(d.id) + " appears twice");
     s.disks.push_back(d);
   }
+  return s;
+}
+
+}    // namespace
+
+State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
+                 const std::string &contacts_path, const PairLaw &law)
+{
+  std::unordered_map<std::int64_t, int> index;
+  State s = make_disks(atoms, atoms_path, index);
+  s.contacts_file = contacts_path;
   if (!same_box(atoms.box, pairs.box))
     throw InputError(contacts_path, pairs.box_line,
                      "box " + box_text(pairs.box) + " differs from the box " + box_text(atoms.box) +
@@ -470,6 +482,24 @@ std::vector<State> read_states(const std::string &atoms_path, const std::string 
       throw InputError(contacts_path, f.first_line,
                        "timestep " + std::to_string(f.timestep) + " has no frame in " + atoms_path +
                            " (mismatched timesteps)");
+  if (states.empty())
+    throw InputError(atoms_path + ": no frame at timestep " + std::to_string(*timestep));
+  return states;
+}
+
+std::vector<State> read_atom_states(const std::string &atoms_path,
+                                    std::optional<std::int64_t> timestep)
+{
+  std::set<std::int64_t> steps;
+  std::vector<State> states;
+  for (const DumpFrame &f : read_dump_frames(atoms_path, "ATOMS")) {
+    if (!steps.insert(f.timestep).second)
+      throw InputError(atoms_path, f.first_line,
+                       "timestep " + std::to_string(f.timestep) + " appears twice");
+    if (timestep && *timestep != f.timestep) continue;
+    std::unordered_map<std::int64_t, int> index;
+    states.push_back(make_disks(f, atoms_path, index));
+  }
   if (states.empty())
     throw InputError(atoms_path + ": no frame at timestep " + std::to_string(*timestep));
   return states;

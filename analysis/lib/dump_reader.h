@@ -67,6 +67,11 @@ std::vector<State> read_states(const std::string &atoms_path, const std::string 
                                std::optional<std::int64_t> timestep = std::nullopt,
                                const PairLaw &law = {});
 
+// The disks alone of every state of PREFIX.atoms (or the one at `timestep`), without pairs:
+// for what needs positions only (I(k), holes).
+std::vector<State> read_atom_states(const std::string &atoms_path,
+                                    std::optional<std::int64_t> timestep = std::nullopt);
+
 // Assemble one state from matching frames (exposed for tests).
 State make_state(const DumpFrame &atoms, const std::string &atoms_path, const DumpFrame &pairs,
                  const std::string &contacts_path, const PairLaw &law = {});

@@ -67,3 +67,71 @@ def test_python_reader_reads_the_description_and_explicit_coefficients_win(tmp_p
         f.write("[]")
     with pytest.raises(DumpError, match=r"s\.json:1: not a state description"):
         read_state(prefix)
+
+
+def state_args(prefix):
+    return ["--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts"]
+
+
+@pytest.mark.parametrize("program", ["cd-rigidity", "cd-elastic"])
+@pytest.mark.parametrize("coefficients,model,why", [
+    (dict(COEFFICIENTS, kr=1.0, mur=0.005), "rolling", "kr, mur > 0"),
+    (dict(COEFFICIENTS, mu=0.0), "frictionless", "mu = 0"),
+    (dict(COEFFICIENTS, mu=0.0, kr=1.0, mur=0.005), "frictionless", "mu = 0"),
+    (COEFFICIENTS, "friction", "mu > 0, no rolling resistance"),
+])
+def test_default_model_follows_the_description(tmp_path, program, coefficients, model, why):
+    prefix = described(tmp_path, coefficients)
+    proc = run(program, *state_args(prefix), "--json", tmp_path / "out.json", "--no-modes"
+               if program == "cd-elastic" else "--fixed-cell")
+    out = json.loads((tmp_path / "out.json").read_text())
+    assert out["model"] == model and out["parameter_sources"]["model"] == "description"
+    assert f"model {model} (description: {why})" in proc.stderr
+    # an explicit --model wins
+    out = run_json(program, prefix, "--model", "friction")
+    assert out["model"] == "friction" and out["parameter_sources"]["model"] == "option"
+
+
+@pytest.mark.parametrize("program", ["cd-rigidity", "cd-elastic", "cd-forces"])
+def test_values_taken_by_default_are_named_on_one_line_and_in_the_json(tmp_path, program):
+    prefix = save(tmp_path, "plain", cluster_state(triangle()))
+    proc = run(program, *state_args(prefix), "--json", tmp_path / "out.json")
+    out = json.loads((tmp_path / "out.json").read_text())
+    line = f"{program}: values not given as options (no description): "
+    assert proc.stderr.count("\n") == 1 and proc.stderr.startswith(line), proc.stderr
+    if program == "cd-forces":
+        assert proc.stderr == line + "f0 1 (default), a 1 (default: largest diameter)\n"
+        assert out["parameter_sources"] == {"f0": "default", "a": "default"}
+        return
+    assert proc.stderr == line + (
+        "model friction (default), kn 100000 (default), kt 100000 (default: kn), kr 10 "
+        "(default: 1e-4 kn a^2), f0 1 (default), d0 0.001 (default), a 1 (default: largest "
+        "diameter)\n")
+    assert out["parameter_sources"] == {name: "default" for name in
+                                        ("model", "kn", "kt", "kr", "f0", "d0", "a")}
+    # with a description: its values are named as such, the options given are not named
+    prefix = described(tmp_path)
+    proc = run(program, *state_args(prefix), "--json", tmp_path / "out.json", "--kn", "3e4")
+    out = json.loads((tmp_path / "out.json").read_text())
+    assert f"(description {prefix}.json): model friction (description: " in proc.stderr
+    assert ", kn " not in proc.stderr and "kt 5000 (description)" in proc.stderr
+    assert out["parameter_sources"]["kn"] == "option"
+    assert out["parameter_sources"]["kt"] == "description"
+    # every value given: nothing to say
+    proc = run(program, *state_args(prefix), "--json", tmp_path / "out.json", "--model",
+               "friction", "--kn", "1", "--kt", "1", "--kr", "1", "--f0", "1", "--d0", "1",
+               "--a", "1")
+    assert proc.stderr == ""
+
+
+def test_kt_zero_is_accepted_by_the_frictionless_model(tmp_path):
+    # the pair style accepts kt 0 for a frictionless scene: so do the analyses of its states
+    prefix = described(tmp_path, dict(COEFFICIENTS, mu=0.0, kt=0.0))
+    out = run_json("cd-elastic", prefix, "--no-modes")
+    assert out["model"] == "frictionless" and out["parameters"]["kt"] == 0.0
+    reference = run_json("cd-elastic", prefix, "--no-modes", "--kt", "1e4")
+    assert out["moduli"]["bulk"] == reference["moduli"]["bulk"]
+    assert run_json("cd-rigidity", prefix, "--kt", "0")["positive_definite"] == \
+        run_json("cd-rigidity", prefix, "--kt", "1e4")["positive_definite"]
+    proc = run("cd-elastic", *state_args(prefix), "--kt", "0", "--model", "friction", check=False)
+    assert proc.returncode == 2 and "option --kt must be > 0, got 0" in proc.stderr

@@ -1,6 +1,7 @@
 """I(k), its fractal-blob fit and holes, against analytic results."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -371,3 +372,19 @@ def test_self_background_needs_the_self_term(tmp_path):
     proc = run("cd-structure", "--fit-input", path, "--phi", 0.3, "--fit-background", "disks",
                check=False)
     assert proc.returncode == 2 and "--fit-background" in proc.stderr and "disks" in proc.stderr
+
+
+def test_positions_alone_give_the_spectrum_and_the_holes(tmp_path):
+    """I(k) and the holes need the disks' positions only: cd-structure runs on PREFIX.atoms
+    without --contacts and gives what it gives with them."""
+    ang = 2 * np.pi * np.arange(60) / 60
+    x = 10 + 5 * np.column_stack([np.cos(ang), np.sin(ang)])
+    prefix = save(tmp_path, "ring", make_state(x, 0.5, [], (20, 20)))
+    both = run_json("cd-structure", prefix, "--no-fit", "--nbins", "30")
+    out = tmp_path / "alone.json"
+    (tmp_path / "ring.contacts").unlink()    # not needed, not read
+    run("cd-structure", "--atoms", f"{prefix}.atoms", "--no-fit", "--nbins", "30", "--json", out)
+    with open(out) as f:
+        alone = json.load(f)
+    assert alone["I"] == both["I"] and alone["k"] == both["k"]
+    assert alone["holes"] == both["holes"] and alone["phi"] == both["phi"]
