@@ -59,3 +59,46 @@ def test_aggregates_picture_and_the_nearest_gap(tmp_path):
     script("cd-plot-aggregates", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
            "--out", tmp_path / "agg.png", "--d0", 0.1)
     assert is_png(tmp_path / "agg.png")
+
+
+def png_dpi(path):
+    """Dots per inch of a PNG, from its pHYs chunk (pixels per metre)."""
+    import struct
+    data = path.read_bytes()
+    at = data.find(b"pHYs")
+    assert at > 0, f"{path} has no resolution"
+    per_metre, _, unit = struct.unpack(">IIB", data[at + 4:at + 13])
+    assert unit == 1
+    return per_metre * 0.0254
+
+
+def test_pictures_are_written_at_150_dpi_or_more(tmp_path):
+    x = np.array([[1.0, 2.0], [2.0 - 1e-5, 2.0]])
+    prefix = save(tmp_path, "s", make_state(x, 0.5, [(0, 1, 1)], (4.0, 4.0), forces={"N": [0.5]}))
+    script("cd-plot-network", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+           "--out", tmp_path / "net.png")
+    run_json("cd-forces", prefix, "--csv-prefix", tmp_path / "f")
+    script("cd-plot-forces", "--csv-prefix", tmp_path / "f", "--out", tmp_path / "forces.png")
+    structure = run_json("cd-structure", prefix, "--no-fit")
+    (tmp_path / "sk.json").write_text(json.dumps(structure))
+    script("cd-plot-structure", tmp_path / "sk.json", "--out", tmp_path / "sk.png")
+    script("cd-plot-aggregates", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+           "--out", tmp_path / "agg.png")
+    for name in ("net", "forces", "sk", "agg"):
+        assert png_dpi(tmp_path / f"{name}.png") == pytest.approx(150, abs=0.1), name
+
+
+@pytest.mark.parametrize("name,args", [
+    ("cd-plot-network", ["--atoms", "missing.atoms", "--contacts", "missing.contacts"]),
+    ("cd-plot-aggregates", ["--atoms", "missing.atoms", "--contacts", "missing.contacts"]),
+    ("cd-plot-forces", ["--csv-prefix", "missing"]),
+    ("cd-plot-structure", ["missing.json"]),
+])
+def test_a_missing_file_is_a_one_line_error(tmp_path, name, args):
+    env = {"PYTHONPATH": str(REPO / "analysis" / "python"), "PATH": "/usr/bin:/bin"}
+    proc = subprocess.run([sys.executable, str(SCRIPTS / name), *args, "--out", "x.png"],
+                          capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
+    assert proc.returncode == 1 and proc.stdout == ""
+    assert proc.stderr.startswith(f"{name}: error: ") and proc.stderr.count("\n") == 1, \
+        proc.stderr
+    assert "missing" in proc.stderr and "Traceback" not in proc.stderr

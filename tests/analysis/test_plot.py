@@ -119,3 +119,92 @@ def test_double_triangle_draws_capped_runs_as_open_squares():
     labels = [t.get_text() for t in fig.axes[-1].get_legend().get_texts()]
     assert "step cap (not balanced)" in labels and "balanced" in labels
     plt.close("all")
+
+
+def spectrum_with_fit(**fit):
+    k = np.geomspace(0.1, 5, 20)
+    model = 1 / (1 + k ** 2)
+    return {"k": k, "I": model, "I_err": 0.01 * model,
+            "fit": dict(dict(k_fitted=k.tolist(), I_model=model.tolist(), converged=True,
+                             dF=1.5, dF_err=0.1, xi=3.0, xi_err=0.5), **fit)}
+
+
+def fit_lines(ax):
+    return [line for line in ax.get_lines() if line.get_label().startswith("fit")]
+
+
+def test_a_converged_fit_is_drawn_solid_with_its_numbers():
+    (line,) = fit_lines(plot.scattering(spectrum_with_fit()))
+    assert line.get_linestyle() == "-"
+    assert line.get_label() == "fit: $d_F$ = 1.50 ± 0.1, $\\xi$ = 3 ± 0.5 a"
+    plt.close("all")
+
+
+@pytest.mark.parametrize("fit,why", [
+    # the picture of issue 32: converged by the optimiser, errors larger than the values
+    (dict(dF=0.07, dF_err=86.0, xi=2.6e6, xi_err=1e15), "dF_err = 86.0 not below dF = 0.07"),
+    (dict(converged=False, reason="reduced chi2 = 1e4 > 10"), "reduced chi2 = 1e4 > 10"),
+    (dict(dF_err=None), "dF_err = None not below dF = 1.5"),
+    (dict(xi_err=float("inf")), "xi_err = inf not below xi = 3.0"),
+])
+def test_an_unconverged_fit_is_drawn_dashed_and_labelled_so(fit, why):
+    ax = plot.scattering(spectrum_with_fit(**fit))
+    (line,) = fit_lines(ax)
+    assert line.get_linestyle() == "--"
+    assert line.get_label() == f"fit not converged: {why}"
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert f"fit not converged: {why}" in labels
+    assert not any("d_F" in label or "xi" in label.replace(why, "") for label in labels)
+    assert plot.fit_is_result(spectrum_with_fit(**fit)["fit"]) == (False, why)
+    plt.close("all")
+
+
+def test_an_unconverged_fit_of_cd_structure_is_drawn_dashed(tmp_path):
+    """I(k) rising with k (not a fractal blob): cd-structure's fit is not converged, and the
+    picture says so."""
+    import json
+    from analysis_programs import run
+    k = np.geomspace(0.03, 6.0, 50)
+    intensity = 1e-3 * (1 + k ** 2)
+    (tmp_path / "rising.csv").write_text("k,I,I_err\n" + "".join(
+        f"{a:.12g},{b:.12g},{0.01 * b:.12g}\n" for a, b in zip(k, intensity)))
+    run("cd-structure", "--fit-input", tmp_path / "rising.csv", "--phi", 0.3, "--json",
+        tmp_path / "fit.json")
+    result = json.loads((tmp_path / "fit.json").read_text())
+    assert result["fit"]["converged"] is False
+    (line,) = fit_lines(plot.scattering(result))
+    assert line.get_linestyle() == "--" and line.get_label().startswith("fit not converged: ")
+    plt.close("all")
+
+
+LOG = """LAMMPS (4 Feb 2025)
+   Step          Time           phi            z
+         0   0              0.26           0
+       100   1              0.30           2.5
+Loop time of 0.1 on 1 procs for 100 steps with 10 atoms
+EQUILIBRIUM AGGREGATE 100 1 0.30 2.5 1e-5 1e-5 1e-5 1e-9 1 0
+   Step          Time           phi            z
+       100   1              0.30           2.5
+       200   2.5            0.41           3.0
+Loop time of 0.1 on 1 procs for 100 steps with 10 atoms
+EQUILIBRIUM P0 200 2.5 0.41 3.0 1e-3 1e-5 1e-5 1e-9 0 0
+"""
+
+
+def test_phi_of_time_draws_the_logs_solid_fraction(tmp_path):
+    (tmp_path / "log.lammps").write_text(LOG)
+    for given in (tmp_path / "log.lammps", str(tmp_path / "log.lammps"), LOG):
+        ax = plot.phi_of_time(given)
+        line = ax.get_lines()[0]
+        assert list(line.get_xdata()) == [0, 1, 1, 2.5]
+        assert list(line.get_ydata()) == [0.26, 0.30, 0.30, 0.41]
+        assert ax.get_ylabel() == "Φ" and ax.get_xlabel() == "t / T0"
+        labels = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert labels == ["AGGREGATE: Φ = 0.300", "P0: Φ = 0.410 (not equilibrated)"]
+    from cohesive_disk.log import thermo_tables
+    t, phi = plot.phi_time_series(thermo_tables(LOG))
+    assert list(t) == [0, 1, 1, 2.5] and list(phi) == [0.26, 0.30, 0.30, 0.41]
+    with pytest.raises(ValueError, match="no thermo table has a time column .* columns found: "
+                                         "Phi, Step, Time, z"):
+        plot.phi_time_series(LOG.replace("phi", "Phi"))
+    plt.close("all")

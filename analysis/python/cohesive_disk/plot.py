@@ -12,6 +12,14 @@ pair, its width proportional to the total force |F| = |N n + T t|; red for a com
 contact (N > 0), green for a tensile contact (N <= 0), blue for a distant attraction
 (PairKind.DISTANT); disks whose pairs all carry forces below the threshold are filled light
 grey. Pairs across the periodic boundary are drawn at both ends.
+
+Files are written at DPI = 150 dots per inch or more (save(), the cd-plot-* scripts).
+
+A fit of eq. (sk-exp) is drawn as a result (solid, labelled with d_F and xi) only when
+fit_is_result() says so: cd-structure reported it converged (the optimiser reached a minimum,
+reduced chi^2 <= 10, 0 < d_F <= 2, xi < 2 pi / k_min: fractal_fit.h) and its one-sigma errors
+are finite and smaller than the values themselves (dF_err < dF, xi_err < xi).  Any other fit
+is drawn dashed, labelled "fit not converged" with the reason, and its numbers are not shown.
 """
 
 import numpy as np
@@ -19,6 +27,7 @@ import numpy as np
 from .state import PairKind
 
 RED, GREEN, BLUE = (0.85, 0.1, 0.1), (0.1, 0.65, 0.1), (0.1, 0.3, 0.9)
+DPI = 150    # the resolution of every written picture: legible on a screen
 
 
 def pyplot():
@@ -27,11 +36,22 @@ def pyplot():
     return plt
 
 
-def save(fig, path, dpi):
-    """Lay out `fig`, write it to `path` and close it."""
+def save(fig, path, dpi=DPI):
+    """Lay out `fig`, write it to `path` (at `dpi`, default DPI) and close it."""
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     pyplot().close(fig)
+
+
+def run_script(program, body):
+    """Run a cd-plot-* script's `body`; a missing or malformed input file (OSError, ValueError,
+    KeyError: DumpError is a ValueError) ends it with one line "PROGRAM: error: ..." and exit
+    status 1, not a traceback."""
+    import sys
+    try:
+        body()
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"{program}: error: {e}")
 
 
 def _panels(ax, count, figsize):
@@ -148,7 +168,9 @@ def aggregates(state, ax=None, zoom=None, d0=None):
                                       fill=False, edgecolor=colours(n % 10), linewidth=1.5))
     title = f"{len(sizes)} aggregates: {', '.join(str(s) for s in sorted(sizes, reverse=True))} disks"
     panels[0].set_title(title, fontsize=9)
-    if zoom is not None:
+    if zoom is not None and len(sizes) == 1:
+        zoom.set_title("one aggregate: no gap to another", fontsize=9)
+    elif zoom is not None:
         members = np.nonzero(labels == smallest)[0]
         gap, i, j = nearest_gap(state, members)
         centre = state.x[i]
@@ -231,6 +253,20 @@ def fitted_range(k, fit):
     return (k >= fitted.min() * (1 - 1e-9)) & (k <= fitted.max() * (1 + 1e-9))
 
 
+def fit_is_result(fit):
+    """(True, "") when the fit of a cd-structure result (its "fit" object) is a result, else
+    (False, why): the rule of the module docstring (converged, errors finite and below the
+    values)."""
+    fit = fit or {}
+    if not fit.get("converged"):
+        return False, fit.get("reason") or fit.get("error") or "not converged"
+    for name in ("dF", "xi"):
+        value, err = fit.get(name), fit.get(f"{name}_err")
+        if value is None or err is None or not np.isfinite(err) or not abs(err) < abs(value):
+            return False, f"{name}_err = {err} not below {name} = {value}"
+    return True, ""
+
+
 def scattering(results, labels=None, ax=None, k_max=None, marks=None):
     """I(k) with error bars and the fitted eq. (sk-exp), from cd-structure JSON result(s) or
     sample averages of them (scattering_average, with a "fit" from cd-structure --fit-input), on
@@ -238,7 +274,9 @@ def scattering(results, labels=None, ax=None, k_max=None, marks=None):
 
     Data up to k_max (all if None); the error bars are the errors the fit was weighted with
     (error_bar_column), the lower ones clipped at I/10 (clipped_error_bars); the fit is drawn
-    over the fitted points only (fit.k_fitted), in the colour of its data; marks: one k per
+    over the fitted points only (fit.k_fitted), in the colour of its data, solid and labelled
+    with d_F and xi when it is a result (fit_is_result), else dashed and labelled "fit not
+    converged: REASON" without its numbers; marks: one k per
     result (or None) drawn as a dotted vertical line (e.g. the bump of I(k)).  Both log axes are
     bounded by the drawn data and bars, so that no single point sets the range; the legend sits
     below the axes, outside the data.  I = abs(chi_hat)^2 / A is an area: in units of a^2."""
@@ -261,10 +299,14 @@ def scattering(results, labels=None, ax=None, k_max=None, marks=None):
         fit = res.get("fit") or {}
         if fit.get("I_model") is not None and fit.get("dF") is not None:
             sel = fitted_range(k, fit) & shown
-            err_text = lambda key: "?" if fit.get(key) is None else f"{fit[key]:.2g}"  # noqa: E731
-            label = (f"fit: $d_F$ = {fit['dF']:.2f} ± {err_text('dF_err')}, "
-                     f"$\\xi$ = {fit['xi']:.2g} ± {err_text('xi_err')} a")
-            handles += ax.plot(k[sel], np.asarray(fit["I_model"], dtype=float)[sel], "-",
+            result, why = fit_is_result(fit)
+            if result:
+                label = (f"fit: $d_F$ = {fit['dF']:.2f} ± {fit['dF_err']:.2g}, "
+                         f"$\\xi$ = {fit['xi']:.2g} ± {fit['xi_err']:.2g} a")
+            else:
+                label = f"fit not converged: {why}"
+            handles += ax.plot(k[sel], np.asarray(fit["I_model"], dtype=float)[sel],
+                               "-" if result else "--", lw=1.5 if result else 1.0,
                                color=colour, label=label)
         if marks is not None and marks[n] is not None:
             ax.axvline(marks[n], ls=":", lw=1.0, color=colour)
@@ -305,6 +347,60 @@ def fit_residuals(result, ax=None, label=None):
     if chi2 is not None:
         title += f"{', ' if title else ''}reduced χ² = {chi2:.2f}"
     ax.set_title(title, fontsize=7)
+    return ax
+
+
+TIME_COLUMNS, PHI_COLUMNS = ("Time", "time"), ("phi", "v_phi")
+
+
+def _log_text(log):
+    """The text of a log given as its text (a str holding a newline) or as a path."""
+    if isinstance(log, str) and "\n" in log:
+        return log
+    with open(log) as f:
+        return f.read()
+
+
+def phi_time_series(log):
+    """(t, phi) of every thermo row of a LAMMPS log, the runs in order: the columns Time and
+    phi (examples/common/monitor.lmp's names; v_phi accepted); tables without them are skipped.
+    log: a path to the log (a str without a newline is a path), its text, or the tables of
+    log.thermo_tables.  ValueError naming the columns found when no table has both."""
+    from . import log as log_reader
+    given = isinstance(log, (list, tuple))
+    tables = list(log) if given else log_reader.thermo_tables(_log_text(log))
+    t, phi = [], []
+    for table in tables:
+        time = next((table[c] for c in TIME_COLUMNS if c in table), None)
+        fraction = next((table[c] for c in PHI_COLUMNS if c in table), None)
+        if time is not None and fraction is not None:
+            t.append(np.asarray(time, float))
+            phi.append(np.asarray(fraction, float))
+    if not t:
+        found = sorted({c for table in tables for c in table})
+        raise ValueError(f"no thermo table has a time column ({', '.join(TIME_COLUMNS)}) and a "
+                         f"phi column ({', '.join(PHI_COLUMNS)}); columns found: "
+                         f"{', '.join(found) or 'none (no thermo table)'}")
+    return np.concatenate(t), np.concatenate(phi)
+
+
+def phi_of_time(log, ax=None, equilibrium=True):
+    """The solid fraction Phi versus t / T0 from a LAMMPS log (phi_time_series: a path, the
+    text or thermo tables), on `ax` (a new figure if None); returns the Axes.  equilibrium: mark
+    the EQUILIBRIUM line of every stage (log.equilibrium_lines; a path or text only)."""
+    from . import log as log_reader
+    t, phi = phi_time_series(log)
+    if ax is None:
+        _, ax = pyplot().subplots(figsize=(5, 3), layout="tight")
+    ax.plot(t, phi, "-", color="k", lw=1.0)
+    if equilibrium and not isinstance(log, (list, tuple)):
+        for stage, e in log_reader.equilibrium_lines(_log_text(log)).items():
+            ax.plot(e["time"], e["phi"], "o", ms=5, label=f"{stage}: Φ = {e['phi']:.3f}"
+                    + ("" if e["eq"] else " (not equilibrated)"))
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    ax.set_xlabel("t / T0")
+    ax.set_ylabel("Φ")
     return ax
 
 
