@@ -13,19 +13,10 @@ import json
 import os
 import sys
 
-import numpy as np
-
 from cohesive_disk import log, plot, read_state
 from cohesive_disk.aggregates import count_aggregates
 
 STAGES = ("AGGREGATE", "P0", "P001")
-
-
-def phi_series(log_text):
-    """(time, phi) of every thermo row of the log (columns step time phi ...), in order."""
-    tables = [list(t.values()) for t in log.thermo_tables(log_text)]
-    return (np.concatenate([t[1] for t in tables]) if tables else np.array([]),
-            np.concatenate([t[2] for t in tables]) if tables else np.array([]))
 
 
 def draw_network(prefix, path, title):
@@ -36,7 +27,7 @@ def draw_network(prefix, path, title):
     plot.force_network(state, ax=ax)
     ax.set_title(title + "\nred compressive, green tensile, blue distant; width ∝ |F|",
                  fontsize=8)
-    plot.save(fig, path, dpi=90)
+    plot.save(fig, path)
 
 
 def main():
@@ -47,18 +38,12 @@ def main():
     out = a.out
     log_text = open(os.path.join(out, "log.lammps")).read()
     eq = log.equilibrium_lines(log_text)
-    t, phi = phi_series(log_text)
 
     plt = plot.pyplot()
     fig, ax = plt.subplots(figsize=(5, 3))
-    ax.plot(t, phi, "-")
-    for stage, e in eq.items():
-        ax.plot(e["time"], e["phi"], "o", label=f"{stage}: Φ={e['phi']:.3f}")
-    ax.set_xlabel("t / T0")
-    ax.set_ylabel("Φ")
-    ax.legend(fontsize=7)
+    plot.phi_of_time(log_text, ax=ax)
     ax.set_title("Solid fraction versus time (method 2)", fontsize=9)
-    plot.save(fig, os.path.join(out, "phi_time.png"), dpi=90)
+    plot.save(fig, os.path.join(out, "phi_time.png"))
 
     forces = {s: json.load(open(os.path.join(out, f"forces_{s}.json"))) for s in ("p0", "p001")}
     rigidity = {s: json.load(open(os.path.join(out, f"rigidity_{s}.json"))) for s in ("p0", "p001")}
@@ -68,21 +53,11 @@ def main():
         draw_network(os.path.join(out, f"state_{s}"), os.path.join(out, f"network_{s}.png"),
                      f"Force network at {label}")
 
-    fig, ax = plt.subplots(figsize=(5, 3.5))
-    for s, label in (("p0", "P* = 0"), ("p001", "P* = 0.01")):
-        st = structure[s]
-        k, i, err = np.array(st["k"]), np.array(st["I"]), np.array(st.get("I_err") or [0] * len(st["k"]))
-        fit = st.get("fit") or {}
-        ax.errorbar(k, i, yerr=err if np.any(err) else None, fmt="o", ms=3,
-                    label=f"{label}: d_F={fit.get('dF', float('nan')):.2f}, "
-                          f"ξ={fit.get('xi', float('nan')):.1f} a")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("k a")
-    ax.set_ylabel("I(k)")
+    fig, ax = plt.subplots(figsize=(5.5, 5))
+    # the package's picture: error bars, the fit curve, dashed and unlabelled when not a result
+    plot.scattering([structure[s] for s in ("p0", "p001")], ["P* = 0", "P* = 0.01"], ax=ax)
     ax.set_title("Scattering function (fit: cd-structure; small N, rough fit)", fontsize=9)
-    ax.legend(fontsize=7)
-    plot.save(fig, os.path.join(out, "structure.png"), dpi=90)
+    plot.save(fig, os.path.join(out, "structure.png"))
 
     aggregates = count_aggregates(read_state(os.path.join(out, "state_agg")))
     print("\n=== flagship summary ===")
@@ -110,8 +85,10 @@ def main():
               f"Rumpf ratio = {rumpf}, F_perc = {f.get('F_perc')}")
         print(f"  rigidity (friction model): h = {r['h']}, k = {r['k']}, "
               f"identity N_f + h = M + k holds: {r.get('identity_holds')}")
-        print(f"  I(k) fit: d_F = {fit.get('dF')}, xi = {fit.get('xi')} a, converged "
-              f"{fit.get('converged')}; <R>_w = {holes.get('Rw')} a (percolating holes: "
+        result, why = plot.fit_is_result(fit)
+        fitted = (f"d_F = {fit['dF']:.3g} ± {fit['dF_err']:.2g}, xi = {fit['xi']:.3g} ± "
+                  f"{fit['xi_err']:.2g} a" if result else f"not converged ({why})")
+        print(f"  I(k) fit: {fitted}; <R>_w = {holes.get('Rw')} a (percolating holes: "
               f"{holes.get('percolating')})  [N = {int(f['N'])}: the fit is rough]")
     print(f"\npictures: {', '.join(n for n in sorted(os.listdir(out)) if n.endswith('.png'))}")
     if not all(eq.get(s, {}).get("eq") for s in ("P0", "P001")):
