@@ -82,12 +82,14 @@ nlohmann::json average_json(const std::vector<nlohmann::json> &objects)
   for (auto &[key, value] : objects.front().items()) {
     if (value.is_number()) {
       double sum = 0, sum2 = 0;
+      bool same_integer = value.is_number_integer();    // a count equal in every state
       for (const auto &o : objects) {
         const double v = o.at(key).get<double>();
         sum += v;
         sum2 += v * v;
+        same_integer = same_integer && o.at(key) == value;
       }
-      out[key] = sum / n;
+      if (!same_integer) out[key] = sum / n;
       if (objects.size() > 1)
         out[key + "_err"] = std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1)) / n);
     } else if (value.is_boolean()) {

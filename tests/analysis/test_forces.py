@@ -165,3 +165,18 @@ def test_z_counts_contacts_and_distant_attractions(tmp_path):
     # Rumpf, eq. (rumpf2D), with z = 4 (contacts and distant pairs)
     rumpf = 7 * np.pi / 9 * out["pressure"] / (4.0 * out["phi"])
     assert out["rumpf_ratio"] == pytest.approx(-0.85 / rumpf, rel=1e-9)
+
+
+def test_counts_are_integers_in_the_json(tmp_path):
+    x, hor, ver, box = square_lattice()
+    a = make_state(x, 0.5, hor + ver, box, timestep=1, forces={"N": np.full(18, 1.0)})
+    b = make_state(x, 0.5, hor[:8] + ver, box, timestep=2, forces={"N": np.full(17, 1.0)})
+    from cohesive_disk import write_state
+    write_state(tmp_path / "m", [a, b])
+    one = run_json("cd-forces", tmp_path / "m", "--timestep", "1")
+    for key, value in (("N", 9), ("n_pairs", 18), ("n_contacts", 18), ("n_distant", 0),
+                       ("n_states", 1)):
+        assert type(one[key]) is int and one[key] == value, key
+    both = run_json("cd-forces", tmp_path / "m")
+    assert type(both["N"]) is int and both["N"] == 9    # the same count in every state
+    assert both["n_pairs"] == 17.5 and both["n_pairs_err"] == pytest.approx(0.5)    # a mean

@@ -175,3 +175,26 @@ def test_read_frames_reads_custom_and_local_dumps_by_column(tmp_path):
     assert atoms.timestep == 7 and atoms.columns["x"].tolist() == [0.2, 9.3]
     assert atoms.bounds.shape == (3, 2) and atoms.box.lengths.tolist() == [10.0, 10.0]
     assert pairs.columns["N"].tolist() == [0.5] and pairs.columns["contact"].tolist() == [1.0]
+
+
+def test_read_frames_gives_ids_types_and_pair_ends_as_integers(tmp_path):
+    from cohesive_disk import DumpError, read_frames
+    prefix = save(tmp_path, "f", two_disks())
+    atoms, = read_frames(f"{prefix}.atoms")
+    pairs, = read_frames(f"{prefix}.contacts")
+    for column in (atoms.columns["id"], atoms.columns["type"], pairs.columns["id1"],
+                   pairs.columns["id2"], pairs.columns["contact"]):
+        assert column.dtype == np.int64
+    assert atoms.columns["id"].tolist() == [1, 2] and atoms.columns["x"].dtype == float
+    text = open(f"{prefix}.atoms").read().splitlines()
+    text[-1] = "2.5" + text[-1][1:]
+    (tmp_path / "bad.atoms").write_text("\n".join(text) + "\n")
+    with pytest.raises(DumpError, match=r"bad\.atoms:11: column 'id' is not an integer \('2\.5'\)"):
+        read_frames(tmp_path / "bad.atoms")
+
+
+def test_repr_of_a_state_is_one_line():
+    state = two_disks()
+    assert repr(state) == ("State(timestep=7, 2 disks, 1 pairs (1 contacts, 0 distant), box "
+                           f"[0, 10] x [0, 10], phi={state.solid_fraction():.4g}, "
+                           "no description)")

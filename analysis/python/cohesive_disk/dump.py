@@ -157,14 +157,34 @@ class Frame:
     columns: dict
 
 
+# Columns of whole numbers (atom ids and types, the ends and kind of a pair): read as integers.
+INTEGER_COLUMNS = ("id", "type", "mol", "proc", "id1", "id2", "contact")
+
+
+def _frame_columns(frame, path):
+    """{name: column} of a frame, INTEGER_COLUMNS as int64 (DumpError at a non-integer)."""
+    columns = {}
+    for k, c in enumerate(frame["columns"]):
+        v = frame["rows"][:, k]
+        if c in INTEGER_COLUMNS:
+            bad = np.nonzero(~_integers(v))[0]
+            if bad.size:
+                raise DumpError(path, frame["header"] + 1 + bad[0],
+                                f"column '{c}' is not an integer ('{_format(v[bad[0]])}')")
+            v = v.astype(np.int64)
+        columns[c] = v
+    return columns
+
+
 def read_frames(path):
     """Every timestep of a LAMMPS text dump, custom (ITEM: ATOMS) or local (ITEM: ENTRIES), as
-    Frames, with the checks of the format (counts, numbers, box) but none of a state's."""
+    Frames, with the checks of the format (counts, numbers, box) but none of a state's; the
+    INTEGER_COLUMNS (ids, types, pair ends and kinds) as integers."""
+    path = os.fspath(path)
     with open(path) as f:
         local = any(line.startswith("ITEM: NUMBER OF ENTRIES") for line in f)
-    return [Frame(f["timestep"], f["box"], f["bounds"],
-                  {c: f["rows"][:, k] for k, c in enumerate(f["columns"])})
-            for f in _frames(os.fspath(path), "ENTRIES" if local else "ATOMS")]
+    return [Frame(f["timestep"], f["box"], f["bounds"], _frame_columns(f, path))
+            for f in _frames(path, "ENTRIES" if local else "ATOMS")]
 
 
 def _column(frame, name, path):

@@ -63,6 +63,17 @@ class State:
     v: np.ndarray = None                 # (N, 2) velocities (vx vy of the dump) or None
     f: np.ndarray = None                 # (N, 2) forces on the disks (fx fy of the dump) or None
 
+    def __repr__(self):
+        """One line: the timestep, the counts, the cell and the solid fraction."""
+        kinds = self.pairs.get("contact", np.zeros(0))
+        contacts = int(np.count_nonzero(kinds == PairKind.CONTACT))
+        lo, hi = self.box.lo, self.box.hi
+        return (f"State(timestep={self.timestep}, {self.n_disks} disks, {self.n_pairs} pairs "
+                f"({contacts} contacts, {self.n_pairs - contacts} distant), box "
+                f"[{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}], "
+                f"phi={self.solid_fraction():.4g}, "
+                f"{'described' if self.description else 'no description'})")
+
     @property
     def coefficients(self):
         """The pair coefficients (kn kt zeta mu f0 d0 kr mur) of the description, {} without."""
