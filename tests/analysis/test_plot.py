@@ -208,3 +208,17 @@ def test_phi_of_time_draws_the_logs_solid_fraction(tmp_path):
                                          "Phi, Step, Time, z"):
         plot.phi_time_series(LOG.replace("phi", "Phi"))
     plt.close("all")
+
+
+def test_the_documented_phi_of_time_block_runs_in_an_empty_folder(tmp_path, monkeypatch):
+    """docs/analysis.rst's Phi(t) block, run as a user would, on a log in out/."""
+    text = (REPO / "docs" / "analysis.rst").read_text()
+    block = text.split(".. code-block:: python\n\n")
+    block = next(b for b in block[1:] if "phi_of_time" in b.split("\n\n")[0])
+    code = "\n".join(line[3:] for line in block.split("\n\n")[0].splitlines())
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "log.lammps").write_text(LOG)
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, "analysis.rst", "exec"), {})
+    assert (tmp_path / "phi.png").read_bytes()[:4] == b"\x89PNG"
+    plt.close("all")
