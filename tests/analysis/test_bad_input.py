@@ -4,6 +4,7 @@ naming the file, the line and the problem, and a non-zero exit code; never crash
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from cohesive_disk import DumpError, read_states
@@ -233,3 +234,26 @@ def test_columns_must_satisfy_the_pair_law(tmp_path, coefficients, row, line, pr
     proc = run("cd-forces", "--atoms", tmp_path / "s.atoms", "--contacts", tmp_path / "s.contacts",
                check=False)
     assert proc.returncode == 2 and proc.stderr.strip() == f"cd-forces: error: {err.value}"
+
+
+def test_the_implied_pair_law_is_one_per_pair_of_types(tmp_path):
+    """Without a description, two pairs of types may have their own F0 (pair_coeff per type
+    pair): contacts 1-1 with F0 = 1 and 2-2 with F0 = 2 are read; the same rows within one
+    pair of types contradict each other."""
+    from analysis_builders import make_state, save
+    x = [[1.0, 1.0], [2.0 - 1e-5, 1.0], [5.0, 1.0], [6.0 - 1e-5, 1.0]]
+    state = make_state(x, 0.5, [(0, 1, 1), (2, 3, 1)], (10.0, 10.0),
+                       forces={"N": [0.5, 0.5], "Ne": [1.5, 2.5]})
+    state.types = np.array([1, 1, 2, 2])
+    prefix = save(tmp_path, "two", state)
+    assert read_states(prefix)[0].n_pairs == 2
+    run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts")
+    state.types = np.array([1, 1, 1, 1])
+    prefix = save(tmp_path, "one", state)
+    with pytest.raises(DumpError) as err:
+        read_states(prefix)
+    assert "one.contacts:11: pair (3, 4): columns N, Ne, Nv contradict N = Ne + Nv - F0 in a " \
+           "contact: N = 0.5, Ne = 2.5, Nv = 0, F0 = 1 (implied by line 10)" in str(err.value)
+    proc = run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+               check=False)
+    assert proc.stderr.strip() == f"cd-forces: error: {err.value}"

@@ -249,28 +249,37 @@ def _make_state(atoms, atoms_path, pairs, contacts_path, law=None):
     return state
 
 
-def _type_pair_laws(state, keys, lines, law):
-    """{(type, type): [F0, F0 source, D0, D0 source]} of the pairs: the description's values
-    (law: {"f0", "d0", "source"}), else implied by the first rows (see dump_reader.h)."""
+def _first_rows(group, rows):
+    """{group: first of `rows` (indices, ascending) in that group}."""
+    groups, at = np.unique(group[rows], return_index=True)
+    return dict(zip(groups.tolist(), rows[at].tolist()))
+
+
+def _type_pair_laws(state, group, lines, law):
+    """F0 and D0 of every group of rows (a pair of types), NaN where unknown, and where each
+    came from: the description's values (law: {"f0", "d0", "source"}), else implied by the
+    group's first rows (see dump_reader.h)."""
     p = state.pairs
-    laws = {}
+    count = int(group.max()) + 1
+    f0, d0 = np.full(count, np.nan), np.full(count, np.nan)
+    f0_source, d0_source = [""] * count, [""] * count
     described = f"from {law.get('source')}"
-    for k, key in enumerate(keys):
-        g = laws.setdefault(key, [None, "", None, ""])
-        if g[0] is None:
-            if law.get("f0") is not None:
-                g[0:2] = [float(law["f0"]), described]
-            elif p["contact"][k] == PairKind.CONTACT:
-                g[0:2] = [p["Ne"][k] + p["Nv"][k] - p["N"][k], f"implied by line {lines[k]}"]
-    for k, key in enumerate(keys):
-        g = laws[key]
-        if g[2] is not None or p["contact"][k] == PairKind.CONTACT:
-            continue
-        if law.get("d0") is not None:
-            g[2:4] = [float(law["d0"]), described]
-        elif g[0] is not None and p["h"][k] > 0.0 and p["N"][k] + g[0] > FORCE_TOLERANCE * g[0]:
-            g[2:4] = [p["h"][k] * g[0] / (p["N"][k] + g[0]), f"implied by line {lines[k]}"]
-    return laws
+    contact = p["contact"] == PairKind.CONTACT
+    if law.get("f0") is not None:
+        f0[:], f0_source = float(law["f0"]), [described] * count
+    else:
+        for g, r in _first_rows(group, np.nonzero(contact)[0]).items():
+            f0[g], f0_source[g] = p["Ne"][r] + p["Nv"][r] - p["N"][r], f"implied by line {lines[r]}"
+    if law.get("d0") is not None:
+        d0[:], d0_source = float(law["d0"]), [described] * count
+    else:
+        f = f0[group]
+        with np.errstate(invalid="ignore"):
+            implies = ~contact & (p["h"] > 0.0) & (p["N"] + f > FORCE_TOLERANCE * f)
+        for g, r in _first_rows(group, np.nonzero(implies)[0]).items():
+            d0[g], d0_source[g] = p["h"][r] * f0[g] / (p["N"][r] + f0[g]), \
+                f"implied by line {lines[r]}"
+    return f0, f0_source, d0, d0_source
 
 
 def _check_pair_law(state, lines, contacts_path, law):
@@ -280,12 +289,12 @@ def _check_pair_law(state, lines, contacts_path, law):
     if not len(p["N"]):
         return
     i, j = state.pair_indices()
-    keys = list(zip(np.minimum(state.types[i], state.types[j]).tolist(),
-                    np.maximum(state.types[i], state.types[j]).tolist()))
-    laws = _type_pair_laws(state, keys, lines, law)
-    nan = float("nan")
-    f0 = np.array([nan if laws[k][0] is None else laws[k][0] for k in keys])
-    d0 = np.array([nan if laws[k][2] is None else laws[k][2] for k in keys])
+    ti, tj = state.types[i], state.types[j]
+    _, group = np.unique(np.column_stack([np.minimum(ti, tj), np.maximum(ti, tj)]), axis=0,
+                         return_inverse=True)
+    group = group.ravel()
+    f0_group, f0_source, d0_group, d0_source = _type_pair_laws(state, group, lines, law)
+    f0, d0 = f0_group[group], d0_group[group]
     n, ne, nv, h = p["N"], p["Ne"], p["Nv"], p["h"]
     contact = p["contact"] == PairKind.CONTACT
     tol = FORCE_TOLERANCE * np.fmax(np.maximum(np.abs(n), np.where(
@@ -300,8 +309,8 @@ def _check_pair_law(state, lines, contacts_path, law):
     if not bad.size:
         return
     k = bad[0]
-    g = laws[keys[k]]
-    f0_text = f"F0 = {_format(g[0])} ({g[1]})" if g[0] is not None else ""
+    g = group[k]
+    f0_text = f"F0 = {_format(f0[k])} ({f0_source[g]})" if not np.isnan(f0[k]) else ""
     if contact[k]:
         if ne[k] < -tol[k]:
             problem = f"column Ne = {_format(ne[k])} < 0 in a contact (Ne = -K_N h >= 0)"
@@ -313,11 +322,11 @@ def _check_pair_law(state, lines, contacts_path, law):
                        f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])}, {f0_text}")
     elif out_of_range[k]:
         problem = (f"column N = {_format(n[k])} of a distant pair is not in [-F0, 0] "
-                   + (f"({f0_text})" if g[0] is not None else "(an attraction)"))
+                   + (f"({f0_text})" if f0_text else "(an attraction)"))
     else:
         problem = (f"columns N, h contradict N = -F0 (1 - h/D0) of a distant pair: N = "
-                   f"{_format(n[k])}, h = {_format(h[k])}, {f0_text}, D0 = {_format(g[2])} "
-                   f"({g[3]})")
+                   f"{_format(n[k])}, h = {_format(h[k])}, {f0_text}, D0 = {_format(d0[k])} "
+                   f"({d0_source[g]})")
     raise DumpError(contacts_path, lines[k], f"pair ({state.ids[i[k]]}, {state.ids[j[k]]}): "
                                              f"{problem} (a relabelled header?)")
 
