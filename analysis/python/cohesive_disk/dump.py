@@ -21,6 +21,11 @@ ATOM_COLUMNS_REQUIRED = ("id", "x", "y", "radius")
 # |r_ij| - R_i - R_j from the positions (minimum image). As in dump_reader.h.
 GAP_TOLERANCE = 1e-6
 BOX_TOLERANCE = 1e-9
+# The columns must satisfy the pair law (within FORCE_TOLERANCE of the row's largest force):
+# N = Ne + Nv - F0 with Ne >= 0 in contact, N = -F0 (1 - h/D0) at a distance, F0 and D0 from the
+# description PREFIX.json or implied by the rows (one pair law per pair of types). As in
+# dump_reader.h, which explains the rule.
+FORCE_TOLERANCE = 1e-6
 
 
 class DumpError(ValueError):
@@ -46,7 +51,11 @@ def _is_integer(v, limit=9.0e15):
 def _frames(path, table_item):
     count_item = "NUMBER OF ATOMS" if table_item == "ATOMS" else "NUMBER OF ENTRIES"
     with open(path) as f:
-        lines = f.read().splitlines()
+        text = f.read()
+    lines = text.splitlines()
+    if text and not text.endswith("\n"):
+        raise DumpError(path, len(lines), "the file does not end with a newline: it was cut "
+                                          "(truncated, a full disk?) inside its last line")
     pos = 0
     frames = []
 
@@ -148,14 +157,34 @@ class Frame:
     columns: dict
 
 
+# Columns of whole numbers (atom ids and types, the ends and kind of a pair): read as integers.
+INTEGER_COLUMNS = ("id", "type", "mol", "proc", "id1", "id2", "contact")
+
+
+def _frame_columns(frame, path):
+    """{name: column} of a frame, INTEGER_COLUMNS as int64 (DumpError at a non-integer)."""
+    columns = {}
+    for k, c in enumerate(frame["columns"]):
+        v = frame["rows"][:, k]
+        if c in INTEGER_COLUMNS:
+            bad = np.nonzero(~_integers(v))[0]
+            if bad.size:
+                raise DumpError(path, frame["header"] + 1 + bad[0],
+                                f"column '{c}' is not an integer ('{_format(v[bad[0]])}')")
+            v = v.astype(np.int64)
+        columns[c] = v
+    return columns
+
+
 def read_frames(path):
     """Every timestep of a LAMMPS text dump, custom (ITEM: ATOMS) or local (ITEM: ENTRIES), as
-    Frames, with the checks of the format (counts, numbers, box) but none of a state's."""
+    Frames, with the checks of the format (counts, numbers, box) but none of a state's; the
+    INTEGER_COLUMNS (ids, types, pair ends and kinds) as integers."""
+    path = os.fspath(path)
     with open(path) as f:
         local = any(line.startswith("ITEM: NUMBER OF ENTRIES") for line in f)
-    return [Frame(f["timestep"], f["box"], f["bounds"],
-                  {c: f["rows"][:, k] for k, c in enumerate(f["columns"])})
-            for f in _frames(os.fspath(path), "ENTRIES" if local else "ATOMS")]
+    return [Frame(f["timestep"], f["box"], f["bounds"], _frame_columns(f, path))
+            for f in _frames(path, "ENTRIES" if local else "ATOMS")]
 
 
 def _column(frame, name, path):
@@ -183,7 +212,7 @@ def _same_box(a, b):
                 and tuple(a.periodic) == tuple(b.periodic))
 
 
-def _make_state(atoms, atoms_path, pairs, contacts_path):
+def _make_state(atoms, atoms_path, pairs, contacts_path, law=None):
     """One state from matching frames, checked as make_state() in dump_reader.cpp."""
     timestep = atoms["timestep"]
     n = len(atoms["rows"])
@@ -216,7 +245,90 @@ def _make_state(atoms, atoms_path, pairs, contacts_path):
     state.pairs = {c: v[kept] for c, v in columns.items()}
     for c in ("id1", "id2", "contact"):
         state.pairs[c] = state.pairs[c].astype(np.int64)
+    _check_pair_law(state, pairs["header"] + 1 + kept, contacts_path, law or {})
     return state
+
+
+def _first_rows(group, rows):
+    """{group: first of `rows` (indices, ascending) in that group}."""
+    groups, at = np.unique(group[rows], return_index=True)
+    return dict(zip(groups.tolist(), rows[at].tolist()))
+
+
+def _type_pair_laws(state, group, lines, law):
+    """F0 and D0 of every group of rows (a pair of types), NaN where unknown, and where each
+    came from: the description's values (law: {"f0", "d0", "source"}), else implied by the
+    group's first rows (see dump_reader.h)."""
+    p = state.pairs
+    count = int(group.max()) + 1
+    f0, d0 = np.full(count, np.nan), np.full(count, np.nan)
+    f0_source, d0_source = [""] * count, [""] * count
+    described = f"from {law.get('source')}"
+    contact = p["contact"] == PairKind.CONTACT
+    if law.get("f0") is not None:
+        f0[:], f0_source = float(law["f0"]), [described] * count
+    else:
+        for g, r in _first_rows(group, np.nonzero(contact)[0]).items():
+            f0[g], f0_source[g] = p["Ne"][r] + p["Nv"][r] - p["N"][r], f"implied by line {lines[r]}"
+    if law.get("d0") is not None:
+        d0[:], d0_source = float(law["d0"]), [described] * count
+    else:
+        f = f0[group]
+        with np.errstate(invalid="ignore"):
+            implies = ~contact & (p["h"] > 0.0) & (p["N"] + f > FORCE_TOLERANCE * f)
+        for g, r in _first_rows(group, np.nonzero(implies)[0]).items():
+            d0[g], d0_source[g] = p["h"][r] * f0[g] / (p["N"][r] + f0[g]), \
+                f"implied by line {lines[r]}"
+    return f0, f0_source, d0, d0_source
+
+
+def _check_pair_law(state, lines, contacts_path, law):
+    """Raise at the first pair row that contradicts the pair law, as check_pair_law() in
+    dump_reader.cpp: the row, the columns and the law's values in the message."""
+    p = state.pairs
+    if not len(p["N"]):
+        return
+    i, j = state.pair_indices()
+    ti, tj = state.types[i], state.types[j]
+    _, group = np.unique(np.column_stack([np.minimum(ti, tj), np.maximum(ti, tj)]), axis=0,
+                         return_inverse=True)
+    group = group.ravel()
+    f0_group, f0_source, d0_group, d0_source = _type_pair_laws(state, group, lines, law)
+    f0, d0 = f0_group[group], d0_group[group]
+    n, ne, nv, h = p["N"], p["Ne"], p["Nv"], p["h"]
+    contact = p["contact"] == PairKind.CONTACT
+    tol = FORCE_TOLERANCE * np.fmax(np.maximum(np.abs(n), np.where(
+        contact, np.maximum(np.abs(ne), np.abs(nv)), 0.0)), np.nan_to_num(f0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        bad_contact = contact & ((ne < -tol) | (f0 < -tol) | ~(np.abs(n - (ne + nv - f0)) <= tol))
+        out_of_range = (n > tol) | (n < np.where(np.isnan(f0), -np.inf, -f0) - tol)
+        law_known = ~np.isnan(f0) & ~np.isnan(d0)
+        bad_distant = ~contact & (out_of_range | (law_known & ~(np.abs(n + f0 * (1.0 - h / d0))
+                                                                <= tol)))
+    bad = np.nonzero(bad_contact | bad_distant)[0]
+    if not bad.size:
+        return
+    k = bad[0]
+    g = group[k]
+    f0_text = f"F0 = {_format(f0[k])} ({f0_source[g]})" if not np.isnan(f0[k]) else ""
+    if contact[k]:
+        if ne[k] < -tol[k]:
+            problem = f"column Ne = {_format(ne[k])} < 0 in a contact (Ne = -K_N h >= 0)"
+        elif f0[k] < -tol[k]:
+            problem = (f"columns N, Ne, Nv imply F0 = Ne + Nv - N = {f0[k]:.6g} < 0 (N = "
+                       f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])})")
+        else:
+            problem = (f"columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = "
+                       f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])}, {f0_text}")
+    elif out_of_range[k]:
+        problem = (f"column N = {_format(n[k])} of a distant pair is not in [-F0, 0] "
+                   + (f"({f0_text})" if f0_text else "(an attraction)"))
+    else:
+        problem = (f"columns N, h contradict N = -F0 (1 - h/D0) of a distant pair: N = "
+                   f"{_format(n[k])}, h = {_format(h[k])}, {f0_text}, D0 = {_format(d0[k])} "
+                   f"({d0_source[g]})")
+    raise DumpError(contacts_path, lines[k], f"pair ({state.ids[i[k]]}, {state.ids[j[k]]}): "
+                                             f"{problem} (a relabelled header?)")
 
 
 def _integers(v, limit=9.0e15):
@@ -330,12 +442,25 @@ def read_description(atoms_path, coefficients=None):
     return description
 
 
+def _described_law(atoms_path):
+    """F0 and D0 the files were written with, from PREFIX.json itself (the values a caller
+    overrides do not change what the columns must satisfy): {"f0", "d0", "source"}."""
+    description = read_description(atoms_path)
+    if description is None:
+        return {}
+    c = description["coefficients"]
+    path = atoms_path[:-len(".atoms")] + ".json"
+    d0 = c.get("d0")
+    return {"f0": c.get("f0"), "d0": d0 if d0 is not None and d0 > 0 else None, "source": path}
+
+
 def read_states(prefix_or_paths, coefficients=None):
     """Every state of PREFIX.atoms / PREFIX.contacts (or an (atoms, contacts) pair of paths),
     each with the description PREFIX.json if there is one (read_description; `coefficients`,
     a dict, override its values)."""
     atoms_path, contacts_path = _paths(prefix_or_paths)
     description = read_description(atoms_path, coefficients)
+    law = _described_law(atoms_path)
     atom_frames = _frames(atoms_path, "ATOMS")
     pair_frames = {}
     for f in _frames(contacts_path, "ENTRIES"):
@@ -351,7 +476,7 @@ def read_states(prefix_or_paths, coefficients=None):
         if step not in pair_frames:
             raise DumpError(atoms_path, f["first"], f"timestep {step} has no frame in "
                                                     f"{contacts_path} (mismatched timesteps)")
-        states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path))
+        states.append(_make_state(f, atoms_path, pair_frames[step], contacts_path, law))
         states[-1].description = description
     for step, f in pair_frames.items():
         if step not in atom_steps:
