@@ -87,7 +87,7 @@ PROMISES = {
     "examples/restart/README.md": {0: (["out/restart/packing.restart",
                                         "out/restart/forces_read.dump"], [])},
     "examples/v0_scan/README.md": {0: (["out/v0_scan/summary.txt"], [r"^flagged stages: \d+"])},
-    "docs/analysis.rst": {"page": (["rigidity.json", "network.png", "aggregates.png",
+    "docs/analysis.rst": {"page": (["rigidity.json", "network.png", "aggregates.png", "phi.png",
                                     "forces.png", "s.json", "sk.png"], [])},
     "docs/elastic.rst": {"page": (["elastic.json", "dos.png", "mode.png", "moduli.png"], [])},
 }
@@ -171,7 +171,7 @@ def state(tmp_path_factory):
     write_data(folder / "istate.data", pos, diam, side)
     proc = subprocess.run([LMP, "-in", str(ROOT_PATH / "examples/method1/in.method1"), "-var",
                            "data", "istate.data", "-var", "out", "final", "-var", "max_steps",
-                           "20000", "-var", "settle_damping", "1.0", "-log", "none", "-screen",
+                           "20000", "-var", "settle_damping", "1.0", "-log", "log.lammps", "-screen",
                            "none"], cwd=folder, env=ENV, capture_output=True, text=True,
                           timeout=300)
     assert proc.returncode == 0, proc.stdout[-2000:]
@@ -179,10 +179,12 @@ def state(tmp_path_factory):
 
 
 def give(work, prefix, state):
-    """The fixture's state at `prefix` (.atoms, .contacts, .json) in `work`."""
+    """The fixture's state at `prefix` (.atoms, .contacts, .json) in `work`, and the log of the
+    run that wrote it beside it (log.lammps)."""
     (work / prefix).parent.mkdir(parents=True, exist_ok=True)
     for ext in (".atoms", ".contacts", ".json"):
         shutil.copy(str(state) + ext, str(work / prefix) + ext)
+    shutil.copy(state.parent / "log.lammps", (work / prefix).parent / "log.lammps")
 
 
 def test_every_example_folder_has_a_readme_with_commands():
