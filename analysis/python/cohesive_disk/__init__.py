@@ -5,7 +5,10 @@ A state is the pair of LAMMPS text dumps PREFIX.atoms (``dump custom``: id type 
 the column ``contact`` holds a PairKind (CONTACT 1, DISTANT 0, NONE -1).  PREFIX.json, when
 write_state.lmp wrote it, describes the state (``State.description``, ``State.coefficients``).  Modules: dump (the
 reader), state, compare, plot, istate (I-states), aggregates, log (LAMMPS logs),
-lammps_input (script heads), extxyz (export for viewers), reproduction (the paper's reproduction: cases, runs, records).
+lammps_input (script heads), extxyz (export for viewers); for studies: lammps_run (run an input,
+read its EQUILIBRIUM lines), measure (cd-* programs on a state, one record), record_store,
+stats and markdown (one statistics helper, tables), scene (the examples' time step and command
+lines), environment (machine failures, raised, never outcomes).
 
 >>> from cohesive_disk import read_state, compare_states
 >>> a = read_state("out/final")               # PREFIX, or (atoms_path, contacts_path)
