@@ -33,7 +33,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from cohesive_disk.istate import make_istate, write_data
-from cohesive_disk.reproduction.cases import scene_timestep
+from cohesive_disk.scene import scene_timestep
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))

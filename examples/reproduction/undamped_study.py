@@ -25,7 +25,7 @@ import numpy as np
 from cohesive_disk import modal_damping, read_frames, read_states
 from cohesive_disk.istate import make_istate, write_data
 from cohesive_disk.log import thermo_tables
-from cohesive_disk.reproduction.cases import scene_timestep
+from cohesive_disk.scene import scene_timestep
 from cohesive_disk.state import PairKind
 
 HERE = os.path.dirname(os.path.abspath(__file__))

@@ -1,8 +1,10 @@
-"""The experimental design: the paper's cases (section III, table I parameters; kappa = 1e4
-throughout unless named, see the report) and the named sets of them the driver runs."""
+"""The paper study's design: the paper's cases (section III, table I parameters; kappa = 1e4
+throughout unless named, see the report), the named sets of them, and the samples
+(case, seed) the workflow (Snakefile) runs and records."""
 import itertools
 import math
-import re
+
+from cohesive_disk.scene import scene_timestep
 
 # numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
 # of a damping of translations and rotations, each followed by an undamped check; not the
@@ -13,18 +15,6 @@ SETTLE = {"settle_damping": 1.0, "settle_steps": 100000, "settle_check_steps": 2
 # flagged states whose contact forces were not balanced: those records were discarded)
 SETTLE_PROTOCOL = 2
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
-
-
-def scene_timestep(kappa, divisor=50):
-    """examples/common/scene.lmp's time step: tau/divisor, tau = 2 pi sqrt(0.125/k) with
-    k = max(K_N, F0/D0) = max(kappa, 1e3) (a = F0 = 1, D0 = 1e-3 a)."""
-    return 2 * math.pi * math.sqrt(0.125 / max(kappa, 1e3)) / divisor
-
-
-def step_scale(kappa, divisor=None):
-    """How many more steps than at kappa = 1e4, dt = tau/50 a stage needs to last as long in
-    time units (dt ~ 1/sqrt(k), k = max(K_N, F0/D0) = K_N for kappa >= 1e3)."""
-    return scene_timestep(1e4) / scene_timestep(kappa, divisor or 50)
 
 
 SERIES_A_V0 = 9.48   # V0/V* of series A (and every method-2 case unless named)
@@ -78,79 +68,6 @@ def method1_caps_set(seeds=(1, 2), max_steps=630000, kappa=1e5, caps=(0.10, 0.05
                  f"_capA{cap:g}", 1, 0.13, mu, rr(mu) if with_rr else 0.0, seeds=seeds,
                  max_steps=steps(cap), kappa=kappa, erate=cap)
             for cap in caps for mu, with_rr in ((0.15, False), (0.5, True))]
-
-
-# the speed-accuracy study (issue 14): a reference setting and one knob changed at a time
-TRADE_REFERENCE = dict(kappa=1e5, dt_divisor=100, tolerance=1e-5, mass_scale=None, erate=None,
-                       n=1400)
-TRADE_KNOBS = {"kappa": (1e3, 1e4, 1e6), "dt_divisor": (20, 50), "tolerance": (1e-3, 1e-4),
-               "mass_scale": (0.1, 10.0), "erate": (0.10, 0.05, 0.015), "n": (400, 5600)}
-
-
-def trade_settings():
-    """(label, settings) of the study: the reference, each knob's other values, and the
-    reference at N = 400 (kappa = 1e6 is run at N = 400 and compared with it)."""
-    out = [("reference", dict(TRADE_REFERENCE)),
-           # the examples' "paper" preset (presets.PAPER): two knobs at once, measured as it is
-           ("paper", dict(TRADE_REFERENCE, dt_divisor=50, tolerance=None))]
-    for knob, values in TRADE_KNOBS.items():
-        for v in values:
-            settings = dict(TRADE_REFERENCE, **{knob: v})
-            if knob == "kappa" and v >= 1e6:
-                settings["n"] = 400
-            out.append((f"{knob}{v:g}", settings))
-    return out
-
-
-def trade_method1_set(seeds=(1, 2, 3), phis=(0.13, 0.36)):
-    """Method 1 cohesive (mu = 0.5, RR) for every setting of trade_settings()."""
-    out = []
-    for phi in phis:
-        for label, st in trade_settings():
-            steps = int(round(200000 * math.sqrt(max(st["kappa"], 1e3) / 1e4)))
-            if st["erate"]:
-                # a capped compaction from Phi_I to ~0.65 lasts at least ln(0.65/Phi_I)/cap
-                # T0: three times that, in steps of the examples' dt (the driver scales by
-                # the divisor), as method1_caps_set does
-                steps = max(steps, int(3 * math.log(0.65 / phi) / st["erate"]
-                                       / scene_timestep(st["kappa"])))
-            out.append(case(f"trade_m1_phi{phi}_{label}_N{st['n']}", 1, phi, 0.5, rr(0.5),
-                            seeds=seeds, max_steps=steps, kappa=st["kappa"], n=st["n"],
-                            erate=st["erate"], dt_divisor=st["dt_divisor"],
-                            tolerance=st["tolerance"], mass_scale=st["mass_scale"]))
-    return out
-
-
-# series A's part of the study: the numerical knobs only (the presets' candidates); its
-# "paper" setting is the reproduction's series A at kappa = 1e5 (seriesA_k1e5: same I-states)
-TRADE_SERIES_A_LABELS = ("reference", "dt_divisor20", "dt_divisor50", "kappa10000",
-                         "tolerance0.001")
-# settings run with two more seeds: with 3, series A without RR at P* = 0.01 puts tau/20 and
-# tau/50 4.5 and 5.5 reference sd away (outside 2 sd), while Welch's test cannot tell either
-# from the reference (docs/tradeoff.md); the spread of 5 seeds says which reading holds
-TRADE_SERIES_A_MORE_SEEDS = {"reference": (4, 5), "dt_divisor20": (4, 5),
-                             "dt_divisor50": (4, 5)}
-
-
-def trade_series_a_set(seeds=(1, 2, 3), max_steps=4700000,
-                       more_seeds=TRADE_SERIES_A_MORE_SEEDS):
-    """Series A (mu = 0.5, without and with RR, N = 1400) for the settings
-    TRADE_SERIES_A_LABELS of trade_settings(), with the seeds `seeds` and, for the settings
-    of `more_seeds`, those too.  max_steps is series A's per-stage cap at
-    kappa = 1e5 and dt = tau/50; other kappa get the cap that lasts as long in time units
-    (the driver scales it with the time step's divisor)."""
-    known = dict(trade_settings())
-    out = []
-    for label in TRADE_SERIES_A_LABELS:
-        st = known[label]
-        steps = int(round(max_steps * step_scale(st["kappa"]) / step_scale(1e5)))
-        for with_rr in (False, True):
-            out.append(case(f"trade_sA_{'rr' if with_rr else 'norr'}_{label}_N{st['n']}", 2,
-                            0.36, 0.5, rr(0.5) if with_rr else 0.0, series="A", n=st["n"],
-                            seeds=tuple(seeds) + tuple(more_seeds.get(label, ())),
-                            max_steps=steps, kappa=st["kappa"],
-                            dt_divisor=st["dt_divisor"], tolerance=st["tolerance"]))
-    return out
 
 
 def undamped_set(max_steps=3000000):
@@ -226,18 +143,6 @@ CASE_SETS = {
     "method1_k1e5_cohesive": lambda: method1_set(seeds=(1, 2), max_steps=630000, kappa=1e5,
                                                  cohesion=(True,)),
     "method1_caps_k1e5": method1_caps_set,
-    "trade_method1": trade_method1_set,
-    # series A's numerical knobs (about 7 core-hours at 3 seeds: the reference's samples
-    # ~1500 s each, tau/20 ~300 s); resumable stage by stage like every method-2 sample
-    "trade_seriesA": trade_series_a_set,
-    # its reference alone (3 seeds of each case), the first thing to run
-    "trade_method1_reference": lambda: [c for c in trade_method1_set()
-                                        if "_reference_" in c["case"]],
-    # the numerical knobs (the presets' candidates) and the reference, before the others
-    "trade_method1_numerical": lambda: [
-        c for c in trade_method1_set()
-        if re.search(r"_(reference|paper|kappa1000|kappa10000|dt_divisor\d+|tolerance[0-9.e-]+)"
-                     r"_N", c["case"])],
     # series A at the paper's kappa (step caps scaled by sqrt(10) with the time step)
     "seriesA_k1e5": lambda: series_a_set(seeds=(1, 2, 3, 4), max_steps=4700000, kappa=1e5),
     # issue 12: series A on the paper's dynamics alone (no settling stage; 3 times series A's
@@ -265,7 +170,6 @@ CASE_SETS = {
                                         agg_max_steps=30000000),
     "seriesB": series_b_set,
     "seriesA": series_a_set,
-    "seriesA_short": lambda: series_a_set(seeds=(1, 2), max_steps=400000),
     "seriesA_N5600": lambda: series_a_set(n=5600, seeds=(1,)),
     "v0scan": v0_scan_set,
     "v0scan_small": lambda: v0_scan_set(n=400, max_steps=300000),
@@ -279,12 +183,23 @@ CASE_SETS = {
 }
 
 
-def interleave(names):
-    """Samples (case, seed) in an order that covers every set early: the first seed of every
-    case of every set (sets taken in turn), then the second seeds, and so on."""
-    per_set = [[(c, seed) for seed_rank in range(8) for c in CASE_SETS[name]()
-                for seed in c["seeds"][seed_rank:seed_rank + 1]] for name in names]
-    order = []
-    for batch in itertools.zip_longest(*per_set):
-        order += [item for item in batch if item is not None]
-    return order
+# sets that are not part of the study's records: the smoke set (seconds, for the tests)
+NOT_RECORDED = ("smoke",)
+
+
+def samples(sets=None):
+    """{(case name, seed): case} of the case sets `sets` (default: every set but NOT_RECORDED).
+    A case named in several sets must be defined the same way in each (its seeds joined);
+    anything else is a ValueError naming the case."""
+    sets = [n for n in CASE_SETS if n not in NOT_RECORDED] if sets is None else sets
+    out, defined = {}, {}
+    for name in sets:
+        if name not in CASE_SETS:
+            raise ValueError(f"'{name}' is not a case set of the study ({', '.join(CASE_SETS)})")
+        for c in CASE_SETS[name]():
+            shape = {k: v for k, v in c.items() if k != "seeds"}
+            if defined.setdefault(c["case"], shape) != shape:
+                raise ValueError(f"case {c['case']} is defined in two ways (set {name})")
+            for seed in c["seeds"]:
+                out[(c["case"], seed)] = c
+    return out

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .. import log
+from cohesive_disk import log
 
 COLUMN = "v_aggregates"
 MIN_EXPONENT = 0.05

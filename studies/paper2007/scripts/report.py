@@ -1,6 +1,10 @@
-"""Write docs/reproduction/README.md and its figures from docs/reproduction/results.json alone.
+"""Write the paper study's report.md and its figures from the records alone (and the written
+states where they are: the run folders, the committed states/ archives).
 
-    /usr/bin/python3 examples/reproduction/driver.py report     (or examples/reproduction/report.py)
+    report.py --results records/results.json --lost records/results_history_lost.json \
+        --superseded records/superseded.json --states states --runs runs --to .
+
+(the Snakefile's rule report runs it: `snakemake -s studies/paper2007/Snakefile --cores 2 report`)
 
 Every number in the report comes from the records.  Means and standard deviations are taken
 over the samples that reached the equilibrium criterion ("equilibrated": true); samples that
@@ -9,20 +13,29 @@ averaged in.  A second set of columns gives the same statistics over all samples
 their run, labelled as such, because a packing whose structure is set but whose residual
 vibrations exceed the tolerance still tells something (see "Equilibration" in the report).
 """
+import argparse
+import glob
 import json
 import math
 import os
+import tarfile
 import tempfile
 
 import numpy as np
 
-from .. import plot
-from . import aggregation_rate, run, state_figures, statements, structure_section
-from .cases import v0_scan_records
-from .folders import DOCS, ROOT
-from .tables import group, mean_std, rr_label, table
+from cohesive_disk import plot
+from cohesive_disk.record_store import main_guard, read_records
 
-FIGURES = os.path.join(DOCS, "figures")
+import aggregation_rate
+import state_figures
+import statements
+import structure_section
+from cases import v0_scan_records
+from sample import CAPPED_AGGREGATION, METHOD2_STAGES, one_aggregate_with_rattlers, stage_log
+from run_folders import RunFolders
+from tables import group, mean_std, rr_label, table
+
+GENERATOR = "studies/paper2007/scripts/report.py"
 # the method-2 series of the paper's tables p0 and p001, and series A run on the paper's dynamics
 # alone (seriesA_k1e5_undamped), shown beside them
 SYSTEMATIC_SERIES = ("A", "A-undamped", "B", "A0")
@@ -306,8 +319,8 @@ def status_lines(records):
     return "\n".join(lines)
 
 
-def figures(records):
-    """Write the report's figures (docs/reproduction/figures/*.png) from the records;
+def figures(records, FIGURES):
+    """Write the report's figures (FIGURES/*.png) from the records;
     returns the names of the files made."""
     plt = plot.pyplot()
     os.makedirs(FIGURES, exist_ok=True)
@@ -433,7 +446,8 @@ def sample_aggregation_series(r, runs):
     folder = runs.sample(r["case"], r["seed"]) if runs is not None else None
     if folder is None or not os.path.isdir(folder):
         return []
-    texts = run.log_parts(folder) + [os.path.join(folder, "log.lammps")]
+    texts = ([os.path.join(folder, stage_log(s)) for s in METHOD2_STAGES]
+             + [os.path.join(folder, "log.lammps")])    # and the single log of older runs
     return aggregation_rate.aggregation_series(
         "".join(open(t).read() for t in texts if os.path.exists(t)))
 
@@ -455,7 +469,7 @@ def aggregation_budget(records, runs, per_disk_step):
     for (case_name, seed), r in sorted(samples.items()):
         series = sample_aggregation_series(r, runs)
         agg = r.get("aggregation") or {}
-        capped = str(r.get("error") or "").startswith(run.CAPPED_AGGREGATION)
+        capped = str(r.get("error") or "").startswith(CAPPED_AGGREGATION)
         proj = aggregation_rate.projected_time(series) if series else None
         # the record's own time, read from the whole series (its kept series is thinned)
         one = (r["one_aggregate_time"] if "one_aggregate_time" in r
@@ -467,7 +481,7 @@ def aggregation_budget(records, runs, per_disk_step):
                      f"one by cluster/atom, {exact} interacting (exact)")
             if exact in (1, None) and r.get("aggregates_counted_by") == "cohesive/aggregates":
                 state = "one aggregate (exact count)"
-            if run.one_aggregate_with_rattlers(r):
+            if one_aggregate_with_rattlers(r):
                 state = (f"one aggregate and {r['isolated_disks']} isolated disk(s) left out as "
                          "rattlers (agg_rattlers exclude)")
             rows.append([case_name, seed, f"{r['v0']:g}", state, f"{one:.0f}", "—",
@@ -491,16 +505,18 @@ def aggregation_budget(records, runs, per_disk_step):
             "aggregation stopped at its cap, the power law n ∝ t^-z fitted to the last half of "
             "its run (`aggregation_rate.projected_time`) and extrapolated to n = 1, with the steps "
             "still needed and their cost at the sample's own wall time per step; an estimate "
-            "(the last mergers need not follow the law).  `driver.py run v0scanA_k1e5 "
-            "--retry-failed` continues a capped aggregation from its restart.  Where the lower "
+            "(the last mergers need not follow the law).  These records were made by the "
+            "campaign driver that preceded the workflow, which continued a capped aggregation "
+            "from its restart (`--retry-failed`); the workflow runs an aggregation once, to its "
+            "cap (`agg_max_steps`), and records how it ended.  Where the lower "
             "bound ended the stage but the exact count of the written state (its interacting "
             "pairs) is still above 1, the state column says so and the sample's records are not "
             "equilibrated (a disk within the cluster cutoff, largest diameter + D0, but farther "
-            "than D0 from every other); `driver.py run v0scanA_k1e5 --retry-unequilibrated` "
-            "aggregates such a sample on from its aggregation's restart, on the exact count.  "
+            "than D0 from every other); the driver aggregated such a sample on from its "
+            "aggregation's restart, on the exact count (`--retry-unequilibrated`).  "
             "A sample whose aggregation reached its cap as one aggregate and isolated disks "
             "only goes on with those disks left out as rattlers (`agg_rattlers exclude`, "
-            "`run.aggregation_reading`): the paper's words ask for every disk in the one "
+            "the driver's `aggregation_reading`): the paper's words ask for every disk in the one "
             "aggregate, but an isolated disk at rest joins in no affordable time (V0/V* = "
             "0.095, seed 1: a disk drifting at 8.5e-7 a/T0, its gap 0.0299 a at 1.2e8 steps "
             "and 0.0278 a after 3e7 more, the aggregate's vibration then opening it; at its own "
@@ -510,9 +526,6 @@ def aggregation_budget(records, runs, per_disk_step):
             + table(rows, ["case", "seed", "V0/V*", "state", "one aggregate at (T0)",
                            "exponent z", "projected one aggregate (T0)", "steps still needed",
                            "core-hours still needed"]))
-
-
-HISTORY_LOST = os.path.join(DOCS, "results_history_lost.json")
 
 
 def history_loss_table(lost, records):
@@ -552,7 +565,7 @@ def unique(records):
     return list(chosen.values())
 
 
-def structure_figures(records, runs):
+def structure_figures(records, runs, FIGURES):
     """The sample-averaged spectra of the series A/B groups (structure_section.group_key) with
     their fits, from the written states (state_figures.averaged_spectra), their two figures
     and the force networks; needs the run folders `runs` (a folders.RunFolders).  Returns
@@ -576,36 +589,33 @@ def structure_figures(records, runs):
     return averages, made, note
 
 
-def write_report(records, runs):
-    """docs/reproduction/README.md from `records` (the list of results.json); the figures of the
-    written states from the run folders `runs` (a folders.RunFolders) where they are."""
-    duplicates = len(records) - len(unique(records))
+def write_report(records, runs, to, lost=(), superseded=()):
+    """`to`/report.md and `to`/figures/ from `records` (the current records, one per sample and
+    stage), `lost` (the withdrawn records of results_history_lost.json) and `superseded` (the
+    earlier runs of re-run samples, counted); the figures of the written states from the run
+    folders `runs` (a RunFolders) where they are.  Returns the text."""
+    duplicates = len(superseded)
     records = unique(records)
-    # the speed-accuracy study's samples change the numerics on purpose: docs/tradeoff.md
-    trade = sum(r["case"].startswith("trade_") for r in records)
-    records = [r for r in records if not r["case"].startswith("trade_")]
-    os.makedirs(DOCS, exist_ok=True)
-    made = figures(records) if records else []
-    averages, more, note = structure_figures(records, runs)
+    FIGURES = os.path.join(to, "figures")
+    os.makedirs(FIGURES, exist_ok=True)
+    made = figures(records, FIGURES) if records else []
+    averages, more, note = structure_figures(records, runs, FIGURES)
     made += more
     cost, per_disk_step = cost_table(records) if records else ("No records.", [])
-    lost = []
-    if os.path.exists(HISTORY_LOST):
-        with open(HISTORY_LOST) as fh:
-            lost = json.load(fh)
     text = f"""# Reproduction of the paper's assembling results
 
-Generated by `examples/reproduction/report.py` from `results.json` ({len(records)} records);
-do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
-`examples/reproduction/driver.py report`.  Case definitions: `driver.py list`.
+Generated by `{GENERATOR}` from `records/results.json` ({len(records)} records);
+do not edit by hand.  Run: `snakemake -s studies/paper2007/Snakefile --cores 2` (the samples not
+yet recorded) then `snakemake -s studies/paper2007/Snakefile --cores 2 report`.  Case definitions:
+`studies/paper2007/cases.py`.
 
 ## Status
 
 {status_lines(records) if records else "No records."}
-- {trade} records of the speed–accuracy study (`trade_*` cases, other time steps, tolerances,
-  cell masses) are left out of every table here: they are docs/tradeoff.md's.
-- {duplicates} records left out: superseded by a later run of the same sample (a retry of a
-  crash, a re-run, or a sample run twice by two drivers at once); the
+- The records of the speed–accuracy study (`trade_*` cases, other time steps, tolerances,
+  cell masses) are not this study's: they are studies/tradeoff's.
+- {duplicates} records left out (`records/superseded.json`): superseded by a later run of the
+  same sample (a retry of a crash, a re-run, or a sample run twice by two drivers at once); the
   report uses the latest run of each sample, whatever its outcome.
 
 ## Protocol and deviations from the paper
@@ -614,7 +624,7 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   K_r = 1e-4 K_N a², μ_r = 1e-2 μ a (RR) unless stated; dt = τ/50 with τ = 2π sqrt(0.125/k),
   k = max(K_N, F0/D0).
 - **κ as in the κ column and the case name (`_k1e+05`)**: the paper uses 1e5 for method 1 and
-  series A (`driver.py run method1_k1e5_cohesive seriesA_k1e5`, step caps and settling scaled
+  series A (case sets `method1_k1e5_cohesive` and `seriesA_k1e5`, step caps and settling scaled
   by √10 with the time step); κ = 1e4 records are kept as a measured variant (and cohesionless
   method 1 at 1e5 has one seed, `method1_k1e5`: at P = 1e-5 K_N its state does not depend on
   κ in reduced units).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
@@ -636,7 +646,7 @@ do not edit by hand.  Run: `examples/reproduction/driver.py run <sets>` then
   bit, about 4 times cheaper per step) until the criterion holds for the damped dynamics (at most
   `settle_steps`), then (2) the paper's undamped dynamics until the criterion holds (at most
   `settle_check_steps`); at most `settle_cycles` cycles (`examples/common/settle.lmp`).  Only
-  (2) may end a stage as equilibrated, and the driver checks the written state once more: the
+  (2) may end a stage as equilibrated, and the sample script checks the written state once more: the
   net force on every disk summed from the dumped pair forces must be below 1e-4 F1.  The
   damping is *not* the paper's model: the contact law damps only normal relative motion, and
   tangential/rolling vibrations with max net force 1e-3–1e-2 F0 survive for 1e6+ steps.
@@ -677,7 +687,7 @@ run again; beside each, its re-run:
 ## The paper's statements, checked
 
 Every statement of sections III–V that a record can measure, with our value, the criterion
-applied and the verdict (`cohesive_disk/reproduction/statements.py`).  The adopted reading of
+applied and the verdict (`studies/paper2007/scripts/statements.py`).  The adopted reading of
 the paper's strain rates: they are areal rates −Ȧ/A (docs/compaction.md), so method 1 is run
 uncapped and method 2's P* = 0.01 stage is capped at −Ȧ/A ≤ 0.05 T0⁻¹ (`cap area`).
 
@@ -689,8 +699,8 @@ uncapped and method 2's P* = 0.01 stage is capped at −Ȧ/A ≤ 0.05 T0⁻¹ (`
 
 ### The strain-rate cap (section III.C)
 
-Φ_I = 0.13: uncapped runs and runs with erate on the areal rate (`driver.py run
-method1_caps_k1e5`), with the peak rates each reached.
+Φ_I = 0.13: uncapped runs and runs with erate on the areal rate (case set
+`method1_caps_k1e5`), with the peak rates each reached.
 
 {cap_table(records)}
 
@@ -701,7 +711,7 @@ method1_caps_k1e5`), with the peak rates each reached.
 ### The settling stage against the paper's dynamics alone
 
 The same I-states run without any settling stage, with a cap of 3e6 steps instead of 2e5
-(`driver.py run method1_undamped`; series A: `seriesA_k1e5_undamped`, 3 times series A's cap
+(case set `method1_undamped`; series A: `seriesA_k1e5_undamped`, 3 times series A's cap
 per stage), beside their records in the tables above, stage by stage.
 
 {undamped_table(records)}
@@ -755,8 +765,35 @@ Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
 
 {aggregation_budget(records, runs, per_disk_step)}
 """
-    with open(os.path.join(DOCS, "README.md"), "w") as fh:
+    with open(os.path.join(to, "report.md"), "w") as fh:
         fh.write(text)
-    print(f"wrote {os.path.relpath(os.path.join(DOCS, 'README.md'), ROOT)} "
-          f"({len(records)} records, {len(made)} figures)")
+    print(f"wrote {os.path.join(to, 'report.md')} ({len(records)} records, {len(made)} figures)")
+    return text
+
+
+def main(argv=None):
+    """The command line (see the module)."""
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", required=True, help="the gathered records (gather.py)")
+    ap.add_argument("--lost", help="the withdrawn records (results_history_lost.json)")
+    ap.add_argument("--superseded", help="the superseded records (superseded.json)")
+    ap.add_argument("--states", help="a folder of <name>.tar.xz archives of run folders: the "
+                                     "written states the structure section averages")
+    ap.add_argument("--runs", help="the run folders RUNS/<case>/s<seed>/ (win over --states)")
+    ap.add_argument("--to", required=True, help="the folder of report.md and figures/")
+    a = ap.parse_args(argv)
+    records = read_records(a.results)
+    lost = read_records(a.lost) if a.lost and os.path.exists(a.lost) else []
+    superseded = read_records(a.superseded) if a.superseded and os.path.exists(a.superseded) else []
+    with tempfile.TemporaryDirectory() as unpacked:
+        for archive in sorted(glob.glob(os.path.join(a.states or "", "*.tar.xz"))):
+            with tarfile.open(archive) as tar:
+                tar.extractall(unpacked)
+        roots = [r for r in (a.runs, unpacked) if r]
+        write_report(records, RunFolders(roots), a.to, lost, superseded)
+
+
+if __name__ == "__main__":
+    main_guard(main, "report.py")
 

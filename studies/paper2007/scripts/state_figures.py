@@ -9,14 +9,14 @@ says the averaged fits were not made.
 """
 import json
 import os
-import subprocess
 
 import numpy as np
 
-from .. import plot, read_state
-from ..scattering_average import average_spectra, write_fit_input
-from ..spectrum_peak import spectrum_peak
-from .tables import rr_order
+from cohesive_disk import plot, read_state
+from cohesive_disk.lammps_run import run_command
+from cohesive_disk.scattering_average import average_spectra, write_fit_input
+from cohesive_disk.spectrum_peak import spectrum_peak
+from tables import rr_order
 
 
 def state_prefix(r, runs):
@@ -43,9 +43,9 @@ def fit_average(average, path):
     write_fit_input(path + ".csv", average)
     cmd = ["cd-structure", "--fit-input", path + ".csv", "--phi", repr(average["phi"]), "--json",
            path + ".json"]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"cd-structure --fit-input failed: {proc.stderr.strip()[-300:]}")
+    returncode, _, stderr = run_command(cmd)
+    if returncode != 0:
+        raise RuntimeError(f"cd-structure --fit-input failed: {stderr.strip()[-300:]}")
     with open(path + ".json") as fh:
         return json.load(fh)
 

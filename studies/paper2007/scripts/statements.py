@@ -7,7 +7,9 @@ kappa = 1e5 where such records exist, else kappa = 1e4 (the check says which).
 """
 import numpy as np
 
-from .cases import v0_scan_records
+from cohesive_disk.stats import summarize
+
+from cases import v0_scan_records
 
 AGREES, CONTRADICTS, NOT_MEASURED = "agrees", "contradicts", "not measured"
 
@@ -24,8 +26,7 @@ def _eq(records, **where):
 
 
 def _mean(rs, field):
-    v = [r[field] for r in rs if r.get(field) is not None]
-    return float(np.mean(v)) if v else None
+    return summarize([r.get(field) for r in rs]).mean
 
 
 def _method1(records, **where):
@@ -34,8 +35,8 @@ def _method1(records, **where):
 
 
 def _sem(values):
-    """Standard error of the mean (0 for one value)."""
-    return float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1 else 0.0
+    """Standard error of the mean (0 for one value: no spread to allow for)."""
+    return summarize(values).sem or 0.0
 
 
 def _values_by(rs, key, field):

@@ -20,8 +20,10 @@ import math
 
 import numpy as np
 
-from .state_figures import BUMP_SIGMA
-from .tables import group, mean_std, rr_label, rr_order, table
+from cohesive_disk.stats import summarize
+
+from state_figures import BUMP_SIGMA
+from tables import group, mean_std, rr_label, rr_order, table
 
 AGREEMENT_FACTOR = 1.5
 PSTAR_COMPARED = 0.01  # the paper compares ξ and ⟨R⟩_w at P* = 0.01
@@ -99,9 +101,8 @@ def length_ratio(row):
 
 def mean_and_error(values):
     """(mean, standard error of the mean; None for one value) of a list of numbers."""
-    mean = float(np.mean(values))
-    return mean, (float(np.std(values, ddof=1) / np.sqrt(len(values))) if len(values) > 1
-                  else None)
+    s = summarize(values)
+    return s.mean, s.sem
 
 
 def xi_estimate(row):

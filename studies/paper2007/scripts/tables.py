@@ -1,21 +1,9 @@
-"""The report's Markdown tables: cells of mean ± std, the rolling-resistance label of a record,
-grouping of records by a key."""
-import math
+"""The report's table helpers: the rolling-resistance label of a record, grouping of records
+by a key; the table and its mean ± std cells are cohesive_disk.markdown's."""
 from collections import defaultdict
 
-import numpy as np
-
-
-def mean_std(values, digits=3):
-    """'mean ± std (count)' of the values that are not None or NaN; '—' when none."""
-    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
-    if not v:
-        return "—"
-    def fmt(x):
-        return f"{x:.{digits}f}" if abs(x) < 1e4 else f"{x:.2e}"
-    if len(v) == 1:
-        return f"{fmt(v[0])} (1)"
-    return f"{fmt(np.mean(v))} ± {fmt(np.std(v, ddof=1))}"
+from cohesive_disk.markdown import mean_std_cell as mean_std  # noqa: F401 (the report's cells)
+from cohesive_disk.markdown import table  # noqa: F401
 
 
 def rr_label(r):
@@ -28,13 +16,6 @@ def rr_label(r):
 def rr_order(label):
     """Sort key of the rr_label()s: no RR first."""
     return (label != "no RR", label)
-
-
-def table(rows, header):
-    """A Markdown table of `rows` under `header`."""
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(out)
 
 
 def group(records, key):
