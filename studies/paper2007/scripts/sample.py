@@ -222,7 +222,8 @@ def stage_log(stage):
 
 
 def outcome_file(folder, stage):
-    """The outcome of a method-2 stage job (its wall time and error) in the run folder."""
+    """The outcome of a method-2 stage job in the run folder: the wall times and errors of
+    that stage and of those before it (a list, one per stage)."""
     return os.path.join(folder, f"outcome{STATE_SUFFIX[stage]}.json")
 
 
@@ -233,8 +234,8 @@ def run_stage(c, seed, runs, stage, record=None, nprocs=1):
     writes the sample's records to `record`, from the three stages' logs."""
     folder = sample_folder(runs, c["case"], seed)
     data, cell_mass = write_istate(c, seed, folder)
-    before = METHOD2_STAGES[:METHOD2_STAGES.index(stage)]
-    earlier = [read_outcome(outcome_file(folder, s)) for s in before]
+    k = METHOD2_STAGES.index(stage)
+    earlier = read_outcome(outcome_file(folder, METHOD2_STAGES[k - 1])) if k else []
     failed = next((o for o in earlier if o["error"]), None)
     wall = 0.0
     if failed is None:
@@ -249,18 +250,19 @@ def run_stage(c, seed, runs, stage, record=None, nprocs=1):
         error = run.error
     else:
         error = failed["error"]
+    outcomes = earlier + [{"stage": stage, "wall_s": wall, "error": error}]
     if stage != "P001":
         restart = os.path.join(folder, f"state{STATE_SUFFIX[stage]}.restart")
         if not os.path.exists(restart):
             open(restart, "w").close()    # the chain's file; the outcome says why it is empty
-        write_json_atomic(outcome_file(folder, stage), {"stage": stage, "wall_s": wall, "error": error})
+        write_json_atomic(outcome_file(folder, stage), outcomes)
         return
     logs = [os.path.join(folder, stage_log(s)) for s in METHOD2_STAGES]
     text = "".join(open(p, errors="replace").read() for p in logs if os.path.exists(p))
     run = LammpsRun.from_log(0, text)
-    wall += sum(o["wall_s"] for o in earlier)
-    parts = sum(1 for p in logs if os.path.exists(p))
-    write_json_atomic(record, sample_records(c, seed, folder, run, wall, nprocs, parts))
+    parts = sum(1 for o in outcomes if o["wall_s"])
+    write_json_atomic(record, sample_records(c, seed, folder, run,
+                                             sum(o["wall_s"] for o in outcomes), nprocs, parts))
 
 
 def read_outcome(path):
