@@ -4,44 +4,12 @@ throughout unless named, see the report), the named sets of them, and the sample
 import itertools
 import math
 
+from cohesive_disk.method_sample import PAPER_V0, VSTAR, case, paper_rolling as rr  # noqa: F401
 from cohesive_disk.scene import scene_timestep
 
-# numerical settling of a stage that is not equilibrated at its step cap (settle.lmp): cycles
-# of a damping of translations and rotations, each followed by an undamped check; not the
-# paper's model; every record says whether it was used ("settled")
-SETTLE = {"settle_damping": 1.0, "settle_steps": 100000, "settle_check_steps": 20000,
-          "settle_cycles": 4}
-# the settling protocol of the records (version 1, fix viscous ending on the damped dynamics,
-# flagged states whose contact forces were not balanced: those records were discarded)
-SETTLE_PROTOCOL = 2
-VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
-
-
-SERIES_A_V0 = 9.48   # V0/V* of series A (and every method-2 case unless named)
-
-
-def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
-         v0=SERIES_A_V0, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
-         erate=None, dt_divisor=None, tolerance=None, mass_scale=None, agg_max_steps=None):
-    """rolling: mu_r / a (0 = no rolling resistance).  undamped: no settling stage (the
-    paper's dynamics only, up to max_steps).  erate: method 1's cap on the areal rate
-    |Adot/A| (fix pr/baro erate ... cap area, the reading adopted in docs/compaction.md);
-    None: uncapped (the paper's original method 1).  The knobs of the speed-accuracy study
-    (issue 14), None = the examples' default: dt_divisor (dt = tau/dt_divisor, default 50; the
-    step caps and the settling scale with it), tolerance (the criterion's, default the paper's
-    1e-4, the kinetic one as its square), mass_scale (the cell mass in units of fix pr/baro's
-    default 0.3 sum(m) a/L).  agg_max_steps: method 2's aggregation-stage cap when it differs
-    from the other stages' max_steps (a slow aggregation)."""
-    return dict(case=name, method=method, series=series, phi_I=phi_I, mu=mu, rolling=rolling,
-                cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
-                seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
-                erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale,
-                agg_max_steps=agg_max_steps)
-
-
-def rr(mu):
-    """The paper's small rolling resistance mu_r / a = 1e-2 mu."""
-    return 1e-2 * mu  # the paper's small rolling resistance mu_r = 1e-2 mu a
+# the case format, V* and the settling protocol of the records are the product's
+# (cohesive_disk.method_sample); series A's V0 is every method-2 case's unless named
+SERIES_A_V0 = PAPER_V0
 
 
 def method1_set(n=1400, seeds=(1, 2), max_steps=200000, kappa=1e4, cohesion=(True, False)):

@@ -23,15 +23,15 @@ import tempfile
 
 import numpy as np
 
-from cohesive_disk import plot
+from cohesive_disk import aggregation_rate, plot
+from cohesive_disk.method_sample import (CAPPED_AGGREGATION, METHOD2_STAGES,
+                                         one_aggregate_with_rattlers, stage_log)
 from cohesive_disk.record_store import main_guard, read_records
 
-import aggregation_rate
 import state_figures
 import statements
 import structure_section
 from cases import v0_scan_records
-from sample import CAPPED_AGGREGATION, METHOD2_STAGES, one_aggregate_with_rattlers, stage_log
 from run_folders import RunFolders
 from tables import group, mean_std, rr_label, table
 

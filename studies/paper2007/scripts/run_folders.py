@@ -3,7 +3,7 @@ roots (the workflow's runs folder first, then the committed states unpacked), an
 PREFIX each stage writes there."""
 import os
 
-STATE_SUFFIX = {"METHOD1": "", "AGGREGATE": "_agg", "P0": "_p0", "P001": "_p001"}
+from cohesive_disk.method_sample import STATE_SUFFIX
 
 
 class RunFolders:

@@ -79,7 +79,7 @@ def test_the_study_plans_only_its_unrecorded_samples(tmp_path):
                        "m1_coh_phi0.36_mu0.5_rr_N1400_undamped/s2.json",
                        "v0scan_95.0_N400/s1.json"} | {
         f"m2A_phi0.36_mu0.5_{rr}_N1400/s{s}.json" for rr in ("norr", "rr") for s in (3, 4)}
-    assert not (STUDY / ".snakemake").exists()
+    assert (tmp_path / ".snakemake").is_dir()    # the metadata in the test's folder
 
 
 def test_report_rule_regenerates_the_committed_report_from_the_committed_records(tmp_path):

@@ -1,5 +1,5 @@
 """How fast a method-2 aggregation proceeds, and how long it would take to end as one aggregate
-(issue 12: a slow aggregation is budgeted from its measured rate, "a step cap is not a result").
+(a slow aggregation is budgeted from its measured rate: a step cap is not a result).
 
 The aggregation stage of examples/method2/in.method2 prints the number of aggregates
 (v_aggregates: compute cohesive/aggregates, exact; in runs made before December 2026 compute
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from cohesive_disk import log
+from . import log
 
 COLUMN = "v_aggregates"
 MIN_EXPONENT = 0.05
