@@ -2,8 +2,8 @@
 the records say the opposite (synthetic records, no LAMMPS)."""
 import pytest
 
-from cohesive_disk.reproduction import statements
-from cohesive_disk.reproduction.statements import AGREES, CONTRADICTS, NOT_MEASURED
+import statements
+from statements import AGREES, CONTRADICTS, NOT_MEASURED
 
 
 def record(**fields):

@@ -1,5 +1,5 @@
-"""Tables of the reproduction report built from synthetic records."""
-from cohesive_disk.reproduction import report
+"""Tables of the paper study's report built from synthetic records."""
+import report
 
 
 def stage_record(case, stage, pstar, phi, undamped=False, settled=False):

@@ -1,21 +1,21 @@
-"""The report's structure section and its I(k) figures (issue 13), on synthetic spectra and
+"""The report's structure section and its I(k) figures, on synthetic spectra and
 records: one panel per RR case with both pressures, log axes bounded by the data when an error
 bar reaches zero, the fit drawn over its fitted range only, the legend outside the data, a
 residual panel per averaged fit; the bump of I(k) located; xi and <R>_w tabulated with their
 spread and N dependence, and the sentence on their agreement following the numbers."""
 import json
 import os
+import shutil
 
 import numpy as np
 import pytest
 
-from analysis_programs import BIN, program
-
 matplotlib = pytest.importorskip("matplotlib")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from cohesive_disk.reproduction import state_figures, structure_section  # noqa: E402
-from cohesive_disk.reproduction.folders import RunFolders  # noqa: E402
+import state_figures  # noqa: E402
+import structure_section  # noqa: E402
+from run_folders import RunFolders  # noqa: E402
 from cohesive_disk.spectrum_peak import spectrum_peak  # noqa: E402
 from cohesive_disk.synthetic_structure import (disk_self_term, fractal_blob,  # noqa: E402
                                                synthetic_curve)
@@ -283,12 +283,16 @@ def write_spectra(runs, recs):
             json.dump(out, fh)
 
 
-def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monkeypatch):
+def needs_cd_structure():
+    if shutil.which("cd-structure") is None:
+        pytest.skip("cd-structure is not on PATH (source build/env.sh)")
+
+
+def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path):
     """End to end: structure JSONs of 2 samples x 2 pressures in run folders, averaged and
     fitted by cd-structure --fit-input (I_err_modes weights), tabulated and drawn."""
-    program("cd-structure")
-    monkeypatch.setenv("PATH", f"{BIN}{os.pathsep}{os.environ['PATH']}")
-    runs = RunFolders(tmp_path / "runs")
+    needs_cd_structure()
+    runs = RunFolders(str(tmp_path / "runs"))
     recs = records({"no RR": 2.0, RR: 2.0}, xi=3.0)
     recs = [r for r in recs if r["rolling"] == 0.0]
     write_spectra(runs, recs)
@@ -309,22 +313,19 @@ def test_averaged_fit_of_written_spectra_uses_the_speckle_weights(tmp_path, monk
     plt.close("all")
 
 
-def test_report_has_the_structure_section_and_its_figures(tmp_path, monkeypatch):
-    """write_report (driver.py report) on synthetic series-A records with their spectra in run
-    folders: the section, its sentence and both figures are in docs/reproduction/README.md."""
-    from cohesive_disk.reproduction import report
-    program("cd-structure")
-    monkeypatch.setenv("PATH", f"{BIN}{os.pathsep}{os.environ['PATH']}")
-    monkeypatch.setattr(report, "DOCS", str(tmp_path / "docs"))
-    monkeypatch.setattr(report, "FIGURES", str(tmp_path / "docs" / "figures"))
-    runs = RunFolders(tmp_path / "runs")
+def test_report_has_the_structure_section_and_its_figures(tmp_path):
+    """write_report on synthetic series-A records with their spectra in run folders: the
+    section, its sentence and both figures are in report.md."""
+    import report
+    needs_cd_structure()
+    runs = RunFolders(str(tmp_path / "runs"))
     recs = records({"no RR": 1.2, RR: 1.3}, xi=3.0)
     for r in recs:   # the fields the report's other tables read
         r.update(cohesive=True, mu=0.5, phi_I=0.36, v0=9.48, steps=1000, wall_s=10.0,
                  undamped=False, h=10, k=2, z=3.0)
     write_spectra(runs, recs)
-    report.write_report(recs, runs)
-    text = (tmp_path / "docs" / "README.md").read_text()
+    report.write_report(recs, runs, str(tmp_path / "docs"))
+    text = (tmp_path / "docs" / "report.md").read_text()
     section = text.split("## Structure: ξ and ⟨R⟩_w")[1].split("\n## ")[0]
     assert "as the paper says" in section and "#### Bump of I(k)" in section
     assert "Averaged fits not made" not in section
