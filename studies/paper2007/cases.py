@@ -4,7 +4,8 @@ throughout unless named, see the report), the named sets of them, and the sample
 import itertools
 import math
 
-from cohesive_disk.method_sample import PAPER_V0, VSTAR, case, paper_rolling as rr  # noqa: F401
+from cohesive_disk.method_sample import PAPER_V0, VSTAR, case, samples_of  # noqa: F401
+from cohesive_disk.method_sample import paper_rolling as rr
 from cohesive_disk.scene import scene_timestep
 
 # the case format, V* and the settling protocol of the records are the product's
@@ -156,18 +157,6 @@ NOT_RECORDED = ("smoke",)
 
 
 def samples(sets=None):
-    """{(case name, seed): case} of the case sets `sets` (default: every set but NOT_RECORDED).
-    A case named in several sets must be defined the same way in each (its seeds joined);
-    anything else is a ValueError naming the case."""
-    sets = [n for n in CASE_SETS if n not in NOT_RECORDED] if sets is None else sets
-    out, defined = {}, {}
-    for name in sets:
-        if name not in CASE_SETS:
-            raise ValueError(f"'{name}' is not a case set of the study ({', '.join(CASE_SETS)})")
-        for c in CASE_SETS[name]():
-            shape = {k: v for k, v in c.items() if k != "seeds"}
-            if defined.setdefault(c["case"], shape) != shape:
-                raise ValueError(f"case {c['case']} is defined in two ways (set {name})")
-            for seed in c["seeds"]:
-                out[(c["case"], seed)] = c
-    return out
+    """{(case name, seed): case} of the case sets `sets` (default: every set but NOT_RECORDED)."""
+    return samples_of(CASE_SETS, [n for n in CASE_SETS if n not in NOT_RECORDED]
+                      if sets is None else sets)

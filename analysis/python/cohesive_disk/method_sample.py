@@ -1,8 +1,9 @@
 """A sample of the examples' assembling methods (examples/method1/in.method1, and
 examples/method2/in.method2 one stage per job, chained by its stage restart files): the case
 format, the I-state, the LAMMPS run, and the sample's records, one per equilibrium stage,
-measured on the written states (cohesive_disk.measure).  A study's workflow calls main() from
-its own script with its own case lookup:
+measured on the written states (cohesive_disk.measure).  A study's workflow includes the
+Snakemake rules RULES (method_sample.smk) and calls main() from its own script with its own
+case lookup:
 
     sample.py method1 --case CASE --seed S --runs DIR --record FILE [--nprocs P]
     sample.py stage AGGREGATE|P0 --case CASE --seed S --runs DIR [--nprocs P]
@@ -52,6 +53,8 @@ METHOD2_STAGES = ("AGGREGATE", "P0", "P001")
 # what a stage job continues from (in.method2's -var resume) and where it stops (-var stop_after)
 RESUME = {"AGGREGATE": None, "P0": "P0", "P001": "P001"}
 STOP_AFTER = {"AGGREGATE": "AGGREGATE", "P0": "P0", "P001": None}
+# the Snakemake rules running a study's samples as jobs (a Snakefile's `include:`)
+RULES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "method_sample.smk")
 
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
@@ -72,6 +75,23 @@ def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4
                 seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
                 erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale,
                 agg_max_steps=agg_max_steps)
+
+
+def samples_of(case_sets, names):
+    """{(case name, seed): case} of the named sets `names` of `case_sets` ({name: function
+    returning a list of cases}).  A case named in several sets must be defined the same way in
+    each (its seeds joined); anything else is a ValueError naming the case or the set."""
+    out, defined = {}, {}
+    for name in names:
+        if name not in case_sets:
+            raise ValueError(f"'{name}' is not a case set ({', '.join(case_sets)})")
+        for c in case_sets[name]():
+            shape = {k: v for k, v in c.items() if k != "seeds"}
+            if defined.setdefault(c["case"], shape) != shape:
+                raise ValueError(f"case {c['case']} is defined in two ways (set {name})")
+            for seed in c["seeds"]:
+                out[(c["case"], seed)] = c
+    return out
 
 
 def paper_rolling(mu):
