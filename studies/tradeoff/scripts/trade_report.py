@@ -1,5 +1,11 @@
-"""The speed-accuracy study (issue 14): docs/tradeoff.md from the records of the trade_* case
-sets (cases.trade_settings: a reference setting and one knob changed at a time).
+"""The speed-accuracy study's report: report.md from the records of the trade_* case sets
+(trade_cases.trade_settings: a reference setting and one knob changed at a time), and the
+examples' presets (presets.py).
+
+    trade_report.py --records records/samples --paper-records ../paper2007/records/samples \
+        --to . --presets presets
+
+(the Snakefile's rule report runs it).
 
 For every case (method 1 from Phi_I = 0.13 and 0.36, mu = 0.5 with RR; series A, mu = 0.5
 with and without RR, at P* = 0 and 0.01, from the trade_sA records) and setting: the mean
@@ -15,15 +21,21 @@ is run at N = 400 and compared with the N = 400 setting).  Series A's "paper" se
 reproduction's own series A at kappa = 1e5 (the same I-states, dt = tau/50 and the paper's
 tolerance: the examples' protocol), not a run of its own.
 """
+import argparse
 import math
 import os
 import re
 
 import numpy as np
 
-from . import cases, presets
-from .folders import ROOT
-from .tables import table
+from cohesive_disk.markdown import table
+from cohesive_disk.record_store import RecordStore, main_guard
+from cohesive_disk.stats import summarize, welch_p
+
+import presets
+import trade_cases
+
+GENERATOR = "studies/tradeoff/scripts/trade_report.py"
 
 OBSERVABLES = [("phi", "Φ"), ("z", "z"), ("z_zero", "z0"), ("x2", "x_2"), ("x3", "x_3"),
                ("h_per_n", "h/N")]
@@ -37,7 +49,6 @@ _CASE = re.compile(r"^trade_m1_phi(?P<phi>[0-9.]+)_(?P<label>.+)_N(?P<n>\d+)$")
 _CASE_SA = re.compile(r"^trade_sA_(?P<rr>rr|norr)_(?P<label>.+)_N(?P<n>\d+)$")
 # the reproduction's series A at the paper's kappa: the study's "paper" setting of series A
 _PAPER_SA = re.compile(r"^m2A_phi0\.36_mu0\.5_(?P<rr>rr|norr)_N(?P<n>\d+)_k1e\+05$")
-REPORT = os.path.join(ROOT, "docs", "tradeoff.md")
 
 
 def observables(r):
@@ -73,8 +84,7 @@ def settings(records):
     state (the state at the end counts even if the criterion did not hold: the tolerance is a
     knob); a series-A group with trade records also gets the "paper" setting from the
     reproduction's series A at kappa = 1e5 (equilibrated records, the latest run of each
-    sample)."""
-    from .report import unique
+    sample: the record stores hold one run per sample)."""
     out = {}
     for r in records:
         if r.get("phi") is None or r.get("error"):
@@ -89,7 +99,7 @@ def settings(records):
             continue
         out.setdefault(key, []).append(r)
     series_a = {(g, n) for g, _, n in out if g.startswith("series A")}
-    for r in unique(records):
+    for r in records:
         m = _PAPER_SA.match(r.get("case", ""))
         if m and r.get("equilibrated") and not r.get("error") and r.get("pstar") is not None:
             group = series_a_group(m["rr"] == "rr", r["pstar"])
@@ -106,31 +116,11 @@ def _stats(obs, names=OBSERVABLES):
 
 
 def _mean(v):
-    v = [x for x in v if x is not None]
-    return float(np.mean(v)) if v else None
+    return summarize(v).mean
 
 
 def _sd(v):
-    v = [x for x in v if x is not None]
-    return float(np.std(v, ddof=1)) if len(v) > 1 else None
-
-
-def welch_p(a, b):
-    """Two-sided p-value of Welch's t test that the values a and b (at least two each, None
-    dropped) have the same mean; None with fewer.  Without spread on either side: 1 if the
-    means agree, else 0."""
-    a = [x for x in a if x is not None]
-    b = [x for x in b if x is not None]
-    if len(a) < 2 or len(b) < 2:
-        return None
-    # the squared standard errors of the two means, and the Welch-Satterthwaite dof
-    ea, eb = np.var(a, ddof=1) / len(a), np.var(b, ddof=1) / len(b)
-    diff = abs(np.mean(a) - np.mean(b))
-    if ea + eb == 0.0:
-        return 1.0 if diff == 0.0 else 0.0
-    dof = (ea + eb) ** 2 / (ea ** 2 / (len(a) - 1) + eb ** 2 / (len(b) - 1))
-    from scipy import stats
-    return float(2.0 * stats.t.sf(diff / math.sqrt(ea + eb), dof))
+    return summarize(v).std
 
 
 def distinguishable(p_values, significance=SIGNIFICANCE):
@@ -243,7 +233,7 @@ def free_knobs(rows):
 def pareto_figure(rows, path):
     """Cost (disk-steps per sample) against the worst deviation, one panel per case (two
     panels a row)."""
-    from ..plot import pyplot
+    from cohesive_disk.plot import pyplot
     plt = pyplot()
     groups = sorted({r["group"] for r in rows})
     ncols = min(2, len(groups))
@@ -276,8 +266,7 @@ def series_a_kappa(records, reference_kappa=1e5):
     kappa, seeds, mean, deviation {obs: in units of the reference kappa's seed sd}, worst,
     steps, wall).  These runs are the reproduction's (dt = tau/50, the paper's tolerance), not
     the study's reference: their difference is kappa's alone."""
-    from .report import unique
-    rs = [r for r in unique(records) if r.get("method") == 2 and r.get("series") == "A"
+    rs = [r for r in records if r.get("method") == 2 and r.get("series") == "A"
           and r.get("N") == 1400 and r.get("equilibrated") and not r.get("erate")]
     groups = {}
     for r in rs:
@@ -348,9 +337,10 @@ def fast_sentence(fast):
             f"case ({fast[2]:.2f}× faster than the reference in the slower case).")
 
 
-def write_tradeoff(records, path=REPORT, presets_folder=None):
-    """docs/tradeoff.md (and its figure) from the records; returns the text.  With
-    `presets_folder` (presets.FOLDER for the examples) the presets are written there too."""
+def write_tradeoff(records, path, presets_folder=None):
+    """The report `path` (and its figure in figures/ beside it) from the records (the study's
+    and the paper study's series A); returns the text.  With `presets_folder` the presets are
+    written there too."""
     rows = comparison(records)
     sa_rows = [r for r in series_a_kappa(records)]
     fast = presets.fast_setting(rows)
@@ -359,19 +349,20 @@ def write_tradeoff(records, path=REPORT, presets_folder=None):
     m1_rows = [r for r in rows if r["phi_I"] is not None]
     sa_study = [r for r in rows if r["phi_I"] is None]
     figure = ""
-    if rows:   # beside the report: docs/img/ for docs/tradeoff.md
-        folder = os.path.join(os.path.dirname(os.path.abspath(path)), "img")
+    if rows:   # beside the report
+        folder = os.path.join(os.path.dirname(os.path.abspath(path)), "figures")
         os.makedirs(folder, exist_ok=True)
         pareto_figure(rows, os.path.join(folder, "tradeoff_pareto.png"))
-        figure = "![cost against deviation](img/tradeoff_pareto.png)\n\n"
+        figure = "![cost against deviation](figures/tradeoff_pareto.png)\n\n"
     free = free_knobs(rows)
     # the alternative reading: "within" wherever the seeds cannot tell the setting apart
     fast_welch = presets.fast_setting([dict(r, within=None if r["distinguishable"] is None
                                             else not r["distinguishable"]) for r in rows])
-    text = f"""# What accuracy costs: the speed–accuracy study (issue 14)
+    text = f"""<!-- generated by {GENERATOR}: do not edit -->
+# What accuracy costs: the speed–accuracy study (issue 14)
 
-Generated by `examples/reproduction/driver.py tradeoff` from the records of the `trade_*`
-case sets (`cases.trade_settings`); do not edit by hand.  Reference: κ = 1e5, Δt = τ/100,
+Generated by `{GENERATOR}` from the records of the `trade_*`
+case sets (`trade_cases.trade_settings`); do not edit by hand.  Reference: κ = 1e5, Δt = τ/100,
 tolerance 1e-5 F1 (the kinetic one as its square), the default cell mass, no cap; each other
 setting changes one knob, but "paper" (the paper preset: Δt = τ/50 and the paper's tolerance
 1e-4).  Observables: mean over the seeds, and in brackets the deviation
@@ -388,8 +379,8 @@ are shown for scale only.
 {FREE_SPEEDUP:g} times cheaper than the reference within {WITHIN:g} sd in every case with a reference spread): {", ".join(free) if free else "none so far"}.
 
 Presets: `-var preset NAME` in examples/method1/in.method1 and examples/method2/in.method2
-(files examples/common/presets/NAME.lmp, written with this page by
-`cohesive_disk.reproduction.presets`; a -var given beside it wins).  Only the numerical knobs
+(files examples/common/presets/NAME.lmp, copies of the study's presets/NAME.lmp written with
+this page by `studies/tradeoff/scripts/presets.py`; a -var given beside it wins).  Only the numerical knobs
 (κ, Δt, tolerance) make presets: the cell mass and the cap change the compaction itself, N the
 sample.
 - "converged": the reference.
@@ -407,12 +398,12 @@ seeds a side it detects only large differences, so "no" means the seeds cannot t
 the setting is accurate.  Under this reading the cheapest numerical setting no case tells apart
 {"would be " + fast_welch[0] + f" ({fast_welch[2]:.2f}× faster than the reference in the slower case)" if fast_welch else "would be none"}.
 
-{figure}{study_table(m1_rows, OBSERVABLES, "Φ_I", lambda r: f"{r['phi_I']:g}") if m1_rows else "No records of the trade_m1 sets yet: run `driver.py run trade_method1`."}
+{figure}{study_table(m1_rows, OBSERVABLES, "Φ_I", lambda r: f"{r['phi_I']:g}") if m1_rows else "No records of the trade_m1 sets yet: run the case set `trade_method1`."}
 
 ## Series A, the numerical knobs
 
-`driver.py run trade_seriesA` (`cases.trade_series_a_set`): series A (Φ_I = 0.36, V0 = 9.48 V*,
-μ = 0.5, N = 1400, 3 seeds and 2 more for {", ".join(sorted(cases.TRADE_SERIES_A_MORE_SEEDS))}: the table's seeds column says how many have run, with and without RR), the reference and the numerical knobs Δt
+Case set `trade_seriesA` (`trade_cases.trade_series_a_set`): series A (Φ_I = 0.36, V0 = 9.48 V*,
+μ = 0.5, N = 1400, 3 seeds and 2 more for {", ".join(sorted(trade_cases.TRADE_SERIES_A_MORE_SEEDS))}: the table's seeds column says how many have run, with and without RR), the reference and the numerical knobs Δt
 (τ/20, τ/50), κ = 1e4 and the tolerance 1e-3, each stage's step cap lasting as long in time
 units as series A's; "paper" is the reproduction's series A at κ = 1e5 (Δt = τ/50, the paper's
 tolerance; the same I-states).  Observables at each stage's end, d_F, ξ and ⟨R⟩_w from the
@@ -434,5 +425,24 @@ I-state).
 """
     with open(path, "w") as f:
         f.write(text)
-    print(f"wrote {os.path.relpath(path, ROOT)} ({len(rows)} settings)")
+    print(f"wrote {path} ({len(rows)} settings)")
     return text
+
+
+def main(argv=None):
+    """The command line (see the module)."""
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--records", required=True, help="the study's record files")
+    ap.add_argument("--paper-records", required=True,
+                    help="the paper study's record files (its series A: the 'paper' setting "
+                         "and the kappa comparison)")
+    ap.add_argument("--to", required=True, help="the folder of report.md and figures/")
+    ap.add_argument("--presets", help="the folder of the presets written (default none)")
+    a = ap.parse_args(argv)
+    records = RecordStore(a.records).load_all() + RecordStore(a.paper_records).load_all()
+    write_tradeoff(records, os.path.join(a.to, "report.md"), a.presets)
+
+
+if __name__ == "__main__":
+    main_guard(main, "trade_report.py")
