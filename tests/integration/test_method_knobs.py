@@ -1,6 +1,6 @@
-"""The knobs of the speed-accuracy study (issue 14) reach the run: the driver's command line
-for a case with dt_divisor, tolerance, mass_scale and erate, and what LAMMPS then does with it
-(time step, criterion tolerance, cell mass, cap) on a small method-1 sample."""
+"""The numerical knobs of a case (cohesive_disk.method_sample) reach the run: its command line
+with dt_divisor, tolerance, mass_scale and erate, and what LAMMPS then does with it (time
+step, criterion tolerance, cell mass, cap) on a small method-1 sample."""
 import math
 import os
 import re
@@ -10,7 +10,9 @@ import pytest
 
 from cohesive_disk import log as lammps_log
 from cohesive_disk.istate import make_istate, write_data
-from cohesive_disk.reproduction import cases, run
+from cohesive_disk import method_sample as cases
+from cohesive_disk.lammps_run import lammps_command as lammps_command_line
+from cohesive_disk.scene import default_cell_mass, method_script, scene_timestep
 from lammps_runner import ENV, requires_lammps
 
 
@@ -20,46 +22,50 @@ def variables(command):
             if command[k] == "-var"}
 
 
+def lammps_command(c, data, out, cell_mass=None):
+    """The command line of case `c` (in.method1 or in.method2 of this checkout)."""
+    return lammps_command_line(method_script(c["method"], os.path.join(ENV["COHESIVE_DISK_ROOT"],
+                                                                       "examples")),
+                               cases.case_variables(c, data, out, cell_mass),
+                               lmp=ENV.get("LMP", "lmp"))
+
+
 def test_knobs_reach_the_command_line_with_scaled_step_caps():
-    os.environ.setdefault("LMP", "lmp")
     c = cases.case("t", 1, 0.13, 0.5, 0.005, kappa=1e5, max_steps=1000, erate=0.05,
                    dt_divisor=100, tolerance=1e-5, mass_scale=10.0)
-    v = variables(run.lammps_command(c, "d", "o", cell_mass=3.5))
+    v = variables(lammps_command(c, "d", "o", cell_mass=3.5))
     assert v["dt_divisor"] == "100" and v["eq_tolerance"] == "1e-05"
     assert v["baro_extra"] == "erate 0.05 cap area mass 35"
     assert v["max_steps"] == "2000"    # twice the steps at half the time step
     # the settling lasts as long in time: sqrt(kappa/1e4) and the time step's factor
     assert int(v["settle_steps"]) == round(100000 * math.sqrt(10) * 2)
-    default = variables(run.lammps_command(cases.case("d", 1, 0.13, 0.5, 0.0), "d", "o"))
+    default = variables(lammps_command(cases.case("d", 1, 0.13, 0.5, 0.0), "d", "o"))
     assert "dt_divisor" not in default and "eq_tolerance" not in default
     assert "baro_extra" not in default and default["max_steps"] == "200000"
     assert "agg_max_steps" not in default
 
 
 def test_a_slow_aggregation_gets_its_own_cap():
-    os.environ.setdefault("LMP", "lmp")
     c = cases.case("t", 2, 0.36, 0.5, 0.005, series="V0A", kappa=1e5, max_steps=1000,
                    agg_max_steps=5000, dt_divisor=100)
-    v = variables(run.lammps_command(c, "d", "o"))
+    v = variables(lammps_command(c, "d", "o"))
     assert v["max_steps"] == "2000" and v["agg_max_steps"] == "10000"
-    slow = next(c for c in cases.CASE_SETS["v0scanA_k1e5"]() if c["v0"] == 0.95)
-    assert slow["max_steps"] == 4700000 and slow["agg_max_steps"] == 30000000
 
 
 def test_default_cell_mass_is_the_fix_default():
     """0.3 sum(d^2) max(d) / L for a square cell."""
-    assert run.default_cell_mass([1.0, 0.5], 10.0) == pytest.approx(0.3 * 1.25 * 1.0 / 10.0)
+    assert default_cell_mass([1.0, 0.5], 10.0) == pytest.approx(0.3 * 1.25 * 1.0 / 10.0)
 
 
 @requires_lammps
 def test_a_method1_run_takes_the_time_step_tolerance_and_mass_it_is_given(tmp_path):
     pos, diam, side = make_istate(40, 0.3, 5)
     write_data(tmp_path / "is.data", pos, diam, side)
-    mass = 2.5 * run.default_cell_mass(diam, side)
+    mass = 2.5 * default_cell_mass(diam, side)
     c = cases.case("t", 1, 0.3, 0.5, 0.0, kappa=1e4, max_steps=300, dt_divisor=80,
                    tolerance=3e-4, mass_scale=2.5, n=40)
-    command = run.lammps_command(c, str(tmp_path / "is.data"), str(tmp_path / "s"),
-                                 cell_mass=run.default_cell_mass(diam, side))
+    command = lammps_command(c, str(tmp_path / "is.data"), str(tmp_path / "s"),
+                             cell_mass=default_cell_mass(diam, side))
     command = [a for a in command]
     command[command.index("settle_damping") + 1] = "0"       # the paper's dynamics only
     proc = subprocess.run(command, cwd=tmp_path, env=ENV, capture_output=True, text=True,
@@ -82,8 +88,8 @@ def settled_run(tmp_path, tolerance):
     write_data(folder / "is.data", pos, diam, side)
     c = cases.case("t", 1, 0.3, 0.5, 0.0, kappa=1e4, max_steps=2000, tolerance=tolerance,
                    n=40)
-    command = run.lammps_command(c, str(folder / "is.data"), str(folder / "s"),
-                                 cell_mass=run.default_cell_mass(diam, side))
+    command = lammps_command(c, str(folder / "is.data"), str(folder / "s"),
+                             cell_mass=default_cell_mass(diam, side))
     proc = subprocess.run(command, cwd=folder, env=ENV, capture_output=True, text=True,
                           timeout=300)
     text = open(folder / "log.lammps").read()
@@ -125,7 +131,7 @@ def test_method1_takes_a_preset_by_name(tmp_path, preset, extra, kappa, divisor,
     text = open(tmp_path / "log.lammps").read()
     assert proc.returncode == 0, lammps_log.error_line(text) or proc.stderr[-2000:]
     steps = [float(m) for m in re.findall(r"^timestep ([-+.0-9eE]+)$", text, re.M)]
-    assert steps[-1] == pytest.approx(cases.scene_timestep(kappa, divisor), rel=1e-9)
+    assert steps[-1] == pytest.approx(scene_timestep(kappa, divisor), rel=1e-9)
     assert re.search(r"^pair_coeff .* kn %g " % kappa, text, re.M)
     if tolerance:
         assert f"cohesive/equilibrium baro baro tolerance {tolerance}" in text

@@ -2,23 +2,9 @@
 reference's seed spread, the within-2-sd verdict, free knobs, the N = 400 comparison."""
 import pytest
 
-from cohesive_disk.reproduction import tradeoff
-
-
-def rec(label, seed, phi, wall, n=1400, phi_I=0.13, z=3.0):
-    return dict(case=f"trade_m1_phi{phi_I}_{label}_N{n}", seed=seed, phi=phi, z=z,
-                z_zero=0.1, x_k=[0, 0.1, 0.3, 0.4, 0.2], h=100, N=n, wall_s=wall,
-                steps=wall * 1e3 * 1400 / n,    # the cost in disk-steps follows the wall time
-                equilibrated=True, error=None)
-
-
-def study():
-    rs = [rec("reference", s, p, 100.0) for s, p in ((1, 0.70), (2, 0.72), (3, 0.71))]
-    rs += [rec("dt_divisor50", s, p, 50.0) for s, p in ((1, 0.705), (2, 0.715), (3, 0.71))]
-    rs += [rec("kappa10000", s, p, 30.0) for s, p in ((1, 0.75), (2, 0.76), (3, 0.74))]
-    rs += [rec("n400", s, p, 20.0, n=400) for s, p in ((1, 0.69), (2, 0.73), (3, 0.71))]
-    rs += [rec("kappa1e+06", s, p, 80.0, n=400) for s, p in ((1, 0.70), (2, 0.72), (3, 0.72))]
-    return rs
+import trade_report as tradeoff
+from cohesive_disk.stats import welch_p
+from synthetic_records import rec, study
 
 
 def row(rows, label):
@@ -120,7 +106,7 @@ def test_series_a_cases_compare_the_structure_and_take_paper_from_the_reproducti
 
 
 def test_fast_must_be_within_in_series_a_too(tmp_path):
-    from cohesive_disk.reproduction import presets
+    import presets
     rs = study() + [rec("dt_divisor20", s, p, 20.0) for s, p in ((1, 0.705), (2, 0.715), (3, 0.71))]
     assert presets.fast_setting(tradeoff.comparison(rs))[0] == "dt_divisor20"
     # series A measured: dt_divisor20 is within there, still fast
@@ -148,7 +134,7 @@ def test_a_knob_that_saves_nothing_is_no_free_speed():
 def test_a_case_whose_reference_has_one_seed_judges_nothing_yet():
     """A series-A case with one reference seed (no spread): its settings have no deviation and
     within None; dt_divisor20, within in method 1, stays fast and dt_divisor a free knob."""
-    from cohesive_disk.reproduction import presets
+    import presets
     rs = study() + [rec("dt_divisor20", s, p, 20.0) for s, p in ((1, 0.705), (2, 0.715), (3, 0.71))]
     one = [r for r in series_a_study() if r["seed"] == 1]
     rows = tradeoff.comparison(rs + one)
@@ -176,11 +162,11 @@ def test_welch_p_is_that_of_scipys_welch_test_and_handles_no_spread():
     no spread on either side: 1 for equal means, 0 otherwise; fewer than two values: None."""
     from scipy import stats
     a, b = [0.70, 0.72, 0.71], [0.75, 0.76, 0.74, 0.78]
-    assert tradeoff.welch_p(a, b) == pytest.approx(
+    assert welch_p(a, b) == pytest.approx(
         stats.ttest_ind(a, b, equal_var=False).pvalue, rel=1e-12)
-    assert tradeoff.welch_p([1.0, 1.0], [1.0, 1.0, None]) == 1.0
-    assert tradeoff.welch_p([1.0, 1.0], [2.0, 2.0]) == 0.0
-    assert tradeoff.welch_p([1.0], [1.0, 2.0]) is None
+    assert welch_p([1.0, 1.0], [1.0, 1.0, None]) == 1.0
+    assert welch_p([1.0, 1.0], [2.0, 2.0]) == 0.0
+    assert welch_p([1.0], [1.0, 2.0]) is None
 
 
 def test_distinguishable_corrects_for_the_number_of_observables():

@@ -1,16 +1,19 @@
 """The examples' presets: their variables (knobs and step caps scaled to last as long in
 time), the choice of "fast" from the study's rows, and the committed files being what the
 records give."""
-import json
 import math
-import os
+from pathlib import Path
 
 import pytest
 
-from cohesive_disk.reproduction import cases, presets, tradeoff
-from cohesive_disk.reproduction.folders import DOCS
+import presets
+import trade_cases as cases
+import trade_report as tradeoff
+from cohesive_disk.record_store import RecordStore
+from synthetic_records import rec, study
 
-from test_tradeoff import rec, study
+STUDY = Path(__file__).resolve().parents[1]
+EXAMPLE_PRESETS = STUDY.parents[1] / "examples" / "common" / "presets"
 
 
 def parse(text):
@@ -61,10 +64,14 @@ def test_written_presets(tmp_path):
 
 
 def test_committed_presets_are_what_the_records_give(tmp_path):
-    with open(os.path.join(DOCS, "results.json")) as f:
-        records = json.load(f)
+    """The study's presets/ and the examples' copies (examples/common/presets/, which the
+    examples use) are what the committed records give: a drift of either is caught."""
+    records = (RecordStore(STUDY / "records" / "samples").load_all()
+               + RecordStore(STUDY.parent / "paper2007" / "records" / "samples").load_all())
     presets.write_presets(tradeoff.comparison(records), tmp_path)
     for name in ("fast", "paper", "converged"):
-        with open(os.path.join(presets.FOLDER, f"{name}.lmp")) as f:
-            assert f.read() == (tmp_path / f"{name}.lmp").read_text(), (
-                f"examples/common/presets/{name}.lmp is stale: run driver.py tradeoff")
+        made = (tmp_path / f"{name}.lmp").read_text()
+        assert (STUDY / "presets" / f"{name}.lmp").read_text() == made, (
+            f"studies/tradeoff/presets/{name}.lmp is stale: run the study's report rule")
+        assert (EXAMPLE_PRESETS / f"{name}.lmp").read_text() == made, (
+            f"examples/common/presets/{name}.lmp differs from the study's: copy it there")
