@@ -27,3 +27,12 @@ def table(rows, header):
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
     return "\n".join(out)
+
+
+def write_generated(path, text, summary):
+    """Write the generated Markdown `text` to `path`, say so on stdout with `summary` (what it
+    was made of), and return the text."""
+    with open(path, "w") as fh:
+        fh.write(text)
+    print(f"wrote {path} ({summary})")
+    return text

@@ -24,6 +24,7 @@ import tempfile
 import numpy as np
 
 from cohesive_disk import aggregation_rate, plot
+from cohesive_disk.markdown import write_generated
 from cohesive_disk.method_sample import (CAPPED_AGGREGATION, METHOD2_STAGES,
                                          one_aggregate_with_rattlers, stage_log)
 from cohesive_disk.record_store import main_guard, read_records
@@ -766,10 +767,8 @@ Rumpf ratio ⟨N⟩ / [(7πa/9) P/(zΦ)] from cd-forces.
 
 {aggregation_budget(records, runs, per_disk_step)}
 """
-    with open(os.path.join(to, "report.md"), "w") as fh:
-        fh.write(text)
-    print(f"wrote {os.path.join(to, 'report.md')} ({len(records)} records, {len(made)} figures)")
-    return text
+    return write_generated(os.path.join(to, "report.md"), text,
+                           f"{len(records)} records, {len(made)} figures")
 
 
 def main(argv=None):

@@ -28,7 +28,7 @@ import re
 
 import numpy as np
 
-from cohesive_disk.markdown import table
+from cohesive_disk.markdown import table, write_generated
 from cohesive_disk.record_store import RecordStore, main_guard
 from cohesive_disk.stats import summarize, welch_p
 
@@ -423,10 +423,7 @@ I-state).
 
 {series_a_table(sa_rows) if sa_rows else "No series-A records at two κ yet."}
 """
-    with open(path, "w") as f:
-        f.write(text)
-    print(f"wrote {path} ({len(rows)} settings)")
-    return text
+    return write_generated(path, text, f"{len(rows)} settings")
 
 
 def main(argv=None):
