@@ -24,13 +24,14 @@ def needs_build():
 
 def workflow_config(folder, **more):
     """--config pairs putting every file of the workflow under `folder`."""
-    pairs = dict(workdir=folder, records=folder / "records", runs=folder / "runs",
+    pairs = dict(records=folder / "records", runs=folder / "runs",
                  results=folder / "results.json", report=folder / "report", **more)
     return [f"{k}={v}" for k, v in pairs.items()]
 
 
 def snakemake(folder, *args, config=(), env=None, check=True):
-    """Run the study's Snakefile from `folder` with its files under `folder`."""
+    """Run the study's Snakefile from `folder` (its .snakemake/ there) with its files under
+    `folder`."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     cmd = [SNAKEMAKE, "-s", str(STUDY / "Snakefile"), *args, "--config",
