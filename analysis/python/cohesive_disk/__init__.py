@@ -8,7 +8,8 @@ reader), state, compare, plot, istate (I-states), aggregates, log (LAMMPS logs),
 lammps_input (script heads), extxyz (export for viewers); for studies: lammps_run (run an input,
 read its EQUILIBRIUM lines), measure (cd-* programs on a state, one record), record_store,
 stats and markdown (one statistics helper, tables), scene (the examples' time step and command
-lines), environment (machine failures, raised, never outcomes).
+lines), method_sample (a sample of method 1 or 2 and its records; method_sample.smk, its
+Snakemake rules), aggregation_rate, environment (machine failures, raised, never outcomes).
 
 >>> from cohesive_disk import read_state, compare_states
 >>> a = read_state("out/final")               # PREFIX, or (atoms_path, contacts_path)

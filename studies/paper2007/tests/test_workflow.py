@@ -6,8 +6,10 @@ stage's restart file resumes a method-2 sample; the Slurm profile submits a samp
 import json
 import os
 import shutil
+import signal
 import stat
 import subprocess
+import time
 
 import pytest
 
@@ -133,3 +135,30 @@ def test_slurm_profile_submits_a_sample_with_sbatch(tmp_path):
     assert "--job-name=paper2007-sample" in args and "--cpus-per-task=1" in args
     assert "--time=720" in args and args[-1].endswith(".sh")
     assert json.loads(record.read_text())[0]["equilibrated"]
+
+
+def test_a_killed_campaign_resumes_after_its_last_stage(tmp_path):
+    """Snakemake and its job killed (SIGKILL, as at the end of a session) during the P* = 0
+    stage: the aggregation's restart stays, and the next run (--rerun-incomplete) plans the
+    P* = 0 stage and the record only."""
+    needs_build()
+    record = tmp_path / "records" / METHOD2 / "s1.json"
+    done_agg = tmp_path / "runs" / METHOD2 / "s1" / "outcome_agg.json"
+    cmd = [shutil.which("snakemake"), "-s", str(STUDY / "Snakefile"), "--cores", "1",
+           str(record), "--config", *workflow_config(tmp_path), "sets=smoke"]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        for _ in range(600):
+            if done_agg.exists() or proc.poll() is not None:
+                break
+            time.sleep(0.1)
+        assert done_agg.exists() and proc.poll() is None
+        time.sleep(0.5)                      # the P* = 0 job under way
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert (done_agg.parent / "state_agg.restart").stat().st_size > 0 and not record.exists()
+    plan = snakemake(tmp_path, "-n", "--rerun-incomplete", str(record),
+                     config=["sets=smoke"]).stdout
+    assert job_counts(plan) == {"free_cell": 1, "sample": 1, "total": 2}
