@@ -1,7 +1,8 @@
 # Snakemake rules of cohesive_disk.method_sample: a study's samples of examples/method1 and
 # examples/method2 as jobs.  A method-1 sample is one job writing its record file; a method-2
 # sample is three jobs, its stages, chained by in.method2's stage restart files (temporary:
-# they go once the record is written, so a recorded sample is done without its run folder).
+# they go once the record is written; a job whose output exists is not run again, so a recorded
+# sample is done without its run folder).
 # A study's Snakefile sets, before `include: method_sample.RULES`:
 #   RECORDS  the folder of the record files <case>/s<seed>.json
 #   RUNS     the run folders <case>/s<seed>/
