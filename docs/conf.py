@@ -32,8 +32,8 @@ html_title = f"cohesive-disk {release}"
 highlight_language = "none"
 autodoc_default_options = {"members": True, "show-inheritance": True}
 autodoc_member_order = "bysource"
-# Subpackages that are not the product's API (the paper campaign, leaving the package).
-API_SKIP = {"cohesive_disk.reproduction"}
+# Modules of the package left out of the API page (none today).
+API_SKIP = set()
 
 
 def api_modules():

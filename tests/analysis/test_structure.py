@@ -237,7 +237,7 @@ def test_fit_recovers_dF_and_xi_of_eq_sk_exp_with_disks_added(tmp_path, dF, xi):
     are biased upwards by what Cst cannot take of the form factor (+9 % at 10 a, +20 % at 15 a:
     the crossover k = 1/xi then lies below or at the smallest k = 2 pi / 42 of the cell), the
     acceptance of issue 13 (5 % up to 15 a) is not met there; measured in
-    docs/structure_audit.md."""
+    studies/structure_audit/report.md."""
     from cohesive_disk.synthetic_structure import synthetic_curve
     phi = 0.36
     curve = synthetic_curve(dF, xi, 0.5, phi, cell=42.0, samples=4, noise=False)

@@ -297,7 +297,7 @@ def test_method2_forms_one_aggregate_then_equilibrates_at_P0_and_P001(method2):
 def test_method2_obeys_the_rumpf_relation_at_P001(method2):
     """The exact form, P = z Phi <N l>/(pi <d^2>), within 0.5 %; the Rumpf approximation
     (eq. (rumpf2D), force-size correlations neglected) is rough at N = 150 as in method 1:
-    measured 0.912 for this I-state (0.96-0.98 at N = 1400 in docs/reproduction)."""
+    measured 0.912 for this I-state (0.96-0.98 at N = 1400 in studies/paper2007)."""
     prefix = method2[1] + "_p001"
     pressure, _ = rumpf_with_correlations(prefix)
     assert pressure == pytest.approx(0.01, rel=5e-3)

@@ -3,8 +3,9 @@ temporary folder, and gives what the page promises: a page cannot describe a com
 fails, or one that works only after another page's commands.
 
 Pages: README.md, examples/**/README.md and the docs pages (docs/*.rst) with commands; not
-examples/reproduction/**, bench/**, docs/reproduction/** nor the generated .md pages of docs/
-(the studies test their own), and not docs/units.rst, whose commands
+bench/README.md (its commands are the benchmarks themselves, minutes each; tests/integration/
+test_bench_probes.py runs the probes) nor studies/** (each study's tests run its workflow), and
+not docs/units.rst, whose commands
 tests/integration/test_units.py runs as written and checks in three unit systems.
 
 A block (tests/command_blocks.py) is a Markdown code block (fenced by ```, or indented by four
@@ -54,7 +55,7 @@ from command_blocks import page_blocks
 from lammps_runner import ENV, LMP, ROOT, requires_lammps
 
 ROOT_PATH = Path(ROOT)
-EXCLUDED = ("examples/reproduction/", "bench/", "docs/reproduction/")
+EXCLUDED = ("bench/",)
 RUN_ELSEWHERE = {"docs/units.rst": "tests/integration/test_units.py"}
 CAPS = {"max_steps": 1000, "agg_max_steps": 1000, "steps": 500, "settle_steps": 500,
         "settle_check_steps": 500, "settle_cycles": 1, "ramp_time": 0.5, "require_eq": 0}

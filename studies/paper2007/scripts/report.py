@@ -630,7 +630,7 @@ yet recorded) then `snakemake -s studies/paper2007/Snakefile --cores 2 report`. 
   by √10 with the time step); κ = 1e4 records are kept as a measured variant (and cohesionless
   method 1 at 1e5 has one seed, `method1_k1e5`: at P = 1e-5 K_N its state does not depend on
   κ in reduced units).  Cohesionless packings use P = 1e-5 K_N (F1 = P a), as in the paper.
-- **Strain rates** are read as areal rates −Ȧ/A (docs/compaction.md): method 1 runs
+- **Strain rates** are read as areal rates −Ȧ/A (studies/compaction/report.md): method 1 runs
   uncapped (the paper's "original procedure"), method 2's P* = 0.01 stage is capped at
   −Ȧ/A ≤ 0.05 T0⁻¹ (`fix pr/baro ... erate 0.05 cap area`; records made before this carry the
   per-axis cap, which hardly engages); every record since has the peak rates of its stage
@@ -690,7 +690,7 @@ run again; beside each, its re-run:
 
 Every statement of sections III–V that a record can measure, with our value, the criterion
 applied and the verdict (`studies/paper2007/scripts/statements.py`).  The adopted reading of
-the paper's strain rates: they are areal rates −Ȧ/A (docs/compaction.md), so method 1 is run
+the paper's strain rates: they are areal rates −Ȧ/A (studies/compaction/report.md), so method 1 is run
 uncapped and method 2's P* = 0.01 stage is capped at −Ȧ/A ≤ 0.05 T0⁻¹ (`cap area`).
 
 {statements.statements_section(records)}

@@ -13,7 +13,7 @@ F = AGREEMENT_FACTOR = 1.5, in every group at P* = 0.01.  "Similar" is a stateme
 ratio of two lengths, and a test against the spread of the samples would be weakest where the
 samples are fewest: with 2 to 4 samples the standard deviation of ⟨R⟩_w is itself uncertain by
 tens of percent and a large spread would make any two values "agree".  A factor 1.5 is wider
-than the typical errors of ξ of an averaged fit (15-40 % in docs/structure_audit.md) and of the
+than the typical errors of ξ of an averaged fit (15-40 % in studies/structure_audit/report.md) and of the
 mean ⟨R⟩_w, and narrow enough that "agree" still means the same length.
 """
 import math
