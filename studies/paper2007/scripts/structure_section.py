@@ -323,11 +323,11 @@ def structure_section(records, averages, note=""):
     ]
     n_table = n_dependence_table(rows)
     convergence = n_convergence(rows)
-    parts.append("#### N dependence\n\n" + (n_table or "Records of one N only per series, RR "
+    parts.append("### N dependence\n\n" + (n_table or "Records of one N only per series, RR "
                                              "case and pressure: no N dependence measured.")
                  + (f"\n\n{convergence}" if convergence else ""))
     b_table = bump_table(rows)
-    parts.append("#### Bump of I(k)\n\nThe maximum of the averaged I(k) over k ≤ π/a (2π/k ≥ 2 a, "
+    parts.append("### Bump of I(k)\n\nThe maximum of the averaged I(k) over k ≤ π/a (2π/k ≥ 2 a, "
                  "below the disk scale; `spectrum_peak`); the paper finds a bump at 2π/k ≃ 10 a. "
                  "A maximum in the first bin is no bump; the excess is the height above the "
                  "first bin in units of their combined speckle errors (the figure marks the "

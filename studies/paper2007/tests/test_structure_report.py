@@ -327,7 +327,7 @@ def test_report_has_the_structure_section_and_its_figures(tmp_path):
     report.write_report(recs, runs, str(tmp_path / "docs"))
     text = (tmp_path / "docs" / "report.md").read_text()
     section = text.split("## Structure: ξ and ⟨R⟩_w")[1].split("\n## ")[0]
-    assert "as the paper says" in section and "#### Bump of I(k)" in section
+    assert "as the paper says" in section and "### Bump of I(k)" in section
     assert "Averaged fits not made" not in section
     for name in ("scattering_averaged.png", "scattering_residuals.png"):
         assert f"(figures/{name})" in text and (tmp_path / "docs" / "figures" / name).exists()
