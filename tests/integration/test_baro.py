@@ -12,7 +12,7 @@ import pytest
 
 from cohesive_disk.istate import make_istate, write_data
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
-from test_pair_many_body import DUMP_FINAL, assert_same_state, final_state
+from final_states import DUMP_FINAL, assert_same_state, final_state
 
 pytestmark = requires_lammps
 

@@ -10,7 +10,7 @@ import pytest
 import lammps_runner
 from lammps_runner import HEAD_2D, PLUGIN, requires_lammps, run_lammps
 from test_nve_disk import FULL, colliding_packing  # noqa: F401 (a fixture)
-from test_pair_many_body import final_state
+from final_states import final_state
 
 pytestmark = requires_lammps
 

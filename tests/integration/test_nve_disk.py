@@ -8,7 +8,7 @@ import pytest
 
 from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
-from test_pair_many_body import final_state
+from final_states import final_state
 
 pytestmark = requires_lammps
 

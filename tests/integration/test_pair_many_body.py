@@ -7,6 +7,7 @@ import pytest
 
 from cohesive_disk import PairKind
 from cohesive_disk.istate import make_istate, write_data
+from final_states import DUMP_FINAL, assert_same_state, final_state
 from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
 
 
@@ -40,27 +41,6 @@ fix 1 all nve/sphere disc
 fix 2 all enforce2d
 timestep 2e-4
 """
-
-
-def final_state(run, name="final.dump"):
-    _, box, cols = read_dump(run.path(name))[-1]
-    order = np.argsort(cols["id"])
-    return box, {k: v[order] for k, v in cols.items()}
-
-
-DUMP_FINAL = "write_dump all custom final.dump id x y vx vy omegaz modify sort id format float %.16g\n"
-
-
-def assert_same_state(a, b, rtol):
-    (box, sa), (_, sb) = a, b
-    side = box[0, 1] - box[0, 0]
-    for k in ("x", "y"):
-        d = sa[k] - sb[k]
-        d -= side * np.round(d / side)
-        assert np.max(np.abs(d)) < rtol * side, k
-    for k in ("vx", "vy", "omegaz"):
-        scale = np.max(np.abs(sa[k])) + 1e-30
-        assert np.max(np.abs(sa[k] - sb[k])) < rtol * 1e3 * scale, k
 
 
 def test_energy_is_conserved_without_dissipation(tmp_path):

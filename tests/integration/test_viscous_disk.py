@@ -8,7 +8,7 @@ import pytest
 
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 from test_nve_disk import DUMP, cohesive_run, colliding_packing  # noqa: F401 (fixture)
-from test_pair_many_body import final_state
+from final_states import final_state
 
 pytestmark = requires_lammps
 
