@@ -10,43 +10,11 @@ import os
 import numpy as np
 import pytest
 
-from cohesive_disk.istate import make_istate, write_data
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 from final_states import DUMP_FINAL, assert_same_state, final_state
+from packing_scenes import COHESIONLESS, COHESIVE, KN, LATTICE, packing_scene
 
 pytestmark = requires_lammps
-
-KN = 1.0e4
-COHESIONLESS = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 0 d0 0"
-COHESIVE = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 1.0 d0 1e-3"
-# contact period of the lightest pair (d = a/2, m = 1/4): tau_c = 2 pi sqrt(m_eff/K_N) = 0.022
-DT = 4e-4
-
-
-def istate(path, n=150, phi=0.27, seed=7):
-    """An I-state data file (read by every rank alike, so atom ids do not depend on ranks)."""
-    pos, diam, side = make_istate(n, phi, seed)
-    write_data(path, pos, diam, side)
-    return str(path)
-
-
-def packing_scene(data, coeffs, baro, dt=DT):
-    return HEAD_2D + f"""
-read_data {data}
-neighbor 0.1 bin
-pair_style cohesive/disk
-pair_coeff * * {coeffs}
-fix int all nve/sphere disc
-fix 2d all enforce2d
-fix baro all pr/baro {baro}
-timestep {dt}
-"""
-
-
-@pytest.fixture(scope="module")
-def packing_data(tmp_path_factory):
-    return istate(tmp_path_factory.mktemp("istate") / "istate.data")
-
 
 # ---------------------------------------------------------------------------------------------
 # ideal gas: sigma^M is sum m v_x^2 / A, with the full m v^2 and the 2D area
@@ -97,21 +65,6 @@ run 40000
 
 # ---------------------------------------------------------------------------------------------
 # a square lattice: sigma_xx = N_x / s_y with N_x = K_N (d - s_x), stiffness K_N s_x0 / s_y
-
-
-LATTICE = HEAD_2D + """
-lattice sq $(1.0/0.999^2)
-region box block 0 10 0 10 -0.5 0.5
-create_box 1 box
-create_atoms 1 box
-set type 1 diameter 1.0
-set type 1 density/disc $(4.0/PI)
-pair_style cohesive/disk
-pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 0 d0 0
-neighbor 0.1 bin
-fix int all nve/sphere disc
-fix 2d all enforce2d
-"""
 
 
 def lattice_stress_series(tmp_path, baro, steps, zeta=0.8, dt=1e-3):

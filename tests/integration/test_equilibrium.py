@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from lammps_runner import HEAD_2D, read_dump, requires_lammps, run_lammps
-from test_baro import COHESIONLESS, COHESIVE, KN, LATTICE, packing_data, packing_scene  # noqa: F401
+from packing_scenes import COHESIONLESS, COHESIVE, KN, LATTICE, packing_scene
 
 pytestmark = requires_lammps
 
