@@ -9,7 +9,7 @@ import pytest
 
 import lammps_runner
 from lammps_runner import HEAD_2D, PLUGIN, requires_lammps, run_lammps
-from test_nve_disk import FULL, colliding_packing  # noqa: F401 (a fixture)
+from colliding_scenes import FULL
 from final_states import final_state
 
 pytestmark = requires_lammps

@@ -6,44 +6,14 @@ Verlet under a constant force; out-of-plane forces must not move a disk.
 import numpy as np
 import pytest
 
-from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
+from colliding_scenes import DT, DUMP, KN, cohesive_run
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 from final_states import final_state
 
 pytestmark = requires_lammps
 
-KN = 1.0e4
-# cohesion, damping, friction and rolling resistance: every torque the spins integrate
-FULL = f"kn {KN} kt {KN} zeta 0.8 mu 0.5 f0 1.0 d0 1e-3 kr {1e-4 * KN} mur 0.005"
-DT = 4e-4    # tau_c / 55 for the lightest pair (m = 1/4)
 LAMMPS_INTEGRATOR = "fix int all nve/sphere disc\nfix 2d all enforce2d\n"
 FUSED_INTEGRATOR = "fix int all nve/disk\n"
-DUMP = ("write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz fz tqx tqy "
-        "modify sort id format float %.17g\n")
-
-
-@pytest.fixture(scope="module")
-def colliding_packing(tmp_path_factory):
-    """200 disks at Phi = 0.45 with Maxwell velocities (V0 = 9.48 V*): in 3000 steps they
-    collide, stick, rub and roll, so forces, torques and history all shape the trajectory."""
-    pos, diam, side = make_istate(200, 0.45, 5)
-    vel = maxwell_velocities(diam, 9.48 * 1e-3 ** 0.5 * 3, np.random.default_rng(6))
-    path = tmp_path_factory.mktemp("packing") / "istate.data"
-    write_data(path, pos, diam, side, velocities=vel)
-    return str(path)
-
-
-def cohesive_run(data, integrator, cell=""):
-    return HEAD_2D + f"""
-read_data {data}
-neighbor 0.1 bin
-neigh_modify every 1 delay 0 check yes
-pair_style cohesive/disk
-pair_coeff * * {FULL}
-{integrator}{cell}
-timestep {DT}
-run 3000
-""" + DUMP
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from lammps_runner import HEAD_2D, requires_lammps, run_lammps
-from test_nve_disk import DUMP, cohesive_run, colliding_packing  # noqa: F401 (fixture)
+from colliding_scenes import DUMP, cohesive_run
 from final_states import final_state
 
 pytestmark = requires_lammps
