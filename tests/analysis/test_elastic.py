@@ -9,7 +9,7 @@ import pytest
 
 from analysis_builders import chain, cluster_state, double_triangle, make_state, neighbour_pairs, ring, save, triangle
 from analysis_programs import run, run_json
-from test_bad_input import CORPUS, paths
+from bad_input_corpus import CORPUS, paths
 
 MODELS = ("friction", "rolling", "frictionless")
 KN, KT, KR, F0, D0 = 1e5, 1e5, 10.0, 1.0, 1e-3
