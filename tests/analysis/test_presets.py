@@ -10,7 +10,7 @@ import pytest
 from cohesive_disk.reproduction import cases, presets, tradeoff
 from cohesive_disk.reproduction.folders import DOCS
 
-from test_tradeoff import rec, study
+from tradeoff_records import rec, study
 
 
 def parse(text):
