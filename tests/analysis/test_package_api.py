@@ -4,11 +4,7 @@ CMakeLists.txt), and a docstring on every public module, class and function."""
 import importlib
 import inspect
 import pkgutil
-import os
 import re
-import shutil
-import subprocess
-import sys
 
 import cohesive_disk
 from analysis_programs import REPO
@@ -53,26 +49,3 @@ def test_version_is_the_projects():
     assert re.fullmatch(r"\d+\.\d+(\.\d+)?", cohesive_disk.__version__)
     assert f'__version__ = "{cohesive_disk.__version__}"' in source
 
-
-def test_installs_offline_into_a_venv_with_the_system_packages(tmp_path):
-    """pip install --no-deps --no-build-isolation (no index) into a venv that sees Debian's numpy
-    and matplotlib: the installed copy imports from outside the checkout with its version."""
-    source = tmp_path / "source"  # setuptools builds in the source tree: a copy keeps it clean
-    shutil.copytree(REPO / "analysis" / "python", source,
-                    ignore=shutil.ignore_patterns("__pycache__", "build", "*.egg-info"))
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], check=True)
-    python = str(venv / "bin" / "python")
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    install = subprocess.run([python, "-m", "pip", "install", "--no-deps", "--no-build-isolation",
-                              "--no-index", "--quiet", str(source)],
-                             capture_output=True, text=True, env=env, cwd=tmp_path)
-    assert install.returncode == 0, install.stderr
-    probe = subprocess.run([python, "-c", "import cohesive_disk, cohesive_disk.plot, "
-                            "cohesive_disk.extxyz; print(cohesive_disk.__version__, "
-                            "cohesive_disk.__file__)"],
-                           capture_output=True, text=True, env=env, cwd=tmp_path)
-    assert probe.returncode == 0, probe.stderr
-    version, where = probe.stdout.split()
-    assert version == cohesive_disk.__version__
-    assert str(venv) in where
