@@ -72,6 +72,6 @@ def test_summary_draws_the_fits_with_the_package_helpers(flagship, monkeypatch, 
 
 @requires_lammps
 def test_flagship_pictures_are_written_at_150_dpi(flagship):
-    from test_pictures import png_dpi
+    from png_files import png_dpi
     for name in ("phi_time.png", "network_p0.png", "network_p001.png", "structure.png"):
         assert png_dpi(flagship / name) == pytest.approx(150, abs=0.1), name

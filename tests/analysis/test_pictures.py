@@ -9,6 +9,7 @@ import pytest
 
 from analysis_builders import make_state, save
 from analysis_programs import REPO, run_json
+from png_files import png_dpi
 
 pytest.importorskip("matplotlib")
 SCRIPTS = REPO / "analysis" / "scripts"
@@ -59,17 +60,6 @@ def test_aggregates_picture_and_the_nearest_gap(tmp_path):
     script("cd-plot-aggregates", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
            "--out", tmp_path / "agg.png", "--d0", 0.1)
     assert is_png(tmp_path / "agg.png")
-
-
-def png_dpi(path):
-    """Dots per inch of a PNG, from its pHYs chunk (pixels per metre)."""
-    import struct
-    data = path.read_bytes()
-    at = data.find(b"pHYs")
-    assert at > 0, f"{path} has no resolution"
-    per_metre, _, unit = struct.unpack(">IIB", data[at + 4:at + 13])
-    assert unit == 1
-    return per_metre * 0.0254
 
 
 def test_pictures_are_written_at_150_dpi_or_more(tmp_path):

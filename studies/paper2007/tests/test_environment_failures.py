@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import STUDY, needs_build, snakemake
+from workflow_runs import STUDY, needs_build, snakemake
 
 CASE = "m1_coh_phi0.13_mu0.15_norr_N100"   # a smoke-set method-1 sample, ~2 s
 

@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from conftest import STUDY, job_counts, needs_build, snakemake, workflow_config
+from workflow_runs import STUDY, job_counts, needs_build, snakemake, workflow_config
 
 KEYS = ["case", "method", "series", "phi_I", "cohesive", "mu", "rolling", "kappa", "pstar", "N",
         "seed", "phi", "z", "z_plus", "z_minus", "z_zero", "x_k", "h", "k", "dF", "xi", "Rw",
