@@ -110,9 +110,10 @@ COHESIVE_DISK_AVX2 void PairCohesiveDisk::eval_avx2()
 /* ---------------------------------------------------------------------- */
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
-    Pair(lmp), law_stride(0), cohesion(false), damping(false), friction(false), rolling(false),
-    one_law(false), avx2(use_avx2()), mass_roots_stale(true), masses_may_change(false),
-    history(history_layout(false, false)), fix_history(nullptr)
+    Pair(lmp), radius_reserve(0.0), law_stride(0), cohesion(false), damping(false), friction(false),
+    rolling(false), one_law(false), avx2(use_avx2()), mass_roots_stale(true),
+    masses_may_change(false), warned_about_growth(false), history(history_layout(false, false)),
+    fix_history(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -161,8 +162,57 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
                     (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
                     48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0) +
                     192 * (one_law ? 1 : 0) + (avx2 ? NKERNELS : 0);
+  if (neighbor->ago == 0 || masses_may_change) check_radii();
   if (damping) keep_mass_roots();
   (this->*table[index])();
+}
+
+/* ----------------------------------------------------------------------
+   the disks of the list have radii > 0 within the radius the cutoffs were built for
+   (init_style(): maxrad): checked when the list was built and, while a fix adapt may change
+   radii, on every step.  The size lists take the pairs closer than radius sum + skin when they
+   are built, but the bins, stencils and ghosts cover only the cutoff of init_one(): a disk
+   larger than that would miss contacts silently.  Radii that grow between two builds are not
+   seen by the neighbor list's displacement check: warned about once per run.
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::check_radii()
+{
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const bool built = neighbor->ago == 0;
+  if (built && masses_may_change) radius_at_build.assign(atom->nlocal, 0.0);
+  double growth = 0.0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double r = radius[i];
+    if (!(r > 0.0))
+      error->one(FLERR, "Pair cohesive/disk: disk {} has radius {} on step {}: radii must be > 0",
+                 atom->tag[i], r, update->ntimestep);
+    if (r > maxrad[type[i]])
+      error->one(FLERR,
+                 "Pair cohesive/disk: disk {} of type {} has radius {} on step {}, larger than "
+                 "the largest radius {} the neighbor cutoffs were built for, so its contacts "
+                 "would be missed; reserve the largest radius the disks will reach with "
+                 "'pair_style cohesive/disk radius/max R'",
+                 atom->tag[i], type[i], r, update->ntimestep, maxrad[type[i]]);
+    if (!masses_may_change) continue;
+    if (built)
+      radius_at_build[i] = r;
+    else
+      growth = MAX(growth, r - radius_at_build[i]);
+  }
+  if (growth > 0.0 && !warned_about_growth && (neighbor->dist_check || neighbor->every > 1)) {
+    warned_about_growth = true;
+    error->warning(FLERR,
+                   "Pair cohesive/disk: disk radii grew by up to {} in the {} steps since the "
+                   "neighbor lists were built; LAMMPS rebuilds them on displacements only, so "
+                   "pairs that close by more than the skin {} minus the growth are missed: use "
+                   "'neigh_modify every 1 delay 0 check no' while diameters grow",
+                   growth, neighbor->ago, neighbor->skin);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -372,9 +422,24 @@ void PairCohesiveDisk::allocate()
   maxrad.assign(n + 1, 0.0);
 }
 
+/* ----------------------------------------------------------------------
+   pair_style cohesive/disk [radius/max R]; given again after read_restart (the same style
+   keeps its coefficients), as the reserve is not stored in restart files
+------------------------------------------------------------------------- */
+
 void PairCohesiveDisk::settings(int narg, char **arg)
 {
-  if (narg > 0) error->all(FLERR, "Pair style cohesive/disk takes no arguments, got '{}'", arg[0]);
+  radius_reserve = 0.0;
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "radius/max") != 0)
+      error->all(FLERR, "Pair style cohesive/disk: unknown keyword '{}' (expected radius/max)",
+                 arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair style cohesive/disk: keyword 'radius/max' needs a value");
+    radius_reserve = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(radius_reserve > 0.0) || !std::isfinite(radius_reserve))
+      error->all(FLERR, "Pair style cohesive/disk: radius/max must be > 0, got {}", radius_reserve);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -487,12 +552,13 @@ void PairCohesiveDisk::init_style()
   else
     neighbor->add_request(this, NeighConst::REQ_SIZE);
 
-  // largest radius of each type, for the cutoffs
-  std::vector<double> local(atom->ntypes + 1, 0.0);
+  // largest radius of each type, or the reserve for disks that will grow, for the cutoffs
+  std::vector<double> local(atom->ntypes + 1, radius_reserve);
   for (int i = 0; i < atom->nlocal; i++)
     local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
   maxrad.assign(atom->ntypes + 1, 0.0);
   MPI_Allreduce(local.data(), maxrad.data(), atom->ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  warned_about_growth = false;
 
   // the damping's sqrt(m_eff) per pair (keep_mass_roots()): computed anew at the next force
   // evaluation, and on every step if a fix adapt may change masses between list builds

@@ -49,8 +49,11 @@ class PairCohesiveDisk : public Pair {
  protected:
   double **input[NCOEFF];                                // [NCOEFF][ntypes+1][ntypes+1]
   std::vector<CohesiveDisk::ContactCoefficients> law;    // [(ntypes+1)^2], derived in init_one
-  std::vector<double> maxrad;                            // largest radius of each type
-  int law_stride;                                        // ntypes + 1
+  // largest radius of each type that the cutoffs are built for (init_style()): the largest at
+  // init, raised to radius_reserve; a disk that grows beyond it stops the run (check_radii())
+  std::vector<double> maxrad;
+  double radius_reserve;    // pair_style keyword radius/max, 0 if not given
+  int law_stride;           // ntypes + 1
 
   // features a scene switches on (any type pair), chosen anew before every compute()
   bool cohesion, damping, friction, rolling;
@@ -63,6 +66,10 @@ class PairCohesiveDisk : public Pair {
   // list is built, after an init and, while a fix adapt is defined, on every step
   CohesiveDisk::NeighborValues mass_roots;
   bool mass_roots_stale, masses_may_change;
+  // the radii when the list was last built, kept while a fix adapt may change them, and
+  // whether this run was warned that they changed between builds (check_radii())
+  std::vector<double> radius_at_build;
+  bool warned_about_growth;
   // history layout (contact_history.h), fixed when the history fix is created
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
@@ -71,6 +78,7 @@ class PairCohesiveDisk : public Pair {
   void allocate();
   void select_features();
   void keep_mass_roots();
+  void check_radii();
   double affine_strain_rate(int axis) const;
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;

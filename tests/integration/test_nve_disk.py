@@ -33,12 +33,12 @@ def colliding_packing(tmp_path_factory):
     return str(path)
 
 
-def cohesive_run(data, integrator, cell=""):
+def cohesive_run(data, integrator, cell="", pair_style="cohesive/disk"):
     return HEAD_2D + f"""
 read_data {data}
 neighbor 0.1 bin
 neigh_modify every 1 delay 0 check yes
-pair_style cohesive/disk
+pair_style {pair_style}
 pair_coeff * * {FULL}
 {integrator}{cell}
 timestep {DT}
@@ -78,14 +78,16 @@ def test_kick_factors_follow_sorting_and_changing_sizes(tmp_path, colliding_pack
     follow the disks when LAMMPS sorts them (every 50 steps) or moves them between ranks, and
     change when fix adapt grows every diameter (and with it every mass) every 7 steps, between
     reneighbourings.  The trajectory must stay that of nve/sphere disc + enforce2d, which
-    divides afresh at every step; a stale factor would part them at the first change."""
+    divides afresh at every step; a stale factor would part them at the first change.  The
+    cutoffs are reserved for the grown disks (radii <= 0.5 * 1.03)."""
     grow = ("atom_modify sort 50 0.5\n"
             "variable s equal ramp(1.0,1.03)\n"
             "fix grow all adapt 7 atom diameter/disc v_s scale yes\n")
     states = {}
     for name, integrator in (("lammps", LAMMPS_INTEGRATOR), ("fused", FUSED_INTEGRATOR)):
         script = cohesive_run(colliding_packing, grow + integrator,
-                              "fix baro all pr/baro aniso 0.01\n")
+                              "fix baro all pr/baro aniso 0.01\n",
+                              pair_style="cohesive/disk radius/max 0.52")
         script = script.replace("atom_style sphere\n", "atom_style sphere 1\n")    # radii change
         states[name] = final_state(run_lammps(script, tmp_path / name, nprocs))
     (_, ref), (_, fused) = states["lammps"], states["fused"]

@@ -62,7 +62,7 @@ def test_bad_pair_coeff_is_named(tmp_path, coeffs, message):
     (dict(atom_style="atomic"), "requires atom attributes radius, rmass, omega"),
     (dict(comm=""), "comm_modify vel yes"),
     (dict(skin=5e-4), "skin 0.0005 must exceed the attraction range d0 0.001"),
-    (dict(pair_style="cohesive/disk 2.5"), "takes no arguments"),
+    (dict(pair_style="cohesive/disk 2.5"), "unknown keyword '2.5' (expected radius/max)"),
 ])
 def test_bad_setup_is_named(tmp_path, kwargs, message):
     run = run_lammps(script(**kwargs), tmp_path, check=False)
