@@ -10,7 +10,8 @@
    the paper's tolerances (section II.D), else 0. P_I and P_M are the imposed and measured mean
    stresses of the fix pr/baro named by `baro` (0 without it). F1 = max(F0, P_I a) unless given.
    A NaN in a disk's force, torque, velocity or spin, or in the pressure, makes its element NaN,
-   which fails the criterion (a NaN compares false with everything).
+   which fails the criterion (a NaN compares false with everything); rattlers exclude leaves
+   out no disk with such a value.
    tolerance T replaces the paper's 1e-4 of the force, moment and stress criteria by T and its
    5e-8 of the kinetic energy by 5e-8 (T/1e-4)^2 (an energy goes as a force squared).
 ------------------------------------------------------------------------- */
@@ -238,15 +239,22 @@ void ComputeCohesiveEquilibrium::compute_vector()
   for (int i = 0; i < nlocal; i++) {
     local_max[2] = std::max(local_max[2], 2.0 * radius[i]);
     if (!(mask[i] & groupbit)) continue;
-    if (exclude_rattlers && !in_contact[i]) {
+    const double net_force = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]);
+    const double net_moment = std::fabs(torque[i][2]);
+    const double disk_inertia = 0.5 * rmass[i] * radius[i] * radius[i];    // m d^2/8
+    const double kinetic = 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]) +
+        0.5 * disk_inertia * omega[i][2] * omega[i][2];
+    // a contact-free disk is left out only while its values are numbers: a non-finite one
+    // anywhere in the group (a disk gone wrong, contacts or not) fails the criterion
+    const bool finite =
+        std::isfinite(net_force) && std::isfinite(net_moment) && std::isfinite(kinetic);
+    if (exclude_rattlers && !in_contact[i] && finite) {
       local_sum[2] += 1.0;
       continue;
     }
-    local_max[0] = max_or_nan(local_max[0], std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]));
-    local_max[1] = max_or_nan(local_max[1], std::fabs(torque[i][2]));
-    const double disk_inertia = 0.5 * rmass[i] * radius[i] * radius[i];    // m d^2/8
-    local_sum[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]) +
-        0.5 * disk_inertia * omega[i][2] * omega[i][2];
+    local_max[0] = max_or_nan(local_max[0], net_force);
+    local_max[1] = max_or_nan(local_max[1], net_moment);
+    local_sum[0] += kinetic;
     local_sum[1] += 1.0;
   }
   local_sum[3] = std::isnan(local_max[0]) ? 1.0 : 0.0;

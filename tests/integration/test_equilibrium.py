@@ -307,6 +307,67 @@ print "WITHOUT $(c_without) $(c_without[1]) $(c_without[2]) $(c_without[4]) $(c_
     assert force < 1e-9 and moment == 0.0
 
 
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("value", ["v_nan_atom", "v_inf_atom"])
+def test_a_non_finite_rattler_fails_the_criterion_with_rattlers_exclude(tmp_path, value, nprocs):
+    """The contact-free disk spins at a NaN (or infinite) rate, which no force carries (no
+    friction): rattlers exclude must not leave it out.  It is judged, its kinetic element is
+    non-finite, the scalar is 0 and fix halt on c_eq == 1 never stops the run."""
+    script = lattice_with_a_rattler() + NAN_VARIABLES + f"""variable inf_atom atom exp(1000)
+set atom 101 omega 0 0 {value}
+compute eq all cohesive/equilibrium f1 1.0 rattlers exclude tolerance 1e6
+variable e equal c_eq
+fix h all halt 1 v_e == 1 error continue
+thermo_style custom step c_eq c_eq[4] c_eq[7]
+timestep 1e-3
+run 5
+print "END $(step) $(c_eq) $(c_eq[4]) $(c_eq[7])"
+"""
+    run = run_lammps(script, tmp_path, nprocs=nprocs)
+    step, eq, kinetic, left_out = run.printed("END")[0]
+    assert step == 5 and eq == 0.0 and left_out == 0.0
+    assert not np.isfinite(kinetic)
+    assert "Fix halt condition" not in run.output
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("ratio, equilibrated", [(0.99, 1.0), (1.01, 0.0)])
+def test_moment_criterion_on_both_sides_of_1e_4_F1_a(tmp_path, ratio, equilibrated, nprocs):
+    """Two unit disks (m = 1, a = 1) at their equilibrium overlap F0/K_N, with rolling
+    resistance only: one step at relative spin w loads the rolling spring by w dt, a moment
+    K_r w dt on each disk (below the limit mu_r N^e = 0.5).  Spins and velocities are then
+    zeroed, and the state evaluated without a step: forces balance, no kinetic energy, so only
+    the moment decides.  A moment of 0.99e-4 F1 a holds, 1.01e-4 F1 a does not."""
+    kr, dt = 1.0, 1e-3
+    moment = ratio * 1e-4
+    w = moment / (kr * dt)
+    script = HEAD_2D + f"""region box block -3 3 -3 3 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {1.0 - 1e-4:.17g} 0 0
+set type 1 diameter 1.0
+set type 1 density/disc $(4.0/PI)
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0 f0 1 d0 1e-3 kr {kr} mur 0.5
+neighbor 0.1 bin
+fix int all nve/disk
+timestep {dt}
+set atom 1 omega 0 0 {-w / 2:.17g}
+set atom 2 omega 0 0 {w / 2:.17g}
+run 1
+set group all omega 0 0 0
+velocity all set 0 0 0
+compute eq all cohesive/equilibrium f1 1.0
+thermo_style custom step c_eq
+run 0 post no
+print "EQ $(c_eq) $(c_eq[1]:%.17g) $(c_eq[2]:%.17g) $(c_eq[4]:%.17g)"
+"""
+    eq, force, measured, kinetic = run_lammps(script, tmp_path, nprocs=nprocs).printed("EQ")[0]
+    assert measured == pytest.approx(kr * w * dt, rel=1e-9)
+    assert force < 1e-9 and kinetic == 0.0
+    assert eq == equilibrated
+
+
 @pytest.mark.parametrize("d0, left_out", [(0.06, 0), (0.05, 1)])
 def test_a_disk_within_the_attraction_range_is_not_a_rattler(tmp_path, d0, left_out):
     """With cohesion a contact is any gap h < d0 (the pair style's interaction range): the disk
