@@ -16,7 +16,10 @@
 
 #include "fix_viscous_disk.h"
 
+#include "verlet_stability.h"
+
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -71,6 +74,18 @@ void FixViscousDisk::init()
 {
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix viscous/disk does not support run_style respa");
+
+  // velocity Verlet takes the drag from half-step velocities: u -> (1 - rate dt) u per step,
+  // unstable beyond rate dt = 2 (verlet_stability.h); the spins decay faster, at (8/3)/Tdamp
+  const double scale = spin ? LANGEVIN_ROTATION_SCALE * LANGEVIN_SPHERE_INERTIA / 0.5 : 1.0;
+  const double rate = scale / tdamp;
+  if (rate * update->dt >= CohesiveDisk::STABLE_DRAG_STEP && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix viscous/disk: the drag rate {:.6g} ({}/Tdamp) times the timestep {} is "
+                   "{:.6g}, not below 2, where velocity Verlet's update of a dragged velocity, "
+                   "v -> v (1 - rate dt), is unstable; use Tdamp > {:.6g}",
+                   rate, spin ? "(8/3) for the spins" : "1", update->dt, rate * update->dt,
+                   scale * update->dt / CohesiveDisk::STABLE_DRAG_STEP);
 }
 
 /* ---------------------------------------------------------------------- */

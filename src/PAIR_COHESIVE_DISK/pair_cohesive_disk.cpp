@@ -7,6 +7,7 @@
 
 #include "cohesive_disk_citation.h"
 #include "cohesive_disk_hot.h"
+#include "verlet_stability.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -641,6 +642,30 @@ void PairCohesiveDisk::warn_about_time_step() const
                    "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest period of the "
                    "law {:.6g} (normal, tangential and rolling stiffnesses on the lightest disks)",
                    update->dt, period);
+  if (comm->me == 0) warn_about_damping(mass);
+}
+
+/* ----------------------------------------------------------------------
+   the viscous force is explicit (half-step velocities): on a contact of the lightest disks,
+   m_eff = m/2, omega = sqrt(K_N/m_eff), velocity Verlet is stable only while
+   omega dt < 2/(zeta + sqrt(1 + zeta^2)) (verlet_stability.h)
+------------------------------------------------------------------------- */
+
+void PairCohesiveDisk::warn_about_damping(double lightest_mass) const
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || !(input[ZETA][i][j] > 0.0)) continue;
+      const double zeta = input[ZETA][i][j];
+      const double omega = std::sqrt(input[KN][i][j] / (0.5 * lightest_mass));
+      const double bound = stable_damped_step(zeta);
+      if (omega * update->dt >= bound)
+        error->warning(FLERR,
+                       "Pair cohesive/disk: zeta {} of types {} {} makes velocity Verlet "
+                       "unstable: on a contact of the lightest disks omega dt = {:.6g} is not "
+                       "below 2/(zeta + sqrt(1 + zeta^2)) = {:.6g}; use a timestep below {:.6g}",
+                       zeta, i, j, omega * update->dt, bound, bound / omega);
+    }
 }
 
 // the coefficients of type pair (i,j) as the pair_coeff values give them now

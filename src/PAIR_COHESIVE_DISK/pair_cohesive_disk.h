@@ -82,6 +82,7 @@ class PairCohesiveDisk : public Pair {
   double affine_strain_rate(int axis) const;
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;
+  void warn_about_damping(double lightest_mass) const;
   void warn_about_sphere_inertia() const;
   void warn_about_skin() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;

@@ -92,3 +92,70 @@ run 0
 """
     run = run_lammps(script, tmp_path)
     assert "exceeds 1/10 of the shortest period" in run.output
+
+
+def two_disks_released_from_overlap(zeta, dt):
+    """Two unit disks (m = 1, m_eff = 1/2) overlapping by 0.01, at rest, cohesionless: the
+    contact pushes them apart through the damping; the relative speed they leave with."""
+    return HEAD_2D + f"""
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.99 0 0
+set type 1 diameter 1.0
+set type 1 density/disc {4 / math.pi}
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta {zeta} mu 0 f0 0 d0 0
+neighbor 0.1 bin
+fix int all nve/disk
+timestep {dt!r}
+run 300
+print "SPEED $(vx[2]-vx[1]:%.17g)"
+"""
+
+
+def damped_bound(zeta):
+    """Velocity Verlet with the viscous force from half-step velocities is stable while
+    omega dt < 2 / (zeta + sqrt(1 + zeta^2)) (src/verlet_stability.h)."""
+    return 2 / (zeta + math.sqrt(1 + zeta * zeta))
+
+
+@pytest.mark.parametrize("fraction, unstable", [(0.95, False), (1.05, True)])
+def test_damping_bound_is_where_the_pair_blows_up(tmp_path, fraction, unstable):
+    """zeta = 10, omega = sqrt(K_N/m_eff): at 0.95 of the bound the stored energy K_N h^2/2 =
+    0.5 is dissipated and the disks part slowly (0.017); at 1.05 the explicit damping pumps
+    energy in and they fly apart (16), and only that run is warned about, with the bound."""
+    omega = math.sqrt(1e4 / 0.5)
+    dt = fraction * damped_bound(10.0) / omega
+    run = run_lammps(two_disks_released_from_overlap(10.0, dt), tmp_path)
+    speed = run.printed("SPEED")[0][0]
+    assert (speed > 1.0) == unstable and (speed < 0.1) == (not unstable), speed
+    warned = "zeta 10 of types 1 1 makes velocity Verlet unstable" in run.output
+    assert warned == unstable
+    if unstable:
+        assert f"is not below 2/(zeta + sqrt(1 + zeta^2)) = {damped_bound(10.0):.6g}" in run.output
+
+
+@pytest.mark.parametrize("zeta, printed, warned", [(1e6, "1000000", True), (0.8, "0.8", False)])
+def test_damping_beyond_the_stable_step_is_warned_about(tmp_path, zeta, printed, warned):
+    """At the time step rule (tau_N/50, omega dt = 0.126 for the lightest pair) the paper's
+    zeta = 0.8 (bound 0.961) is stable; zeta = 1e6 (bound 1e-6) is not, and says so."""
+    tau = period(1e4, 1.0, 1e-3)
+    script = HEAD_2D + f"""
+region box block 0 5 0 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 1 1 0
+set atom * diameter 0.5
+set atom * density/disc {4 / math.pi}
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta {zeta} mu 0.5 f0 1 d0 1e-3
+timestep {tau / 50}
+run 0
+"""
+    run = run_lammps(script, tmp_path)
+    omega_dt = math.sqrt(1e4 / (M_MIN / 2)) * tau / 50
+    message = (f"zeta {printed} of types 1 1 makes velocity Verlet unstable: on a contact of the "
+               f"lightest disks omega dt = {omega_dt:.6g} is not below 2/(zeta + sqrt(1 + "
+               f"zeta^2)) = {damped_bound(zeta):.6g}")
+    assert (message in run.output) == warned, run.output[-1500:]
+    assert warned or "makes velocity Verlet unstable" not in run.output

@@ -80,6 +80,37 @@ def test_trajectory_is_that_of_langevin_at_zero_temperature(tmp_path, colliding_
         assert np.array_equal(new[k], ref[k]), k
 
 
+@pytest.mark.parametrize("rate_dt, grows", [(1.98, False), (2.02, True)])
+def test_drag_beyond_rate_dt_2_makes_the_velocity_grow_and_is_warned_about(tmp_path, rate_dt,
+                                                                           grows):
+    """Velocity Verlet multiplies a dragged half-step velocity by 1 - rate dt per step
+    (verlet_decay; the end-of-step velocity is that times 1 - rate dt / 2): rate dt = 1.98
+    decays it (by 0.98^199 here), 2.02 makes it grow (1.02^199), and only that one is warned
+    about, with the rate, the product and the Tdamp that is stable."""
+    tdamp = DT / rate_dt
+    run = run_lammps(free_disk(f"viscous/disk {tdamp!r} omega no"), tmp_path)
+    _, s = final_state(run)
+    assert s["vx"][0] == pytest.approx(V0[0] * verlet_decay(1 / tdamp, STEPS), rel=1e-9)
+    half_kick = 1 - rate_dt / 2
+    assert (abs(s["vx"][0] / half_kick ** 2) > abs(V0[0])) == grows
+    warned = "Fix viscous/disk: the drag rate" in run.output
+    assert warned == grows
+    if grows:
+        assert (f"(1/Tdamp) times the timestep 0.001 is {rate_dt:.6g}, not below 2, where "
+                "velocity Verlet's update of a dragged velocity, v -> v (1 - rate dt), is "
+                "unstable; use Tdamp > 0.0005") in run.output, run.output[-1500:]
+
+
+def test_spin_drag_is_warned_about_at_its_own_rate(tmp_path):
+    """The spins decay at (8/3)/Tdamp: Tdamp = dt (translation 1/dt, stable) is unstable for
+    them, warned about with Tdamp > (4/3) dt; Tdamp = 0.05 (the drag tested above) is not."""
+    warned = run_lammps(free_disk(f"viscous/disk {DT}"), tmp_path / "fast", check=False).output
+    assert "(8/3) for the spins/Tdamp) times the timestep 0.001 is 2.66667" in warned
+    assert "use Tdamp > 0.00133333" in warned
+    quiet = run_lammps(free_disk(f"viscous/disk {TDAMP}"), tmp_path / "slow").output
+    assert "Fix viscous/disk: the drag rate" not in quiet
+
+
 @pytest.mark.parametrize("args, message", [
     ("", "Illegal fix viscous/disk command: missing argument"),
     ("0", "Fix viscous/disk: damping time Tdamp must be > 0, got 0"),

@@ -1,5 +1,6 @@
 // The interaction law's pieces against the paper's equations and against each other.
 #include "contact_kernel.h"
+#include "verlet_stability.h"
 
 #include <gtest/gtest.h>
 
@@ -232,4 +233,46 @@ TEST(ContactHistory, swap_signs_follow_from_the_kinematics_of_the_exchange)
   const double backward = slip_rate((-tx) * (-dvx) + (-ty) * (-dvy), wj, rj, wi, ri);
   EXPECT_DOUBLE_EQ(backward, SWAP_SIGN[static_cast<int>(HistoryPart::tangential)] * forward);
   EXPECT_DOUBLE_EQ(wi - wj, SWAP_SIGN[static_cast<int>(HistoryPart::rolling)] * (wj - wi));
+}
+
+namespace {
+
+// The growth of |(x, u)| over many steps of LAMMPS's velocity Verlet, written out step by step
+// (not the matrix of verlet_stability.h): a force -omega^2 x - c v with the viscous part from
+// the half-step velocity.
+double verlet_growth(double omega, double c, double dt, int steps)
+{
+  double x = 1.0, v = 0.0;
+  double a = -omega * omega * x - c * v;
+  for (int n = 0; n < steps; n++) {
+    const double half = v + 0.5 * dt * a;
+    x += dt * half;
+    a = -omega * omega * x - c * half;
+    v = half + 0.5 * dt * a;
+  }
+  return std::hypot(x, v / omega);
+}
+
+}    // namespace
+
+TEST(VerletStability, drag_is_stable_up_to_rate_dt_2)
+{
+  const double dt = 1e-3;
+  EXPECT_LT(verlet_growth(1e-8, 0.99 * STABLE_DRAG_STEP / dt, dt, 5000) * 1e-8, 1.0);
+  EXPECT_FALSE(verlet_growth(1e-8, 1.01 * STABLE_DRAG_STEP / dt, dt, 5000) * 1e-8 < 1e10);
+}
+
+TEST(VerletStability, damped_oscillator_bound_on_both_sides)
+{
+  const double dt = 1e-3;
+  for (const double zeta : {0.0, 0.1, 0.8, 10.0, 1e6}) {
+    const double omega = stable_damped_step(zeta) / dt;
+    const double c = 2.0 * zeta * omega;
+    const double below = verlet_growth(0.99 * omega, 0.99 * c, dt, 20000);
+    const double above = verlet_growth(1.01 * omega, 1.01 * c, dt, 20000);
+    EXPECT_LT(below, 2.0) << zeta;
+    EXPECT_FALSE(above < 1e3) << zeta;    // grown, or overflowed to inf or NaN
+  }
+  EXPECT_DOUBLE_EQ(stable_damped_step(0.0), 2.0);
+  EXPECT_NEAR(stable_damped_step(0.8), 0.961, 1e-3);
 }
