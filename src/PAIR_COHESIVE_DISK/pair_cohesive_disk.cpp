@@ -114,7 +114,7 @@ PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
     Pair(lmp), radius_reserve(0.0), law_stride(0), cohesion(false), damping(false), friction(false),
     rolling(false), one_law(false), avx2(use_avx2()), mass_roots_stale(true),
     masses_may_change(false), warned_about_growth(false), history(history_layout(false, false)),
-    fix_history(nullptr)
+    fix_history(nullptr), history_in_contacts(false)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -548,6 +548,7 @@ void PairCohesiveDisk::init_style()
                             fmt::format("{} all NEIGH_HISTORY {}", history_id, history.size), 1));
     fix_history->pair = this;
   }
+  history_in_contacts = any_contact_history();
   if (fix_history)
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   else
@@ -709,6 +710,14 @@ void PairCohesiveDisk::write_restart(FILE *fp)
                "next build (no run since read_restart, or the lists were re-created since the "
                "last run because a compute or fix with a list of its own, e.g. compute "
                "pair/local, was added or deleted); do 'run 0 post no' right before write_restart");
+  if (history_in_contacts && neighbor->ago > 0)
+    error->one(FLERR,
+               "Pair cohesive/disk: write_restart {} steps after the last neighbor list build "
+               "would hand the contact history of pairs across periodic boundaries or ranks to "
+               "the wrong partners (write_restart remaps the atoms and rebuilds the ghosts, then "
+               "fix NEIGH_HISTORY packs the history from the list built before); do 'run 0 post "
+               "no' right before write_restart",
+               neighbor->ago);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -733,6 +742,26 @@ bool PairCohesiveDisk::history_would_be_lost() const
   for (int i = 0; i < atom->nlocal; i++)
     if (fix_history->size_restart(i) > 2) return true;
   return false;
+}
+
+/* ----------------------------------------------------------------------
+   true when a contact of any rank keeps history in the pair's list (touch flags): read by
+   write_restart(), which only rank 0 calls, so decided here, in init_style(), which LAMMPS's
+   write_restart calls on every rank before it moves any atom
+------------------------------------------------------------------------- */
+
+bool PairCohesiveDisk::any_contact_history() const
+{
+  int local = 0;
+  if (fix_history && list)
+    for (int ii = 0; ii < list->inum && !local; ii++) {
+      const int i = list->ilist[ii];
+      for (int jj = 0; jj < list->numneigh[i] && !local; jj++)
+        if (fix_history->firstflag[i][jj]) local = 1;
+    }
+  int global = 0;
+  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, world);
+  return global != 0;
 }
 
 void PairCohesiveDisk::read_restart(FILE *fp)

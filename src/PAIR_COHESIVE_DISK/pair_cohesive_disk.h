@@ -74,6 +74,8 @@ class PairCohesiveDisk : public Pair {
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
   FixNeighHistory *fix_history;
+  // some contact of some rank kept history at the last init (write_restart())
+  bool history_in_contacts;
 
   void allocate();
   void select_features();
@@ -87,6 +89,7 @@ class PairCohesiveDisk : public Pair {
   void warn_about_skin() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;
   bool history_would_be_lost() const;
+  bool any_contact_history() const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {
     return law[itype * law_stride + jtype];

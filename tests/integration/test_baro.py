@@ -314,7 +314,7 @@ def test_restart_continues_identically(tmp_path, packing_data, baro):
     half = COMPACTION_STEPS // 2
     ref_cell, ref_state = compaction(tmp_path / "ref", packing_data, coeffs=UNDAMPED, baro=baro)
     first = packing_scene(packing_data, UNDAMPED, baro) + (
-        f"run {half}\nwrite_restart half.restart\n")
+        f"run {half}\nrun 0 post no\nwrite_restart half.restart\n")
     run_lammps(first, tmp_path / "a")
     second = HEAD_2D.replace("newton on\n", "") + f"""
 read_restart {tmp_path / 'a' / 'half.restart'}
@@ -334,7 +334,7 @@ print "CELL $(f_baro[1]:%.17g) $(f_baro[2]:%.17g) $(f_baro[5]:%.17g) $(f_baro[6]
 def test_restart_under_another_coupling_is_a_clear_error(tmp_path, packing_data, written, asked):
     """A restarted cell continues only with the coupling it was written with: per-axis strain
     rates and reference lengths do not make one iso strain, nor the converse."""
-    run_lammps(packing_scene(packing_data, UNDAMPED, written) + "run 10\nwrite_restart c.restart\n",
+    run_lammps(packing_scene(packing_data, UNDAMPED, written) + "run 10\nrun 0 post no\nwrite_restart c.restart\n",
                tmp_path / "a")
     script = HEAD_2D.replace("newton on\n", "") + f"""
 read_restart {tmp_path / 'a' / 'c.restart'}

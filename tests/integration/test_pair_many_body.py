@@ -242,14 +242,57 @@ run {steps}
 @pytest.mark.parametrize("coeffs, rtol", [(UNDAMPED, 1e-10), (FULL, 1e-5)])
 def test_restart_continues_the_trajectory(tmp_path, coeffs, rtol):
     """Friction and rolling history come back from the restart file.  Without damping the
-    continuation is exact; with damping it is not quite: the restarted run evaluates its first
-    forces with full-step velocities where the uninterrupted run used half-step ones."""
+    continuation follows the trajectory to rounding; with damping it is not quite: the
+    restarted run evaluates its first forces with full-step velocities where the uninterrupted
+    run used half-step ones."""
     data = gas(tmp_path / "gas.data")
     ref = run_final(tmp_path / "ref", data, coeffs=coeffs)
-    first = scene(data, coeffs) + "run 1000\nwrite_restart half.restart\n"
+    first = scene(data, coeffs) + "run 1000\nrun 0 post no\nwrite_restart half.restart\n"
     run_lammps(first, tmp_path / "a")
     continued = final_state(run_lammps(continuation(tmp_path / "a" / "half.restart"), tmp_path / "b"))
     assert_same_state(continued, ref, rtol=rtol)
+
+
+DUMP_STEP = ("write_dump all custom step.dump id x y vx vy omegaz modify sort id "
+             "format float %.17g\n")
+
+
+@pytest.fixture(scope="module")
+def gas_400(tmp_path_factory):
+    """400 disks, undamped, 2000 steps: the state where the last list build is 134 steps old
+    and disks 156 and 273 touch across the periodic boundary in y, with history."""
+    path = tmp_path_factory.mktemp("gas400")
+    return gas(path / "gas.data", n=400)
+
+
+def test_write_restart_long_after_a_list_build_stops_instead_of_misplacing_history(tmp_path,
+                                                                                 gas_400):
+    """LAMMPS's write_restart remaps the atoms and rebuilds the ghosts, then fix NEIGH_HISTORY
+    packs the history from the list built 134 steps before: the ghost partner of a contact
+    across the periodic boundary is then another atom, and that pair's springs are lost (it
+    was measured: 2.8e-3 in v of disks 156 and 273 on the first step, in the file and in the
+    run that wrote it).  The pair style stops, naming the remedy."""
+    run = run_lammps(scene(gas_400, UNDAMPED) + "run 2000\nwrite_restart x.restart\n", tmp_path,
+                     check=False)
+    assert run.returncode != 0
+    assert ("write_restart 134 steps after the last neighbor list build would hand the contact "
+            "history of pairs across periodic boundaries or ranks to the wrong partners"
+            in run.output), run.error()
+    assert "do 'run 0 post no' right before write_restart" in run.output
+
+
+def test_restart_after_run_0_continues_bit_for_bit(tmp_path, gas_400):
+    """With the remedy, the first 100 steps after read_restart are those of the uninterrupted
+    run to the last bit (later the neighbor order of the rebuilt lists shows in the rounding:
+    4e-14 in x after 2000 steps)."""
+    ref = final_state(run_lammps(scene(gas_400, UNDAMPED) + "run 2100\n" + DUMP_STEP,
+                                 tmp_path / "ref"), "step.dump")
+    run_lammps(scene(gas_400, UNDAMPED) + "run 2000\nrun 0 post no\nwrite_restart x.restart\n",
+               tmp_path / "a")
+    script = continuation(tmp_path / "a" / "x.restart", steps=100).replace(DUMP_FINAL, DUMP_STEP)
+    _, state = final_state(run_lammps(script, tmp_path / "b"), "step.dump")
+    for k in ("x", "y", "vx", "vy", "omegaz"):
+        assert np.array_equal(state[k], ref[1][k]), k
 
 
 # a compute with a neighbor list of its own, used and deleted between two runs: LAMMPS then
@@ -272,7 +315,8 @@ def test_write_restart_after_a_change_of_lists_stops_instead_of_losing_the_histo
     assert "write_restart would write the contact history as zeros" in run.output, run.error()
     assert "run 0 post no" in run.error()
 
-    run_lammps(scene(data, UNDAMPED) + "run 1000\nwrite_restart good.restart\n", tmp_path / "b")
+    run_lammps(scene(data, UNDAMPED) + "run 1000\nrun 0 post no\nwrite_restart good.restart\n",
+               tmp_path / "b")
     again = HEAD_2D.replace("newton on\n", "") + f"""
 read_restart {tmp_path / 'b' / 'good.restart'}
 neighbor 0.2 bin
