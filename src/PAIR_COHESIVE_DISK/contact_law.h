@@ -195,13 +195,6 @@ inline double shortest_period(const ContactCoefficients &c, double mi, double mj
   return 2.0 * M_PI / std::sqrt(omega_sq);
 }
 
-// The normal contact period alone, tau_N = 2 pi sqrt(m_eff / k), k = max(K_N, F0/D0): the scale
-// the examples' time steps are chosen from (dt = tau_N / 50).
-inline double contact_period(double stiffness, double mi, double mj)
-{
-  return 2.0 * M_PI * std::sqrt(mi * mj / (mi + mj) / stiffness);
-}
-
 }    // namespace CohesiveDisk
 
 #endif
