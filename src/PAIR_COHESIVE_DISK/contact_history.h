@@ -5,8 +5,9 @@
    (elastic_plastic_spring.h): the tangential displacement when friction is on, the rolling
    rotation when rolling resistance is on, nothing else.  Their slots, the number of values
    per contact and how each transforms when the stored order of a pair flips (i <-> j) all
-   follow from the declaration below: the compile-time kernel, the history fix's size and
-   transfer_history() read it, none of them restates it.
+   follow from the declaration below and the features that keep each part
+   (law_declaration.h): the compile-time kernel, the history fix's size and
+   transfer_history() read them, none of them restates them.
 ------------------------------------------------------------------------- */
 
 #ifndef COHESIVE_DISK_CONTACT_HISTORY_H
@@ -32,15 +33,11 @@ struct HistoryLayout {
   constexpr int rolling() const { return slot[static_cast<int>(HistoryPart::rolling)]; }
 };
 
-// Parts kept are packed in declaration order.
-constexpr HistoryLayout history_layout(bool friction, bool rolling)
-{
-  const bool kept[NPARTS] = {friction, rolling};
-  HistoryLayout layout{{-1, -1}, 0};
-  for (int part = 0; part < NPARTS; part++)
-    if (kept[part]) layout.slot[part] = layout.size++;
-  return layout;
-}
+// Their names, as errors and docs say them.
+constexpr const char *HISTORY_PART_NAME[NPARTS] = {"tangential", "rolling"};
+
+// Which parts a contact keeps follows from the features a scene switches on:
+// law_declaration.h history_layout().
 
 }    // namespace CohesiveDisk
 

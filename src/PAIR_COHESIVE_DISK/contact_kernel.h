@@ -17,18 +17,15 @@
 #include "contact_history.h"
 #include "contact_law.h"
 #include "elastic_plastic_spring.h"
+#include "law_declaration.h"
 
 #include <cmath>
 
 namespace CohesiveDisk {
 
-template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING> struct Features {
-  static constexpr bool cohesion = COHESION;
-  static constexpr bool damping = DAMPING;
-  static constexpr bool friction = FRICTION;
-  static constexpr bool rolling = ROLLING;
-  static constexpr HistoryLayout history = history_layout(FRICTION, ROLLING);
-};
+// The kernel of the features on and off, in declaration order (law_declaration.h).
+template <bool COHESION, bool DAMPING, bool FRICTION, bool ROLLING>
+using Features = FeatureKernel<feature_set(COHESION, DAMPING, FRICTION, ROLLING)>;
 
 // What a pair is doing: the value of compute pair/local's p7 and of the state files' column.
 enum class PairKind : int { none = -1, distant = 0, contact = 1 };

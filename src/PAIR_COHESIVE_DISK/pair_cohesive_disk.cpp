@@ -31,9 +31,6 @@
 using namespace LAMMPS_NS;
 using namespace CohesiveDisk;
 
-const char *const PairCohesiveDisk::coefficient_names[NCOEFF] = {"kn", "kt", "zeta", "mu",
-                                                                 "f0", "d0", "kr",   "mur"};
-
 // Pair (i,j) of the per-atom arrays, r_ij = (dx, dy): its geometry, and its kinematics read by
 // interact() on the contact path only.  The relative velocity includes the affine part
 // (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).  With DAMPING, root_mass points at
@@ -61,6 +58,13 @@ template <bool DAMPING> struct ListPair {
     return PairMotion{root, dvx, dvy, omega[i][2], omega[j][2]};
   }
 };
+
+// The pair_coeff values of type pair (i,j), indexed by coefficient (law_declaration.h).
+struct TypePairInput {
+  double **const *input;
+  int i, j;
+  double operator[](int m) const { return input[m][i][j]; }
+};
 }    // namespace
 
 // The moment-of-inertia prefactor (0.4 sphere, 0.5 disc) that LAMMPS's sphere integrators keep
@@ -69,13 +73,12 @@ template <class Integrator> struct InertiaPrefactor : Integrator {
   static double of(const Integrator *fix) { return fix->*(&InertiaPrefactor::inertia); }
 };
 
-// kernel I evaluates the features of the bits of I % 16 (cohesion 1, damping 2, friction 4,
-// rolling 8), tallies Tally(I / 16 % 3), advances the history if I / 48 % 2 (a step, not a
-// setup), adds to ghost disks if I / 96 % 2 (newton_pair) and takes one law if I / 192 % 2;
-// kernels NKERNELS and up are the same built for AVX2 (cohesive_disk_hot.h)
-template <int I>
-using FeaturesOf = Features<(I & 1) != 0, (I & 2) != 0, (I & 4) != 0, (I & 8) != 0>;
-static constexpr int NKERNELS = 16 * 3 * 2 * 2 * 2;
+// kernel I of the table is the force loop of kernel_key(I) (kernel_index.h); kernels NKERNELS
+// and up are the same built for AVX2 (cohesive_disk_hot.h)
+template <int I> struct KernelOf {
+  static constexpr KernelKey key = kernel_key(I % NKERNELS);
+  using F = FeatureKernel<key.features>;
+};
 
 template <std::size_t... I>
 std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
@@ -84,16 +87,16 @@ PairCohesiveDisk::kernels(std::index_sequence<I...>)
   constexpr int N = NKERNELS;
   if constexpr (AVX2_VARIANT)
     return {
-        (I < N ? &PairCohesiveDisk::eval_portable<FeaturesOf<I % 16>,
-                                                  static_cast<Tally>(I / 16 % 3), (I / 48 % 2) != 0,
-                                                  (I / 96 % 2) != 0, (I / 192 % 2) != 0>
-               : &PairCohesiveDisk::eval_avx2<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
-                                              (I / 48 % 2) != 0, (I / 96 % 2) != 0,
-                                              (I / 192 % 2) != 0>)...};
+        (I < N ? &PairCohesiveDisk::eval_portable<typename KernelOf<I>::F, KernelOf<I>::key.tally,
+                                                  KernelOf<I>::key.advance, KernelOf<I>::key.newton,
+                                                  KernelOf<I>::key.one_law>
+               : &PairCohesiveDisk::eval_avx2<typename KernelOf<I>::F, KernelOf<I>::key.tally,
+                                              KernelOf<I>::key.advance, KernelOf<I>::key.newton,
+                                              KernelOf<I>::key.one_law>)...};
   else
-    return {&PairCohesiveDisk::eval_portable<FeaturesOf<I % 16>, static_cast<Tally>(I / 16 % 3),
-                                             (I / 48 % 2) != 0, (I / 96 % 2) != 0,
-                                             (I / 192 % 2) != 0>...};
+    return {&PairCohesiveDisk::eval_portable<typename KernelOf<I>::F, KernelOf<I>::key.tally,
+                                             KernelOf<I>::key.advance, KernelOf<I>::key.newton,
+                                             KernelOf<I>::key.one_law>...};
 }
 
 template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
@@ -111,10 +114,9 @@ COHESIVE_DISK_AVX2 void PairCohesiveDisk::eval_avx2()
 /* ---------------------------------------------------------------------- */
 
 PairCohesiveDisk::PairCohesiveDisk(LAMMPS *lmp) :
-    Pair(lmp), radius_reserve(0.0), law_stride(0), cohesion(false), damping(false), friction(false),
-    rolling(false), one_law(false), avx2(use_avx2()), mass_roots_stale(true),
-    masses_may_change(false), warned_about_growth(false), history(history_layout(false, false)),
-    fix_history(nullptr), history_in_contacts(false)
+    Pair(lmp), radius_reserve(0.0), law_stride(0), features(0), one_law(false), avx2(use_avx2()),
+    mass_roots_stale(true), masses_may_change(false), warned_about_growth(false),
+    history(history_layout(false, false)), fix_history(nullptr), history_in_contacts(false)
 {
   if (lmp->citeme) lmp->citeme->add(CohesiveDisk::CITATION);
   single_enable = 1;
@@ -159,12 +161,11 @@ void PairCohesiveDisk::compute(int eflag, int vflag)
   const Tally tally = !evflag                                       ? Tally::none
                       : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
                                                                     : Tally::virial;
-  const int index = (cohesion ? 1 : 0) + (damping ? 2 : 0) + (friction ? 4 : 0) +
-                    (rolling ? 8 : 0) + 16 * static_cast<int>(tally) +
-                    48 * (update->setupflag ? 0 : 1) + 96 * (force->newton_pair ? 1 : 0) +
-                    192 * (one_law ? 1 : 0) + (avx2 ? NKERNELS : 0);
+  const int index = kernel_index(KernelKey{features, tally, !update->setupflag,
+                                           force->newton_pair != 0, one_law}) +
+                    (avx2 ? NKERNELS : 0);
   if (neighbor->ago == 0 || masses_may_change) check_radii();
-  if (damping) keep_mass_roots();
+  if (has(features, Feature::damping)) keep_mass_roots();
   (this->*table[index])();
 }
 
@@ -376,7 +377,7 @@ double PairCohesiveDisk::affine_strain_rate(int a) const
 
 void PairCohesiveDisk::select_features()
 {
-  cohesion = damping = friction = rolling = false;
+  features = 0;
   one_law = true;
   // a minimizer moves positions only: forces that depend on velocities (the viscous force)
   // would be stale, so they are left out; history is refused in init_style()
@@ -384,22 +385,23 @@ void PairCohesiveDisk::select_features()
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
-      const ContactCoefficients &c = coefficients(i, j);
-      cohesion |= c.f0 > 0.0;
-      damping |= c.zeta > 0.0 && !minimizing;
-      friction |= c.mu > 0.0;
-      rolling |= c.mur > 0.0;
-      one_law = one_law && same_coefficients(c, coefficients(1, 1));
+      features |= features_of(TypePairInput{input, i, j}, minimizing);
+      one_law = one_law && same_coefficients(coefficients(i, j), coefficients(1, 1));
     }
   // history that is kept must be kept up to date (touch flags, resets), even while a
   // coefficient is zero (fix adapt may ramp it through zero)
-  friction |= history.tangential() >= 0;
-  rolling |= history.rolling() >= 0;
-  if ((friction && history.tangential() < 0) || (rolling && history.rolling() < 0))
-    error->all(FLERR,
-               "Pair cohesive/disk: {} was switched on after the contact history was set up "
-               "without it; give it a non-zero value before the first run",
-               friction && history.tangential() < 0 ? "mu" : "mur");
+  features |= features_kept_by(history);
+  const FeatureSet missing = keeping_history(features) & ~features_kept_by(history);
+  if (missing) history_switched_on_late(missing);
+}
+
+// a feature whose history was not set up when the history fix was created
+void PairCohesiveDisk::history_switched_on_late(FeatureSet missing) const
+{
+  error->all(FLERR,
+             "Pair cohesive/disk: {} was switched on after the contact history was set up "
+             "without it; give it a non-zero value before the first run",
+             switch_name(first_feature(missing)));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -443,6 +445,20 @@ void PairCohesiveDisk::settings(int narg, char **arg)
   }
 }
 
+// the pair_coeff keywords, optional ones in brackets: "kn kt zeta mu f0 d0 [kr mur]"
+std::string PairCohesiveDisk::keyword_list()
+{
+  std::string required, optional;
+  for (const CoefficientDeclaration &d : COEFFICIENTS)
+    ((d.required ? required : optional) += d.name) += " ";
+  required.pop_back();
+  if (!optional.empty()) {
+    optional.pop_back();
+    required += " [" + optional + "]";
+  }
+  return required;
+}
+
 /* ----------------------------------------------------------------------
    pair_coeff I J kn V kt V zeta V mu V f0 V d0 V [kr V mur V]
 ------------------------------------------------------------------------- */
@@ -461,12 +477,10 @@ void PairCohesiveDisk::coeff(int narg, char **arg)
   for (int iarg = 2; iarg < narg; iarg += 2) {
     int which = -1;
     for (int m = 0; m < NCOEFF; m++)
-      if (strcmp(arg[iarg], coefficient_names[m]) == 0) which = m;
+      if (strcmp(arg[iarg], COEFFICIENTS[m].name) == 0) which = m;
     if (which < 0)
-      error->all(FLERR,
-                 "Pair cohesive/disk: unknown pair_coeff keyword '{}' (expected kn kt zeta mu f0 "
-                 "d0 [kr mur])",
-                 arg[iarg]);
+      error->all(FLERR, "Pair cohesive/disk: unknown pair_coeff keyword '{}' (expected {})",
+                 arg[iarg], keyword_list());
     if (iarg + 1 >= narg)
       error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' needs a value", arg[iarg]);
     if (given[which])
@@ -476,23 +490,26 @@ void PairCohesiveDisk::coeff(int narg, char **arg)
     if (!std::isfinite(value[which]) || value[which] < 0.0)
       error->all(FLERR, "Pair cohesive/disk: {} must be >= 0, got {}", arg[iarg], value[which]);
   }
-  for (int m = KN; m <= D0; m++)
-    if (!given[m])
-      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' is required",
-                 coefficient_names[m]);
-  if (given[KR] != given[MUR])
-    error->all(FLERR, "Pair cohesive/disk: kr and mur go together: '{}' is missing",
-               given[KR] ? "mur" : "kr");
-  if (value[KN] <= 0.0) error->all(FLERR, "Pair cohesive/disk: kn must be > 0, got {}", value[KN]);
-  if (value[MU] > 0.0 && value[KT] <= 0.0)
-    error->all(FLERR, "Pair cohesive/disk: mu {} > 0 needs kt > 0, got kt {}", value[MU],
-               value[KT]);
-  if (value[MUR] > 0.0 && value[KR] <= 0.0)
-    error->all(FLERR, "Pair cohesive/disk: mur {} > 0 needs kr > 0, got kr {}", value[MUR],
-               value[KR]);
-  if (value[F0] > 0.0 && value[D0] <= 0.0)
-    error->all(FLERR, "Pair cohesive/disk: f0 {} > 0 needs an attraction range d0 > 0, got d0 {}",
-               value[F0], value[D0]);
+  for (int m = 0; m < NCOEFF; m++) {
+    const CoefficientDeclaration &d = COEFFICIENTS[m];
+    if (d.required && !given[m])
+      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' is required", d.name);
+    if (d.given_with > m && given[m] != given[d.given_with])
+      error->all(FLERR, "Pair cohesive/disk: {} and {} go together: '{}' is missing", d.name,
+                 COEFFICIENTS[d.given_with].name,
+                 given[m] ? COEFFICIENTS[d.given_with].name : d.name);
+  }
+  for (int m = 0; m < NCOEFF; m++)
+    if (COEFFICIENTS[m].positive && value[m] <= 0.0)
+      error->all(FLERR, "Pair cohesive/disk: {} must be > 0, got {}", COEFFICIENTS[m].name,
+                 value[m]);
+  for (const FeatureDeclaration &f : FEATURES)
+    if (f.needed_coefficient >= 0 && value[f.switch_coefficient] > 0.0 &&
+        value[f.needed_coefficient] <= 0.0)
+      error->all(FLERR, "Pair cohesive/disk: {} {} > 0 needs {} > 0, got {} {}",
+                 COEFFICIENTS[f.switch_coefficient].name, value[f.switch_coefficient],
+                 f.needed_description, COEFFICIENTS[f.needed_coefficient].name,
+                 value[f.needed_coefficient]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -521,34 +538,32 @@ void PairCohesiveDisk::init_style()
   // what must be remembered per contact is fixed when the history is first set up; under
   // pair_style hybrid this instance sees only the type pairs given to it (setflag), the others
   // are checked by their own styles
-  bool need_friction = false, need_rolling = false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (!setflag[i][j]) continue;
-      need_friction |= input[MU][i][j] > 0.0;
-      need_rolling |= input[MUR][i][j] > 0.0;
-    }
+  // before a history fix is created: a new one has no touch flags yet
+  history_in_contacts = any_contact_history();
 
-  if (update->whichflag == 2 && (need_friction || need_rolling))
+  FeatureSet needed = 0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) needed |= features_of(TypePairInput{input, i, j}, false);
+  const FeatureSet with_history = keeping_history(needed);
+
+  if (update->whichflag == 2 && with_history) {
+    const int k = first_feature(with_history);
     error->all(FLERR,
                "Pair cohesive/disk: minimize cannot be used with {} > 0: the {} history is "
                "integrated from velocities, which a minimizer does not have; relax with damped "
                "dynamics (e.g. fix viscous) or set mu 0 and mur 0 for the minimization",
-               need_friction ? "mu" : "mur", need_friction ? "tangential" : "rolling");
-  if (fix_history &&
-      ((need_friction && history.tangential() < 0) || (need_rolling && history.rolling() < 0)))
-    error->all(FLERR,
-               "Pair cohesive/disk: {} was switched on after the contact history was set up "
-               "without it; give it a non-zero value before the first run",
-               need_friction && history.tangential() < 0 ? "mu" : "mur");
-  if (!fix_history && (need_friction || need_rolling)) {
-    history = history_layout(need_friction, need_rolling);
+               switch_name(k), HISTORY_PART_NAME[FEATURES[k].history_part]);
+  }
+  if (fix_history && (with_history & ~features_kept_by(history)))
+    history_switched_on_late(with_history & ~features_kept_by(history));
+  if (!fix_history && with_history) {
+    history = history_layout(with_history);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(history_id + "_DUMMY",
                             fmt::format("{} all NEIGH_HISTORY {}", history_id, history.size), 1));
     fix_history->pair = this;
   }
-  history_in_contacts = any_contact_history();
   if (fix_history)
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   else
@@ -753,7 +768,7 @@ bool PairCohesiveDisk::history_would_be_lost() const
 bool PairCohesiveDisk::any_contact_history() const
 {
   int local = 0;
-  if (fix_history && list)
+  if (fix_history && fix_history->firstflag && list)
     for (int ii = 0; ii < list->inum && !local; ii++) {
       const int i = list->ilist[ii];
       for (int jj = 0; jj < list->numneigh[i] && !local; jj++)
@@ -867,7 +882,7 @@ void *PairCohesiveDisk::extract(const char *str, int &dim)
 {
   dim = 2;
   for (int m = 0; m < NCOEFF; m++)
-    if (strcmp(str, coefficient_names[m]) == 0) return (void *)input[m];
+    if (strcmp(str, COEFFICIENTS[m].name) == 0) return (void *)input[m];
   return nullptr;
 }
 

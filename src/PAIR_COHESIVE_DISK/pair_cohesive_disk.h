@@ -11,6 +11,8 @@
 #include "cohesive_disk_hot.h"
 #include "contact_history.h"
 #include "contact_kernel.h"
+#include "kernel_index.h"
+#include "law_declaration.h"
 #include "neighbor_values.h"
 #include "pair.h"
 
@@ -42,12 +44,9 @@ class PairCohesiveDisk : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // the per type-pair input values, in the order of the pair_coeff keywords
-  enum Coefficient { KN, KT, ZETA, MU, F0, D0, KR, MUR, NCOEFF };
-  static const char *const coefficient_names[NCOEFF];
-
  protected:
-  double **input[NCOEFF];                                // [NCOEFF][ntypes+1][ntypes+1]
+  // the per type-pair input values, in the order of the pair_coeff keywords (law_declaration.h)
+  double **input[CohesiveDisk::NCOEFF];                  // [NCOEFF][ntypes+1][ntypes+1]
   std::vector<CohesiveDisk::ContactCoefficients> law;    // [(ntypes+1)^2], derived in init_one
   // largest radius of each type that the cutoffs are built for (init_style()): the largest at
   // init, raised to radius_reserve; a disk that grows beyond it stops the run (check_radii())
@@ -56,7 +55,7 @@ class PairCohesiveDisk : public Pair {
   int law_stride;           // ntypes + 1
 
   // features a scene switches on (any type pair), chosen anew before every compute()
-  bool cohesion, damping, friction, rolling;
+  CohesiveDisk::FeatureSet features;
   // every type pair follows the same law (one type, or identical coefficients): the force
   // loop then reads no type and keeps the coefficients in registers
   bool one_law;
@@ -79,6 +78,8 @@ class PairCohesiveDisk : public Pair {
 
   void allocate();
   void select_features();
+  [[noreturn]] void history_switched_on_late(CohesiveDisk::FeatureSet missing) const;
+  static std::string keyword_list();
   void keep_mass_roots();
   void check_radii();
   double affine_strain_rate(int axis) const;
@@ -94,9 +95,7 @@ class PairCohesiveDisk : public Pair {
   {
     return law[itype * law_stride + jtype];
   }
-  // what a force evaluation tallies: nothing; the global virial alone (what fix pr/baro's
-  // stress needs every step), in place; or energy and virial through Pair::ev_tally_xyz
-  enum class Tally { none, virial, all };
+  using Tally = CohesiveDisk::Tally;    // what a force evaluation tallies (kernel_index.h)
   // the force loop, specialised for the features on, for what is tallied, for a step (the
   // history advances) or a setup, for newton_pair and for one law
   template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW> void eval();
