@@ -1,13 +1,12 @@
 /* ----------------------------------------------------------------------
-   cohesive-disk: pair style cohesive/disk.  See pair_cohesive_disk.h and
-   docs/pair_cohesive_disk.rst.
+   cohesive-disk: pair style cohesive/disk, setup, contact history and single().
+   See pair_cohesive_disk.h and docs/pair_cohesive_disk.rst.
 ------------------------------------------------------------------------- */
 
 #include "pair_cohesive_disk.h"
 
 #include "cohesive_disk_citation.h"
-#include "cohesive_disk_hot.h"
-#include "verlet_stability.h"
+#include "list_pair.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -15,8 +14,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
-#include "fix_nh_sphere.h"
-#include "fix_nve_sphere.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -26,39 +23,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace CohesiveDisk;
 
-// Pair (i,j) of the per-atom arrays, r_ij = (dx, dy): its geometry, and its kinematics read by
-// interact() on the contact path only.  The relative velocity includes the affine part
-// (Ldot/L) r_ij of a deforming cell (affine_strain_rate()).  With DAMPING, root_mass points at
-// the pair's sqrt(m_eff) kept per neighbor (mass_roots), 0 until a contact first needs it, when
-// it is computed from the masses and stored; without, no mass is read.
 namespace {
-template <bool DAMPING> struct ListPair {
-  double dx, dy, rsq, radius_i, radius_j;
-  double *const *v;
-  double *const *omega;
-  const double *rmass;
-  double *root_mass;
-  int i, j;
-  double rate_x, rate_y;
-  PairMotion motion() const
-  {
-    const double dvx = v[j][0] - v[i][0] + rate_x * dx;
-    const double dvy = v[j][1] - v[i][1] + rate_y * dy;
-    double root = 0.0;
-    if constexpr (DAMPING) {
-      root = *root_mass;
-      if (COHESIVE_DISK_RARELY(!(root > 0.0)))
-        root = *root_mass = root_effective_mass(rmass[i], rmass[j]);
-    }
-    return PairMotion{root, dvx, dvy, omega[i][2], omega[j][2]};
-  }
-};
-
 // The pair_coeff values of type pair (i,j), indexed by coefficient (law_declaration.h).
 struct TypePairInput {
   double **const *input;
@@ -66,50 +35,6 @@ struct TypePairInput {
   double operator[](int m) const { return input[m][i][j]; }
 };
 }    // namespace
-
-// The moment-of-inertia prefactor (0.4 sphere, 0.5 disc) that LAMMPS's sphere integrators keep
-// protected: read through a derived class, which may name the protected member.
-template <class Integrator> struct InertiaPrefactor : Integrator {
-  static double of(const Integrator *fix) { return fix->*(&InertiaPrefactor::inertia); }
-};
-
-// kernel I of the table is the force loop of kernel_key(I) (kernel_index.h); kernels NKERNELS
-// and up are the same built for AVX2 (cohesive_disk_hot.h)
-template <int I> struct KernelOf {
-  static constexpr KernelKey key = kernel_key(I % NKERNELS);
-  using F = FeatureKernel<key.features>;
-};
-
-template <std::size_t... I>
-std::array<PairCohesiveDisk::Kernel, sizeof...(I)>
-PairCohesiveDisk::kernels(std::index_sequence<I...>)
-{
-  constexpr int N = NKERNELS;
-  if constexpr (AVX2_VARIANT)
-    return {
-        (I < N ? &PairCohesiveDisk::eval_portable<typename KernelOf<I>::F, KernelOf<I>::key.tally,
-                                                  KernelOf<I>::key.advance, KernelOf<I>::key.newton,
-                                                  KernelOf<I>::key.one_law>
-               : &PairCohesiveDisk::eval_avx2<typename KernelOf<I>::F, KernelOf<I>::key.tally,
-                                              KernelOf<I>::key.advance, KernelOf<I>::key.newton,
-                                              KernelOf<I>::key.one_law>)...};
-  else
-    return {&PairCohesiveDisk::eval_portable<typename KernelOf<I>::F, KernelOf<I>::key.tally,
-                                             KernelOf<I>::key.advance, KernelOf<I>::key.newton,
-                                             KernelOf<I>::key.one_law>...};
-}
-
-template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
-void PairCohesiveDisk::eval_portable()
-{
-  eval<F, T, ADVANCE, NEWTON, ONE_LAW>();
-}
-
-template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
-COHESIVE_DISK_AVX2 void PairCohesiveDisk::eval_avx2()
-{
-  eval<F, T, ADVANCE, NEWTON, ONE_LAW>();
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -151,72 +76,6 @@ PairCohesiveDisk::~PairCohesiveDisk()
   }
 }
 
-/* ---------------------------------------------------------------------- */
-
-void PairCohesiveDisk::compute(int eflag, int vflag)
-{
-  static const auto table = kernels(std::make_index_sequence<2 * NKERNELS>());
-  ev_init(eflag, vflag);
-  select_features();
-  const Tally tally = !evflag                                       ? Tally::none
-                      : (eflag_either || vflag_atom || cvflag_atom) ? Tally::all
-                                                                    : Tally::virial;
-  const int index = kernel_index(KernelKey{features, tally, !update->setupflag,
-                                           force->newton_pair != 0, one_law}) +
-                    (avx2 ? NKERNELS : 0);
-  if (neighbor->ago == 0 || masses_may_change) check_radii();
-  if (has(features, Feature::damping)) keep_mass_roots();
-  (this->*table[index])();
-}
-
-/* ----------------------------------------------------------------------
-   the disks of the list have radii > 0 within the radius the cutoffs were built for
-   (init_style(): maxrad): checked when the list was built and, while a fix adapt may change
-   radii, on every step.  The size lists take the pairs closer than radius sum + skin when they
-   are built, but the bins, stencils and ghosts cover only the cutoff of init_one(): a disk
-   larger than that would miss contacts silently.  Radii that grow between two builds are not
-   seen by the neighbor list's displacement check: warned about once per run.
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::check_radii()
-{
-  const double *radius = atom->radius;
-  const int *type = atom->type;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const bool built = neighbor->ago == 0;
-  if (built && masses_may_change) radius_at_build.assign(atom->nlocal, 0.0);
-  double growth = 0.0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double r = radius[i];
-    if (!(r > 0.0))
-      error->one(FLERR, "Pair cohesive/disk: disk {} has radius {} on step {}: radii must be > 0",
-                 atom->tag[i], r, update->ntimestep);
-    if (r > maxrad[type[i]])
-      error->one(FLERR,
-                 "Pair cohesive/disk: disk {} of type {} has radius {} on step {}, larger than "
-                 "the largest radius {} the neighbor cutoffs were built for, so its contacts "
-                 "would be missed; reserve the largest radius the disks will reach with "
-                 "'pair_style cohesive/disk radius/max R'",
-                 atom->tag[i], type[i], r, update->ntimestep, maxrad[type[i]]);
-    if (!masses_may_change) continue;
-    if (built)
-      radius_at_build[i] = r;
-    else
-      growth = MAX(growth, r - radius_at_build[i]);
-  }
-  if (growth > 0.0 && !warned_about_growth && (neighbor->dist_check || neighbor->every > 1)) {
-    warned_about_growth = true;
-    error->warning(FLERR,
-                   "Pair cohesive/disk: disk radii grew by up to {} in the {} steps since the "
-                   "neighbor lists were built; LAMMPS rebuilds them on displacements only, so "
-                   "pairs that close by more than the skin {} minus the growth are missed: use "
-                   "'neigh_modify every 1 delay 0 check no' while diameters grow",
-                   growth, neighbor->ago, neighbor->skin);
-  }
-}
-
 /* ----------------------------------------------------------------------
    the damping's sqrt(m_eff) of the pairs of the list, forgotten when the list was built (new,
    deleted or sorted atoms, new ghosts), after an init (set, pair_coeff, read_restart) and on
@@ -229,133 +88,6 @@ void PairCohesiveDisk::keep_mass_roots()
   if (!(neighbor->ago == 0 || mass_roots_stale || masses_may_change)) return;
   mass_roots.reset(list);
   mass_roots_stale = false;
-}
-
-template <class F, PairCohesiveDisk::Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW>
-COHESIVE_DISK_BODY void PairCohesiveDisk::eval()
-{
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  constexpr int newton_pair = NEWTON ? 1 : 0;
-  const double dt = update->dt;
-  constexpr bool advance = ADVANCE;
-  const double rate_x = affine_strain_rate(0), rate_y = affine_strain_rate(1);
-  // Tally::virial: the in-plane virial sums of ev_tally_xyz (xx, yy, xy), added in its order
-  double virial_xx = virial[0], virial_yy = virial[1], virial_xy = virial[3];
-
-  // the kernel's features are exactly the history kept (select_features()), so the layout
-  // of a contact's history is known at compile time
-  constexpr HistoryLayout layout = F::history;
-  constexpr bool with_history = layout.size > 0;
-  int **firsttouch = with_history ? fix_history->firstflag : nullptr;
-  double **firstvalue = with_history ? fix_history->firstvalue : nullptr;
-  const ContactCoefficients *const table = law.data();
-  const int ntypes1 = law_stride;
-  // one law: a copy on the stack, which no store through f or torque can alias, and no type
-  const ContactCoefficients one = ONE_LAW ? coefficients(1, 1) : ContactCoefficients();
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const ContactCoefficients *const row = ONE_LAW ? nullptr : table + type[i] * ntypes1;
-    const double xi = x[i][0], yi = x[i][1];
-    const double radius_i = radius[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    int *touch = with_history ? firsttouch[i] : nullptr;
-    double *values = with_history ? firstvalue[i] : nullptr;
-    double *roots = F::damping ? mass_roots.first(i) : nullptr;
-    double fxi = 0.0, fyi = 0.0, torque_i = 0.0;
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const ContactCoefficients &c = ONE_LAW ? one : row[type[j]];
-      const double dx = x[j][0] - xi;
-      const double dy = x[j][1] - yi;
-      const double rsq = dx * dx + dy * dy;
-      const double cut = interaction_cutoff(c, radius_i + radius[j]);
-      double *spring = with_history ? &values[layout.size * jj] : nullptr;
-      double *tangential_spring = F::friction ? spring + layout.tangential() : nullptr;
-      double *rolling_spring = F::rolling ? spring + layout.rolling() : nullptr;
-
-      if (rsq >= cut * cut) {
-        // a pair out of contact keeps zeros (interact() resets them when a contact opens, new
-        // pairs start from zero): only a contact that opened since the last step has any
-        if constexpr (with_history)
-          if (touch[jj]) {
-            touch[jj] = 0;
-            forget_history<F>(tangential_spring, rolling_spring);
-          }
-        continue;
-      }
-      if (!(rsq > 0.0)) singular_pair(i, j, rsq);
-
-      double *root_mass = F::damping ? roots + jj : nullptr;
-      const ListPair<F::damping> p{dx,    dy,        rsq, radius_i, radius[j], v,     omega,
-                                   rmass, root_mass, i,   j,        rate_x,    rate_y};
-      const Interaction it =
-          interact<F, T == Tally::all>(c, p, dt, advance, tangential_spring, rolling_spring);
-      if constexpr (with_history) touch[jj] = (it.kind == PairKind::contact);
-
-      fxi -= it.fx;
-      fyi -= it.fy;
-      if constexpr (with_history) torque_i += it.torque_i;
-      if (newton_pair || j < nlocal) {
-        f[j][0] += it.fx;
-        f[j][1] += it.fy;
-        if constexpr (with_history) torque[j][2] += it.torque_j;
-      }
-      if constexpr (T == Tally::all)
-        ev_tally_xyz(i, j, nlocal, newton_pair, it.energy, 0.0, -it.fx, -it.fy, 0.0, -dx, -dy, 0.0);
-      if constexpr (T == Tally::virial) {
-        const double vxx = dx * it.fx, vyy = dy * it.fy, vxy = dx * it.fy;
-        if (newton_pair) {
-          virial_xx += vxx;
-          virial_yy += vyy;
-          virial_xy += vxy;
-        } else {
-          for (const bool local : {i < nlocal, j < nlocal})
-            if (local) {
-              virial_xx += 0.5 * vxx;
-              virial_yy += 0.5 * vyy;
-              virial_xy += 0.5 * vxy;
-            }
-        }
-      }
-    }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    if constexpr (with_history) torque[i][2] += torque_i;
-  }
-  if constexpr (T == Tally::virial) {
-    virial[0] = virial_xx;
-    virial[1] = virial_yy;
-    virial[3] = virial_xy;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   two disks at the same place (or a non-finite position) have no normal: stop at once, naming
-   them, rather than let a NaN spread through the forces
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::singular_pair(int i, int j, double rsq) const
-{
-  error->one(FLERR,
-             "Pair cohesive/disk: disks {} and {} are at distance {} on step {} (coincident "
-             "centres or non-finite positions): the contact normal is undefined",
-             atom->tag[i], atom->tag[j], std::sqrt(rsq), update->ntimestep);
 }
 
 /* ----------------------------------------------------------------------
@@ -425,103 +157,6 @@ void PairCohesiveDisk::allocate()
   maxrad.assign(n + 1, 0.0);
 }
 
-/* ----------------------------------------------------------------------
-   pair_style cohesive/disk [radius/max R]; given again after read_restart (the same style
-   keeps its coefficients), as the reserve is not stored in restart files
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::settings(int narg, char **arg)
-{
-  radius_reserve = 0.0;
-  for (int iarg = 0; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "radius/max") != 0)
-      error->all(FLERR, "Pair style cohesive/disk: unknown keyword '{}' (expected radius/max)",
-                 arg[iarg]);
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair style cohesive/disk: keyword 'radius/max' needs a value");
-    radius_reserve = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (!(radius_reserve > 0.0) || !std::isfinite(radius_reserve))
-      error->all(FLERR, "Pair style cohesive/disk: radius/max must be > 0, got {}", radius_reserve);
-  }
-}
-
-// the pair_coeff keywords, optional ones in brackets: "kn kt zeta mu f0 d0 [kr mur]"
-std::string PairCohesiveDisk::keyword_list()
-{
-  std::string required, optional;
-  for (const CoefficientDeclaration &d : COEFFICIENTS)
-    ((d.required ? required : optional) += d.name) += " ";
-  required.pop_back();
-  if (!optional.empty()) {
-    optional.pop_back();
-    required += " [" + optional + "]";
-  }
-  return required;
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I J kn V kt V zeta V mu V f0 V d0 V [kr V mur V]
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::coeff(int narg, char **arg)
-{
-  if (narg < 2) utils::missing_cmd_args(FLERR, "pair_coeff cohesive/disk", error);
-  if (!allocated) allocate();
-
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-
-  double value[NCOEFF] = {0.0};
-  bool given[NCOEFF] = {false};
-  for (int iarg = 2; iarg < narg; iarg += 2) {
-    int which = -1;
-    for (int m = 0; m < NCOEFF; m++)
-      if (strcmp(arg[iarg], COEFFICIENTS[m].name) == 0) which = m;
-    if (which < 0)
-      error->all(FLERR, "Pair cohesive/disk: unknown pair_coeff keyword '{}' (expected {})",
-                 arg[iarg], keyword_list());
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' needs a value", arg[iarg]);
-    if (given[which])
-      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' given twice", arg[iarg]);
-    value[which] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    given[which] = true;
-    if (!std::isfinite(value[which]) || value[which] < 0.0)
-      error->all(FLERR, "Pair cohesive/disk: {} must be >= 0, got {}", arg[iarg], value[which]);
-  }
-  for (int m = 0; m < NCOEFF; m++) {
-    const CoefficientDeclaration &d = COEFFICIENTS[m];
-    if (d.required && !given[m])
-      error->all(FLERR, "Pair cohesive/disk: pair_coeff keyword '{}' is required", d.name);
-    if (d.given_with > m && given[m] != given[d.given_with])
-      error->all(FLERR, "Pair cohesive/disk: {} and {} go together: '{}' is missing", d.name,
-                 COEFFICIENTS[d.given_with].name,
-                 given[m] ? COEFFICIENTS[d.given_with].name : d.name);
-  }
-  for (int m = 0; m < NCOEFF; m++)
-    if (COEFFICIENTS[m].positive && value[m] <= 0.0)
-      error->all(FLERR, "Pair cohesive/disk: {} must be > 0, got {}", COEFFICIENTS[m].name,
-                 value[m]);
-  for (const FeatureDeclaration &f : FEATURES)
-    if (f.needed_coefficient >= 0 && value[f.switch_coefficient] > 0.0 &&
-        value[f.needed_coefficient] <= 0.0)
-      error->all(FLERR, "Pair cohesive/disk: {} {} > 0 needs {} > 0, got {} {}",
-                 COEFFICIENTS[f.switch_coefficient].name, value[f.switch_coefficient],
-                 f.needed_description, COEFFICIENTS[f.needed_coefficient].name,
-                 value[f.needed_coefficient]);
-
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      for (int m = 0; m < NCOEFF; m++)
-        input[m][i][j] = value[m];
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairCohesiveDisk::init_style()
@@ -587,103 +222,6 @@ void PairCohesiveDisk::init_style()
   warn_about_skin();
 }
 
-/* ----------------------------------------------------------------------
-   size lists hold the pairs closer than radius sum + skin when built: a pair beyond that closes
-   by less than the skin before the next rebuild (each disk moves < skin/2), so it is seen only
-   if it has not reached d0 by then.  Measured (bench/stability_map.py, D0 = 0.1 a): skin 2 D0
-   broke energy conservation 15 times more than skin 5 D0 or 10 D0, which agree.
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::warn_about_skin() const
-{
-  double range = 0.0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && input[F0][i][j] > 0.0) range = MAX(range, input[D0][i][j]);
-  if (range > 0.0 && neighbor->skin < 5.0 * range && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair cohesive/disk: the neighbor skin {} is less than 5 times the attraction "
-                   "range d0 {}: pairs that close faster than skin - d0 between list rebuilds "
-                   "miss their attraction",
-                   neighbor->skin, range);
-}
-
-/* ----------------------------------------------------------------------
-   the disks' spins must be integrated with the disk inertia m R^2/2: fix nve/sphere (and
-   nvt/nph/npt/sphere) default to the sphere's 2/5 unless given 'disc'
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::warn_about_sphere_inertia() const
-{
-  if (comm->me != 0) return;
-  for (const auto &fix : modify->get_fix_list()) {
-    double prefactor = 0.5;
-    if (auto *nve = dynamic_cast<FixNVESphere *>(fix))
-      prefactor = InertiaPrefactor<FixNVESphere>::of(nve);
-    else if (auto *nh = dynamic_cast<FixNHSphere *>(fix))
-      prefactor = InertiaPrefactor<FixNHSphere>::of(nh);
-    if (prefactor != 0.5)
-      error->warning(FLERR,
-                     "Pair cohesive/disk: fix {} ({}) integrates the spins with the moment of "
-                     "inertia of spheres, {} m R^2; disks have m R^2/2: add the keyword 'disc'",
-                     fix->id, fix->style, prefactor);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the time step must resolve the fastest oscillation of the lightest disks under every
-   stiffness of the law (normal, tangential, rolling: contact_law.h shortest_period())
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::warn_about_time_step() const
-{
-  // the lightest disk and the smallest m R^2 (its inertia is m R^2 / 2)
-  double local[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  for (int i = 0; i < atom->nlocal; i++) {
-    local[0] = MIN(local[0], atom->rmass[i]);
-    local[1] = MIN(local[1], atom->rmass[i] * atom->radius[i] * atom->radius[i]);
-  }
-  double lightest[2];
-  MPI_Allreduce(local, lightest, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (!(lightest[0] < std::numeric_limits<double>::max()) || !(lightest[1] > 0.0)) return;
-  const double mass = lightest[0], radius = std::sqrt(lightest[1] / lightest[0]);
-
-  double period = std::numeric_limits<double>::max();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j])
-        period = MIN(period, shortest_period(input_coefficients(i, j), mass, mass, radius, radius));
-  if (update->dt > period / 10.0 && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair cohesive/disk: timestep {} exceeds 1/10 of the shortest period of the "
-                   "law {:.6g} (normal, tangential and rolling stiffnesses on the lightest disks)",
-                   update->dt, period);
-  if (comm->me == 0) warn_about_damping(mass);
-}
-
-/* ----------------------------------------------------------------------
-   the viscous force is explicit (half-step velocities): on a contact of the lightest disks,
-   m_eff = m/2, omega = sqrt(K_N/m_eff), velocity Verlet is stable only while
-   omega dt < 2/(zeta + sqrt(1 + zeta^2)) (verlet_stability.h)
-------------------------------------------------------------------------- */
-
-void PairCohesiveDisk::warn_about_damping(double lightest_mass) const
-{
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (!setflag[i][j] || !(input[ZETA][i][j] > 0.0)) continue;
-      const double zeta = input[ZETA][i][j];
-      const double omega = std::sqrt(input[KN][i][j] / (0.5 * lightest_mass));
-      const double bound = stable_damped_step(zeta);
-      if (omega * update->dt >= bound)
-        error->warning(FLERR,
-                       "Pair cohesive/disk: zeta {} of types {} {} makes velocity Verlet "
-                       "unstable: on a contact of the lightest disks omega dt = {:.6g} is not "
-                       "below 2/(zeta + sqrt(1 + zeta^2)) = {:.6g}; use a timestep below {:.6g}",
-                       zeta, i, j, omega * update->dt, bound, bound / omega);
-    }
-}
-
 // the coefficients of type pair (i,j) as the pair_coeff values give them now
 ContactCoefficients PairCohesiveDisk::input_coefficients(int i, int j) const
 {
@@ -712,87 +250,6 @@ double PairCohesiveDisk::init_one(int i, int j)
     array[j][i] = array[i][j];
 
   return maxrad[i] + maxrad[j] + c.interaction_range;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCohesiveDisk::write_restart(FILE *fp)
-{
-  if (history_would_be_lost())
-    error->one(FLERR,
-               "Pair cohesive/disk: write_restart would write the contact history as zeros: fix "
-               "NEIGH_HISTORY packs it from the pair's neighbor list, which is empty until the "
-               "next build (no run since read_restart, or the lists were re-created since the "
-               "last run because a compute or fix with a list of its own, e.g. compute "
-               "pair/local, was added or deleted); do 'run 0 post no' right before write_restart");
-  if (history_in_contacts && neighbor->ago > 0)
-    error->one(FLERR,
-               "Pair cohesive/disk: write_restart {} steps after the last neighbor list build "
-               "would hand the contact history of pairs across periodic boundaries or ranks to "
-               "the wrong partners (write_restart remaps the atoms and rebuilds the ghosts, then "
-               "fix NEIGH_HISTORY packs the history from the list built before); do 'run 0 post "
-               "no' right before write_restart",
-               neighbor->ago);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j])
-        for (auto &array : input)
-          fwrite(&array[i][j], sizeof(double), 1, fp);
-    }
-}
-
-/* ----------------------------------------------------------------------
-   true when LAMMPS's write_restart is about to wipe the contact history of this rank: called
-   before FixNeighHistory::write_restart(), which re-packs the per-atom partner arrays from
-   pair->list (pre_exchange()).  After the lists were re-created (Neighbor::init() when the set
-   of requests changed) that list is new and empty (inum = 0) until the next build, while the
-   partner arrays still hold the history stored at the end of the last run (size_restart() > 2
-   for an atom with partners).
-------------------------------------------------------------------------- */
-
-bool PairCohesiveDisk::history_would_be_lost() const
-{
-  if (!fix_history || !list || list->inum > 0) return false;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (fix_history->size_restart(i) > 2) return true;
-  return false;
-}
-
-/* ----------------------------------------------------------------------
-   true when a contact of any rank keeps history in the pair's list (touch flags): read by
-   write_restart(), which only rank 0 calls, so decided here, in init_style(), which LAMMPS's
-   write_restart calls on every rank before it moves any atom
-------------------------------------------------------------------------- */
-
-bool PairCohesiveDisk::any_contact_history() const
-{
-  int local = 0;
-  if (fix_history && fix_history->firstflag && list)
-    for (int ii = 0; ii < list->inum && !local; ii++) {
-      const int i = list->ilist[ii];
-      for (int jj = 0; jj < list->numneigh[i] && !local; jj++)
-        if (fix_history->firstflag[i][jj]) local = 1;
-    }
-  int global = 0;
-  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, world);
-  return global != 0;
-}
-
-void PairCohesiveDisk::read_restart(FILE *fp)
-{
-  allocate();
-  const int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j])
-        for (auto &array : input) {
-          if (me == 0) utils::sfread(FLERR, &array[i][j], sizeof(double), 1, fp, nullptr, error);
-          MPI_Bcast(&array[i][j], 1, MPI_DOUBLE, 0, world);
-        }
-    }
 }
 
 /* ----------------------------------------------------------------------
