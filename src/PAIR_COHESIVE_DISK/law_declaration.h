@@ -12,6 +12,7 @@
 #define COHESIVE_DISK_LAW_DECLARATION_H
 
 #include "contact_history.h"
+#include "contact_law.h"
 
 namespace CohesiveDisk {
 
@@ -151,6 +152,13 @@ constexpr FeatureSet feature_set(bool cohesion, bool damping, bool friction, boo
          (damping ? feature_bit(Feature::damping) : 0u) |
          (friction ? feature_bit(Feature::friction) : 0u) |
          (rolling ? feature_bit(Feature::rolling) : 0u);
+}
+
+// The law's coefficients of a type pair from its pair_coeff values (values[c] for coefficient c).
+template <class Values> ContactCoefficients law_coefficients(const Values &values)
+{
+  return make_coefficients(values[KN], values[KT], values[ZETA], values[MU], values[F0], values[D0],
+                           values[KR], values[MUR]);
 }
 
 // The layout with the tangential and the rolling parts kept or not.

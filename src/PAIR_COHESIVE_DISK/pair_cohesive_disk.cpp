@@ -225,8 +225,7 @@ void PairCohesiveDisk::init_style()
 // the coefficients of type pair (i,j) as the pair_coeff values give them now
 ContactCoefficients PairCohesiveDisk::input_coefficients(int i, int j) const
 {
-  return make_coefficients(input[KN][i][j], input[KT][i][j], input[ZETA][i][j], input[MU][i][j],
-                           input[F0][i][j], input[D0][i][j], input[KR][i][j], input[MUR][i][j]);
+  return law_coefficients(TypePairInput{input, i, j});
 }
 
 /* ---------------------------------------------------------------------- */

@@ -1,10 +1,12 @@
 // The interaction law's pieces against the paper's equations and against each other.
 #include "contact_kernel.h"
+#include "kernel_index.h"
 #include "verlet_stability.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace CohesiveDisk;
 
@@ -275,4 +277,43 @@ TEST(VerletStability, damped_oscillator_bound_on_both_sides)
   }
   EXPECT_DOUBLE_EQ(stable_damped_step(0.0), 2.0);
   EXPECT_NEAR(stable_damped_step(0.8), 0.961, 1e-3);
+}
+
+// The declarations of law_declaration.h and what is derived from them.
+TEST(LawDeclaration, history_follows_the_features_that_declare_parts)
+{
+  for (FeatureSet set = 0; set < NFEATURE_SETS; set++) {
+    const HistoryLayout layout = history_layout(set);
+    EXPECT_EQ(layout.tangential() >= 0, has(set, Feature::friction)) << set;
+    EXPECT_EQ(layout.rolling() >= 0, has(set, Feature::rolling)) << set;
+    EXPECT_EQ(features_kept_by(layout), keeping_history(set)) << set;
+  }
+}
+
+TEST(LawDeclaration, a_feature_is_on_where_its_coefficient_is_positive)
+{
+  double values[NCOEFF] = {1e4, 1e4, 0.8, 0.0, 1.0, 1e-3, 0.0, 0.0};
+  EXPECT_EQ(features_of(values, false), feature_set(true, true, false, false));
+  // the viscous force depends on velocities, which a minimizer does not have
+  EXPECT_EQ(features_of(values, true), feature_set(true, false, false, false));
+  values[MUR] = 0.01;
+  EXPECT_EQ(features_of(values, false), feature_set(true, true, false, true));
+  EXPECT_EQ(switch_name(first_feature(feature_set(false, false, true, true))), std::string("mu"));
+}
+
+TEST(LawDeclaration, law_coefficients_read_every_declared_value)
+{
+  const double values[NCOEFF] = {1e4, 2e4, 0.8, 0.5, 1.0, 1e-3, 3.0, 0.005};
+  EXPECT_TRUE(same_coefficients(law_coefficients(values),
+                                make_coefficients(1e4, 2e4, 0.8, 0.5, 1.0, 1e-3, 3.0, 0.005)));
+}
+
+TEST(KernelIndex, every_key_has_one_index_features_first)
+{
+  EXPECT_EQ(NKERNELS, static_cast<int>(NFEATURE_SETS) * NTALLIES * 8);
+  for (int index = 0; index < NKERNELS; index++)
+    EXPECT_EQ(kernel_index(kernel_key(index)), index);
+  const KernelKey key{feature_set(true, false, true, false), Tally::virial, true, false, true};
+  EXPECT_EQ(kernel_key(kernel_index(key)).features, key.features);
+  EXPECT_EQ(kernel_index(key) % static_cast<int>(NFEATURE_SETS), static_cast<int>(key.features));
 }
