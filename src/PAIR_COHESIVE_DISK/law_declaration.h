@@ -14,6 +14,8 @@
 #include "contact_history.h"
 #include "contact_law.h"
 
+#include <cmath>
+
 namespace CohesiveDisk {
 
 // The pair_coeff values of a type pair, in keyword order.
@@ -33,6 +35,14 @@ constexpr CoefficientDeclaration COEFFICIENTS[NCOEFF] = {
     {"kn", true, true, -1},    {"kt", true, false, -1},  {"zeta", true, false, -1},
     {"mu", true, false, -1},   {"f0", true, false, -1},  {"d0", true, false, -1},
     {"kr", false, false, MUR}, {"mur", false, false, KR}};
+
+// The value of a coefficient for a pair of types I != J not given by pair_coeff, from those of
+// I I and J J: the geometric mean, as LAMMPS's granular styles mix (a coefficient that is 0 for
+// either type is 0 for the pair: a feature either type lacks is off between them).
+inline double mixed_coefficient(double value_i, double value_j)
+{
+  return std::sqrt(value_i * value_j);
+}
 
 // The law's optional features, in bit order of a FeatureSet.
 enum class Feature : int { cohesion, damping, friction, rolling };

@@ -232,8 +232,10 @@ ContactCoefficients PairCohesiveDisk::input_coefficients(int i, int j) const
 
 double PairCohesiveDisk::init_one(int i, int j)
 {
+  // I != J not given: mixed (Pair::init() has checked that every I I is set)
   if (!setflag[i][j])
-    error->all(FLERR, "Pair cohesive/disk: coefficients for types {} {} are not set", i, j);
+    for (auto &array : input)
+      array[i][j] = mixed_coefficient(array[i][i], array[j][j]);
 
   const ContactCoefficients c = input_coefficients(i, j);
   // size lists hold the pairs closer than radius sum + skin when they are built; checked here,
