@@ -42,7 +42,6 @@
 #include "error.h"
 #include "force.h"
 #include "input.h"
-#include "memory.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
