@@ -77,20 +77,25 @@ def test_extreme_laws_stay_sound(tmp_path, case):
     assert np.all(e - e[0] < 1e-3 * th["KinEng"][0])
 
 
-def test_time_step_beyond_the_rule_is_warned_about(tmp_path):
-    tau = period(1e4, 1.0, 1e-3)
-    script = HEAD_2D + f"""
+def lightest_disk_at_init(dt, zeta=0.8):
+    """One disk of the smallest size (m = 1/4), set up with the paper's law: what the style
+    warns about at init."""
+    return HEAD_2D + f"""
 region box block 0 5 0 5 -0.5 0.5
 create_box 1 box
 create_atoms 1 single 1 1 0
 set atom * diameter 0.5
 set atom * density/disc {4 / math.pi}
 pair_style cohesive/disk
-pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0.5 f0 1 d0 1e-3
-timestep {tau / 5}
+pair_coeff * * kn 1e4 kt 1e4 zeta {zeta} mu 0.5 f0 1 d0 1e-3
+timestep {dt}
 run 0
 """
-    run = run_lammps(script, tmp_path)
+
+
+def test_time_step_beyond_the_rule_is_warned_about(tmp_path):
+    tau = period(1e4, 1.0, 1e-3)
+    run = run_lammps(lightest_disk_at_init(tau / 5), tmp_path)
     assert "exceeds 1/10 of the shortest period" in run.output
 
 
@@ -141,17 +146,7 @@ def test_damping_beyond_the_stable_step_is_warned_about(tmp_path, zeta, printed,
     """At the time step rule (tau_N/50, omega dt = 0.126 for the lightest pair) the paper's
     zeta = 0.8 (bound 0.961) is stable; zeta = 1e6 (bound 1e-6) is not, and says so."""
     tau = period(1e4, 1.0, 1e-3)
-    script = HEAD_2D + f"""
-region box block 0 5 0 5 -0.5 0.5
-create_box 1 box
-create_atoms 1 single 1 1 0
-set atom * diameter 0.5
-set atom * density/disc {4 / math.pi}
-pair_style cohesive/disk
-pair_coeff * * kn 1e4 kt 1e4 zeta {zeta} mu 0.5 f0 1 d0 1e-3
-timestep {tau / 50}
-run 0
-"""
+    script = lightest_disk_at_init(tau / 50, zeta)
     run = run_lammps(script, tmp_path)
     omega_dt = math.sqrt(1e4 / (M_MIN / 2)) * tau / 50
     message = (f"zeta {printed} of types 1 1 makes velocity Verlet unstable: on a contact of the "
