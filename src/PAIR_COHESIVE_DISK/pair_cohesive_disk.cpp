@@ -286,10 +286,11 @@ double PairCohesiveDisk::single(int i, int j, int itype, int jtype, double rsq,
   }
 
   const ContactCoefficients &c = coefficients(itype, jtype);
-  const Interaction it = interact<Features<true, true, true, true>>(c, p, update->dt, false,
-                                                                    &tangential, &rolling_part);
-  // the kernel with every feature evaluates what the coefficients switch on: a feature that is
-  // off has a zero coefficient (f0, zeta, mu or mur) and so contributes nothing
+  // the kernel with every declared feature evaluates what the coefficients switch on: a
+  // feature that is off has a zero switching coefficient (f0, zeta, mu or mur) and so
+  // contributes nothing
+  using Every = FeatureKernel<NFEATURE_SETS - 1>;
+  const Interaction it = interact<Every>(c, p, update->dt, false, &tangential, &rolling_part);
 
   svector[0] = it.normal;
   svector[1] = it.elastic_normal;
