@@ -1,8 +1,11 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: pair style cohesive/disk, adhesive elastic-frictional disks with rolling
    resistance in two dimensions (Gilabert, Roux & Castellanos 2007, section II.B).
-   The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h; this
-   class reads input, keeps the contact history and loops over the neighbor list.
+   The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h, its
+   coefficients and optional features are declared in law_declaration.h; this class reads
+   input (pair_cohesive_disk_input.cpp), checks it (pair_cohesive_disk_checks.cpp), keeps the
+   contact history (pair_cohesive_disk.cpp) and loops over the neighbor list with the kernel
+   of the features on (pair_cohesive_disk_kernels.cpp, kernel_index.h).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_COHESIVE_DISK_H
