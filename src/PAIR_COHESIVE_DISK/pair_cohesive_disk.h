@@ -1,8 +1,11 @@
 /* -*- c++ -*- ----------------------------------------------------------
    cohesive-disk: pair style cohesive/disk, adhesive elastic-frictional disks with rolling
    resistance in two dimensions (Gilabert, Roux & Castellanos 2007, section II.B).
-   The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h; this
-   class reads input, keeps the contact history and loops over the neighbor list.
+   The law itself is in contact_law.h, elastic_plastic_spring.h and contact_kernel.h, its
+   coefficients and optional features are declared in law_declaration.h; this class reads
+   input (pair_cohesive_disk_input.cpp), checks it (pair_cohesive_disk_checks.cpp), keeps the
+   contact history (pair_cohesive_disk.cpp) and loops over the neighbor list with the kernel
+   of the features on (pair_cohesive_disk_kernels.cpp, kernel_index.h).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_COHESIVE_DISK_H
@@ -11,6 +14,8 @@
 #include "cohesive_disk_hot.h"
 #include "contact_history.h"
 #include "contact_kernel.h"
+#include "kernel_index.h"
+#include "law_declaration.h"
 #include "neighbor_values.h"
 #include "pair.h"
 
@@ -42,18 +47,18 @@ class PairCohesiveDisk : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // the per type-pair input values, in the order of the pair_coeff keywords
-  enum Coefficient { KN, KT, ZETA, MU, F0, D0, KR, MUR, NCOEFF };
-  static const char *const coefficient_names[NCOEFF];
-
  protected:
-  double **input[NCOEFF];                                // [NCOEFF][ntypes+1][ntypes+1]
+  // the per type-pair input values, in the order of the pair_coeff keywords (law_declaration.h)
+  double **input[CohesiveDisk::NCOEFF];                  // [NCOEFF][ntypes+1][ntypes+1]
   std::vector<CohesiveDisk::ContactCoefficients> law;    // [(ntypes+1)^2], derived in init_one
-  std::vector<double> maxrad;                            // largest radius of each type
-  int law_stride;                                        // ntypes + 1
+  // largest radius of each type that the cutoffs are built for (init_style()): the largest at
+  // init, raised to radius_reserve; a disk that grows beyond it stops the run (check_radii())
+  std::vector<double> maxrad;
+  double radius_reserve;    // pair_style keyword radius/max, 0 if not given
+  int law_stride;           // ntypes + 1
 
   // features a scene switches on (any type pair), chosen anew before every compute()
-  bool cohesion, damping, friction, rolling;
+  CohesiveDisk::FeatureSet features;
   // every type pair follows the same law (one type, or identical coefficients): the force
   // loop then reads no type and keeps the coefficients in registers
   bool one_law;
@@ -63,28 +68,37 @@ class PairCohesiveDisk : public Pair {
   // list is built, after an init and, while a fix adapt is defined, on every step
   CohesiveDisk::NeighborValues mass_roots;
   bool mass_roots_stale, masses_may_change;
+  // the radii when the list was last built, kept while a fix adapt may change them, and
+  // whether this run was warned that they changed between builds (check_radii())
+  std::vector<double> radius_at_build;
+  bool warned_about_growth;
   // history layout (contact_history.h), fixed when the history fix is created
   CohesiveDisk::HistoryLayout history;
   std::string history_id;
   FixNeighHistory *fix_history;
+  // some contact of some rank kept history at the last init (write_restart())
+  bool history_in_contacts;
 
   void allocate();
   void select_features();
+  [[noreturn]] void history_switched_on_late(CohesiveDisk::FeatureSet missing) const;
+  static std::string keyword_list();
   void keep_mass_roots();
+  void check_radii();
   double affine_strain_rate(int axis) const;
   CohesiveDisk::ContactCoefficients input_coefficients(int i, int j) const;
   void warn_about_time_step() const;
+  void warn_about_damping(double lightest_mass) const;
   void warn_about_sphere_inertia() const;
   void warn_about_skin() const;
   [[noreturn]] void singular_pair(int i, int j, double rsq) const;
   bool history_would_be_lost() const;
+  bool any_contact_history() const;
   const CohesiveDisk::ContactCoefficients &coefficients(int itype, int jtype) const
   {
     return law[itype * law_stride + jtype];
   }
-  // what a force evaluation tallies: nothing; the global virial alone (what fix pr/baro's
-  // stress needs every step), in place; or energy and virial through Pair::ev_tally_xyz
-  enum class Tally { none, virial, all };
+  using Tally = CohesiveDisk::Tally;    // what a force evaluation tallies (kernel_index.h)
   // the force loop, specialised for the features on, for what is tallied, for a step (the
   // history advances) or a setup, for newton_pair and for one law
   template <class F, Tally T, bool ADVANCE, bool NEWTON, bool ONE_LAW> void eval();

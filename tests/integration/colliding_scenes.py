@@ -10,12 +10,12 @@ DUMP = ("write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz
         "modify sort id format float %.17g\n")
 
 
-def cohesive_run(data, integrator, cell=""):
+def cohesive_run(data, integrator, cell="", pair_style="cohesive/disk"):
     return HEAD_2D + f"""
 read_data {data}
 neighbor 0.1 bin
 neigh_modify every 1 delay 0 check yes
-pair_style cohesive/disk
+pair_style {pair_style}
 pair_coeff * * {FULL}
 {integrator}{cell}
 timestep {DT}

@@ -1,9 +1,12 @@
 // The interaction law's pieces against the paper's equations and against each other.
 #include "contact_kernel.h"
+#include "kernel_index.h"
+#include "verlet_stability.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace CohesiveDisk;
 
@@ -232,4 +235,85 @@ TEST(ContactHistory, swap_signs_follow_from_the_kinematics_of_the_exchange)
   const double backward = slip_rate((-tx) * (-dvx) + (-ty) * (-dvy), wj, rj, wi, ri);
   EXPECT_DOUBLE_EQ(backward, SWAP_SIGN[static_cast<int>(HistoryPart::tangential)] * forward);
   EXPECT_DOUBLE_EQ(wi - wj, SWAP_SIGN[static_cast<int>(HistoryPart::rolling)] * (wj - wi));
+}
+
+namespace {
+
+// The growth of |(x, u)| over many steps of LAMMPS's velocity Verlet, written out step by step
+// (not the matrix of verlet_stability.h): a force -omega^2 x - c v with the viscous part from
+// the half-step velocity.
+double verlet_growth(double omega, double c, double dt, int steps)
+{
+  double x = 1.0, v = 0.0;
+  double a = -omega * omega * x - c * v;
+  for (int n = 0; n < steps; n++) {
+    const double half = v + 0.5 * dt * a;
+    x += dt * half;
+    a = -omega * omega * x - c * half;
+    v = half + 0.5 * dt * a;
+  }
+  return std::hypot(x, v / omega);
+}
+
+}    // namespace
+
+TEST(VerletStability, drag_is_stable_up_to_rate_dt_2)
+{
+  const double dt = 1e-3;
+  EXPECT_LT(verlet_growth(1e-8, 0.99 * STABLE_DRAG_STEP / dt, dt, 5000) * 1e-8, 1.0);
+  EXPECT_FALSE(verlet_growth(1e-8, 1.01 * STABLE_DRAG_STEP / dt, dt, 5000) * 1e-8 < 1e10);
+}
+
+TEST(VerletStability, damped_oscillator_bound_on_both_sides)
+{
+  const double dt = 1e-3;
+  for (const double zeta : {0.0, 0.1, 0.8, 10.0, 1e6}) {
+    const double omega = stable_damped_step(zeta) / dt;
+    const double c = 2.0 * zeta * omega;
+    const double below = verlet_growth(0.99 * omega, 0.99 * c, dt, 20000);
+    const double above = verlet_growth(1.01 * omega, 1.01 * c, dt, 20000);
+    EXPECT_LT(below, 2.0) << zeta;
+    EXPECT_FALSE(above < 1e3) << zeta;    // grown, or overflowed to inf or NaN
+  }
+  EXPECT_DOUBLE_EQ(stable_damped_step(0.0), 2.0);
+  EXPECT_NEAR(stable_damped_step(0.8), 0.961, 1e-3);
+}
+
+// The declarations of law_declaration.h and what is derived from them.
+TEST(LawDeclaration, history_follows_the_features_that_declare_parts)
+{
+  for (FeatureSet set = 0; set < NFEATURE_SETS; set++) {
+    const HistoryLayout layout = history_layout(set);
+    EXPECT_EQ(layout.tangential() >= 0, has(set, Feature::friction)) << set;
+    EXPECT_EQ(layout.rolling() >= 0, has(set, Feature::rolling)) << set;
+    EXPECT_EQ(features_kept_by(layout), keeping_history(set)) << set;
+  }
+}
+
+TEST(LawDeclaration, a_feature_is_on_where_its_coefficient_is_positive)
+{
+  double values[NCOEFF] = {1e4, 1e4, 0.8, 0.0, 1.0, 1e-3, 0.0, 0.0};
+  EXPECT_EQ(features_of(values, false), feature_set(true, true, false, false));
+  // the viscous force depends on velocities, which a minimizer does not have
+  EXPECT_EQ(features_of(values, true), feature_set(true, false, false, false));
+  values[MUR] = 0.01;
+  EXPECT_EQ(features_of(values, false), feature_set(true, true, false, true));
+  EXPECT_EQ(switch_name(first_feature(feature_set(false, false, true, true))), std::string("mu"));
+}
+
+TEST(LawDeclaration, law_coefficients_read_every_declared_value)
+{
+  const double values[NCOEFF] = {1e4, 2e4, 0.8, 0.5, 1.0, 1e-3, 3.0, 0.005};
+  EXPECT_TRUE(same_coefficients(law_coefficients(values),
+                                make_coefficients(1e4, 2e4, 0.8, 0.5, 1.0, 1e-3, 3.0, 0.005)));
+}
+
+TEST(KernelIndex, every_key_has_one_index_features_first)
+{
+  EXPECT_EQ(NKERNELS, static_cast<int>(NFEATURE_SETS) * NTALLIES * 8);
+  for (int index = 0; index < NKERNELS; index++)
+    EXPECT_EQ(kernel_index(kernel_key(index)), index);
+  const KernelKey key{feature_set(true, false, true, false), Tally::virial, true, false, true};
+  EXPECT_EQ(kernel_key(kernel_index(key)).features, key.features);
+  EXPECT_EQ(kernel_index(key) % static_cast<int>(NFEATURE_SETS), static_cast<int>(key.features));
 }
