@@ -49,7 +49,7 @@ inline double capped_strain_rate(double strain_rate, double cap)
 
 // what the cap limits: each axis's |eps_dot_a| (AXIS, the paper's definition of eps_dot), or
 // the areal rate |Adot/A| = |sum_a Ldot_a/L_a| (AREA: the reading of the paper's reported
-// rates adopted in docs/compaction.md, under which its uncapped 0.15 T0^-1 is ours)
+// rates adopted in studies/compaction/report.md, under which its uncapped 0.15 T0^-1 is ours)
 enum class CapMeasure { AXIS, AREA };
 
 // the compaction rate of the area, -Adot/A = -sum_a Ldot_a/L_a (positive when it shrinks)

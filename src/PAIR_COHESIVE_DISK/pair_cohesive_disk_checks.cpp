@@ -95,7 +95,7 @@ void PairCohesiveDisk::singular_pair(int i, int j, double rsq) const
 /* ----------------------------------------------------------------------
    size lists hold the pairs closer than radius sum + skin when built: a pair beyond that closes
    by less than the skin before the next rebuild (each disk moves < skin/2), so it is seen only
-   if it has not reached d0 by then.  Measured (bench/stability_map.py, D0 = 0.1 a): skin 2 D0
+   if it has not reached d0 by then.  Measured (studies/stability_map, D0 = 0.1 a): skin 2 D0
    broke energy conservation 15 times more than skin 5 D0 or 10 D0, which agree.
 ------------------------------------------------------------------------- */
 
