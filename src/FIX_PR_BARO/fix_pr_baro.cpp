@@ -301,6 +301,7 @@ void FixPRBaro::check_periodic_axes() const
 void FixPRBaro::setup(int vflag)
 {
   cell_advanced_step = kinetic_step = -1;    // the velocities may have changed since a run
+  peak_axis_rate = peak_areal_rate = 0.0;    // the peaks are those of this run
   measure_stress();
   virial->addstep(update->ntimestep + 1);
   if (inertia == Inertia::REMAP) return;
@@ -644,7 +645,7 @@ void FixPRBaro::update_imposed_mean()
 
 /* ----------------------------------------------------------------------
    [1..10] = eps_dot_x, eps_dot_y, sigma^M_xx, sigma^M_yy, L_x, L_y, the imposed mean stress,
-   the areal rate -Adot/A, the peaks of |eps_dot_a| and |Adot/A| since the fix was defined
+   the areal rate -Adot/A, the peaks of |eps_dot_a| and |Adot/A| since the run started
 ------------------------------------------------------------------------- */
 
 double FixPRBaro::compute_vector(int n)

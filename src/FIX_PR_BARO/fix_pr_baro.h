@@ -57,8 +57,8 @@ class FixPRBaro : public Fix, public CohesiveDisk::DeformingCell {
   double cell_mass;                  // M
   double strain_rate_cap;            // eps_dot_max, <= 0: no cap
   CohesiveDisk::CapMeasure cap_measure;          // cap axis (default) | area
-  double peak_axis_rate = 0.0;     // the largest |eps_dot_a| since the fix was defined
-  double peak_areal_rate = 0.0;    // the largest |Adot/A| since the fix was defined
+  double peak_axis_rate = 0.0;     // the largest |eps_dot_a| since the run started
+  double peak_areal_rate = 0.0;    // the largest |Adot/A| since the run started
   bool mass_given;
   CohesiveDisk::StrainMeasure strain_measure;    // strain engineering (default) | true
   CohesiveDisk::Inertia inertia;                 // inertia remap (default) | pr | lab
