@@ -469,3 +469,33 @@ def test_method2_with_require_eq_stops_after_the_first_capped_stage(tmp_path):
     assert any(l.startswith("CAPPED: stage AGGREGATE ended at its cap of 500 steps") for l in lines)
     assert not any(l.startswith("EQUILIBRIUM P0") for l in lines)
     assert (tmp_path / "m2_agg.atoms").exists() and (tmp_path / "m2_agg.restart").exists()
+
+
+@requires_lammps
+def test_every_stage_writes_a_restart_file_it_keeps(method1, method2):
+    """Method 1 writes ${out}.restart, method 2 a restart file after each of its three stages
+    (the last, ${out}_p001.restart, is the start of examples/consolidation's paths)."""
+    for path in (method1[1] + ".restart", method2[1] + "_agg.restart",
+                 method2[1] + "_p0.restart", method2[1] + "_p001.restart"):
+        assert os.path.getsize(path) > 0, path
+        assert not os.path.exists(path + ".part")
+
+
+@requires_lammps
+def test_equilibrium_lines_give_each_stage_its_steps_and_wall_seconds(method1, method2):
+    """steps= of an EQUILIBRIUM line is the stage's own step count: the difference of the steps
+    at which it and the stage before it ended (method 1: from step 0), and wall= its seconds,
+    positive and within the loop times of the log's runs (plus their setups)."""
+    stages, prefix = method2
+    step = {s: stages[s]["step"] for s in stages}
+    assert stages["AGGREGATE"]["stage_steps"] == step["AGGREGATE"]
+    assert stages["P0SOFT"]["stage_steps"] == step["P0SOFT"] - step["AGGREGATE"]
+    # P0 starts after the stiffness ramp that follows P0SOFT: its steps exclude the ramp's
+    assert 0 < stages["P0"]["stage_steps"] < step["P0"] - step["P0SOFT"]
+    assert stages["P001"]["stage_steps"] == step["P001"] - step["P0"]
+    assert method1[0]["stage_steps"] == method1[0]["step"]
+    for prefix, names in ((method1[1], ["METHOD1"]), (prefix, list(stages))):
+        text = open(os.path.join(os.path.dirname(prefix), "log.lammps")).read()
+        loops = sum(run["loop"] for run in lammps_log.timer_breakdowns(text))
+        walls = [lammps_log.equilibrium_lines(text)[s]["wall_s"] for s in names]
+        assert all(w > 0 for w in walls) and sum(walls) <= 1.2 * loops + 1, (walls, loops)

@@ -8,6 +8,10 @@ case lookup:
     sample.py method1 --case CASE --seed S --runs DIR --record FILE [--nprocs P]
     sample.py stage AGGREGATE|P0 --case CASE --seed S --runs DIR [--nprocs P]
     sample.py stage P001 --case CASE --seed S --runs DIR --record FILE [--nprocs P]
+    (either last one with --keep-restart: the sample's last restart file, in.method1's
+    state.restart or in.method2's state_p001.restart, is kept as <run folder>/LAST_RESTART,
+    the start of a later path; without it, it is removed once the record is written, as the
+    stages' restart files of the chain are)
 
 A failure of the machine (a program missing, a run killed, a full disk) is no outcome of the
 sample: it is raised (cohesive_disk.environment), main() stops with one line and exit status
@@ -53,6 +57,8 @@ METHOD2_STAGES = ("AGGREGATE", "P0", "P001")
 # what a stage job continues from (in.method2's -var resume) and where it stops (-var stop_after)
 RESUME = {"AGGREGATE": None, "P0": "P0", "P001": "P001"}
 STOP_AFTER = {"AGGREGATE": "AGGREGATE", "P0": "P0", "P001": None}
+# the restart file of a sample's last stage (METHOD1 or P001) kept with --keep-restart
+LAST_RESTART = "state_last.restart"
 # the Snakemake rules running a study's samples as jobs (a Snakefile's `include:`)
 RULES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "method_sample.smk")
 
@@ -256,14 +262,28 @@ def sample_records(c, seed, folder, run, wall, nprocs, parts):
     return records
 
 
-def run_method1(c, seed, runs, record, nprocs=1):
-    """Run a method-1 sample in its folder and write its records to `record`."""
+def last_restart(folder, stage, keep):
+    """The restart file the last stage (METHOD1 or P001) wrote in `folder`: renamed to
+    LAST_RESTART when `keep`, else removed (the chain's restart files are temporary)."""
+    path = os.path.join(folder, f"state{STATE_SUFFIX[stage]}.restart")
+    if not os.path.exists(path):
+        return
+    if keep:
+        os.replace(path, os.path.join(folder, LAST_RESTART))
+    else:
+        os.remove(path)
+
+
+def run_method1(c, seed, runs, record, nprocs=1, keep_restart=False):
+    """Run a method-1 sample in its folder and write its records to `record` (its restart
+    file kept as LAST_RESTART with keep_restart, else removed)."""
     folder = sample_folder(runs, c["case"], seed)
     data, cell_mass = write_istate(c, seed, folder)
     start = time.time()
     run = run_lammps(method_script(1), case_variables(c, data, os.path.join(folder, "state"),
                                                       cell_mass), folder, nprocs=nprocs)
     records = sample_records(c, seed, folder, run, time.time() - start, nprocs, 1)
+    last_restart(folder, "METHOD1", keep_restart)
     write_json_atomic(record, records)
 
 
@@ -278,11 +298,12 @@ def outcome_file(folder, stage):
     return os.path.join(folder, f"outcome{STATE_SUFFIX[stage]}.json")
 
 
-def run_stage(c, seed, runs, stage, record=None, nprocs=1):
+def run_stage(c, seed, runs, stage, record=None, nprocs=1, keep_restart=False):
     """Run one method-2 stage of a sample (in.method2 -var resume/stop_after), continuing from
     the restart file the stage before wrote.  AGGREGATE and P0 write their restart file and
     outcome_file (a stage after a failed one is not run: its outcome repeats the error); P001
-    writes the sample's records to `record`, from the three stages' logs."""
+    writes the sample's records to `record`, from the three stages' logs, and keeps its
+    restart file as LAST_RESTART with keep_restart (else removes it)."""
     folder = sample_folder(runs, c["case"], seed)
     data, cell_mass = write_istate(c, seed, folder)
     k = METHOD2_STAGES.index(stage)
@@ -312,6 +333,7 @@ def run_stage(c, seed, runs, stage, record=None, nprocs=1):
     text = "".join(open(p, errors="replace").read() for p in logs if os.path.exists(p))
     run = LammpsRun.from_log(0, text)
     parts = sum(1 for o in outcomes if o["wall_s"])
+    last_restart(folder, stage, keep_restart)
     write_json_atomic(record, sample_records(c, seed, folder, run,
                                              sum(o["wall_s"] for o in outcomes), nprocs, parts))
 
@@ -334,12 +356,14 @@ def main(argv, find_case, prog="sample.py"):
     ap.add_argument("--runs", required=True, help="the run folders RUNS/<case>/s<seed>/")
     ap.add_argument("--record", help="the sample's record file (method1, stage P001)")
     ap.add_argument("--nprocs", type=int, default=1)
+    ap.add_argument("--keep-restart", action="store_true",
+                    help=f"keep the last stage's restart file as <run folder>/{LAST_RESTART}")
     a = ap.parse_args(argv)
 
     def run():
         c = find_case(a.case)
         if a.what == "method1":
-            run_method1(c, a.seed, a.runs, a.record, a.nprocs)
+            run_method1(c, a.seed, a.runs, a.record, a.nprocs, a.keep_restart)
         else:
-            run_stage(c, a.seed, a.runs, a.stage, a.record, a.nprocs)
+            run_stage(c, a.seed, a.runs, a.stage, a.record, a.nprocs, a.keep_restart)
     main_guard(run, prog)

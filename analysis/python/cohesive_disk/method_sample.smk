@@ -9,10 +9,18 @@
 #   SAMPLES  {(case, seed): case} (the study's design)
 #   SAMPLE   the command running the study's sample script (method_sample.main)
 #   NPROCS   MPI ranks per sample
+# and may set
+#   KEEP_LAST_RESTART  True: the rule sample keeps the last stage's restart file (method 1's,
+#            method 2's P* = 0.01 one) as its second output, RUNS/<case>/s<seed>/
+#            state_last.restart (method_sample.LAST_RESTART), the start of a later path
+#            (examples/consolidation); False (default): it is removed with the chain's files
 
 wildcard_constraints:
     case=r"[^/]+",
     seed=r"\d+"
+
+
+KEEP_LAST_RESTART = globals().get("KEEP_LAST_RESTART", False)
 
 
 def sample_method(w):
@@ -50,7 +58,11 @@ rule sample:
     input:
         lambda w: [] if sample_method(w) == 1 else [run_file("state_p0.restart").format(**w),
                                                      run_file("outcome_p0.json").format(**w)]
-    output: f"{RECORDS}/{{case}}/s{{seed}}.json"
-    params: what=lambda w: "method1" if sample_method(w) == 1 else "stage P001"
+    output:
+        f"{RECORDS}/{{case}}/s{{seed}}.json",
+        *([run_file("state_last.restart")] if KEEP_LAST_RESTART else [])
+    params:
+        what=lambda w: "method1" if sample_method(w) == 1 else "stage P001",
+        keep="--keep-restart" if KEEP_LAST_RESTART else ""
     threads: NPROCS
-    shell: "{SAMPLE} {params.what} --case {wildcards.case} --seed {wildcards.seed} --runs {RUNS} --record {output} --nprocs {threads}"
+    shell: "{SAMPLE} {params.what} --case {wildcards.case} --seed {wildcards.seed} --runs {RUNS} --record {output[0]} --nprocs {threads} {params.keep}"
