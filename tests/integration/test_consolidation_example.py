@@ -1,0 +1,134 @@
+"""examples/consolidation/in.consolidation: a pressure path from a sample's restart file, one
+stage per pressure, each ending on the equilibrium criterion, with one table line per stage.
+
+At reduced size: a load/unload cycle P* 0.01 -> 1 -> 0.01 of a loose cohesive packing
+(method 1, N = 100, Phi 0.699 at P* = 0.01), whose table is checked against the states it wrote (Phi from the disks
+and the cell, z and sigma_xy from cd-forces on the written pair forces) and whose unloading
+does not give Phi back (irreversibility); and the same cycle of a crystal (equal disks on a
+hexagonal lattice), which is elastic: Phi returns to its loading value within 1e-6."""
+import json
+import math
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from cohesive_disk import read_state
+from cohesive_disk.istate import make_istate, write_data
+from cohesive_disk.state_change import read_table
+from lammps_runner import ENV, LMP, ROOT, requires_lammps
+
+pytestmark = requires_lammps
+
+EXAMPLES = os.path.join(ROOT, "examples")
+BIN = os.path.join(ENV.get("COHESIVE_DISK_BUILD", os.path.join(ROOT, "build")), "bin")
+CYCLE = "0.01 1 0.01"
+FAST = dict(max_steps=200000, settle_damping=1.0, settle_steps=100000, ramp_time=2)
+
+
+def lammps(folder, script, **variables):
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, script), "-log", "log.lammps", "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    proc = subprocess.run(cmd, cwd=folder, env=ENV, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    return open(os.path.join(folder, "log.lammps")).read()
+
+
+def cd_forces(prefix):
+    out = subprocess.run([os.path.join(BIN, "cd-forces"), "--atoms", prefix + ".atoms",
+                          "--contacts", prefix + ".contacts", "--json", prefix + "_forces.json"],
+                         capture_output=True, text=True, env=ENV)
+    assert out.returncode == 0, out.stderr
+    return json.load(open(prefix + "_forces.json"))
+
+
+def path_from(folder, data, **extra):
+    """in.method1 to equilibrium at P* = 0.01 (its restart file), then the cycle."""
+    lammps(folder, "method1/in.method1", data=data, out="m1", mur=0, **FAST)
+    lammps(folder, "consolidation/in.consolidation", restart="m1.restart", out="path",
+           path=CYCLE, mur=0, **FAST, **extra)
+    return read_table(os.path.join(folder, "path.table"))
+
+
+@pytest.fixture(scope="module")
+def loose(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("loose")
+    pos, diam, side = make_istate(100, 0.36, 1)
+    write_data(folder / "is.data", pos, diam, side)
+    return str(folder), path_from(str(folder), "is.data")
+
+
+def hexagonal_data(path, nx=8, ny=8, d=1.0):
+    """Equal disks (diameter d = a, mass 1) touching on a hexagonal lattice in a rectangular
+    periodic cell nx d by ny d sqrt(3)/2 (ny even)."""
+    dy = d * math.sqrt(3) / 2
+    pos = [((i + 0.5 * (j % 2) + 0.25) * d, (j + 0.5) * dy) for j in range(ny) for i in range(nx)]
+    density = 1.0 / (4.0 / 3.0 * math.pi * (d / 2) ** 3)
+    with open(path, "w") as fh:
+        fh.write(f"hexagonal crystal\n\n{len(pos)} atoms\n1 atom types\n\n0 {nx * d!r} xlo xhi\n"
+                 f"0 {ny * dy!r} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
+        for k, (x, y) in enumerate(pos):
+            fh.write(f"{k + 1} 1 {d!r} {density!r} {x!r} {y!r} 0.0\n")
+
+
+def test_the_table_is_that_of_the_written_states(loose):
+    folder, table = loose
+    assert table["pstar"].tolist() == [0.01, 1.0, 0.01]
+    assert table["eq"].tolist() == [1, 1, 1]
+    for k in range(3):
+        prefix = os.path.join(folder, f"path_{k + 1}")
+        s = read_state(prefix)
+        forces = cd_forces(prefix)
+        assert table["phi"][k] == pytest.approx(s.solid_fraction(), rel=1e-9)
+        assert table["e"][k] == pytest.approx(1 / s.solid_fraction() - 1, rel=1e-8)
+        assert table["z"][k] == pytest.approx(forces["z"], abs=1e-9)
+        lx, ly = s.box.lengths
+        assert table["lx_over_ly"][k] == pytest.approx(lx / ly, rel=1e-9)
+        # cd-forces' stress [sxx, syy, sxy] from the written pair forces
+        assert table["sxy_over_p"][k] == pytest.approx(forces["stress"][2] / table["pstar"][k],
+                                                       abs=1e-4)
+        assert s.description["pstar"] == table["pstar"][k]
+        assert os.path.getsize(prefix + ".restart") > 0
+
+
+def test_stages_report_their_steps_wall_time_and_peak_rates(loose):
+    """The table's steps and wall seconds are the stage's EQUILIBRIUM line's (ramp
+    included); each stage prints its own CELLRATE peaks, the loading stage's the largest."""
+    from cohesive_disk import log
+    folder, table = loose
+    text = open(os.path.join(folder, "log.lammps")).read()
+    lines, rates = log.equilibrium_lines(text), log.cell_rate_lines(text)
+    for k in range(3):
+        line = lines[f"PATH{k + 1}"]
+        assert table["steps"][k] == line["stage_steps"] and table["steps"][k] > 0
+        assert table["wall_s"][k] >= line["wall_s"] > 0
+    assert rates["PATH2"]["area"] > max(rates["PATH1"]["area"], rates["PATH3"]["area"])
+    assert rates["PATH2"]["area"] <= 0.05 * (1 + 1e-9)    # the cap erate 0.05 on |Adot/A|
+
+
+def test_unloading_a_loose_packing_does_not_give_phi_back(loose):
+    _, table = loose
+    phi = table["phi"]
+    assert phi[1] > phi[0] + 0.02          # compaction under P* = 1
+    # kept after unloading (measured: 0.6987 -> 0.7368 -> 0.7364)
+    assert phi[2] > phi[0] + 0.02
+    assert phi[2] < phi[1]
+
+
+def test_unloading_a_crystal_is_elastic(tmp_path):
+    hexagonal_data(tmp_path / "hex.data")
+    table = path_from(str(tmp_path), "hex.data", mu=0.5)
+    phi = table["phi"]
+    assert table["eq"].tolist() == [1, 1, 1]
+    assert phi[1] > phi[0] + 1e-6          # it is compressed (elastically) ...
+    assert phi[2] == pytest.approx(phi[0], abs=1e-6)    # ... and gives it all back
+
+
+def test_a_missing_restart_file_is_an_error_naming_it(tmp_path):
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "consolidation/in.consolidation"), "-var",
+           "restart", "nothing.restart", "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "ERROR: -var restart nothing.restart: no such file" in proc.stdout
