@@ -132,3 +132,22 @@ def test_a_missing_restart_file_is_an_error_naming_it(tmp_path):
     proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert "ERROR: -var restart nothing.restart: no such file" in proc.stdout
+
+
+def test_iso_coupling_keeps_the_aspect_ratio(tmp_path):
+    """couple iso: one strain rate for both axes, so Lx/Ly stays that of the restart file
+    while the loose packing compacts (under aniso it drifts: the loose test's table)."""
+    pos, diam, side = make_istate(100, 0.36, 1)
+    write_data(tmp_path / "is.data", pos, diam, side)
+    table = path_from(str(tmp_path), "is.data", couple="iso")
+    assert table["phi"][1] > table["phi"][0] + 0.01
+    np.testing.assert_allclose(table["lx_over_ly"], table["lx_over_ly"][0], rtol=1e-9)
+
+
+def test_a_bad_coupling_is_an_error_naming_it(tmp_path):
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "consolidation/in.consolidation"), "-var",
+           "restart", "x.restart", "-var", "couple", "xy", "-log", "none"]
+    (tmp_path / "x.restart").write_text("")
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "ERROR: -var couple xy: couple takes aniso or iso" in proc.stdout
