@@ -1,0 +1,92 @@
+"""The consolidation study's design (issue 31): the samples (cohesive_disk.method_sample
+cases, assembled to P* = 0.01 by the product's rules) and the pressure path each one follows
+(examples/consolidation/in.consolidation).
+
+Every case is at kappa = KAPPA = 1e5 (K_N/P >= 1e3 up to P* = 100, the rigid limit's bound;
+README.md) with the numerical knobs of the tradeoff study's "paper" preset (dt = tau/50, the
+paper's tolerance 1e-4 F1), mu = 0.5, and the paper's small rolling resistance mu_r = 1e-2 mu a
+where RR is on.
+"""
+import math
+
+from cohesive_disk.method_sample import case, paper_rolling, samples_of
+
+KAPPA = 1e5
+MU = 0.5
+PSTAR_START = 0.01
+PER_DECADE = 3
+
+
+def log_steps(p_from, p_to, per_decade=PER_DECADE):
+    """P* from p_from to p_to (both included, either direction) at per_decade steps per decade
+    of a log scale, each rounded to 3 significant digits."""
+    n = round(abs(math.log10(p_to / p_from)) * per_decade)
+    return [float(f"{p_from * (p_to / p_from) ** (k / n):.3g}") for k in range(n + 1)]
+
+
+def protocol_path(p_cycle=1.0, p_max=100.0, per_decade=PER_DECADE):
+    """The protocol of issue 31 as one path from P* = 0.01: loading to p_cycle, unloading to
+    0.01, reloading to p_cycle (the elastic branch and the irreversibility of the first
+    loading), loading on to p_max, unloading to 0.01."""
+    up = log_steps(PSTAR_START, p_cycle, per_decade)
+    down = log_steps(p_cycle, PSTAR_START, per_decade)
+    on = log_steps(p_cycle, p_max, per_decade)
+    back = log_steps(p_max, PSTAR_START, per_decade)
+    return up + down[1:] + up[1:] + on[1:] + back[1:]
+
+
+def with_path(cases, path):
+    """The cases, each with the pressure path it follows."""
+    return [dict(c, path=list(path)) for c in cases]
+
+
+def rr_name(rolling):
+    return "rr" if rolling else "norr"
+
+
+def series_a(n=1400, seeds=tuple(range(1, 9)), rolling=(0.0, paper_rolling(MU)),
+             max_steps=4700000):
+    """Series A (method 2, Phi_I = 0.36, V0 = 9.48 V*), without and with RR."""
+    return [case(f"A_{rr_name(r)}_N{n}", 2, 0.36, MU, r, series="A", kappa=KAPPA, n=n,
+                 seeds=seeds, max_steps=max_steps) for r in rolling]
+
+
+def series_b(n=1400, seeds=(1, 2, 3, 4), max_steps=4700000):
+    """Series B (method 2, Phi_I = 0.26, aggregated at kappa = 1e2, then ramped to KAPPA at
+    P* = 0), without and with RR."""
+    return [case(f"B_{rr_name(r)}_N{n}", 2, 0.26, MU, r, series="B", kappa=KAPPA,
+                 kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps)
+            for r in (0.0, paper_rolling(MU))]
+
+
+def method1(n=1400, seeds=(1, 2, 3, 4), max_steps=630000):
+    """Cohesive method 1 (Phi_I = 0.36, P* = 0.01 at once), without and with RR."""
+    return [case(f"M1_{rr_name(r)}_N{n}", 1, 0.36, MU, r, series="M1", kappa=KAPPA, n=n,
+                 seeds=seeds, max_steps=max_steps) for r in (0.0, paper_rolling(MU))]
+
+
+CASE_SETS = {
+    "seriesA": lambda: with_path(series_a(), protocol_path()),
+    "seriesA_N5600": lambda: with_path(series_a(n=5600, seeds=(1, 2), rolling=(0.0,)),
+                                       protocol_path()),
+    "seriesB": lambda: with_path(series_b(), protocol_path()),
+    "method1": lambda: with_path(method1(), protocol_path()),
+    # the workflow's test: a tiny method-1 sample and a 3-stage cycle (seconds)
+    "smoke": lambda: with_path([case("smoke_M1_N60", 1, 0.36, MU, 0.0, series="M1", kappa=1e4,
+                                     n=60, seeds=(1,), max_steps=200000)], [0.01, 1.0, 0.01]),
+}
+NOT_CAMPAIGN = ("smoke",)
+
+
+def samples(sets=None):
+    """{(case name, seed): case} of the case sets `sets` (default: every set but smoke)."""
+    return samples_of(CASE_SETS, [n for n in CASE_SETS if n not in NOT_CAMPAIGN]
+                      if sets is None else sets)
+
+
+def find_case(name):
+    """The case `name` of any set."""
+    for c in samples(list(CASE_SETS)).values():
+        if c["case"] == name:
+            return c
+    raise ValueError(f"no case {name} in the study's case sets")

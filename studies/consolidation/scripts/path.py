@@ -1,0 +1,96 @@
+"""One sample's pressure path, as the Snakefile's path job runs it: in.consolidation from the
+sample's last restart file along its case's path (cohesive_disk.pressure_path), then one
+record per stage: the table's line, the stage's criteria and peak rates, the measurements of
+its state (cohesive_disk.measure: cd-forces, cd-rigidity, cd-structure) and what changed since
+the stage before (cohesive_disk.state_change: contacts opened, closed, slid; the non-affine
+displacement field's rms).  The record file is a list of those records, each with the
+sample's case, seed and the path's wall time (one record with stage None if no stage ended).
+
+    path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P]
+
+The path's run folder is DIR/<case>/s<seed>/path/.  A failure of the machine is raised and
+nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+from cohesive_disk import method_sample, read_state
+from cohesive_disk.measure import measure_state, rigidity_model
+from cohesive_disk.pressure_path import run_path
+from cohesive_disk.record_store import main_guard, write_json_atomic
+from cohesive_disk.state_change import contact_changes, nonaffine_displacements
+
+import cases
+
+
+def branches(path):
+    """'load' (P* above every earlier one), 'unload' (below the one before) or 'reload'
+    (above the one before, not above the maximum so far) for every stage; the first 'load'."""
+    out, top = [], path[0]
+    for k, p in enumerate(path):
+        if k == 0 or p > top:
+            out.append("load")
+        elif p < path[k - 1]:
+            out.append("unload")
+        else:
+            out.append("reload")
+        top = max(top, p)
+    return out
+
+
+def stage_records(c, result):
+    """One record per stage of a finished path (`result`, a PathResult)."""
+    table, records, previous = result.table, [], None
+    names = list(table) if table else []
+    for k, prefix in enumerate(result.states):
+        r = {name: table[name][k].item() for name in names}
+        r.update(stage=k + 1, branch=branches(c["path"])[k])
+        line = result.run.stages.get(f"PATH{k + 1}") or {}
+        r["criteria"] = line.get("criteria")
+        rates = result.run.cell_rates.get(f"PATH{k + 1}") or {}
+        r["peak_rate_area"] = rates.get("area")
+        r.update(measure_state(prefix, rigidity_model(c["mu"], c["rolling"])))
+        state = read_state(prefix)
+        if previous is not None:
+            changes = contact_changes(previous, state)
+            r["contacts"] = {k2: v for k2, v in changes.items() if k2.startswith("n_")
+                             or k2 == "changed_fraction"}
+            u, strain = nonaffine_displacements(previous, state)
+            r["nonaffine_rms"] = float(np.sqrt((u ** 2).sum(axis=1).mean()))
+            r["strain"] = strain.tolist()
+        previous = state
+        records.append(r)
+    return records
+
+
+def run(a):
+    c = cases.find_case(a.case)
+    folder = method_sample.sample_folder(a.runs, c["case"], a.seed)
+    restart = os.path.join(folder, method_sample.LAST_RESTART)
+    start = time.time()
+    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs)
+    wall = time.time() - start
+    base = dict(case=c["case"], seed=a.seed, series=c["series"], method=c["method"],
+                rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
+                nprocs=a.nprocs, path_wall_s=round(wall, 1), error=result.run.error)
+    stages = stage_records(c, result) or [dict(stage=None)]
+    write_json_atomic(a.record, [dict(base, **r) for r in stages])
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(prog="path.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--case", required=True)
+    ap.add_argument("--seed", type=int, required=True)
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--record", required=True)
+    ap.add_argument("--nprocs", type=int, default=1)
+    a = ap.parse_args(argv)
+    main_guard(lambda: run(a), "path.py")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

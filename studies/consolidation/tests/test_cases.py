@@ -1,0 +1,27 @@
+"""The study's design is issue 31's protocol: P* from 0.01 to at least 100 at 3 steps per
+decade or more, unloading from P* = 1 and from the maximum back to 0.01, one reloading, in the
+rigid limit K_N/P >= 1e3 throughout; the seeds the issue asks."""
+import math
+
+import cases
+
+
+def test_the_path_loads_unloads_reloads_and_reaches_100_at_three_steps_per_decade():
+    path = cases.protocol_path()
+    assert path[0] == path[-1] == 0.01 and max(path) == 100.0
+    ratios = [abs(math.log10(b / a)) for a, b in zip(path, path[1:])]
+    assert max(ratios) <= 1 / 3 + 1e-2
+    top = path.index(1.0)
+    assert path[2 * top] == 0.01 and path[3 * top] == 1.0      # unloaded from 1, reloaded
+    assert path[path.index(100.0):] == sorted(path[path.index(100.0):], reverse=True)
+
+
+def test_every_campaign_case_is_in_the_rigid_limit_with_the_seeds_asked():
+    seeds = {}
+    for (name, seed), c in cases.samples().items():
+        assert c["kappa"] / max(c["path"]) >= 1e3
+        seeds.setdefault((c["series"], c["rolling"] > 0, c["N"]), set()).add(seed)
+    assert {k: len(v) for k, v in seeds.items()} == {
+        ("A", False, 1400): 8, ("A", True, 1400): 8, ("A", False, 5600): 2,
+        ("B", False, 1400): 4, ("B", True, 1400): 4, ("M1", False, 1400): 4,
+        ("M1", True, 1400): 4}
