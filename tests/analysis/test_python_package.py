@@ -124,7 +124,8 @@ ERROR: Pair cohesive/disk: kn must be > 0, got -1 (src/pair.cpp:10)
     eq = log.equilibrium_lines(text)
     assert eq["P0"] == dict(step=200, time=1.0, phi=0.28, z=2.9,
                             criteria=[6.7e-05, 1e-06, 2e-06, 4.8e-09], eq=True, settled=False,
-                            aggregates=None, isolated=None)
+                            aggregates=None, isolated=None, stage_steps=None,
+                            wall_s=None)
     assert eq["AGGREGATE"]["aggregates"] == 6 and not eq["AGGREGATE"]["eq"]
     assert eq["AGGREGATE"]["isolated"] == 2
     first, second = log.thermo_tables(text)
