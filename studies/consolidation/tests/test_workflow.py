@@ -57,3 +57,10 @@ def test_recorded_paths_are_done_without_their_run_folders(smoke, tmp_path):
         (tmp_path / kind / SMOKE).mkdir(parents=True)
         shutil.copy(smoke / kind / SMOKE / "s1.json", tmp_path / kind / SMOKE / "s1.json")
     assert "Nothing to be done" in snakemake(tmp_path, "-n", config=["sets=smoke"])
+
+
+def test_the_committed_report_is_that_of_the_committed_records(tmp_path):
+    from conftest import STUDY
+    needs_build()
+    snakemake(tmp_path, "--cores", "1", "report", config=[f"paths={STUDY / 'records' / 'paths'}"])
+    assert (tmp_path / "report" / "report.md").read_text() == (STUDY / "report.md").read_text()
