@@ -3,8 +3,8 @@ they start again at every run's setup, so that a stage's CELLRATE line is its ow
 import numpy as np
 import pytest
 
-from lammps_runner import requires_lammps, run_lammps
-from test_baro import COHESIONLESS, istate, packing_scene
+from cohesive_disk.istate import make_istate, write_data
+from lammps_runner import HEAD_2D, requires_lammps, run_lammps
 
 pytestmark = requires_lammps
 
@@ -14,8 +14,17 @@ def test_peak_rates_start_again_with_each_run(tmp_path):
     fast (the collapse), the second, from the nearly compacted state, slowly.  The second
     run's peaks must be those of its own steps (below half the first's), and match the largest
     rate recorded step by step during it (an independent maximum, from fix ave/time)."""
-    data = istate(tmp_path / "istate.data", n=100, phi=0.5, seed=3)
-    script = packing_scene(data, COHESIONLESS, "aniso 0.1") + """
+    pos, diam, side = make_istate(100, 0.5, 3)
+    write_data(tmp_path / "istate.data", pos, diam, side)
+    script = HEAD_2D + """
+read_data istate.data
+neighbor 0.1 bin
+pair_style cohesive/disk
+pair_coeff * * kn 1e4 kt 1e4 zeta 0.8 mu 0.5 f0 0 d0 0
+fix int all nve/sphere disc
+fix 2d all enforce2d
+fix baro all pr/baro aniso 0.1
+timestep 4e-4
 thermo_style custom step f_baro[9] f_baro[10]
 run 40000
 print "PEAK1 $(f_baro[9]:%.17g) $(f_baro[10]:%.17g)"

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from .lammps_run import LammpsRun, run_lammps
 from .method_sample import case_variables
+from .scene import examples_folder
 from .state_change import read_table
 
 PREFIX = "path"
@@ -28,13 +29,7 @@ PATH_KEYS = ("kappa", "mu", "mur", "cohesion", "max_steps", "thermo_every", "set
 def consolidation_script(examples=None):
     """The path of examples/consolidation/in.consolidation (examples: the examples folder,
     default $COHESIVE_DISK_ROOT/examples)."""
-    if examples is None:
-        root = os.environ.get("COHESIVE_DISK_ROOT")
-        if not root:
-            raise FileNotFoundError("the examples folder is not given and $COHESIVE_DISK_ROOT "
-                                    "is not set (source build/env.sh)")
-        examples = os.path.join(root, "examples")
-    return os.path.join(examples, "consolidation", "in.consolidation")
+    return os.path.join(examples_folder(examples), "consolidation", "in.consolidation")
 
 
 def path_variables(c, restart, path, out=PREFIX, couple="aniso", ramp_time=None, erate=None):

@@ -41,15 +41,20 @@ def default_cell_mass(diameters, side):
     return 0.3 * float(np.sum(diameters ** 2)) * float(diameters.max()) / float(side)
 
 
-def method_script(method, examples=None):
-    """The path of examples/method<method>/in.method<method>."""
+def examples_folder(examples=None):
+    """`examples`, else $COHESIVE_DISK_ROOT/examples (FileNotFoundError if neither)."""
     if examples is None:
         root = os.environ.get("COHESIVE_DISK_ROOT")
         if not root:
             raise FileNotFoundError("the examples folder is not given and $COHESIVE_DISK_ROOT "
                                     "is not set (source build/env.sh)")
         examples = os.path.join(root, "examples")
-    return os.path.join(examples, f"method{method}", f"in.method{method}")
+    return examples
+
+
+def method_script(method, examples=None):
+    """The path of examples/method<method>/in.method<method>."""
+    return os.path.join(examples_folder(examples), f"method{method}", f"in.method{method}")
 
 
 def method_variables(data, out, kappa, mu, mur, cohesive, max_steps, thermo_every=20000,

@@ -8,18 +8,17 @@ from cohesive_disk import read_state
 from cohesive_disk.method_sample import LAST_RESTART
 from cohesive_disk.state_change import read_table
 
-from conftest import job_counts, needs_build, snakemake
+from workflow_runs import STUDY, needs_build, planned_jobs, snakemake
 
 SMOKE = "smoke_M1_N60"
 
 
 def test_dry_run_lists_every_job_of_the_campaign(tmp_path):
     """34 samples (series A 2 x 8 + 2 at N = 5600, series B 2 x 4, method 1 2 x 4), the
-    method-2 ones (26) in three stage jobs, one path job each."""
+    method-2 ones (26) in three stage jobs, one path job each: 121 jobs."""
     needs_build()
-    counts = job_counts(snakemake(tmp_path, "-n"))
-    assert counts == {"aggregate": 26, "free_cell": 26, "sample": 34, "path": 34, "all": 1,
-                      "total": 121}
+    assert planned_jobs(snakemake(tmp_path, "-n")) == {
+        "aggregate": 26, "free_cell": 26, "sample": 34, "path": 34, "all": 1}
 
 
 def test_the_smoke_path_starts_from_the_kept_restart_and_records_every_stage(smoke):
@@ -60,7 +59,6 @@ def test_recorded_paths_are_done_without_their_run_folders(smoke, tmp_path):
 
 
 def test_the_committed_report_is_that_of_the_committed_records(tmp_path):
-    from conftest import STUDY
     needs_build()
     snakemake(tmp_path, "--cores", "1", "report", config=[f"paths={STUDY / 'records' / 'paths'}"])
     assert (tmp_path / "report" / "report.md").read_text() == (STUDY / "report.md").read_text()
