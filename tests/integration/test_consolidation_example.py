@@ -151,3 +151,14 @@ def test_a_bad_coupling_is_an_error_naming_it(tmp_path):
     proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert "ERROR: -var couple xy: couple takes aniso or iso" in proc.stdout
+
+
+def test_a_negative_pressure_of_the_path_is_an_error_naming_it(loose, tmp_path):
+    folder, _ = loose
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "consolidation/in.consolidation"), "-var",
+           "restart", os.path.join(folder, "m1.restart"), "-var", "out", "bad", "-var", "path",
+           "0.01 -1", "-var", "mur", "0", "-var", "ramp_time", "0.1", "-var", "max_steps", "100",
+           "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "ERROR: -var path: pressure -1 of stage 2 is negative" in proc.stdout
