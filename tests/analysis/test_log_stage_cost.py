@@ -1,13 +1,15 @@
-"""cohesive_disk.log reads the stage's steps and wall seconds of an EQUILIBRIUM line
-(steps= wall=, since December 2026) and keeps reading the lines of older logs."""
+"""cohesive_disk.log reads the stage's steps and wall seconds (its STAGECOST line, since
+December 2026) with its EQUILIBRIUM line, and keeps reading the logs without one."""
 from cohesive_disk import log
 
 OLD = """EQUILIBRIUM AGGREGATE 100 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 0 1 6 2
 EQUILIBRIUM P0 200 1.0 0.28 2.9 6.7e-05 1e-06 2e-06 4.8e-09 1 0
 CELLRATE P0 0.01 0.02
 """
-NEW = """EQUILIBRIUM AGGREGATE 3000 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 1 0 1 0 steps=3000 wall=1.250
-EQUILIBRIUM P001 7000 1.0 0.28 2.9 6.7e-05 1e-06 2e-06 4.8e-09 1 1 steps=4000 wall=12.500
+NEW = """EQUILIBRIUM AGGREGATE 3000 0.5 0.27 2.5 0.0385 1e-3 0 1.4e-3 1 0 1 0
+STAGECOST AGGREGATE 3000 1.250
+EQUILIBRIUM P001 7000 1.0 0.28 2.9 6.7e-05 1e-06 2e-06 4.8e-09 1 1
+STAGECOST P001 4000 12.500
 CELLRATE P001 0.01 0.02
 """
 

@@ -393,7 +393,8 @@ def test_a_state_prefix_in_a_missing_folder_stops_the_run_at_its_start(tmp_path)
     proc = subprocess.run(cmd + ["-var", "out_dir", "out", "-var", "max_steps", "100"],
                           cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout[-2000:]
-    assert sorted(os.listdir(tmp_path / "out")) == ["m1.atoms", "m1.contacts", "m1.json"]
+    assert sorted(os.listdir(tmp_path / "out")) == ["m1.atoms", "m1.contacts", "m1.json",
+                                                     "m1.restart"]
 
 
 @requires_lammps
@@ -483,8 +484,8 @@ def test_every_stage_writes_a_restart_file_it_keeps(method1, method2):
 
 @requires_lammps
 def test_equilibrium_lines_give_each_stage_its_steps_and_wall_seconds(method1, method2):
-    """steps= of an EQUILIBRIUM line is the stage's own step count: the difference of the steps
-    at which it and the stage before it ended (method 1: from step 0), and wall= its seconds,
+    """A stage's STAGECOST line gives its own step count: the difference of the steps at which
+    it and the stage before it ended (method 1: from step 0), and its wall seconds,
     positive and within the loop times of the log's runs (plus their setups)."""
     stages, prefix = method2
     step = {s: stages[s]["step"] for s in stages}

@@ -4,13 +4,15 @@ ERROR line.
 
 An EQUILIBRIUM line (examples/common/equilibrate.lmp) reads
 
-    EQUILIBRIUM STAGE step time phi z force moment stress kinetic eq [settled [aggregates
-                isolated]] [steps=S wall=W]
+    EQUILIBRIUM STAGE step time phi z force moment stress kinetic eq [settled [aggregates]]
 
 with the four criteria of compute cohesive/equilibrium in units of F1 (force, moment/a,
-stress a/F1, kinetic/(F1 a)), eq and settled 1 or 0, aggregates the cluster count of method 2,
-S the stage's steps and W its wall-clock seconds (since December 2026; None in older logs).
-Where the cell is controlled it is followed by
+stress a/F1, kinetic/(F1 a)), eq and settled 1 or 0, aggregates the cluster count of method 2.
+It is followed (since December 2026) by
+
+    STAGECOST STAGE steps wall
+
+the stage's own steps and wall-clock seconds, and where the cell is controlled by
 
     CELLRATE STAGE max|eps_dot_a| max|Adot/A|
 
@@ -24,6 +26,7 @@ import numpy as np
 
 _EQUILIBRIUM = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
 _CELLRATE = re.compile(r"^CELLRATE (\S+) (\S+) (\S+)\s*$", re.M)
+_STAGECOST = re.compile(r"^STAGECOST (\S+) (\S+) (\S+)\s*$", re.M)
 _THERMO = re.compile(r"^\s*Step(.*?)\n(.*?)^Loop time", re.M | re.S)
 _LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
 _TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | min | avg |
@@ -32,20 +35,20 @@ _TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | 
 def equilibrium_lines(log_text):
     """{stage: dict(step, time, phi, z, criteria, eq, settled, aggregates, isolated,
     stage_steps, wall_s)} of every EQUILIBRIUM line (the last one of a stage); settled,
-    aggregates (the count the stage ended on), isolated (disks without an interacting pair),
-    stage_steps and wall_s (the stage's steps and wall seconds, its steps= and wall= words)
-    are None where not printed."""
+    aggregates (the count the stage ended on) and isolated (disks without an interacting pair)
+    are None where not printed, stage_steps and wall_s (the stage's steps and wall seconds,
+    its STAGECOST line) None in a log without one."""
+    cost = {stage: (int(float(steps)), float(wall))
+            for stage, steps, wall in _STAGECOST.findall(log_text)}
     out = {}
     for stage, rest in _EQUILIBRIUM.findall(log_text):
-        words = rest.split()
-        named = dict(w.split("=", 1) for w in words if "=" in w)
-        v = [float(x) for x in words if "=" not in x]
+        v = [float(x) for x in rest.split()]
+        steps, wall = cost.get(stage, (None, None))
         out[stage] = dict(step=int(v[0]), time=v[1], phi=v[2], z=v[3], criteria=v[4:8],
                           eq=bool(v[8]), settled=bool(v[9]) if len(v) > 9 else None,
                           aggregates=int(v[10]) if len(v) > 10 else None,
                           isolated=int(v[11]) if len(v) > 11 else None,
-                          stage_steps=int(float(named["steps"])) if "steps" in named else None,
-                          wall_s=float(named["wall"]) if "wall" in named else None)
+                          stage_steps=steps, wall_s=wall)
     return out
 
 
