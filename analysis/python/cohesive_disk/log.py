@@ -8,11 +8,16 @@ An EQUILIBRIUM line (examples/common/equilibrate.lmp) reads
 
 with the four criteria of compute cohesive/equilibrium in units of F1 (force, moment/a,
 stress a/F1, kinetic/(F1 a)), eq and settled 1 or 0, aggregates the cluster count of method 2.
-Where the cell is controlled it is followed by
+It is followed (since December 2026) by
+
+    STAGECOST STAGE steps wall
+
+the stage's own steps and wall-clock seconds, and where the cell is controlled by
 
     CELLRATE STAGE max|eps_dot_a| max|Adot/A|
 
-the peak strain rates (per axis, and of the area) since the stage's fix pr/baro was defined.
+the peak strain rates (per axis, and of the area) of the stage's runs (before December 2026:
+since the stage's fix pr/baro was defined).
 """
 
 import re
@@ -21,22 +26,29 @@ import numpy as np
 
 _EQUILIBRIUM = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
 _CELLRATE = re.compile(r"^CELLRATE (\S+) (\S+) (\S+)\s*$", re.M)
+_STAGECOST = re.compile(r"^STAGECOST (\S+) (\S+) (\S+)\s*$", re.M)
 _THERMO = re.compile(r"^\s*Step(.*?)\n(.*?)^Loop time", re.M | re.S)
 _LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
 _TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | min | avg |
 
 
 def equilibrium_lines(log_text):
-    """{stage: dict(step, time, phi, z, criteria, eq, settled, aggregates, isolated)} of every
-    EQUILIBRIUM line (the last one of a stage); settled, aggregates (the count the stage ended
-    on) and isolated (disks without an interacting pair) are None where not printed."""
+    """{stage: dict(step, time, phi, z, criteria, eq, settled, aggregates, isolated,
+    stage_steps, wall_s)} of every EQUILIBRIUM line (the last one of a stage); settled,
+    aggregates (the count the stage ended on) and isolated (disks without an interacting pair)
+    are None where not printed, stage_steps and wall_s (the stage's steps and wall seconds,
+    its STAGECOST line) None in a log without one."""
+    cost = {stage: (int(float(steps)), float(wall))
+            for stage, steps, wall in _STAGECOST.findall(log_text)}
     out = {}
     for stage, rest in _EQUILIBRIUM.findall(log_text):
         v = [float(x) for x in rest.split()]
+        steps, wall = cost.get(stage, (None, None))
         out[stage] = dict(step=int(v[0]), time=v[1], phi=v[2], z=v[3], criteria=v[4:8],
                           eq=bool(v[8]), settled=bool(v[9]) if len(v) > 9 else None,
                           aggregates=int(v[10]) if len(v) > 10 else None,
-                          isolated=int(v[11]) if len(v) > 11 else None)
+                          isolated=int(v[11]) if len(v) > 11 else None,
+                          stage_steps=steps, wall_s=wall)
     return out
 
 
