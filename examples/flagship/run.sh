@@ -40,7 +40,7 @@ status=0
   || status=$?   # LAMMPS's exit status (pipefail; the filter never fails)
 if [ "${status}" -eq 3 ] && grep -q '^STOP: the aggregation stage' "${OUT}/log.lammps"; then
   echo "flagship: stopped after the aggregation stage: it reached MAX_STEPS=${MAX_STEPS} with" \
-       "$(awk '/^EQUILIBRIUM AGGREGATE/ {print $NF}' "${OUT}/log.lammps") aggregates;" \
+       "$(awk '/^EQUILIBRIUM AGGREGATE/ {print $13}' "${OUT}/log.lammps") aggregates;" \
        "raise MAX_STEPS, or set ALLOW_SEVERAL_AGGREGATES=1 to carry on (state: ${OUT}/state_agg)" >&2
   exit 3
 fi

@@ -342,7 +342,10 @@ def test_flagship_stops_when_aggregation_is_capped_with_several_aggregates(tmp_p
                           timeout=600)
     assert proc.returncode == 3, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "MAX_STEPS=2000" in proc.stderr and "ALLOW_SEVERAL_AGGREGATES=1" in proc.stderr
-    assert count_aggregates(read_state(str(tmp_path / "state_agg"))) > 1
+    aggregates = count_aggregates(read_state(str(tmp_path / "state_agg")))
+    assert aggregates > 1
+    # the message's count is the state's (it once printed the line's last word, the rattlers)
+    assert f"with {aggregates} aggregates;" in " ".join(proc.stderr.split()), proc.stderr
     assert not (tmp_path / "state_p0.atoms").exists()
     assert "flagship summary" not in proc.stdout
 
