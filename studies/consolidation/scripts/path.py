@@ -1,7 +1,8 @@
 """One sample's pressure path, as the Snakefile's path job runs it: in.consolidation from the
 sample's last restart file along its case's path (cohesive_disk.pressure_path), then one
 record per stage: the table's line, the stage's criteria and peak rates, the measurements of
-its state (cohesive_disk.measure: cd-forces, cd-rigidity, cd-structure) and what changed since
+its state (cohesive_disk.measure: cd-forces, cd-rigidity, cd-structure; h/N; "elastic": the
+moduli and p(N) of scripts/moduli.py's stage_elastic) and what changed since
 the stage before (cohesive_disk.state_change: contacts opened, closed, slid; the non-affine
 displacement field's rms).  The record file is a list of those records, each with the
 sample's case, seed and the path's wall time (one record with stage None if no stage ended).
@@ -24,6 +25,7 @@ from cohesive_disk.record_store import main_guard, write_json_atomic
 from cohesive_disk.state_change import contact_changes, nonaffine_displacements
 
 import cases
+from moduli import indeterminacy, stage_elastic
 
 
 def branches(path):
@@ -53,6 +55,8 @@ def stage_records(c, result):
         rates = result.run.cell_rates.get(f"PATH{k + 1}") or {}
         r["peak_rate_area"] = rates.get("area")
         r.update(measure_state(prefix, rigidity_model(c["mu"], c["rolling"])))
+        r["h_over_N"] = indeterminacy(dict(r, N=c["N"]))
+        r["elastic"] = stage_elastic(prefix)
         state = read_state(prefix)
         if previous is not None:
             changes = contact_changes(previous, state)

@@ -15,10 +15,10 @@ SMOKE = "smoke_M1_N60"
 
 def test_dry_run_lists_every_job_of_the_campaign(tmp_path):
     """34 samples (series A 2 x 8 + 2 at N = 5600, series B 2 x 4, method 1 2 x 4), the
-    method-2 ones (26) in three stage jobs, one path job each: 121 jobs."""
+    method-2 ones (26) in three stage jobs, one path job and one moduli job each: 155 jobs."""
     needs_build()
     assert planned_jobs(snakemake(tmp_path, "-n")) == {
-        "aggregate": 26, "free_cell": 26, "sample": 34, "path": 34, "all": 1}
+        "aggregate": 26, "free_cell": 26, "sample": 34, "path": 34, "moduli": 34, "all": 1}
 
 
 def test_the_smoke_path_starts_from_the_kept_restart_and_records_every_stage(smoke):
@@ -52,7 +52,7 @@ def test_a_second_run_has_nothing_to_do_and_the_report_shows_the_path(smoke):
 
 def test_recorded_paths_are_done_without_their_run_folders(smoke, tmp_path):
     """A clone holds the record files, not the run folders (nor the kept restart files)."""
-    for kind in ("records", "paths"):
+    for kind in ("records", "paths", "moduli"):
         (tmp_path / kind / SMOKE).mkdir(parents=True)
         shutil.copy(smoke / kind / SMOKE / "s1.json", tmp_path / kind / SMOKE / "s1.json")
     assert "Nothing to be done" in snakemake(tmp_path, "-n", config=["sets=smoke"])
