@@ -65,12 +65,23 @@ def method1(n=1400, seeds=(1, 2, 3, 4), max_steps=630000):
                  seeds=seeds, max_steps=max_steps) for r in (0.0, paper_rolling(MU))]
 
 
+def cohesionless(n=1400, seeds=(1, 2, 3, 4), max_steps=630000):
+    """The cohesionless reference of regime III (issue 31: "the packing recovers the properties
+    of cohesionless packs"): method 1 without cohesion (Phi_I = 0.36, mu = 0.5, P = 1e-5 K_N:
+    in.method1's cohesionless pressure), without and with RR; samples only, no path (their
+    Phi is compared with the cohesive paths' Phi at the highest P*)."""
+    return [dict(case(f"M1c_{rr_name(r)}_N{n}", 1, 0.36, MU, r, cohesive=False, series="M1c",
+                      kappa=KAPPA, n=n, seeds=seeds, max_steps=max_steps), path=[])
+            for r in (0.0, paper_rolling(MU))]
+
+
 CASE_SETS = {
     "seriesA": lambda: with_path(series_a(), protocol_path()),
     "seriesA_N5600": lambda: with_path(series_a(n=5600, seeds=(1, 2), rolling=(0.0,)),
                                        protocol_path()),
     "seriesB": lambda: with_path(series_b(), protocol_path()),
     "method1": lambda: with_path(method1(), protocol_path()),
+    "cohesionless": cohesionless,
     # the workflow's test: a tiny method-1 sample and a 3-stage cycle (seconds)
     "smoke": lambda: with_path([case("smoke_M1_N60", 1, 0.36, MU, 0.0, series="M1", kappa=1e4,
                                      n=60, seeds=(1,), max_steps=200000)], [0.01, 1.0, 0.01]),

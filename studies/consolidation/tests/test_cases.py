@@ -19,9 +19,16 @@ def test_the_path_loads_unloads_reloads_and_reaches_100_at_three_steps_per_decad
 def test_every_campaign_case_is_in_the_rigid_limit_with_the_seeds_asked():
     seeds = {}
     for (name, seed), c in cases.samples().items():
-        assert c["kappa"] / max(c["path"]) >= 1e3
+        pressure = max(c["path"]) if c["path"] else 1e-5 * c["kappa"]     # the reference's
+        assert c["kappa"] / pressure >= 1e3
         seeds.setdefault((c["series"], c["rolling"] > 0, c["N"]), set()).add(seed)
     assert {k: len(v) for k, v in seeds.items()} == {
         ("A", False, 1400): 8, ("A", True, 1400): 8, ("A", False, 5600): 2,
         ("B", False, 1400): 4, ("B", True, 1400): 4, ("M1", False, 1400): 4,
-        ("M1", True, 1400): 4}
+        ("M1", True, 1400): 4, ("M1c", False, 1400): 4, ("M1c", True, 1400): 4}
+
+
+def test_the_cohesionless_reference_is_method_1_without_cohesion_and_without_a_path():
+    refs = [c for c in cases.samples(["cohesionless"]).values()]
+    assert refs and all(c["method"] == 1 and not c["cohesive"] and c["path"] == []
+                        and c["phi_I"] == 0.36 and c["mu"] == cases.MU for c in refs)

@@ -14,11 +14,12 @@ SMOKE = "smoke_M1_N60"
 
 
 def test_dry_run_lists_every_job_of_the_campaign(tmp_path):
-    """34 samples (series A 2 x 8 + 2 at N = 5600, series B 2 x 4, method 1 2 x 4), the
-    method-2 ones (26) in three stage jobs, one path job and one moduli job each: 155 jobs."""
+    """34 samples with a path (series A 2 x 8 + 2 at N = 5600, series B 2 x 4, method 1 2 x 4),
+    the method-2 ones (26) in three stage jobs, one path job and one moduli job each, and the
+    8 cohesionless references (samples only): 163 jobs."""
     needs_build()
     assert planned_jobs(snakemake(tmp_path, "-n")) == {
-        "aggregate": 26, "free_cell": 26, "sample": 34, "path": 34, "moduli": 34, "all": 1}
+        "aggregate": 26, "free_cell": 26, "sample": 42, "path": 34, "moduli": 34, "all": 1}
 
 
 def test_the_smoke_path_starts_from_the_kept_restart_and_records_every_stage(smoke):
