@@ -1,0 +1,83 @@
+"""The report from hand-made path records whose answers are known (tests/synthetic_paths.py):
+the regimes at their breakpoints, the moduli ratio (100 for B ~ P*^(1/2) over 4 decades), the
+recovered fraction of an elastic unloading, the spread forgotten, the A-B merge at P* = 10,
+Phi at the top against a cohesionless reference that agrees and one that does not; then the
+whole report and its figures regenerated from record files alone."""
+import pytest
+
+import report
+import synthetic_paths as syn
+
+SEEDS = [1, 2, 3]
+
+
+@pytest.fixture
+def records(tmp_path):
+    paths, samples = tmp_path / "paths", tmp_path / "samples"
+    syn.write(paths, "A_norr_N1400", SEEDS, [-0.02, 0.0, 0.02])
+    syn.write(paths, "B_norr_N1400", SEEDS, [0.04, 0.05, 0.06])      # denser, forgets at 10
+    syn.write(paths, "A_rr_N1400", SEEDS, [-0.02, 0.0, 0.02], rolling=0.005)
+    syn.write_reference(samples, "M1c_norr_N1400", 0.0, [0.695, 0.700, 0.705])
+    syn.write_reference(samples, "M1c_rr_N1400", 0.005, [0.795, 0.800, 0.805])
+    return tmp_path
+
+
+def claims_of(records):
+    paths = report.with_moduli(report.read_paths(records / "paths"), {})
+    refs = report.references(report.read_paths(records / "samples"))
+    rows = [r for case, seeds in sorted(paths.items())
+            for r in report.case_claims(case, seeds, refs)] + report.cross_claims(paths)
+    return {(r[0], r[1].split()[0]): (r[3], r[4]) for r in rows}
+
+
+def test_the_verdicts_of_curves_with_known_answers(records):
+    c = claims_of(records)
+    measured, verdict = c[("three regimes of Φ(P*)", "A_norr_N1400")]
+    assert verdict == "holds" and "I P* 0.01–0.1; II P* 0.1–10; III P* 10–100" in measured
+    assert "steepest 0.100 per decade" in measured       # syn.SLOPE
+    assert c[("e linear in log10 P* in regime II", "A_norr_N1400")][1] == "holds"
+    assert c[("the moduli grow by a large factor (B)", "A_norr_N1400")] == (
+        "100.0 ± 0.0 (3 seeds; prestressed stiffness not positive at the top in 0)", "holds")
+    # elastic unloading from 1 to 0.01: 2 decades x 1e-4 over the compaction 0.1: 0.002
+    assert c[("compaction irreversible (unloading from P* 1)", "A_norr_N1400")] == (
+        "0.002 ± 0.000", "holds")
+    assert c[("the seed spread of Φ shrinks (the initial state forgotten)",
+              "A_norr_N1400")][1] == "holds"
+    assert c[("the fractal range (ξ) shrinks", "A_norr_N1400")][1] == "holds"
+    assert c[("plastic steps change the contact network little", "A_norr_N1400")][1] == "holds"
+    measured, verdict = c[("Φ at the highest P* is that of cohesionless packs", "A_norr_N1400")]
+    assert verdict == "holds" and "0.7000 ± 0.0050 (3 seeds)" in measured
+    assert c[("Φ at the highest P* is that of cohesionless packs", "A_rr_N1400")][1] \
+        == "contradicted"
+    measured, verdict = c[("series A against series B (regime I's memory)", "A_norr_N1400")]
+    assert verdict == "merge" and "ΔΦ -0.0500" in measured and "from P* 10 on" in measured
+    assert c[("series A against series B (regime I's memory)", "A_rr_N1400")][1] \
+        == "not measured"
+    assert c[("RR against no RR", "A_norr_N1400")][1] == "merge"
+
+
+def test_a_packing_still_compacting_at_the_top_contradicts_regime_three(records, tmp_path):
+    syn.BREAKS, saved = (-1.0, 2.0), syn.BREAKS
+    try:
+        syn.write(tmp_path / "steep", "A_norr_N1400", SEEDS, [-0.02, 0.0, 0.02])
+    finally:
+        syn.BREAKS = saved
+    seeds = report.read_paths(tmp_path / "steep")["A_norr_N1400"]
+    rows = {r[0]: r for r in report.case_claims("A_norr_N1400", seeds, {})}
+    assert rows["three regimes of Φ(P*)"][4] == "contradicted"
+    assert "III none" in rows["three regimes of Φ(P*)"][3]
+    assert rows["Φ at the highest P* is that of cohesionless packs"][4] == "not measured"
+
+
+def test_the_report_and_its_figures_regenerate_from_the_record_files(records, tmp_path):
+    out = tmp_path / "report"
+    report.main(["--paths", str(records / "paths"), "--samples", str(records / "samples"),
+                 "--to", str(out)])
+    text = (out / "report.md").read_text()
+    assert "| three regimes of Φ(P*) | A_norr_N1400 (3 seeds) |" in text
+    assert "## B_norr_N1400" in text and "| 37 | 0.01 | unload | 3 |" in text
+    for name in ("phi_e.png", "moduli.png", "xi_z.png", "pN.png"):
+        assert (out / "figures" / name).stat().st_size > 10000
+    report.main(["--paths", str(records / "paths"), "--samples", str(records / "samples"),
+                 "--to", str(tmp_path / "again")])
+    assert (tmp_path / "again" / "report.md").read_text() == text
