@@ -12,6 +12,8 @@ def test_the_three_stages_of_the_protocol_are_its_first_p1_and_p100():
     chosen = networks.three_stages(path)
     assert [path[k] for k in chosen] == [0.01, 1.0, 100.0]
     assert chosen[1] == path.index(1.0)         # the first loading's, not the reloading's
+    # an unloading stage at the middle is not a first-loading one
+    assert networks.three_stages([0.01, 0.05, 2.0, 1.0, 100.0]) == [0, 2, 4]
 
 
 def test_the_figure_and_its_record_from_a_run_folder(smoke, tmp_path):
