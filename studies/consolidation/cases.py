@@ -75,6 +75,30 @@ def cohesionless(n=1400, seeds=(1, 2, 3, 4), max_steps=630000):
             for r in (0.0, paper_rolling(MU))]
 
 
+def iso_variants(base, seeds=(1, 2, 3, 4)):
+    """The cases `base` loaded under fix pr/baro's `couple iso` (one cell strain, the mean
+    stress held at P) instead of `aniso` (sigma_xx and sigma_yy each held at P): the same
+    samples (sample_of: the base case's run folder and restart file), the same path; issue
+    31: say whether the "isotropic" states are (sigma_xy/P, Lx/Ly per stage)."""
+    return [dict(c, case=f"{c['case']}_iso", couple="iso", sample_of=c["case"],
+                 seeds=list(seeds)) for c in base]
+
+
+def iso_aniso(seeds=(1, 2, 3, 4)):
+    """Series A without RR, seeds `seeds`, along the protocol under aniso (the campaign's
+    paths) and under iso (a second path from the same samples)."""
+    aniso = with_path(series_a(seeds=seeds, rolling=(0.0,)), protocol_path())
+    return aniso + iso_variants(aniso, seeds)
+
+
+def smoke():
+    """The workflow's test: a tiny method-1 sample and a 3-stage cycle, under aniso and, from
+    the same sample, under iso (seconds)."""
+    base = with_path([case("smoke_M1_N60", 1, 0.36, MU, 0.0, series="M1", kappa=1e4, n=60,
+                           seeds=(1,), max_steps=200000)], [0.01, 1.0, 0.01])
+    return base + iso_variants(base, seeds=(1,))
+
+
 CASE_SETS = {
     "seriesA": lambda: with_path(series_a(), protocol_path()),
     "seriesA_N5600": lambda: with_path(series_a(n=5600, seeds=(1, 2), rolling=(0.0,)),
@@ -82,11 +106,11 @@ CASE_SETS = {
     "seriesB": lambda: with_path(series_b(), protocol_path()),
     "method1": lambda: with_path(method1(), protocol_path()),
     "cohesionless": cohesionless,
-    # the workflow's test: a tiny method-1 sample and a 3-stage cycle (seconds)
-    "smoke": lambda: with_path([case("smoke_M1_N60", 1, 0.36, MU, 0.0, series="M1", kappa=1e4,
-                                     n=60, seeds=(1,), max_steps=200000)], [0.01, 1.0, 0.01]),
+    # not in the campaign yet (4 more paths, ~5 min each): --config sets=seriesA,iso_aniso
+    "iso_aniso": iso_aniso,
+    "smoke": smoke,
 }
-NOT_CAMPAIGN = ("smoke",)
+NOT_CAMPAIGN = ("smoke", "iso_aniso")
 
 
 def samples(sets=None):

@@ -9,7 +9,9 @@ sample's case, seed and the path's wall time (one record with stage None if no s
 
     path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P]
 
-The path's run folder is DIR/<case>/s<seed>/path/.  A failure of the machine is raised and
+The path's run folder is DIR/<case>/s<seed>/path/; it starts from the last restart file of
+the sample DIR/<sample_of>/s<seed>/ (sample_of: the case itself, or its base case for a
+variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is raised and
 nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
 import argparse
 import os
@@ -73,12 +75,15 @@ def stage_records(c, result):
 def run(a):
     c = cases.find_case(a.case)
     folder = method_sample.sample_folder(a.runs, c["case"], a.seed)
-    restart = os.path.join(folder, method_sample.LAST_RESTART)
+    sample = method_sample.sample_folder(a.runs, c.get("sample_of") or c["case"], a.seed)
+    restart = os.path.join(sample, method_sample.LAST_RESTART)
     start = time.time()
-    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs)
+    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs,
+                      couple=c.get("couple", "aniso"))
     wall = time.time() - start
     base = dict(case=c["case"], seed=a.seed, series=c["series"], method=c["method"],
                 rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
+                couple=c.get("couple", "aniso"), sample_of=c.get("sample_of") or c["case"],
                 nprocs=a.nprocs, path_wall_s=round(wall, 1), error=result.run.error)
     stages = stage_records(c, result) or [dict(stage=None)]
     write_json_atomic(a.record, [dict(base, **r) for r in stages])

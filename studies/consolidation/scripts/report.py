@@ -287,8 +287,10 @@ def cross_claims(paths):
           if f"A_{r}_N1400" in paths]
     what = (f"the first-loading Φ curves merge where ΔΦ stays within ± 2 combined standard "
             f"errors; Welch p < {claims.SIGNIFICANCE} at the first and highest P*")
+    iso = [(n[:-len("_iso")], n) for n in names if n.endswith("_iso")]
     return (pair_claims(paths, "RR against no RR", rr, what)
-            + pair_claims(paths, "series A against series B (regime I's memory)", ab, what))
+            + pair_claims(paths, "series A against series B (regime I's memory)", ab, what)
+            + pair_claims(paths, "aniso against iso loading", iso, what))
 
 
 def stage_table(seeds):

@@ -28,6 +28,18 @@ def test_every_campaign_case_is_in_the_rigid_limit_with_the_seeds_asked():
         ("M1", True, 1400): 4, ("M1c", False, 1400): 4, ("M1c", True, 1400): 4}
 
 
+def test_the_iso_variants_start_from_the_aniso_samples_along_the_same_path():
+    design = cases.samples(["iso_aniso"])
+    iso = {k: c for k, c in design.items() if c.get("couple") == "iso"}
+    assert sorted(iso) == [("A_norr_N1400_iso", s) for s in (1, 2, 3, 4)]
+    for (name, seed), c in iso.items():
+        base = design[(c["sample_of"], seed)]
+        assert base.get("couple") is None and base["path"] == c["path"]
+        assert {k: v for k, v in c.items() if k not in ("case", "couple", "sample_of")} == \
+            {k: v for k, v in base.items() if k != "case"}
+    assert not any(c.get("couple") for c in cases.samples().values())     # not in the campaign
+
+
 def test_the_cohesionless_reference_is_method_1_without_cohesion_and_without_a_path():
     refs = [c for c in cases.samples(["cohesionless"]).values()]
     assert refs and all(c["method"] == 1 and not c["cohesive"] and c["path"] == []

@@ -22,6 +22,15 @@ def test_dry_run_lists_every_job_of_the_campaign(tmp_path):
         "aggregate": 26, "free_cell": 26, "sample": 42, "path": 34, "moduli": 34, "all": 1}
 
 
+def test_the_iso_paths_start_from_the_aniso_samples_in_a_dry_run(tmp_path):
+    """4 samples of series A without RR (3 stage jobs each), 4 aniso and 4 iso paths."""
+    needs_build()
+    text = snakemake(tmp_path, "-n", "-p", config=["sets=iso_aniso"])
+    assert planned_jobs(text) == {"aggregate": 4, "free_cell": 4, "sample": 4, "path": 8,
+                                  "moduli": 8, "all": 1}
+    assert "path.py --case A_norr_N1400_iso --seed 1" in text
+
+
 def test_the_smoke_path_starts_from_the_kept_restart_and_records_every_stage(smoke):
     runs = smoke / "runs" / SMOKE / "s1"
     assert (runs / LAST_RESTART).stat().st_size > 0
@@ -42,6 +51,19 @@ def test_the_smoke_path_starts_from_the_kept_restart_and_records_every_stage(smo
     assert records[2]["phi"] > records[0]["phi"] + 5e-3      # the compaction is kept
 
 
+def test_the_iso_path_starts_from_the_same_sample_and_keeps_one_cell_shape(smoke):
+    """couple iso strains the cell in one ratio: Lx/Ly stays that of the sample's state, while
+    the aniso path's changes; both paths start from the smoke sample's restart file."""
+    aniso = json.loads((smoke / "paths" / SMOKE / "s1.json").read_text())
+    iso = json.loads((smoke / "paths" / f"{SMOKE}_iso" / "s1.json").read_text())
+    assert not (smoke / "records" / f"{SMOKE}_iso").exists()           # no sample of its own
+    assert [r["couple"] for r in iso] == ["iso"] * 3 and aniso[0]["couple"] == "aniso"
+    assert all(r["sample_of"] == SMOKE for r in iso + aniso)
+    assert abs(iso[0]["phi"] - aniso[0]["phi"]) < 1e-3
+    assert max(abs(r["lx_over_ly"] - iso[0]["lx_over_ly"]) for r in iso) < 1e-6
+    assert abs(aniso[1]["lx_over_ly"] - aniso[0]["lx_over_ly"]) > 1e-4
+
+
 def test_a_second_run_has_nothing_to_do_and_the_report_shows_the_path(smoke):
     assert "Nothing to be done" in snakemake(smoke, "-n", config=["sets=smoke"])
     text = (smoke / "report" / "report.md").read_text()
@@ -56,8 +78,7 @@ def test_a_second_run_has_nothing_to_do_and_the_report_shows_the_path(smoke):
 def test_recorded_paths_are_done_without_their_run_folders(smoke, tmp_path):
     """A clone holds the record files, not the run folders (nor the kept restart files)."""
     for kind in ("records", "paths", "moduli"):
-        (tmp_path / kind / SMOKE).mkdir(parents=True)
-        shutil.copy(smoke / kind / SMOKE / "s1.json", tmp_path / kind / SMOKE / "s1.json")
+        shutil.copytree(smoke / kind, tmp_path / kind)
     assert "Nothing to be done" in snakemake(tmp_path, "-n", config=["sets=smoke"])
 
 
