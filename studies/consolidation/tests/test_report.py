@@ -70,11 +70,14 @@ def test_a_packing_still_compacting_at_the_top_contradicts_regime_three(records,
 
 
 def test_the_report_and_its_figures_regenerate_from_the_record_files(records, tmp_path):
+    (records / "paths" / "A_norr_N1400" / "s9.json").write_text(
+        '[{"case": "A_norr_N1400", "seed": 9, "stage": null, "error": "ERROR: lost atoms"}]')
     out = tmp_path / "report"
     report.main(["--paths", str(records / "paths"), "--samples", str(records / "samples"),
                  "--to", str(out)])
     text = (out / "report.md").read_text()
     assert "| three regimes of Φ(P*) | A_norr_N1400 (3 seeds) |" in text
+    assert "left out): A_norr_N1400 seed 9: ERROR: lost atoms." in text
     assert "## B_norr_N1400" in text and "| 37 | 0.01 | unload | 3 |" in text
     for name in ("phi_e.png", "moduli.png", "xi_z.png", "pN.png"):
         assert (out / "figures" / name).stat().st_size > 10000
