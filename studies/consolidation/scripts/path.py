@@ -11,8 +11,8 @@ sample's case, seed and the path's wall time (one record with stage None if no s
 
 The path's run folder is DIR/<case>/s<seed>/path/; it starts from the last restart file of
 the sample DIR/<sample_of>/s<seed>/ (sample_of: the case itself, or its base case for a
-variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is raised and
-nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
+variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is
+raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
 import argparse
 import os
 import sys

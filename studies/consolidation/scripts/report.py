@@ -149,7 +149,8 @@ def case_claims(case, seeds, refs):
             if len(pts) >= 2:
                 per_seed.append(claims.linear_fit(*zip(*pts))["slope"])
         row("e linear in log10 P* in regime II",
-            f"least-squares line over regime II's {fit['points']} stages, r² ≥ {claims.LINEAR_R2}",
+            f"least-squares line over regime II's {fit['points']} stages, "
+            f"r² ≥ {claims.LINEAR_R2}",
             f"slope {fit['slope']:.3f} per decade (per seed {markdown.mean_std_cell(per_seed)}), "
             f"{p_range(seeds, env, ii)}, rms residual {fit['rms']:.4f}, r² {fmt(fit['r2'])}",
             "holds" if claims.is_linear(fit) else "contradicted")

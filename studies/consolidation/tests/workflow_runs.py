@@ -27,7 +27,8 @@ def snakemake(folder, *args, config=()):
     """The study's Snakefile run from `folder`, its records, runs and report under it."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    pairs = [f"{k}={folder / k}" for k in ("records", "paths", "moduli", "networks", "runs", "report")]
+    pairs = [f"{k}={folder / k}"
+             for k in ("records", "paths", "moduli", "networks", "runs", "report")]
     proc = subprocess.run([SNAKEMAKE, "-s", str(STUDY / "Snakefile"), *args, "--config",
                            *pairs, *config], cwd=folder, capture_output=True, text=True,
                           timeout=600)
