@@ -179,7 +179,8 @@ def case_claims(case, seeds, refs):
         row(f"the moduli grow by a large factor ({name})",
             f"{name}(P* {p_top:g}) / {name}(P* {stages(seeds)[first]['pstar']:g}) per seed, "
             f"mean ≥ {claims.LARGE_FACTOR:g}",
-            f"{markdown.mean_std_cell(values, 1)} ({s.n} seeds; prestressed stiffness not "
+            f"{markdown.mean_std_cell(values, 1)} ({s.n} seed{'s' if s.n != 1 else ''}; "
+            "prestressed stiffness not "
             f"positive at the top in {unstable})",
             "not measured" if s.n == 0 else
             ("holds" if s.mean >= claims.LARGE_FACTOR else "contradicted"))
