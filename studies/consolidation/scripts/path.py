@@ -1,15 +1,18 @@
 """One sample's pressure path, as the Snakefile's path job runs it: in.consolidation from the
 sample's last restart file along its case's path (cohesive_disk.pressure_path), then one
 record per stage: the table's line, the stage's criteria and peak rates, the measurements of
-its state (cohesive_disk.measure: cd-forces, cd-rigidity, cd-structure) and what changed since
+its state (cohesive_disk.measure: cd-forces, cd-rigidity, cd-structure; h/N; "elastic": the
+moduli and p(N) of scripts/moduli.py's stage_elastic) and what changed since
 the stage before (cohesive_disk.state_change: contacts opened, closed, slid; the non-affine
 displacement field's rms).  The record file is a list of those records, each with the
 sample's case, seed and the path's wall time (one record with stage None if no stage ended).
 
     path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P]
 
-The path's run folder is DIR/<case>/s<seed>/path/.  A failure of the machine is raised and
-nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
+The path's run folder is DIR/<case>/s<seed>/path/; it starts from the last restart file of
+the sample DIR/<sample_of>/s<seed>/ (sample_of: the case itself, or its base case for a
+variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is
+raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
 import argparse
 import os
 import sys
@@ -24,6 +27,7 @@ from cohesive_disk.record_store import main_guard, write_json_atomic
 from cohesive_disk.state_change import contact_changes, nonaffine_displacements
 
 import cases
+from moduli import indeterminacy, stage_elastic
 
 
 def branches(path):
@@ -53,6 +57,8 @@ def stage_records(c, result):
         rates = result.run.cell_rates.get(f"PATH{k + 1}") or {}
         r["peak_rate_area"] = rates.get("area")
         r.update(measure_state(prefix, rigidity_model(c["mu"], c["rolling"])))
+        r["h_over_N"] = indeterminacy(dict(r, N=c["N"]))
+        r["elastic"] = stage_elastic(prefix)
         state = read_state(prefix)
         if previous is not None:
             changes = contact_changes(previous, state)
@@ -69,12 +75,15 @@ def stage_records(c, result):
 def run(a):
     c = cases.find_case(a.case)
     folder = method_sample.sample_folder(a.runs, c["case"], a.seed)
-    restart = os.path.join(folder, method_sample.LAST_RESTART)
+    sample = method_sample.sample_folder(a.runs, c.get("sample_of") or c["case"], a.seed)
+    restart = os.path.join(sample, method_sample.LAST_RESTART)
     start = time.time()
-    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs)
+    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs,
+                      couple=c.get("couple", "aniso"))
     wall = time.time() - start
     base = dict(case=c["case"], seed=a.seed, series=c["series"], method=c["method"],
                 rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
+                couple=c.get("couple", "aniso"), sample_of=c.get("sample_of") or c["case"],
                 nprocs=a.nprocs, path_wall_s=round(wall, 1), error=result.run.error)
     stages = stage_records(c, result) or [dict(stage=None)]
     write_json_atomic(a.record, [dict(base, **r) for r in stages])
