@@ -2,6 +2,7 @@
 through every rule (its P* = 0.01 state by the product's rules with its last restart kept,
 its path from that restart, the report); recorded paths are done without their run folders."""
 import json
+import os
 import shutil
 
 from cohesive_disk import read_state
@@ -83,8 +84,19 @@ def test_recorded_paths_are_done_without_their_run_folders(smoke, tmp_path):
 
 
 def test_the_committed_report_is_that_of_the_committed_records(tmp_path):
+    """From copies of the committed records whose moduli files are older than their paths (a
+    fresh clone's file times are arbitrary): the moduli are not measured again (their run
+    folders are not in the clone), the report is the committed one."""
     needs_build()
+    for kind, copy in (("paths", "paths"), ("moduli", "moduli"), ("samples", "records")):
+        shutil.copytree(STUDY / "records" / kind, tmp_path / copy)
+    for record in (tmp_path / "moduli").glob("*/s*.json"):
+        path = tmp_path / "paths" / record.relative_to(tmp_path / "moduli")
+        older = path.stat().st_mtime - 3600                  # an hour before its path record
+        os.utime(record, (older, older))
     snakemake(tmp_path, "--cores", "1", "report",
-              config=[f"{kind}={STUDY / 'records' / kind}" for kind in ("paths", "moduli")]
-              + [f"networks={STUDY / 'records' / 'networks.json'}"])
+              config=[f"networks={STUDY / 'records' / 'networks.json'}"])
+    for record in (tmp_path / "moduli").glob("*/s*.json"):
+        committed = STUDY / "records" / "moduli" / record.relative_to(tmp_path / "moduli")
+        assert record.read_text() == committed.read_text()
     assert (tmp_path / "report" / "report.md").read_text() == (STUDY / "report.md").read_text()
