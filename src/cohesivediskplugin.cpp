@@ -59,8 +59,13 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
                     "rebuild the plugin against this LAMMPS",
                     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION, lmp->version);
 
-  utils::logmesg(lmp, "cohesive-disk {} (plugin for LAMMPS {})\n", COHESIVE_DISK_VERSION,
-                 lmp->version);
+  // rank 0 only: every rank runs plugin load, and another rank's line reaches mpirun's stdout
+  // whenever it is flushed, possibly inside a thermo line of rank 0
+  int me = 0;
+  MPI_Comm_rank(lmp->world, &me);
+  if (me == 0)
+    utils::logmesg(lmp, "cohesive-disk {} (plugin for LAMMPS {})\n", COHESIVE_DISK_VERSION,
+                   lmp->version);
 
   auto register_style = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
   lammpsplugin_t plugin;

@@ -43,3 +43,12 @@ def test_plugin_prints_the_version_at_load(tmp_path):
     run = run_lammps("plugin load ${plugin}\n", tmp_path)
     assert f"cohesive-disk {source_version()} (plugin for LAMMPS" in run.output
     assert f"cohesive-disk {source_version()} (plugin for LAMMPS" in open(run.path("log.lammps")).read()
+
+
+@requires_lammps
+def test_plugin_prints_the_version_once_on_two_ranks(tmp_path):
+    """Rank 0 alone prints it: a second rank's line reached mpirun's stdout when it was flushed,
+    once inside a thermo line of rank 0 (a thermo table read from the output lost a step)."""
+    run = run_lammps("plugin load ${plugin}\n", tmp_path, nprocs=2)
+    assert run.output.count(f"cohesive-disk {source_version()} (plugin for LAMMPS") == 1
+
