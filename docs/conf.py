@@ -7,19 +7,20 @@
 # and include_patterns admits only the reports (studies/NAME/report.md) from it, so a new
 # study's report is on the site without an edit here, and nothing is copied into docs/.
 # Building writes only into the output folder: no bytecode of the imported package.
-import re
+# The package comes from the environment: after `source build/env.sh` (PYTHONPATH) or an
+# install; this file does not edit sys.path.
 import sys
-from pathlib import Path
 
-sys.dont_write_bytecode = True  # autodoc imports cohesive_disk from the checkout
-ROOT = Path(__file__).resolve().parents[1]
-PACKAGE = ROOT / "analysis" / "python"
-sys.path.insert(0, str(PACKAGE))
+sys.dont_write_bytecode = True  # autodoc imports cohesive_disk, perhaps from the checkout
+try:
+    import cohesive_disk
+except ImportError as exc:
+    raise SystemExit("docs/conf.py: cohesive_disk is not importable: run `source build/env.sh` "
+                     f"(or install analysis/python) first ({exc})")
 
 project = "cohesive-disk"
 author = "cohesive-disk developers"
-release = re.search(r'__version__ = "([^"]+)"',
-                    (PACKAGE / "cohesive_disk" / "_version.py").read_text()).group(1)
+release = cohesive_disk.__version__
 version = release
 root_doc = "index"
 extensions = ["sphinx.ext.mathjax", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "myst_parser"]
@@ -39,7 +40,6 @@ API_SKIP = set()
 def api_modules():
     """The public modules of cohesive_disk, sorted: every module not starting with _."""
     import pkgutil
-    import cohesive_disk
     return sorted(m.name for m in pkgutil.iter_modules(cohesive_disk.__path__, "cohesive_disk.")
                   if not m.name.rsplit(".", 1)[1].startswith("_") and m.name not in API_SKIP)
 
