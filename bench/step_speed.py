@@ -53,7 +53,6 @@ I-state at Phi_I = 0.36 with Maxwell velocities of quadratic mean 9.48 V*, 50000
 fixed cell with this tree's scene).
 """
 import argparse
-import math
 import os
 import re
 import subprocess
@@ -65,6 +64,7 @@ import numpy as np
 import harness
 from cohesive_disk.istate import make_istate, maxwell_velocities, write_data
 from cohesive_disk.log import equilibrium_lines, timer_breakdowns
+from cohesive_disk.method_sample import VSTAR  # V* = sqrt(F0 D0)
 # a round trip between the CPUs at or below this is "near" (--by-latency)
 NEAR_NS = 220.0
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
@@ -194,7 +194,7 @@ def build_states(n, out, tree):
     if not os.path.exists(loose):
         print(f"building a loose aggregate of {n} disks (cached in {loose}) ...", flush=True)
         pos, diam, side = make_istate(n, 0.36, 2)
-        vel = maxwell_velocities(diam, 9.48 * math.sqrt(1e-3), np.random.default_rng([2, 2]))
+        vel = maxwell_velocities(diam, 9.48 * VSTAR, np.random.default_rng([2, 2]))
         start = os.path.join(out, f"istate_v0_{n}.data")
         write_data(start, pos, diam, side, velocities=vel)
         cwd = os.path.join(out, "build")
@@ -366,7 +366,6 @@ SERIES_A = dict(phi_I=0.36, v0=9.48, kappa=1e5, mu=0.5, mur_rr=0.005, max_steps=
                 ramp_time=100.0)
 SETTLE_AT_1E4 = dict(settle_damping=1.0, settle_steps=100000, settle_check_steps=20000,
                      settle_cycles=4)
-VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0 / m), D0 = 1e-3 a
 
 
 def series_a_args(out, rolling, n=1400):

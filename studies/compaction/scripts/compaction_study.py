@@ -36,6 +36,7 @@ from cohesive_disk import read_frames
 from cohesive_disk.istate import make_istate, write_data
 from cohesive_disk.lammps_run import run_lammps
 from cohesive_disk.log import error_line
+from cohesive_disk.method_sample import VSTAR  # V* = sqrt(F0 D0)
 from cohesive_disk.scene import method_script, scene_timestep
 from cohesive_disk.stats import summarize
 from design import CAPS, SETS, VARIANTS, WATCHED, cap_cannot_engage, samples, uncapped_twin
@@ -45,7 +46,6 @@ RECORDS = os.path.join(STUDY, "records")
 REPORT = os.path.join(STUDY, "report.md")
 FIGURES = os.path.join(STUDY, "figures")
 RUNS = os.path.join(STUDY, "out")
-VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
 SERIES_EVERY = 20
 SKIPPED = "skipped"  # the key of a record of a sample not run (its reason)
 
