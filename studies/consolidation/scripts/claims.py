@@ -31,6 +31,10 @@ LITTLE_RECOVERY = 0.1
 SPREAD_SHRINK = 0.5
 # two means differ when Welch's two-sided p-value is below this
 SIGNIFICANCE = 0.05
+# a fractal range of I(k) is the power law between the disks' scale a and the cut-off xi of
+# eq. (sk-exp): it exists when the fit converged, resolved its cut-off inside the cell, and
+# xi is at least this (in a); a cut-off below one diameter leaves no range between a and xi
+FRACTAL_MIN_XI = 1.0
 
 
 def slopes(x, y):
@@ -129,3 +133,29 @@ def decreases(first, last):
         return None, None, None
     diff, err = b.mean - a.mean, math.hypot(a.sem, b.sem)
     return diff, err, diff < -2 * err
+
+
+def fractal_xi(xi, converged, resolved, xi_min=FRACTAL_MIN_XI):
+    """xi of a stage when its I(k) has a fractal range (fit converged, cut-off resolved, xi at
+    least xi_min), None otherwise."""
+    if xi is None or not converged or not resolved or math.isnan(xi) or xi < xi_min:
+        return None
+    return xi
+
+
+def range_vanishes(stages):
+    """Claim "the fractal range shrinks" in its limit: the fractal range of most seeds at the
+    first stage, and from some later stage on none in any seed.  `stages`: per loading stage,
+    the fractal xi (fractal_xi) of every seed.  The index of the first stage from which no
+    seed has one, None when the first stage has none in most seeds or one persists to the end."""
+    if not stages:
+        return None
+    first = stages[0]
+    if sum(v is not None for v in first) * 2 <= len(first):
+        return None
+    k = None
+    for i in range(len(stages) - 1, 0, -1):
+        if any(v is not None for v in stages[i]):
+            break
+        k = i
+    return k

@@ -74,8 +74,8 @@ def references(samples):
 def value(r, key):
     if key == "changed":
         return (r.get("contacts") or {}).get("changed_fraction")
-    if key == "xi" and not r.get("xi_resolved"):
-        return None
+    if key == "xi":
+        return claims.fractal_xi(r.get("xi"), r.get("fit_converged"), r.get("xi_resolved"))
     return r.get(key)
 
 
@@ -184,21 +184,33 @@ def case_claims(case, seeds, refs):
             f"positive at the top in {unstable})",
             "not measured" if s.n == 0 else
             ("holds" if s.mean >= claims.LARGE_FACTOR else "contradicted"))
+    fractal = ("a converged fit of eq. (sk-exp) with its cut-off in the cell and "
+               f"ξ ≥ {claims.FRACTAL_MIN_XI:g} a")
     resolved = [k for k in env if summarize(at(seeds, k, "xi")).n * 2 > n]
-    if len(resolved) >= 2:
+    gone = claims.range_vanishes([at(seeds, k, "xi") for k in env])
+    if gone is not None:
+        row("the fractal range (ξ) shrinks",
+            f"a fractal range ({fractal}) in most seeds at the first loading stage, and in no "
+            "seed from a later loading stage on",
+            f"ξ {markdown.mean_std_cell(at(seeds, env[0], 'xi'), 1)} at P* "
+            f"{stages(seeds)[env[0]]['pstar']:g}; no fractal range in any seed from P* "
+            f"{stages(seeds)[env[gone]]['pstar']:g} on",
+            "holds (it vanishes)")
+    elif len(resolved) >= 2:
         diff, err, down = claims.decreases(at(seeds, resolved[0], "xi"),
                                            at(seeds, resolved[-1], "xi"))
         row("the fractal range (ξ) shrinks",
-            "ξ at the last loading stage resolved in most seeds below the first by more than "
-            "2 combined standard errors",
+            f"ξ ({fractal}) at the last loading stage where most seeds have one below the "
+            "first by more than 2 combined standard errors",
             f"ξ {markdown.mean_std_cell(at(seeds, resolved[0], 'xi'), 1)} at P* "
             f"{stages(seeds)[resolved[0]]['pstar']:g}, "
             f"{markdown.mean_std_cell(at(seeds, resolved[-1], 'xi'), 1)} at P* "
             f"{stages(seeds)[resolved[-1]]['pstar']:g}",
             "undecided" if down is None else ("holds" if down else "contradicted"))
     else:
-        row("the fractal range (ξ) shrinks", "ξ resolved in most seeds at 2 loading stages",
-            f"{len(resolved)} loading stage(s) with ξ resolved", "undecided")
+        row("the fractal range (ξ) shrinks",
+            f"a fractal range ({fractal}) in most seeds at 2 loading stages",
+            f"{len(resolved)} loading stage(s) with one", "undecided")
     changed, steps = [], 0
     for rs in seeds.values():
         env_seed = [k for k in env if len(rs) > k]
@@ -367,9 +379,9 @@ FIGURES = [("phi_e.png", [("phi", "Φ"), ("e", "e = 1/Φ − 1")], False,
            ("moduli.png", [("bulk", "B (F0/a)"), ("shear", "G (F0/a)")], True,
             "bulk and shear moduli (cd-elastic with the prestress term, the state's model) "
             "against P*"),
-           ("xi_z.png", [("xi", "ξ (a), where resolved"), ("z", "z")], False,
-            "ξ of I(k) (only where the fit resolves a cut-off) and the coordination z against "
-            "P*")]
+           ("xi_z.png", [("xi", "ξ (a), where a fractal range exists"), ("z", "z")], False,
+            "ξ of I(k) (only where I(k) has a fractal range: a converged fit, its cut-off in "
+            "the cell, ξ ≥ a) and the coordination z against P*")]
 
 
 def force_pdfs(paths, folder, name="pN.png"):

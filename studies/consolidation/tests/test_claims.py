@@ -70,3 +70,18 @@ def test_means_differ_by_welch():
     assert claims.differ([0.50, 0.51, 0.49], [0.60, 0.61, 0.59])[1] is True
     assert claims.differ([0.50, 0.51, 0.49], [0.50, 0.49, 0.51])[1] is False
     assert claims.differ([0.5], [0.6]) == (None, None)
+
+
+def test_a_fractal_range_needs_a_converged_resolved_cut_off_above_one_diameter():
+    assert claims.fractal_xi(1.6, True, True) == 1.6
+    assert claims.fractal_xi(0.79, True, True) is None       # below a: no range between a and xi
+    assert claims.fractal_xi(5.0, False, True) is None       # the fit did not converge
+    assert claims.fractal_xi(5.0, True, False) is None       # cut-off beyond the cell
+    assert claims.fractal_xi(None, True, True) is None
+
+
+def test_the_fractal_range_vanishes_from_the_first_stage_where_no_seed_keeps_one():
+    assert claims.range_vanishes([[1.6, 1.5], [None, 1.2], [None, None], [None, None]]) == 2
+    assert claims.range_vanishes([[1.6, 1.5], [None, None], [1.1, None]]) is None   # back again
+    assert claims.range_vanishes([[1.6, None, None], [None, None, None]]) is None  # not most
+    assert claims.range_vanishes([[1.6, 1.5], [1.4, 1.3]]) is None
