@@ -11,6 +11,7 @@
 
 #include "compute_cohesive_aggregates.h"
 #include "compute_cohesive_equilibrium.h"
+#include "fix_cohesive_contacts.h"
 #include "fix_nve_disk.h"
 #include "fix_pr_baro.h"
 #include "fix_viscous_disk.h"
@@ -38,6 +39,11 @@ static Fix *fix_nve_disk_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_viscous_disk_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixViscousDisk(lmp, argc, argv);
+}
+
+static Fix *fix_cohesive_contacts_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCohesiveContacts(lmp, argc, argv);
 }
 
 static Compute *compute_cohesive_aggregates_creator(LAMMPS *lmp, int argc, char **argv)
@@ -94,6 +100,12 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.name = "viscous/disk";
   plugin.info = "deterministic damping of 2D disks (fix langevin's drag at zero temperature)";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_viscous_disk_creator;
+  register_style(&plugin, lmp);
+
+  plugin.name = "cohesive/contacts";
+  plugin.info =
+      "contact history of a written state (its PREFIX.contacts) set into pair cohesive/disk";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_cohesive_contacts_creator;
   register_style(&plugin, lmp);
 
   plugin.style = "compute";

@@ -335,6 +335,26 @@ void PairCohesiveDisk::transfer_history(double *source, double *target, int, int
       target[history.slot[part]] = SWAP_SIGN[part] * source[history.slot[part]];
 }
 
+/* ----------------------------------------------------------------------
+   a contact's history from the forces single() reports for it (fix cohesive/contacts):
+   T = spring_force(K_T, s_t) = -K_T s_t and Gr = -K_r s_r (contact_kernel.h), inverted
+------------------------------------------------------------------------- */
+
+unsigned PairCohesiveDisk::history_from_forces(int itype, int jtype, double tangential_force,
+                                               double rolling_moment, double *values) const
+{
+  const ContactCoefficients &c = coefficients(itype, jtype);
+  const double force[NPARTS] = {tangential_force, rolling_moment};
+  const double stiffness[NPARTS] = {c.kt, c.kr};
+  unsigned written = 0;
+  for (int part = 0; part < NPARTS; part++)
+    if (history.slot[part] >= 0 && stiffness[part] > 0.0) {
+      values[history.slot[part]] = -force[part] / stiffness[part];
+      written |= 1u << part;
+    }
+  return written;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void *PairCohesiveDisk::extract(const char *str, int &dim)

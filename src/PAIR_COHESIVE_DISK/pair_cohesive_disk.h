@@ -46,6 +46,13 @@ class PairCohesiveDisk : public Pair {
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
+  // The history of a contact of types itype, jtype whose single() reports the tangential force
+  // T and the rolling moment Gr, seen from i to j (fix cohesive/contacts): the elastic parts
+  // s_t = -T/K_T and s_r = -Gr/K_r, the inverses of spring_force(), in the slots of the
+  // history layout of `values`.  Returns the parts written (bit k: HistoryPart k), those the
+  // history keeps and the type pair has a spring for.
+  unsigned history_from_forces(int itype, int jtype, double tangential_force, double rolling_moment,
+                               double *values) const;
 
  protected:
   // the per type-pair input values, in the order of the pair_coeff keywords (law_declaration.h)

@@ -232,6 +232,8 @@ def _make_state(atoms, atoms_path, pairs, contacts_path, law=None):
     for field, (cx, cy) in (("v", ("vx", "vy")), ("f", ("fx", "fy"))):
         if cx in atoms["columns"] and cy in atoms["columns"]:
             setattr(state, field, np.column_stack([_column(atoms, c, atoms_path) for c in (cx, cy)]))
+    if "omegaz" in atoms["columns"]:
+        state.omega = _column(atoms, "omegaz", atoms_path).copy()
     if not _same_box(atoms["box"], pairs["box"]):
         raise DumpError(contacts_path, pairs["box_line"],
                         f"box {_box_text(pairs['box'])} differs from the box "

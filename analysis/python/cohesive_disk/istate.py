@@ -135,6 +135,31 @@ def solid_fraction(diameters, side):
     return float(np.sum(math.pi * diameters ** 2 / 4.0) / side ** 2)
 
 
+def write_sphere_data(path, title, lo, hi, z_half, diameters, densities, x, ids=None,
+                      types=None, velocities=None, spins=None):
+    """Write a LAMMPS data file (atom_style sphere) of 2D disks in the periodic cell
+    [lo[0], hi[0]] x [lo[1], hi[1]] x [-z_half, z_half]: Atoms id type diameter density x y 0
+    (ids 1..N and type 1 unless given; as many atom types as the largest type), and, with
+    `velocities` (N, 2), Velocities id vx vy 0 0 0 omegaz (`spins` (N,), 0 if not given).
+    Every value is written with repr(), so that read_data gets it back exactly."""
+    n = len(diameters)
+    ids = np.arange(1, n + 1) if ids is None else ids
+    types = np.ones(n, dtype=int) if types is None else types
+    with open(path, "w") as fh:
+        fh.write(f"{title}\n\n{n} atoms\n{int(np.max(types))} atom types\n\n")
+        fh.write(f"{lo[0]!r} {hi[0]!r} xlo xhi\n{lo[1]!r} {hi[1]!r} ylo yhi\n"
+                 f"{-z_half!r} {z_half!r} zlo zhi\n\nAtoms # sphere\n\n")
+        for k in range(n):
+            fh.write(f"{int(ids[k])} {int(types[k])} {float(diameters[k])!r} "
+                     f"{float(densities[k])!r} {float(x[k, 0])!r} {float(x[k, 1])!r} 0.0\n")
+        if velocities is not None:
+            fh.write("\nVelocities\n\n")
+            for k in range(n):
+                spin = 0.0 if spins is None else float(spins[k])
+                fh.write(f"{int(ids[k])} {float(velocities[k, 0])!r} {float(velocities[k, 1])!r} "
+                         f"0.0 0.0 0.0 {spin!r}\n")
+
+
 def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk I-state",
                length=1.0, mass=1.0):
     """Write a LAMMPS data file (atom_style sphere) of the disks.  `pos`, `diameters` and `side`
@@ -142,21 +167,11 @@ def write_data(path, pos, diameters, side, velocities=None, title="cohesive-disk
     times `length` (a in the scene's length unit, e.g. 10 for a = 10 um in ``units micro``) and
     masses `mass` (d/a)^2 (`mass` = m(a) in the scene's mass unit) through the density column.
     Velocities (N, 2), optional, are written as given (in the scene's units)."""
-    n = len(diameters)
     masses = mass * diameters ** 2
     d = diameters * length
     density = masses / (4.0 / 3.0 * math.pi * (d / 2.0) ** 3)
-    with open(path, "w") as fh:
-        fh.write(f"{title}\n\n{n} atoms\n1 atom types\n\n")
-        fh.write(f"0 {side * length!r} xlo xhi\n0 {side * length!r} ylo yhi\n"
-                 f"{-0.5 * length!r} {0.5 * length!r} zlo zhi\n\nAtoms # sphere\n\n")
-        for k in range(n):
-            fh.write(f"{k + 1} 1 {d[k]!r} {density[k]!r} {pos[k, 0] * length!r} "
-                     f"{pos[k, 1] * length!r} 0.0\n")
-        if velocities is not None:
-            fh.write("\nVelocities\n\n")
-            for k in range(n):
-                fh.write(f"{k + 1} {velocities[k, 0]!r} {velocities[k, 1]!r} 0.0 0.0 0.0 0.0\n")
+    write_sphere_data(path, title, (0, 0), (side * length, side * length), 0.5 * length, d,
+                      density, pos * length, velocities=velocities)
 
 
 USAGE = """Write an I-state: N disks at random non-overlapping positions in a periodic square cell.

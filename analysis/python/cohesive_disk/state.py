@@ -62,6 +62,7 @@ class State:
     description: dict = None
     v: np.ndarray = None                 # (N, 2) velocities (vx vy of the dump) or None
     f: np.ndarray = None                 # (N, 2) forces on the disks (fx fy of the dump) or None
+    omega: np.ndarray = None             # (N,) spins (omegaz of the dump) or None
 
     def __repr__(self):
         """One line: the timestep, the counts, the cell and the solid fraction."""
