@@ -5,8 +5,8 @@ The contact history is not in a data file: ``fix cohesive/contacts PREFIX.contac
 back (docs/fix_cohesive_contacts.rst); examples/common/read_state.lmp does both.
 
 The density column is chosen so that read_data's sphere mass, rho (4 pi/3) r r r in LAMMPS's
-order of operations (atom_vec_sphere.cpp, r = diameter/2), is the state's mass exactly where a
-double allows it (to 1 ulp otherwise); every other value is written with repr(), exactly.
+order of operations (atom_vec_sphere.cpp, r = diameter/2), is the state's mass (exactly for
+nine disks in ten, to one ulp otherwise); every other value is written with repr(), exactly.
 
 >>> from cohesive_disk import read_state
 >>> from cohesive_disk.state_data import write_state_data
@@ -28,19 +28,11 @@ class StateDataError(ValueError):
 
 def sphere_density(masses, diameters):
     """The data file's density of each disk, so that read_data's mass rho * v, with
-    v = 4 pi/3 r r r evaluated as LAMMPS does, equals `masses`: m/v, moved by one ulp at a time
-    (at most 4) towards the exact product."""
+    v = 4 pi/3 r r r evaluated as LAMMPS does (r = diameter/2), is `masses`: m/v, whose product
+    is the mass exactly where a density can give it (no neighbouring double does better,
+    tests/analysis/test_state_data.py), within one ulp otherwise."""
     r = 0.5 * np.asarray(diameters, dtype=float)
-    volume = 4.0 * math.pi / 3.0 * r * r * r
-    masses = np.asarray(masses, dtype=float)
-    density = masses / volume
-    for _ in range(4):
-        back = density * volume
-        if np.all(back == masses):
-            break
-        density = np.where(back < masses, np.nextafter(density, np.inf),
-                           np.where(back > masses, np.nextafter(density, -np.inf), density))
-    return density
+    return np.asarray(masses, dtype=float) / (4.0 * math.pi / 3.0 * r * r * r)
 
 
 def _check(state, source):
