@@ -93,7 +93,7 @@ std::string FixCohesiveContacts::read_file()
   auto where = [&]() {
     return fmt::format("{} line {}", file, number);
   };
-  bool have_entries = false;
+  bool any_snapshot = false, have_entries = false;    // the last snapshot has its entries
   bigint count = -1;
   while (next()) {
     if (utils::strmatch(line, "^ITEM: TIMESTEP")) {
@@ -103,6 +103,8 @@ std::string FixCohesiveContacts::read_file()
       contacts.clear();
       atom_ids.clear();
       count = -1;
+      any_snapshot = true;
+      have_entries = false;
     } else if (utils::strmatch(line, "^ITEM: NUMBER OF ENTRIES")) {
       if (!next() || !utils::is_integer(utils::trim(line)))
         return fmt::format("{}: a count expected after ITEM: NUMBER OF ENTRIES", where());
@@ -146,10 +148,15 @@ std::string FixCohesiveContacts::read_file()
       }
     }
   }
-  if (!have_entries)
-    return fmt::format("{} is not a dump local file (no ITEM: ENTRIES line); give the "
-                       "PREFIX.contacts of a state written by examples/common/write_state.lmp",
-                       file);
+  if (!any_snapshot || !have_entries)
+    return any_snapshot
+               ? fmt::format("the last snapshot of {} (timestep {}) has no ITEM: ENTRIES line (a "
+                             "truncated file?)",
+                             file, file_timestep)
+               : fmt::format(
+                     "{} is not a dump local file (no ITEM: TIMESTEP line); give the "
+                     "PREFIX.contacts of a state written by examples/common/write_state.lmp",
+                     file);
   std::sort(atom_ids.begin(), atom_ids.end());
   atom_ids.erase(std::unique(atom_ids.begin(), atom_ids.end()), atom_ids.end());
 

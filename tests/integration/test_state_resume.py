@@ -160,18 +160,24 @@ def test_a_resumed_state_has_the_forces_of_the_run_that_wrote_it(tmp_path_factor
     assert_same_forces(a, b)
 
 
-def reversed_contacts(source, target):
-    """The same contacts with every row seen from id2 to id1: T unchanged, Gr negated."""
-    lines = open(source).read().splitlines()
+def edit_contacts(path, edit):
+    """Apply edit(row, words, names) to every row of the contacts file (row 0, 1, ...; names:
+    its columns)."""
+    lines = open(path).read().splitlines()
     header = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
     names = lines[header].split()[2:]
-    i1, i2, gr = names.index("id1"), names.index("id2"), names.index("Gr")
     for k in range(header + 1, len(lines)):
-        w = lines[k].split()
-        w[i1], w[i2] = w[i2], w[i1]
-        w[gr] = repr(-float(w[gr]))
-        lines[k] = " ".join(w)
-    open(target, "w").write("\n".join(lines) + "\n")
+        lines[k] = " ".join(edit(k - header - 1, lines[k].split(), names))
+    open(path, "w").write("\n".join(lines) + "\n")
+
+
+def reversed_contacts(path):
+    """The same contacts with every row seen from id2 to id1: T unchanged, Gr negated."""
+    def reverse(row, w, names):
+        i1, i2, gr = names.index("id1"), names.index("id2"), names.index("Gr")
+        w[i1], w[i2], w[gr] = w[i2], w[i1], repr(-float(w[gr]))
+        return w
+    edit_contacts(path, reverse)
 
 
 def test_pairs_the_file_lists_the_other_way_round_take_the_exchanged_history(first, tmp_path):
@@ -179,7 +185,8 @@ def test_pairs_the_file_lists_the_other_way_round_take_the_exchanged_history(fir
     +1, rolling -1) must give the same forces."""
     for ext in (".atoms", ".contacts", ".json", ".data"):
         shutil.copy(os.path.join(first, "first" + ext), tmp_path / ("first" + ext))
-    reversed_contacts(tmp_path / "first.contacts", tmp_path / "reversed.contacts")
+    shutil.copy(tmp_path / "first.contacts", tmp_path / "reversed.contacts")
+    reversed_contacts(tmp_path / "reversed.contacts")
     run_lammps(resume("on", contacts="reversed.contacts") + "variable state string second\n"
                "include ${root}/examples/common/write_state.lmp\n", tmp_path)
     assert_same_forces(read_state(tmp_path / "first"), read_state(tmp_path / "second"))
@@ -262,17 +269,6 @@ def copy_state(first, folder, exts=(".atoms", ".contacts", ".json", ".data")):
         shutil.copy(os.path.join(first, "first" + ext), os.path.join(folder, "first" + ext))
 
 
-def edit_contacts(path, edit):
-    """Apply edit(row, words, names) to every row of the contacts file (row 0, 1, ...; names:
-    its columns)."""
-    lines = open(path).read().splitlines()
-    header = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
-    names = lines[header].split()[2:]
-    for k in range(header + 1, len(lines)):
-        lines[k] = " ".join(edit(k - header - 1, lines[k].split(), names))
-    open(path, "w").write("\n".join(lines) + "\n")
-
-
 def move_atom(data, atom, dx):
     """Shift atom `atom` of a data file by dx along x."""
     lines = open(data).read().splitlines()
@@ -299,6 +295,33 @@ def test_a_missing_file_is_an_error_naming_it(first, tmp_path):
     assert "ERROR: Fix cohesive/contacts: cannot open contacts file nothing.contacts" in out
 
 
+def test_a_file_that_is_not_a_contacts_dump_is_an_error_naming_it(first, tmp_path):
+    copy_state(first, tmp_path)
+    out = failing(resume("on", contacts="first.atoms"), tmp_path)
+    step = read_state(tmp_path / "first").timestep
+    assert (f"ERROR: Fix cohesive/contacts: the last snapshot of first.atoms (timestep {step}) "
+            "has no ITEM: ENTRIES line") in out
+
+
+def test_the_last_snapshot_of_the_file_is_used(first, tmp_path):
+    """A file of two snapshots, the first with every T and Gr doubled: the forces are those of
+    the last."""
+    copy_state(first, tmp_path)
+    text = open(tmp_path / "first.contacts").read()
+    shutil.copy(tmp_path / "first.contacts", tmp_path / "doubled.contacts")
+
+    def double(row, w, names):
+        for c in ("T", "Gr"):
+            w[names.index(c)] = repr(2 * float(w[names.index(c)]))
+        return w
+    edit_contacts(tmp_path / "doubled.contacts", double)
+    with open(tmp_path / "two.contacts", "w") as fh:
+        fh.write(open(tmp_path / "doubled.contacts").read() + text)
+    run_lammps(resume("on", contacts="two.contacts") + "variable state string second\n"
+               "include ${root}/examples/common/write_state.lmp\n", tmp_path)
+    assert_same_forces(read_state(tmp_path / "first"), read_state(tmp_path / "second"))
+
+
 def test_a_missing_column_is_an_error_naming_it(first, tmp_path):
     copy_state(first, tmp_path)
     text = open(tmp_path / "first.contacts").read().replace(" Gr ", " G ")
@@ -317,18 +340,16 @@ def test_an_unknown_atom_id_is_an_error_naming_it(first, tmp_path):
             "exist") in out
 
 
-def contact_of(first):
-    """A contact (id1, id2, its gap) of the first state."""
+def atom_in_contact(first):
+    """The id1 of the first contact of the first state."""
     s = read_state(os.path.join(first, "first"))
-    k = int(np.nonzero(s.pairs["contact"] == 1)[0][0])
-    return int(s.pairs["id1"][k]), int(s.pairs["id2"][k]), float(s.pairs["h"][k])
+    return int(s.pairs["id1"][np.nonzero(s.pairs["contact"] == 1)[0][0]])
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_an_atom_moved_far_leaves_contacts_out_of_the_neighbor_list(first, tmp_path, nprocs):
     copy_state(first, tmp_path)
-    id1, id2, _ = contact_of(first)
-    move_atom(tmp_path / "first.data", id1, 3.0)
+    move_atom(tmp_path / "first.data", atom_in_contact(first), 3.0)
     out = failing(resume("on"), tmp_path, nprocs=nprocs)
     assert "contacts of first.contacts are not pairs of the neighbor list on step 0" in out
     assert "(atoms moved since the file was written, or another state's file)" in out
@@ -339,8 +360,7 @@ def test_an_atom_moved_a_little_opens_its_contacts(first, tmp_path):
     """Moved by 0.02 a (less than the skin 0.1, more than any overlap): its pairs are
     listed, those behind it no longer in contact."""
     copy_state(first, tmp_path)
-    id1, _, _ = contact_of(first)
-    move_atom(tmp_path / "first.data", id1, 0.02)
+    move_atom(tmp_path / "first.data", atom_in_contact(first), 0.02)
     out = failing(resume("on"), tmp_path)
     assert "is not in contact on step 0: its gap h = " in out, out[-2000:]
     assert "(atoms moved since the file was written, or another state's file)" in out
