@@ -40,6 +40,20 @@ enum Column : int { ID1, ID2, TANGENTIAL, ROLLING, KIND, NCOLUMNS };
 constexpr const char *COLUMN_NAME[NCOLUMNS] = {"id1", "id2", "T", "Gr", "contact"};
 constexpr int CONTACT = 1;    // the column `contact` of a pair in contact (PairKind::contact)
 
+// the column of each history part's spring force (contact_history.h HistoryPart order)
+constexpr int FORCE_COLUMN[NPARTS] = {TANGENTIAL, ROLLING};
+static_assert(static_cast<int>(HistoryPart::tangential) == 0 &&
+                  static_cast<int>(HistoryPart::rolling) == 1,
+              "FORCE_COLUMN follows the HistoryPart order");
+
+// the feature whose history a part is (law_declaration.h FEATURES)
+int feature_keeping(int part)
+{
+  for (int k = 0; k < NFEATURES; k++)
+    if (FEATURES[k].history_part == part) return k;
+  return -1;
+}
+
 // an ordered pair of atom IDs (id1, id2) as a hash key
 struct TagPairHash {
   std::size_t operator()(const std::pair<tagint, tagint> &p) const
@@ -278,9 +292,10 @@ void FixCohesiveContacts::setup_pre_force(int)
       const int type1 = swapped ? type[j] : type[i], type2 = swapped ? type[i] : type[j];
       const unsigned written =
           pair->history_from_forces(type1, type2, c.tangential, c.rolling, seen_from_id1);
-      const unsigned nonzero =
-          (c.tangential != 0.0 ? 1u << static_cast<int>(HistoryPart::tangential) : 0u) |
-          (c.rolling != 0.0 ? 1u << static_cast<int>(HistoryPart::rolling) : 0u);
+      const double force[NPARTS] = {c.tangential, c.rolling};
+      unsigned nonzero = 0;
+      for (int part = 0; part < NPARTS; part++)
+        if (force[part] != 0.0) nonzero |= 1u << part;
       set_here |= written;
       if (history) {
         double *values = &history->firstvalue[i][size * jj];
@@ -304,17 +319,19 @@ void FixCohesiveContacts::setup_pre_force(int)
   const double *listed = all.data(), *gap = all.data() + m, *lost = all.data() + 2 * m;
   for (std::size_t k = 0; k < m; k++)
     if (lost[k] != 0.0) {
-      const int part = static_cast<unsigned>(lost[k]) & 1u ? 0 : 1;
-      const int feature = part == static_cast<int>(HistoryPart::tangential)
-                              ? static_cast<int>(Feature::friction)
-                              : static_cast<int>(Feature::rolling);
+      const auto parts = static_cast<unsigned>(lost[k]);
+      int part = 0;
+      while (!(parts & (1u << part)))
+        part++;
+      const int feature = feature_keeping(part);
+      const double force[NPARTS] = {contacts[k].tangential, contacts[k].rolling};
       error->all(FLERR,
                  "Fix cohesive/contacts: contact {} {} of {} has {} = {} but pair cohesive/disk "
                  "keeps no {} history ({} is off: {} 0 for its types); set the coefficients "
                  "the state was written with",
-                 contacts[k].id1, contacts[k].id2, file, part == 0 ? "T" : "Gr",
-                 part == 0 ? contacts[k].tangential : contacts[k].rolling, HISTORY_PART_NAME[part],
-                 FEATURES[feature].name, switch_name(feature));
+                 contacts[k].id1, contacts[k].id2, file, COLUMN_NAME[FORCE_COLUMN[part]],
+                 force[part], HISTORY_PART_NAME[part], FEATURES[feature].name,
+                 switch_name(feature));
     }
   const bigint missing = std::count(listed, listed + m, 0.0);
   if (missing) {
