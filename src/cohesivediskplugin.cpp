@@ -5,6 +5,7 @@
 #include "lammpsplugin.h"
 
 #include "error.h"
+#include "force.h"
 #include "lammps.h"
 #include "utils.h"
 #include "version.h"
@@ -66,10 +67,13 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
                     COHESIVE_DISK_EXPECTED_LAMMPS_VERSION, lmp->version);
 
   // rank 0 only: every rank runs plugin load, and another rank's line reaches mpirun's stdout
-  // whenever it is flushed, possibly inside a thermo line of rank 0
+  // whenever it is flushed, possibly inside a thermo line of rank 0.  Once per LAMMPS: a second
+  // plugin load of this plugin (e.g. an explicit one after LAMMPS_PLUGIN_PATH's autoload)
+  // registers nothing, LAMMPS says "Ignoring load ..." for each style, and says enough.
   int me = 0;
   MPI_Comm_rank(lmp->world, &me);
-  if (me == 0)
+  const bool loaded = lmp->force->pair_map->count("cohesive/disk") > 0;
+  if (me == 0 && !loaded)
     utils::logmesg(lmp, "cohesive-disk {} (plugin for LAMMPS {})\n", COHESIVE_DISK_VERSION,
                    lmp->version);
 

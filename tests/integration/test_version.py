@@ -8,7 +8,7 @@ import subprocess
 import pytest
 
 import cohesive_disk
-from lammps_runner import BUILD, ROOT, requires_lammps, run_lammps
+from lammps_runner import BUILD, ENV, LMP, PLUGIN, ROOT, requires_lammps, run_lammps
 
 
 def source_version():
@@ -52,3 +52,18 @@ def test_plugin_prints_the_version_once_on_two_ranks(tmp_path):
     run = run_lammps("plugin load ${plugin}\n", tmp_path, nprocs=2)
     assert run.output.count(f"cohesive-disk {source_version()} (plugin for LAMMPS") == 1
 
+
+
+@requires_lammps
+def test_plugin_prints_the_version_once_when_autoloaded_and_loaded_again(tmp_path):
+    """LAMMPS_PLUGIN_PATH (build/env.sh sets it) autoloads the plugin at start-up; an input's own
+    `plugin load` of the same file then registers nothing (LAMMPS skips each style already
+    there): the version line comes once, from the load that registered the styles (twice
+    before)."""
+    (tmp_path / "in.twice").write_text(f"plugin load {PLUGIN}\n")
+    env = dict(ENV, LAMMPS_PLUGIN_PATH=os.path.dirname(PLUGIN))
+    out = subprocess.run([LMP, "-in", "in.twice"], cwd=tmp_path, capture_output=True, text=True,
+                         env=env, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert f"Loaded 1 plugins from {os.path.dirname(PLUGIN)}" in out.stdout     # autoloaded
+    assert out.stdout.count(f"cohesive-disk {source_version()} (plugin for LAMMPS") == 1
