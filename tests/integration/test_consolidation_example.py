@@ -153,12 +153,25 @@ def test_a_bad_coupling_is_an_error_naming_it(tmp_path):
     assert "ERROR: -var couple xy: couple takes aniso or iso" in proc.stdout
 
 
-def test_a_negative_pressure_of_the_path_is_an_error_naming_it(loose, tmp_path):
-    folder, _ = loose
+def bad_path(folder, tmp_path, path):
     cmd = [LMP, "-in", os.path.join(EXAMPLES, "consolidation/in.consolidation"), "-var",
            "restart", os.path.join(folder, "m1.restart"), "-var", "out", "bad", "-var", "path",
-           "0.01 -1", "-var", "mur", "0", "-var", "ramp_time", "0.1", "-var", "max_steps", "100",
+           path, "-var", "mur", "0", "-var", "ramp_time", "0.1", "-var", "max_steps", "100",
            "-log", "none"]
-    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+    return subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+
+
+def test_a_negative_pressure_of_the_path_is_an_error_naming_it(loose, tmp_path):
+    proc = bad_path(loose[0], tmp_path, "0.01 -1")
     assert proc.returncode == 2
     assert "ERROR: -var path: pressure -1 of stage 2 is negative" in proc.stdout
+    assert not (tmp_path / "bad_1.restart").exists()       # before the first stage
+
+
+def test_a_word_of_the_path_that_is_not_a_number_stops_before_the_first_stage(loose, tmp_path):
+    proc = bad_path(loose[0], tmp_path, "0.01 0.1 abc 0.01")
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "-var path: stage 3 at abc" in out
+    assert "ERROR" in out and "abc" in out.split("-var path: stage 3 at abc", 1)[1]
+    assert not (tmp_path / "bad_1.restart").exists() and not (tmp_path / "bad.table").exists()
