@@ -68,17 +68,16 @@ def test_dry_run_lists_exactly_the_samples_without_a_record_file(smoke, tmp_path
 
 
 def test_the_study_plans_only_its_unrecorded_samples(tmp_path):
-    """On the committed records: the 7 samples of the design without a record file (among them
-    series A at N = 22400, withdrawn) and nothing else."""
+    """On the committed records: the 6 samples of the design without a record file and nothing
+    else (series A at N = 22400, withdrawn earlier, is recorded again)."""
     needs_build()
     proc = snakemake(tmp_path, "-n", config=[f"records={STUDY / 'records' / 'samples'}"])
-    assert job_counts(proc.stdout) == {"aggregate": 6, "free_cell": 6, "sample": 7, "all": 1,
-                                       "total": 20}
+    assert job_counts(proc.stdout) == {"aggregate": 5, "free_cell": 5, "sample": 6, "all": 1,
+                                       "total": 17}
     planned = {line.split("output: ")[1].split("/records/samples/")[1]
                for line in proc.stdout.splitlines() if "output: " in line and ".json" in line
                and "/records/samples/" in line}
-    assert planned == {"m2A_phi0.36_mu0.5_norr_N22400_k1e+05/s1.json",
-                       "m1_coh_phi0.36_mu0.5_rr_N1400_undamped/s2.json",
+    assert planned == {"m1_coh_phi0.36_mu0.5_rr_N1400_undamped/s2.json",
                        "v0scan_95.0_N400/s1.json"} | {
         f"m2A_phi0.36_mu0.5_{rr}_N1400/s{s}.json" for rr in ("norr", "rr") for s in (3, 4)}
     assert (tmp_path / ".snakemake").is_dir()    # the metadata in the test's folder
