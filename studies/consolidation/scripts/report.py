@@ -6,7 +6,8 @@ cohesionless reference's Phi) and the force-network figure's record (scripts/net
     report.py --paths DIR --to FOLDER [--moduli DIR] [--samples DIR] [--networks FILE]
 
 The claims of issue 31, each with its criterion (scripts/claims.py) and a verdict; the cost
-per curve; per case the stages with the mean and seed-to-seed spread of every column; the
+per curve; per case the stages with the mean and seed-to-seed spread of every column (the
+path and moduli in one table, the structure and forces in a second); the
 figures: Phi and e, the moduli, xi and z against P* (every case, seeds as error bars)."""
 import argparse
 import glob
@@ -28,6 +29,13 @@ COLUMNS = [("phi", "Φ", 4), ("e", "e", 4), ("z", "z", 3), ("sxy_over_p", "σxy/
            ("h_over_N", "h/N", 3), ("k", "k", 0), ("xi", "ξ (a)", 1),
            ("changed", "contacts changed", 3), ("nonaffine_rms", "non-affine rms (a)", 4),
            ("steps", "steps", 0), ("wall_s", "wall (s)", 1)]
+# the structure and forces of each stage (cd-forces, cd-rigidity, cd-structure on its state):
+# the table beside the one above
+STRUCTURE_COLUMNS = [("z_star", "z*", 3), ("rattler_fraction", "rattlers", 3),
+                     ("z0_over_z", "z0/z", 3), ("x_2", "x_2", 3), ("x_3", "x_3", 3),
+                     ("x_4", "x_4", 3), ("N_plus_mean", "⟨N+⟩ (F0)", 3),
+                     ("N_minus_mean", "⟨N−⟩ (F0)", 3), ("dF", "d_F (where ξ is)", 2),
+                     ("Rw", "⟨R⟩_w (a)", 2)]
 # the fields of a stage's moduli record merged into its path record
 ELASTIC_FIELDS = ("bulk", "shear", "stable", "negative_pivots", "elastic_model", "pN")
 BRANCH_STYLE = {"load": ("o", "-"), "unload": ("s", "--"), "reload": ("^", ":")}
@@ -74,8 +82,16 @@ def references(samples):
 def value(r, key):
     if key == "changed":
         return (r.get("contacts") or {}).get("changed_fraction")
-    if key == "xi":
-        return claims.fractal_xi(r.get("xi"), r.get("fit_converged"), r.get("xi_resolved"))
+    if key in ("xi", "dF"):
+        # both only where I(k) has a fractal range (claims.fractal_xi)
+        xi = claims.fractal_xi(r.get("xi"), r.get("fit_converged"), r.get("xi_resolved"))
+        return None if xi is None else r.get(key)
+    if key == "z0_over_z":
+        z0, z = r.get("z_zero"), r.get("z")
+        return z0 / z if z0 is not None and z else None
+    if key.startswith("x_") and key[2:].isdigit():
+        fractions, k = r.get("x_k") or [], int(key[2:])
+        return fractions[k] if k < len(fractions) else None
     return r.get(key)
 
 
@@ -307,14 +323,15 @@ def cross_claims(paths):
             + pair_claims(paths, "aniso against iso loading", iso, what))
 
 
-def stage_table(seeds):
-    """The rows of one case's stage table: stage, P*, branch, seeds, then mean ± sd."""
+def stage_table(seeds, columns=COLUMNS):
+    """The rows of one case's stage table: stage, P*, branch, seeds, then mean ± sd of each of
+    `columns`."""
     rows = []
     for k, r in enumerate(stages(seeds)):
         n = summarize(at(seeds, k, "phi")).n
         rows.append([k + 1, f"{r['pstar']:g}", r["branch"], n]
                     + [markdown.mean_std_cell(at(seeds, k, key), digits)
-                       for key, _, digits in COLUMNS])
+                       for key, _, digits in columns])
     return rows
 
 
@@ -469,9 +486,11 @@ def report(paths, folder, refs=None, networks=None):
                   "pairs in units of ⟨N⟩ (cd-forces), mean over seeds at the first stage, the "
                   "first-loading stage nearest P* = 1 and the highest P*, per case.", ""]
     for case, seeds in sorted(paths.items()):
-        lines += [f"## {case}", "",
-                  markdown.table(stage_table(seeds), ["stage", "P*", "branch", "seeds"]
-                                 + [label for _, label, _ in COLUMNS]), ""]
+        lines += [f"## {case}", ""]
+        for columns in (COLUMNS, STRUCTURE_COLUMNS):
+            lines += [markdown.table(stage_table(seeds, columns),
+                                     ["stage", "P*", "branch", "seeds"]
+                                     + [label for _, label, _ in columns]), ""]
     return "\n".join(lines) + "\n"
 
 
