@@ -17,3 +17,37 @@ def test_path_variables_carry_the_case_law_caps_and_settling_not_the_assembling_
     assert var["path"] == "0.01 0.0215 0.1" and var["couple"] == "iso"
     assert var["restart"].endswith("runs/A/s1/state_last.restart") and var["out"] == "path"
     assert pressure_path.path_variables(c, "r", [1], ramp_time=2, erate=0.1)["ramp_time"] == 2
+
+
+HEADER = "# pstar phi e z sxy_over_p lx_over_ly steps wall_s eq settled\n"
+
+
+def stage_folder(tmp_path, pressures, files=(".atoms", ".contacts", ".restart")):
+    """A run folder whose table has a line per pressure, and stage k's files `files`."""
+    lines = [f"{p:.6g} 0.5 1 3 0 1 100 1.0 1 0\n" for p in pressures]
+    (tmp_path / "path.table").write_text(HEADER + "".join(lines))
+    for k in range(1, len(pressures) + 1):
+        for ext in files:
+            (tmp_path / f"path_{k}{ext}").write_text("")
+    return tmp_path
+
+
+def test_a_path_resumes_after_its_last_stage_with_a_table_line_a_state_and_a_restart(tmp_path):
+    path = [0.01, 0.0215, 0.0464, 0.1]
+    folder = stage_folder(tmp_path, path[:3])
+    assert pressure_path.finished_stages(folder, path) == 3
+    assert pressure_path.resume_stage(folder, path) == 4
+    (folder / "path_3.restart").unlink()          # cut between its table line and its restart
+    assert pressure_path.resume_stage(folder, path) == 3
+    assert pressure_path.resume_stage(tmp_path / "nothing", path) == 1
+
+
+def test_a_table_of_another_path_is_not_resumed(tmp_path):
+    folder = stage_folder(tmp_path, [0.01, 0.03])
+    assert pressure_path.resume_stage(folder, [0.01, 0.0215, 0.1]) == 2    # stage 2 differs
+    assert pressure_path.resume_stage(folder, [0.02, 0.03]) == 1
+
+
+def test_every_stage_finished_is_one_past_the_path(tmp_path):
+    folder = stage_folder(tmp_path, [0.01, 1.0])
+    assert pressure_path.resume_stage(folder, [0.01, 1.0]) == 3

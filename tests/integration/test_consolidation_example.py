@@ -175,3 +175,70 @@ def test_a_word_of_the_path_that_is_not_a_number_stops_before_the_first_stage(lo
     assert "-var path: stage 3 at abc" in out
     assert "ERROR" in out and "abc" in out.split("-var path: stage 3 at abc", 1)[1]
     assert not (tmp_path / "bad_1.restart").exists() and not (tmp_path / "bad.table").exists()
+
+
+def cut_after_stage_one(folder, to):
+    """A copy of a finished 3-stage path folder as if the run had stopped after stage 1."""
+    import shutil
+    for ext in (".atoms", ".contacts", ".json", ".restart"):
+        shutil.copy(os.path.join(folder, "path_1" + ext), to / ("path_1" + ext))
+    lines = open(os.path.join(folder, "path.table")).read().splitlines()
+    (to / "path.table").write_text("\n".join(lines[:2]) + "\n")
+    return to
+
+
+def test_a_path_cut_after_a_stage_goes_on_from_its_restart_file(loose, tmp_path):
+    """-var first_stage 2 from stage 1's restart file: stages 2 and 3 numbered as in the whole
+    run, their lines appended to the table, and (N = 100, a short path) the same steps and Phi
+    as the uninterrupted run."""
+    folder, whole = loose
+    cut = cut_after_stage_one(folder, tmp_path)
+    log = lammps(cut, "consolidation/in.consolidation", restart="path_1.restart", out="path",
+                 path=CYCLE, mur=0, first_stage=2, **FAST)
+    assert "EQUILIBRIUM PATH1 " not in log and "EQUILIBRIUM PATH2 " in log
+    table = read_table(cut / "path.table")
+    assert table["pstar"].tolist() == [0.01, 1.0, 0.01]
+    assert table["steps"].tolist() == whole["steps"].tolist()
+    assert table["phi"] == pytest.approx(whole["phi"], rel=1e-6)
+    assert (cut / "path_3.restart").exists() and not (cut / "path_4.atoms").exists()
+
+
+@pytest.mark.parametrize("first", ["0", "4", "1.5"])
+def test_a_first_stage_outside_the_path_is_an_error_naming_it(loose, tmp_path, first):
+    folder, _ = loose
+    cmd = [LMP, "-in", os.path.join(EXAMPLES, "consolidation/in.consolidation"), "-var",
+           "restart", os.path.join(folder, "path_1.restart"), "-var", "out", "bad", "-var",
+           "path", CYCLE, "-var", "mur", "0", "-var", "first_stage", first, "-log", "none"]
+    proc = subprocess.run(cmd, cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert (f"ERROR: -var first_stage {first}: a stage of the path, an integer from 1 to 3"
+            in proc.stdout)
+
+
+def test_run_path_resumes_a_cut_path_and_returns_every_stage(loose, tmp_path):
+    """cohesive_disk.pressure_path: resume_stage finds stage 2 after a cut; run_path from it
+    returns the three stages, stage 1's EQUILIBRIUM line from the earlier log; with every stage
+    finished it runs nothing and reads them all back."""
+    import shutil
+    from cohesive_disk import method_sample, pressure_path
+    folder, whole = loose
+    c = method_sample.case("m1", 1, 0.36, 0.5, 0.0, n=100, kappa=1e4, max_steps=200000)
+    first = tmp_path / "whole"
+    first.mkdir()
+    full = pressure_path.run_path(c, os.path.join(folder, "m1.restart"), str(first),
+                                  [0.01, 1.0, 0.01], ramp_time=2)
+    assert full.run.returncode == 0 and sorted(full.run.stages) == ["PATH1", "PATH2", "PATH3"]
+    cut = cut_after_stage_one(str(first), tmp_path)
+    shutil.copy(first / "log.lammps", cut / "log.lammps")
+    assert pressure_path.resume_stage(str(cut), [0.01, 1.0, 0.01]) == 2
+    resumed = pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], ramp_time=2,
+                                     first_stage=2)
+    assert resumed.run.returncode == 0 and (cut / "log_from_2.lammps").exists()
+    assert sorted(resumed.run.stages) == ["PATH1", "PATH2", "PATH3"]
+    assert resumed.run.stages["PATH1"] == full.run.stages["PATH1"]
+    assert resumed.table["pstar"].tolist() == [0.01, 1.0, 0.01] and len(resumed.states) == 3
+    assert pressure_path.resume_stage(str(cut), [0.01, 1.0, 0.01]) == 4
+    again = pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], first_stage=4)
+    assert again.run.stages == resumed.run.stages and again.table["phi"].tolist() == \
+        resumed.table["phi"].tolist()
+    assert not (cut / "log_from_4.lammps").exists()

@@ -10,8 +10,20 @@ gives them for the sample itself), the run, its table and the states of its stag
 
 Stage k's state is <folder>/path_k (.atoms/.contacts/.json), its restart file
 <folder>/path_k.restart; the table <folder>/path.table (state_change.read_table).
+
+A path cut short (a machine stopped, a session ended) goes on from its last finished stage:
+
+>>> k = pressure_path.resume_stage("path1", [0.01, 1, 0.01])     # 1: nothing done yet
+>>> result = pressure_path.run_path(c, "runs/m1/s1/state_last.restart", "path1",
+...                                 [0.01, 1, 0.01], first_stage=k)
+
+with first_stage > 1 the run starts from <folder>/path_<k-1>.restart (the `restart` argument
+is then not used), its log is <folder>/log_from_<k>.lammps, and the result holds every stage,
+the earlier ones read back from the folder.
 """
+import glob
 import os
+import re
 from dataclasses import dataclass, field
 
 from .lammps_run import LammpsRun, run_lammps
@@ -56,12 +68,90 @@ class PathResult:
     states: list = field(default_factory=list)
 
 
-def run_path(c, restart, folder, path, nprocs=1, **options):
+def finished_stages(folder, path):
+    """How many stages of `path` the run folder `folder` holds finished, in order from the first:
+    stage k is finished when the table has its line, with P* = path[k-1] as the table prints
+    it (%.6g), and its state and restart file exist."""
+    table_file = os.path.join(folder, f"{PREFIX}.table")
+    if not os.path.exists(table_file):
+        return 0
+    table = read_table(table_file)
+    n = 0
+    for k, p in enumerate(table["pstar"][:len(path)]):
+        prefix = os.path.join(folder, f"{PREFIX}_{k + 1}")
+        done = all(os.path.exists(prefix + ext) for ext in (".atoms", ".contacts", ".restart"))
+        if not done or float(f"{path[k]:.6g}") != float(p):
+            break
+        n = k + 1
+    return n
+
+
+def resume_stage(folder, path):
+    """The stage a run of `path` in `folder` starts from: 1 + finished_stages() (len(path) + 1
+    when every stage is done)."""
+    return finished_stages(folder, path) + 1
+
+
+def _keep_table_lines(folder, n):
+    """Cut the table to its header and first n stage lines (a line of a stage whose restart
+    file was not written is run again)."""
+    table_file = os.path.join(folder, f"{PREFIX}.table")
+    with open(table_file) as fh:
+        lines = [line for line in fh.read().splitlines() if line.strip()]
+    with open(table_file, "w") as fh:
+        fh.write("\n".join(lines[:n + 1]) + "\n")
+
+
+def _stage_logs(folder, current):
+    """The logs of the earlier runs of a path in `folder` (log.lammps, log_from_<k>.lammps), in
+    the order they ran, without `current`."""
+    def first(name):
+        m = re.match(r"log_from_(\d+)\.lammps$", os.path.basename(name))
+        return int(m[1]) if m else 1
+    logs = [f for f in glob.glob(os.path.join(folder, "log*.lammps"))
+            if os.path.basename(f) != current and (os.path.basename(f) == "log.lammps"
+                                                    or first(f) > 1)]
+    return sorted(logs, key=first)
+
+
+def run_path(c, restart, folder, path, nprocs=1, first_stage=1, **options):
     """Run in.consolidation for case `c` from `restart` along `path` in `folder`
-    (path_variables' options: couple, ramp_time, erate) and return its PathResult."""
-    var = path_variables(c, restart, path, **options)
-    run = run_lammps(consolidation_script(), var, folder, nprocs=nprocs)
+    (path_variables' options: couple, ramp_time, erate) and return its PathResult.  With
+    first_stage K > 1 (resume_stage), from stage K-1's restart file in `folder`: stages
+    K, K+1, ... are run, and the result's stages and cell rates of the earlier stages come from
+    the folder's earlier logs (first_stage = len(path) + 1: nothing is run, every stage is read
+    back)."""
+    log_file = "log.lammps"
+    if first_stage > 1:
+        restart = os.path.join(folder, f"{PREFIX}_{first_stage - 1}.restart")
+        _keep_table_lines(folder, first_stage - 1)
+        log_file = f"log_from_{first_stage}.lammps"
+    if first_stage > len(path):
+        # every stage finished: nothing to run, the result read back from the folder
+        run = LammpsRun.from_log(0, "")
+    else:
+        var = path_variables(c, restart, path, **options)
+        if first_stage > 1:
+            var["first_stage"] = first_stage
+        run = run_lammps(consolidation_script(), var, folder, nprocs=nprocs, log_file=log_file)
+    if first_stage > 1:
+        stages, rates = {}, {}
+        for name in _stage_logs(folder, log_file):
+            with open(name) as fh:
+                earlier = LammpsRun.from_log(0, fh.read())
+            stages.update(earlier.stages)
+            rates.update(earlier.cell_rates)
+        run.stages = {**{k: v for k, v in stages.items() if _stage_number(k) < first_stage},
+                      **run.stages}
+        run.cell_rates = {**{k: v for k, v in rates.items()
+                             if _stage_number(k) < first_stage}, **run.cell_rates}
     table_file = os.path.join(folder, f"{PREFIX}.table")
     table = read_table(table_file) if os.path.exists(table_file) else None
     n = len(table["pstar"]) if table else 0
     return PathResult(run, table, [os.path.join(folder, f"{PREFIX}_{k + 1}") for k in range(n)])
+
+
+def _stage_number(name):
+    """k of a stage name PATHk (0 for any other name)."""
+    m = re.match(r"PATH(\d+)$", name)
+    return int(m[1]) if m else 0

@@ -10,7 +10,9 @@ sample's case, seed and the path's wall time (one record with stage None if no s
     path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P]
 
 The path's run folder is DIR/<case>/s<seed>/path/; it starts from the last restart file of
-the sample DIR/<sample_of>/s<seed>/ (sample_of: the case itself, or its base case for a
+the sample DIR/<sample_of>/s<seed>/, or, when the folder holds finished stages of an earlier
+job cut short, from the last of them (cohesive_disk.pressure_path.resume_stage; the record
+says resumed_at_stage) (sample_of: the case itself, or its base case for a
 variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is
 raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
 import argparse
@@ -22,9 +24,9 @@ import numpy as np
 
 from cohesive_disk import method_sample, read_state
 from cohesive_disk.measure import measure_state, rigidity_model
-from cohesive_disk.pressure_path import run_path
+from cohesive_disk.pressure_path import resume_stage, run_path
 from cohesive_disk.record_store import main_guard, write_json_atomic
-from cohesive_disk.state_change import contact_changes, nonaffine_displacements
+from cohesive_disk.state_change import contact_changes, nonaffine_displacements, read_table
 
 import cases
 from moduli import indeterminacy, stage_elastic
@@ -77,14 +79,24 @@ def run(a):
     folder = method_sample.sample_folder(a.runs, c["case"], a.seed)
     sample = method_sample.sample_folder(a.runs, c.get("sample_of") or c["case"], a.seed)
     restart = os.path.join(sample, method_sample.LAST_RESTART)
+    run_folder = os.path.join(folder, "path")
+    # a path cut short by an earlier job (a session's end) goes on from its last finished stage
+    first = resume_stage(run_folder, c["path"]) if os.path.isdir(run_folder) else 1
     start = time.time()
-    result = run_path(c, restart, os.path.join(folder, "path"), c["path"], nprocs=a.nprocs,
-                      couple=c.get("couple", "aniso"))
-    wall = time.time() - start
+    earlier = 0.0
+    if first > 1:
+        # the LAMMPS wall time of the stages done before (the table's, ramps included)
+        table = read_table(os.path.join(run_folder, "path.table"))
+        earlier = float(table["wall_s"][:first - 1].sum())
+    result = run_path(c, restart, run_folder, c["path"], nprocs=a.nprocs,
+                      couple=c.get("couple", "aniso"), first_stage=first)
+    wall = time.time() - start + earlier
     base = dict(case=c["case"], seed=a.seed, series=c["series"], method=c["method"],
                 rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
                 couple=c.get("couple", "aniso"), sample_of=c.get("sample_of") or c["case"],
-                nprocs=a.nprocs, path_wall_s=round(wall, 1), error=result.run.error)
+                nprocs=a.nprocs, resumed_at_stage=first if first > 1 else None,
+                path_wall_s=round(wall, 1),
+                error=result.run.error)
     stages = stage_records(c, result) or [dict(stage=None)]
     write_json_atomic(a.record, [dict(base, **r) for r in stages])
 
