@@ -172,6 +172,7 @@ std::vector<State> read_states(const Arguments &args)
   };
   law.f0 = value("f0");
   law.d0 = value("d0");
+  law.kn = value("kn");
   if (law.d0 && !(*law.d0 > 0.0)) law.d0.reset();    // no attraction: D0 unused
   return read_states(atoms, contacts, timestep, law);
 }

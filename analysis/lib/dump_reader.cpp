@@ -318,6 +318,10 @@ void check_pair_law(const State &s, const std::vector<long> &lines, const std::s
         throw fail("columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = " +
                    format_number(p.N) + ", Ne = " + format_number(p.Ne) +
                    ", Nv = " + format_number(p.Nv) + ", " + f0_text);
+      if (law.kn && !(std::fabs(p.Ne + *law.kn * p.h) <= tol))
+        throw fail("columns Ne, h contradict Ne = -K_N h in a contact: Ne = " +
+                   format_number(p.Ne) + ", h = " + format_number(p.h) +
+                   ", K_N = " + format_number(*law.kn) + " (" + described + ")");
       continue;
     }
     const double tol = kForceTolerance * std::max(std::fabs(p.N), g.f0 ? *g.f0 : 0.0);

@@ -13,7 +13,10 @@
 // when given (PairLaw); a value not given is implied by the rows, one per pair of atom types:
 // F0 = Ne + Nv - N of the first contact row (it must be >= 0), D0 = h F0 / (N + F0) of the
 // first distant row with N > -F0; with no contact row to imply F0, distant rows are only
-// checked for N <= 0. A relabelled header (`Ne N` for `N Ne`) fails these identities.
+// checked for N <= 0. With a described K_N, a contact row's Ne must be -K_N h (the linear
+// elastic law): rows do not imply K_N (hand-made states give touching disks any Ne). A
+// relabelled header (`Ne N` for `N Ne`, and with a described K_N `Nv Ne` for `Ne Nv`) fails
+// these identities.
 //
 // Every line ends with a newline (LAMMPS writes one after every line): a file whose last line
 // lacks it was cut (e.g. on a full disk) and is refused.
@@ -56,6 +59,7 @@ struct DumpFrame {
 // The pair law's F0 and D0 from the state's description (unset: implied by the rows).
 struct PairLaw {
   std::optional<double> f0, d0;
+  std::optional<double> kn;    // only from a description: then a contact row's Ne = -K_N h
   std::string source;    // the description's path, for messages
 };
 

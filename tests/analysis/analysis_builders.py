@@ -59,6 +59,17 @@ def neighbour_pairs(x, radius, box, contact_gap=0.0, distant_gap=None):
     return pairs
 
 
+def elastic_contacts(state, kn):
+    """The state with Ne = -kn h in every contact, as pair cohesive/disk writes it (the readers
+    check it against a described kn), and N = Ne + Nv - F0 for the F0 it had (Ne + Nv - N)."""
+    p = state.pairs
+    contact = p["contact"] == PairKind.CONTACT
+    f0 = p["Ne"] + p["Nv"] - p["N"]
+    p["Ne"] = np.where(contact, -kn * p["h"], p["Ne"])
+    p["N"] = np.where(contact, p["Ne"] + p["Nv"] - f0, p["N"])
+    return state
+
+
 def save(tmp_path, name, state):
     prefix = tmp_path / name
     write_state(prefix, state)

@@ -220,12 +220,15 @@ def test_bad_dumps_are_rejected_like_by_the_other_programs(atoms, contacts, file
 
 def test_described_stiffness_is_the_default_and_options_win(tmp_path):
     x, box = triangular_lattice(4, 4)
-    state = make_state(x, 0.5 - 1e-7, neighbour_pairs(x, 0.5 - 1e-7, box, contact_gap=1e-6), box,
-                       f0=1.0)
+    # overlaps of 2e-7: Ne = -kn h = 0.004 in every contact, F0 = 0.004 so that N = 0 (no
+    # prestress: the bulk modulus is the lattice's sqrt(3)/2 kn)
+    f0 = 2e4 * 2e-7
+    state = make_state(x, 0.5 + 1e-7, neighbour_pairs(x, 0.5 + 1e-7, box, contact_gap=1e-6), box,
+                       f0=f0)
     prefix = save(tmp_path, "described", state)
     with open(f"{prefix}.json", "w") as f:
         json.dump({"format": "cohesive-disk state 1", "units": "lj", "a": 1, "pressure": None,
-                   "pstar": None, "coefficients": dict(kn=2e4, kt=2e4, zeta=0.8, mu=0.0, f0=1.0,
+                   "pstar": None, "coefficients": dict(kn=2e4, kt=2e4, zeta=0.8, mu=0.0, f0=f0,
                                                        d0=1e-3, kr=0.0, mur=0.0)}, f)
     out = run_json("cd-elastic", prefix, "--model", "frictionless", "--no-modes")
     assert out["parameters"]["kn"] == 2e4 and out["description"].endswith("described.json")

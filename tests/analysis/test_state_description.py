@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from analysis_builders import cluster_state, save, triangle
+from analysis_builders import cluster_state, elastic_contacts, save, triangle
 from analysis_programs import run, run_json
 from cohesive_disk import DumpError, read_state
 
@@ -14,7 +14,10 @@ COEFFICIENTS = dict(kn=1e4, kt=5e3, zeta=0.8, mu=0.5, f0=2.0, d0=1e-3, kr=0.0, m
 
 
 def described(tmp_path, coefficients=COEFFICIENTS, name="s"):
-    prefix = save(tmp_path, name, cluster_state(triangle(), f0=coefficients["f0"]))
+    state = cluster_state(triangle(), f0=coefficients["f0"])
+    if coefficients["kn"] > 0:
+        elastic_contacts(state, coefficients["kn"])
+    prefix = save(tmp_path, name, state)
     with open(f"{prefix}.json", "w") as f:
         json.dump({"format": "cohesive-disk state 1", "units": "lj", "a": 1,
                    "coefficients": coefficients, "pressure": 0.0, "pstar": 0.0}, f)
@@ -135,3 +138,38 @@ def test_kt_zero_is_accepted_by_the_frictionless_model(tmp_path):
         run_json("cd-rigidity", prefix, "--kt", "1e4")["positive_definite"]
     proc = run("cd-elastic", *state_args(prefix), "--kt", "0", "--model", "friction", check=False)
     assert proc.returncode == 2 and "option --kt must be > 0, got 0" in proc.stderr
+
+
+def swapped_ne_nv(prefix):
+    """The contacts file with its Ne and Nv columns' names exchanged (a relabelled header the
+    identity N = Ne + Nv - F0 cannot tell, being symmetric in them)."""
+    path = f"{prefix}.contacts"
+    text = open(path).read().replace("N Ne Nv", "N Nv Ne")
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def test_a_described_kn_catches_exchanged_ne_and_nv_columns(tmp_path):
+    prefix = described(tmp_path)
+    assert read_state(prefix).pairs["Ne"] == pytest.approx(-1e4 * read_state(prefix).pairs["h"])
+    swapped_ne_nv(prefix)
+    with pytest.raises(DumpError, match=r"columns Ne, h contradict Ne = -K_N h in a contact: "
+                                        r"Ne = 0, h = -9.99999997\d*e-07, K_N = 10000 "
+                                        r"\(from .*s\.json\)"):
+        read_state(prefix)
+    proc = run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+               check=False)
+    assert proc.returncode == 2
+    assert ("columns Ne, h contradict Ne = -K_N h in a contact: Ne = 0, h = -9.99999997"
+            in proc.stderr)
+    assert "K_N = 10000 (from " in proc.stderr
+
+
+def test_without_a_description_exchanged_ne_and_nv_are_not_detected(tmp_path):
+    """What the check cannot do: rows do not imply K_N (hand-made states give touching disks
+    any Ne), so an undescribed state is read as it is."""
+    prefix = described(tmp_path)
+    swapped_ne_nv(prefix)
+    import os
+    os.remove(f"{prefix}.json")
+    assert read_state(prefix).pairs["Nv"] == pytest.approx(0.01, rel=1e-6)

@@ -258,9 +258,9 @@ def _first_rows(group, rows):
 
 
 def _type_pair_laws(state, group, lines, law):
-    """F0 and D0 of every group of rows (a pair of types), NaN where unknown, and where each
-    came from: the description's values (law: {"f0", "d0", "source"}), else implied by the
-    group's first rows (see dump_reader.h)."""
+    """F0, D0 and K_N of every group of rows (a pair of types), NaN where unknown, and where
+    each came from: the description's values (law: {"f0", "d0", "kn", "source"}), else, for F0
+    and D0, implied by the group's first rows (see dump_reader.h)."""
     p = state.pairs
     count = int(group.max()) + 1
     f0, d0 = np.full(count, np.nan), np.full(count, np.nan)
@@ -281,7 +281,10 @@ def _type_pair_laws(state, group, lines, law):
         for g, r in _first_rows(group, np.nonzero(implies)[0]).items():
             d0[g], d0_source[g] = p["h"][r] * f0[g] / (p["N"][r] + f0[g]), \
                 f"implied by line {lines[r]}"
-    return f0, f0_source, d0, d0_source
+    # K_N only from the description: rows cannot imply it (hand-made states, e.g. the tests',
+    # give touching disks h = 0 and any Ne)
+    kn = np.full(count, float(law["kn"]) if law.get("kn") is not None else np.nan)
+    return f0, f0_source, d0, d0_source, kn, [described] * count
 
 
 def _check_pair_law(state, lines, contacts_path, law):
@@ -295,14 +298,17 @@ def _check_pair_law(state, lines, contacts_path, law):
     _, group = np.unique(np.column_stack([np.minimum(ti, tj), np.maximum(ti, tj)]), axis=0,
                          return_inverse=True)
     group = group.ravel()
-    f0_group, f0_source, d0_group, d0_source = _type_pair_laws(state, group, lines, law)
-    f0, d0 = f0_group[group], d0_group[group]
+    f0_group, f0_source, d0_group, d0_source, kn_group, kn_source = _type_pair_laws(
+        state, group, lines, law)
+    f0, d0, kn = f0_group[group], d0_group[group], kn_group[group]
     n, ne, nv, h = p["N"], p["Ne"], p["Nv"], p["h"]
     contact = p["contact"] == PairKind.CONTACT
     tol = FORCE_TOLERANCE * np.fmax(np.maximum(np.abs(n), np.where(
         contact, np.maximum(np.abs(ne), np.abs(nv)), 0.0)), np.nan_to_num(f0))
     with np.errstate(invalid="ignore", divide="ignore"):
-        bad_contact = contact & ((ne < -tol) | (f0 < -tol) | ~(np.abs(n - (ne + nv - f0)) <= tol))
+        elastic = np.isnan(kn) | (np.abs(ne + kn * h) <= tol)
+        bad_contact = contact & ((ne < -tol) | (f0 < -tol) | ~(np.abs(n - (ne + nv - f0)) <= tol)
+                                 | ~elastic)
         out_of_range = (n > tol) | (n < np.where(np.isnan(f0), -np.inf, -f0) - tol)
         law_known = ~np.isnan(f0) & ~np.isnan(d0)
         bad_distant = ~contact & (out_of_range | (law_known & ~(np.abs(n + f0 * (1.0 - h / d0))
@@ -319,9 +325,12 @@ def _check_pair_law(state, lines, contacts_path, law):
         elif f0[k] < -tol[k]:
             problem = (f"columns N, Ne, Nv imply F0 = Ne + Nv - N = {f0[k]:.6g} < 0 (N = "
                        f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])})")
-        else:
+        elif not np.abs(n[k] - (ne[k] + nv[k] - f0[k])) <= tol[k]:
             problem = (f"columns N, Ne, Nv contradict N = Ne + Nv - F0 in a contact: N = "
                        f"{_format(n[k])}, Ne = {_format(ne[k])}, Nv = {_format(nv[k])}, {f0_text}")
+        else:
+            problem = (f"columns Ne, h contradict Ne = -K_N h in a contact: Ne = {_format(ne[k])}, "
+                       f"h = {_format(h[k])}, K_N = {_format(kn[k])} ({kn_source[g]})")
     elif out_of_range[k]:
         problem = (f"column N = {_format(n[k])} of a distant pair is not in [-F0, 0] "
                    + (f"({f0_text})" if f0_text else "(an attraction)"))
@@ -445,15 +454,17 @@ def read_description(atoms_path, coefficients=None):
 
 
 def _described_law(atoms_path):
-    """F0 and D0 the files were written with, from PREFIX.json itself (the values a caller
-    overrides do not change what the columns must satisfy): {"f0", "d0", "source"}."""
+    """F0, D0 and K_N the files were written with, from PREFIX.json itself (the values a
+    caller overrides do not change what the columns must satisfy): {"f0", "d0", "kn",
+    "source"}."""
     description = read_description(atoms_path)
     if description is None:
         return {}
     c = description["coefficients"]
     path = atoms_path[:-len(".atoms")] + ".json"
     d0 = c.get("d0")
-    return {"f0": c.get("f0"), "d0": d0 if d0 is not None and d0 > 0 else None, "source": path}
+    return {"f0": c.get("f0"), "d0": d0 if d0 is not None and d0 > 0 else None,
+            "kn": c.get("kn"), "source": path}
 
 
 def read_states(prefix_or_paths, coefficients=None):

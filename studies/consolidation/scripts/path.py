@@ -14,7 +14,8 @@ the sample DIR/<sample_of>/s<seed>/, or, when the folder holds finished stages o
 job cut short, from the last of them (cohesive_disk.pressure_path.resume_stage; the record
 says resumed_at_stage) (sample_of: the case itself, or its base case for a
 variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is
-raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is recorded."""
+raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is
+recorded."""
 import argparse
 import os
 import sys
