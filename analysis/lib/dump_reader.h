@@ -60,7 +60,7 @@ struct DumpFrame {
 struct PairLaw {
   std::optional<double> f0, d0;
   std::optional<double> kn;    // only from a description: then a contact row's Ne = -K_N h
-  std::string source;    // the description's path, for messages
+  std::string source;          // the description's path, for messages
 };
 
 // All frames of a dump file; `table_item` is "ATOMS" or "ENTRIES".
