@@ -503,3 +503,24 @@ def test_equilibrium_lines_give_each_stage_its_steps_and_wall_seconds(method1, m
         loops = sum(run["loop"] for run in lammps_log.timer_breakdowns(text))
         walls = [lammps_log.equilibrium_lines(text)[s]["wall_s"] for s in names]
         assert all(w > 0 for w in walls) and sum(walls) <= 1.2 * loops + 1, (walls, loops)
+
+
+@requires_lammps
+@pytest.mark.parametrize("kappa, ramp_time, broken", [(1e5, 1, True), (1e4, 100, False)])
+def test_a_stiffness_ramp_that_breaks_the_aggregate_is_warned_about(tmp_path, kappa, ramp_time,
+                                                                     broken):
+    """Series B's ramp of K_N at P* = 0 (N = 100, Phi_I = 0.26, kappa_agg = 1e2): in 1 T0 to
+    1e5 it breaks the one aggregate (measured: 68 aggregates, and the free cell opens to
+    Phi 7e-4), which the input says; the paper's ramp, to 1e4 in 100 T0, keeps it (Phi 0.255)."""
+    subprocess.run(["/usr/bin/python3", "-m", "cohesive_disk.istate", "--n", "100", "--phi",
+                    "0.26", "--seed", "1", "--v0", "9.48", "--out", str(tmp_path / "is.data")],
+                   env=ENV, check=True, capture_output=True)
+    stages = run_example(str(tmp_path), "method2/in.method2", dict(
+        data=tmp_path / "is.data", out="m2", mu=0.5, mur=0, kappa_agg=1e2, kappa=kappa,
+        ramp_time=ramp_time, max_steps=300000, agg_max_steps=300000, settle_damping=1.0,
+        settle_steps=100000, stop_after="P0"))
+    log = open(tmp_path / "log.lammps").read()
+    warned = re.search(r"^WARNING: the stiffness ramp kappa \S+ -> \S+ in \S+ T0 broke the "
+                       r"aggregate: 1 -> (\d+) aggregates", log, re.M)
+    assert bool(warned) == broken, log[-2000:]
+    assert (stages["P0"]["phi"] < 0.1) == broken
