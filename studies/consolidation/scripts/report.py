@@ -317,9 +317,15 @@ def cross_claims(paths):
           if f"A_{r}_N1400" in paths]
     what = (f"the first-loading Φ curves merge where ΔΦ stays within ± 2 combined standard "
             f"errors; Welch p < {claims.SIGNIFICANCE} at the first and highest P*")
+    # the loosest and the densest start at P* = 0.01 (method 2 and method 1): regime II is
+    # "independent of the initial state" if their curves merge
+    am = [(f"A_{r}_N1400", f"M1_{r}_N1400") for r in ("norr", "rr")
+          if f"A_{r}_N1400" in paths or f"M1_{r}_N1400" in paths]
     iso = [(n[:-len("_iso")], n) for n in names if n.endswith("_iso")]
     return (pair_claims(paths, "RR against no RR", rr, what)
             + pair_claims(paths, "series A against series B (regime I's memory)", ab, what)
+            + pair_claims(paths, "series A against method 1 (the initial state forgotten)", am,
+                          what)
             + pair_claims(paths, "aniso against iso loading", iso, what))
 
 
