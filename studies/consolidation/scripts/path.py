@@ -48,6 +48,19 @@ def branches(path):
     return out
 
 
+def start_stage(run_folder, restart, path):
+    """The stage a path job starts from: a path cut short by an earlier job (a session's end)
+    goes on from its last finished stage (cohesive_disk.pressure_path.resume_stage), unless
+    its sample was made again since (its restart file `restart` newer than the path's table):
+    then from stage 1."""
+    table = os.path.join(run_folder, "path.table")
+    if not os.path.exists(table):
+        return 1
+    if os.path.exists(restart) and os.path.getmtime(restart) > os.path.getmtime(table):
+        return 1
+    return resume_stage(run_folder, path)
+
+
 def stage_records(c, result):
     """One record per stage of a finished path (`result`, a PathResult)."""
     table, records, previous = result.table, [], None
@@ -81,8 +94,7 @@ def run(a):
     sample = method_sample.sample_folder(a.runs, c.get("sample_of") or c["case"], a.seed)
     restart = os.path.join(sample, method_sample.LAST_RESTART)
     run_folder = os.path.join(folder, "path")
-    # a path cut short by an earlier job (a session's end) goes on from its last finished stage
-    first = resume_stage(run_folder, c["path"]) if os.path.isdir(run_folder) else 1
+    first = start_stage(run_folder, restart, c["path"])
     start = time.time()
     earlier = 0.0
     if first > 1:
