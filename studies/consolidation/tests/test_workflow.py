@@ -100,3 +100,14 @@ def test_the_committed_report_is_that_of_the_committed_records(tmp_path):
         committed = STUDY / "records" / "moduli" / record.relative_to(tmp_path / "moduli")
         assert record.read_text() == committed.read_text()
     assert (tmp_path / "report" / "report.md").read_text() == (STUDY / "report.md").read_text()
+
+
+def test_a_record_of_a_set_not_asked_for_does_not_break_the_default_workflow(tmp_path):
+    """A committed iso path record (set iso_aniso, not in the default sets) is among the report
+    rule's inputs: the dry run resolves its case from any set (it raised KeyError before)."""
+    needs_build()
+    folder = tmp_path / "paths" / "A_norr_N1400_iso"
+    folder.mkdir(parents=True)
+    (folder / "s1.json").write_text("[]")
+    text = snakemake(tmp_path, "-n", "report")
+    assert "report" in planned_jobs(text)
