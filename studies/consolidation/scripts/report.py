@@ -312,7 +312,7 @@ def pair_claims(paths, label, pairs, what):
 def cross_claims(paths):
     names = sorted(paths)
     rr = [(n, n.replace("_norr_", "_rr_")) for n in names if "_norr_" in n
-          and not n.startswith("smoke")]
+          and not n.startswith("smoke") and not n.endswith("_iso")]
     ab = [(f"A_{r}_N1400", f"B_{r}_N1400") for r in ("norr", "rr")
           if f"A_{r}_N1400" in paths]
     what = (f"the first-loading Φ curves merge where ΔΦ stays within ± 2 combined standard "
