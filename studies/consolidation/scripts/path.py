@@ -27,7 +27,7 @@ from cohesive_disk import method_sample, read_state
 from cohesive_disk.measure import measure_state, rigidity_model
 from cohesive_disk.pressure_path import resume_stage, run_path
 from cohesive_disk.record_store import main_guard, write_json_atomic
-from cohesive_disk.state_change import contact_changes, nonaffine_displacements, read_table
+from cohesive_disk.state_change import contact_changes, nonaffine_displacements
 
 import cases
 from moduli import indeterminacy, stage_elastic
@@ -96,14 +96,12 @@ def run(a):
     run_folder = os.path.join(folder, "path")
     first = start_stage(run_folder, restart, c["path"])
     start = time.time()
-    earlier = 0.0
-    if first > 1:
-        # the LAMMPS wall time of the stages done before (the table's, ramps included)
-        table = read_table(os.path.join(run_folder, "path.table"))
-        earlier = float(table["wall_s"][:first - 1].sum())
     result = run_path(c, restart, run_folder, c["path"], nprocs=a.nprocs,
                       couple=c.get("couple", "aniso"), first_stage=first)
-    wall = time.time() - start + earlier
+    wall = time.time() - start
+    if first > 1 and result.table:
+        # with the LAMMPS wall time of the stages done before (the table's, ramps included)
+        wall += float(result.table["wall_s"][:first - 1].sum())
     base = dict(case=c["case"], seed=a.seed, series=c["series"], method=c["method"],
                 rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
                 couple=c.get("couple", "aniso"), sample_of=c.get("sample_of") or c["case"],
