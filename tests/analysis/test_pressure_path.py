@@ -51,3 +51,22 @@ def test_a_table_of_another_path_is_not_resumed(tmp_path):
 def test_every_stage_finished_is_one_past_the_path(tmp_path):
     folder = stage_folder(tmp_path, [0.01, 1.0])
     assert pressure_path.resume_stage(folder, [0.01, 1.0]) == 3
+
+
+def test_a_path_step_cap_replaces_the_samples_and_is_counted_at_the_case_dt():
+    # the case's max_steps caps its sample's stages; a path may cap its own stages lower
+    # (studies/consolidation: the RR paths), given at dt = tau/50 like the case's
+    c = method_sample.case("A", 2, 0.36, 0.5, 0.005, kappa=1e5, max_steps=4700000)
+    assert pressure_path.path_variables(c, "r", [1])["max_steps"] == 4700000
+    assert pressure_path.path_variables(c, "r", [1], max_steps=1200000)["max_steps"] == 1200000
+    fine = dict(c, dt_divisor=100)
+    assert (pressure_path.path_variables(fine, "r", [1], max_steps=1200000)["max_steps"]
+            == method_sample.case_variables(dict(fine, max_steps=1200000), "", "p", 0.0)
+            ["max_steps"] == 2400000)
+    for bad in (0, -5, 1.5e6, "1e6", True):
+        try:
+            pressure_path.path_variables(c, "r", [1], max_steps=bad)
+        except ValueError as e:
+            assert "max_steps" in str(e)
+        else:
+            raise AssertionError(f"max_steps {bad!r} accepted")

@@ -506,21 +506,42 @@ def test_equilibrium_lines_give_each_stage_its_steps_and_wall_seconds(method1, m
 
 
 @requires_lammps
-@pytest.mark.parametrize("kappa, ramp_time, broken", [(1e5, 1, True), (1e4, 100, False)])
+@pytest.mark.parametrize("kappa, ramp_time, shape, broken", [
+    (1e5, 1, None, True), (1e4, 100, None, False), (1e5, 10, "linear", True),
+    (1e5, 10, "geometric", False)])
 def test_a_stiffness_ramp_that_breaks_the_aggregate_is_warned_about(tmp_path, kappa, ramp_time,
-                                                                     broken):
+                                                                     shape, broken):
     """Series B's ramp of K_N at P* = 0 (N = 100, Phi_I = 0.26, kappa_agg = 1e2): in 1 T0 to
     1e5 it breaks the one aggregate (measured: 68 aggregates, and the free cell opens to
-    Phi 7e-4), which the input says; the paper's ramp, to 1e4 in 100 T0, keeps it (Phi 0.255)."""
+    Phi 7e-4), which the input says; the paper's ramp, to 1e4 in 100 T0, keeps it (Phi 0.255).
+    To 1e5 in 10 T0 the linear ramp (the default) breaks it, the geometric one (a constant
+    relative rate, gentlest where the contacts are softest) keeps it."""
     subprocess.run(["/usr/bin/python3", "-m", "cohesive_disk.istate", "--n", "100", "--phi",
                     "0.26", "--seed", "1", "--v0", "9.48", "--out", str(tmp_path / "is.data")],
                    env=ENV, check=True, capture_output=True)
-    stages = run_example(str(tmp_path), "method2/in.method2", dict(
-        data=tmp_path / "is.data", out="m2", mu=0.5, mur=0, kappa_agg=1e2, kappa=kappa,
-        ramp_time=ramp_time, max_steps=300000, agg_max_steps=300000, settle_damping=1.0,
-        settle_steps=100000, stop_after="P0"))
+    var = dict(data=tmp_path / "is.data", out="m2", mu=0.5, mur=0, kappa_agg=1e2, kappa=kappa,
+               ramp_time=ramp_time, max_steps=300000, agg_max_steps=300000, settle_damping=1.0,
+               settle_steps=100000, stop_after="P0")
+    if shape:
+        var["ramp_shape"] = shape
+    stages = run_example(str(tmp_path), "method2/in.method2", var)
     log = open(tmp_path / "log.lammps").read()
-    warned = re.search(r"^WARNING: the stiffness ramp kappa \S+ -> \S+ in \S+ T0 broke the "
-                       r"aggregate: 1 -> (\d+) aggregates", log, re.M)
+    assert re.search(rf"^RAMP kappa \S+ -> \S+ {shape or 'linear'} in \d+ steps", log, re.M)
+    warned = re.search(r"^WARNING: the stiffness ramp kappa \S+ -> \S+ \((\w+)\) in \S+ T0 "
+                       r"broke the aggregate: 1 -> (\d+) aggregates", log, re.M)
     assert bool(warned) == broken, log[-2000:]
     assert (stages["P0"]["phi"] < 0.1) == broken
+
+
+@requires_lammps
+def test_in_method2_names_a_bad_ramp_shape_before_the_aggregation(tmp_path):
+    subprocess.run(["/usr/bin/python3", "-m", "cohesive_disk.istate", "--n", "20", "--phi",
+                    "0.26", "--seed", "1", "--v0", "9.48", "--out", str(tmp_path / "is.data")],
+                   env=ENV, check=True, capture_output=True)
+    p = subprocess.run([LMP, "-in", os.path.join(EXAMPLES, "method2", "in.method2"), "-var",
+                        "data", str(tmp_path / "is.data"), "-var", "out", "m2", "-var",
+                        "kappa_agg", "1e2", "-var", "ramp_shape", "cubic"],
+                       cwd=tmp_path, env=ENV, capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "ERROR: -var ramp_shape cubic: ramp_shape takes linear or geometric" in p.stdout
+    assert "EQUILIBRIUM" not in p.stdout

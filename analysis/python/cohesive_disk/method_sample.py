@@ -59,16 +59,20 @@ RESUME = {"AGGREGATE": None, "P0": "P0", "P001": "P001"}
 STOP_AFTER = {"AGGREGATE": "AGGREGATE", "P0": "P0", "P001": None}
 # the restart file of a sample's last stage (METHOD1 or P001) kept with --keep-restart
 LAST_RESTART = "state_last.restart"
+# series B's stiffness ramps (in.method2's -var ramp_shape)
+RAMP_SHAPES = ("linear", "geometric")
 # the Snakemake rules running a study's samples as jobs (a Snakefile's `include:`)
 RULES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "method_sample.smk")
 
 
 def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4, kappa_agg=None,
          v0=PAPER_V0, n=1400, seeds=(1, 2), max_steps=200000, ramp_time=100.0, undamped=False,
-         erate=None, dt_divisor=None, tolerance=None, mass_scale=None, agg_max_steps=None):
+         erate=None, dt_divisor=None, tolerance=None, mass_scale=None, agg_max_steps=None,
+         ramp_shape=None):
     """A case: method 1 or 2 on N = n disks from Phi_I = phi_I, the law (mu, rolling = mu_r / a,
     0 = no rolling resistance, cohesive, kappa; kappa_agg: method 2's aggregation stiffness,
-    series B's ramp over ramp_time), V0/V* = v0 (method 2), the seeds, the step cap per stage
+    series B's ramp over ramp_time, linear or, ramp_shape "geometric", at a constant relative
+    rate: examples/method2/ramp_stiffness.lmp; None = in.method2's default, linear), V0/V* = v0 (method 2), the seeds, the step cap per stage
     max_steps (at dt = tau/50; agg_max_steps: the aggregation's when it differs).  undamped:
     no settling stage (the paper's dynamics only, up to max_steps).  erate: method 1's cap on
     the areal rate |Adot/A| (fix pr/baro erate ... cap area), method 2's P* = 0.01 stage's;
@@ -80,7 +84,7 @@ def case(name, method, phi_I, mu, rolling, cohesive=True, series=None, kappa=1e4
                 cohesive=cohesive, kappa=kappa, kappa_agg=kappa_agg or kappa, v0=v0, N=n,
                 seeds=list(seeds), max_steps=max_steps, ramp_time=ramp_time, undamped=undamped,
                 erate=erate, dt_divisor=dt_divisor, tolerance=tolerance, mass_scale=mass_scale,
-                agg_max_steps=agg_max_steps)
+                agg_max_steps=agg_max_steps, ramp_shape=ramp_shape)
 
 
 def samples_of(case_sets, names):
@@ -141,6 +145,10 @@ def case_variables(c, data, out, cell_mass, settle=None):
         # stages after an aggregation that ended at its cap with several aggregates are not
         # method 2: the run ends there (its STOP line is the records' error)
         var.update(kappa_agg=c["kappa_agg"], ramp_time=c["ramp_time"], stop_unaggregated=1)
+        if c.get("ramp_shape"):
+            if c["ramp_shape"] not in RAMP_SHAPES:
+                raise ValueError(f"ramp_shape {c['ramp_shape']!r}: one of {RAMP_SHAPES}")
+            var["ramp_shape"] = c["ramp_shape"]
         if c.get("agg_max_steps"):
             var["agg_max_steps"] = steps_at_divisor(c["agg_max_steps"], c.get("dt_divisor"))
     extra = []
@@ -213,6 +221,8 @@ def sample_records(c, seed, folder, run, wall, nprocs, parts):
                                   "tolerance", "mass_scale")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
+                ramp_shape=(c.get("ramp_shape") or "linear")
+                if c["method"] == 2 and c["kappa_agg"] != c["kappa"] else None,
                 max_steps_per_stage=c["max_steps"], agg_max_steps=c.get("agg_max_steps"),
                 nprocs=nprocs, settle_protocol=SETTLE_PROTOCOL, resumed=None,
                 parts=parts, **SETTLE)

@@ -44,11 +44,19 @@ def consolidation_script(examples=None):
     return os.path.join(examples_folder(examples), "consolidation", "in.consolidation")
 
 
-def path_variables(c, restart, path, out=PREFIX, couple="aniso", ramp_time=None, erate=None):
+def path_variables(c, restart, path, out=PREFIX, couple="aniso", ramp_time=None, erate=None,
+                   max_steps=None):
     """The -var variables of in.consolidation for case `c` (cohesive_disk.method_sample.case)
     from the restart file `restart` along `path` (the P* values): the case's law, step cap per
     stage and settling as case_variables gives them; ramp_time (T0) and erate (the cap on
-    |Adot/A|) default to in.consolidation's (10 and 0.05)."""
+    |Adot/A|) default to in.consolidation's (10 and 0.05); max_steps, the step cap of each
+    stage when it differs from the sample's (the case's max_steps), is given, like it, at the
+    examples' dt (tau/50) and counted at the case's dt."""
+    if max_steps is not None:
+        if not isinstance(max_steps, int) or isinstance(max_steps, bool) or max_steps < 1:
+            raise ValueError(f"max_steps {max_steps!r}: a path's step cap per stage is a "
+                             "positive integer")
+        c = dict(c, max_steps=max_steps)
     var = {k: v for k, v in case_variables(c, "", out, 0.0).items() if k in PATH_KEYS}
     var.update(restart=os.path.abspath(restart), out=out, couple=couple,
                path=" ".join(f"{p:g}" for p in path))
@@ -116,7 +124,7 @@ def _stage_logs(folder, current):
 
 def run_path(c, restart, folder, path, nprocs=1, first_stage=1, **options):
     """Run in.consolidation for case `c` from `restart` along `path` in `folder`
-    (path_variables' options: couple, ramp_time, erate) and return its PathResult.  With
+    (path_variables' options: couple, ramp_time, erate, max_steps) and return its PathResult.  With
     first_stage K > 1 (resume_stage), from stage K-1's restart file in `folder`: stages
     K, K+1, ... are run, and the result's stages and cell rates of the earlier stages come from
     the folder's earlier logs (first_stage = len(path) + 1: nothing is run, every stage is read

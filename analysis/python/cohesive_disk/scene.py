@@ -84,15 +84,17 @@ def method1_command(examples=None, lmp=None, nprocs=1, **variables):
 
 
 def method2_command(examples=None, lmp=None, nprocs=1, kappa_agg=None, ramp_time=None,
-                    stop_unaggregated=None, agg_max_steps=None, resume=None, agg_rattlers=None,
+                    ramp_shape=None, stop_unaggregated=None, agg_max_steps=None, resume=None, agg_rattlers=None,
                     erate=None, **variables):
     """The command line of in.method2 with method_variables(**variables) and its own:
-    kappa_agg (the aggregation's stiffness), ramp_time (of the stiffness ramp), stop_unaggregated
+    kappa_agg (the aggregation's stiffness), ramp_time and ramp_shape (of the stiffness ramp:
+    linear or geometric), stop_unaggregated
     (1: stop after an aggregation capped with several aggregates), agg_max_steps (the
     aggregation's cap), resume (the stage a continuation starts from), agg_rattlers, erate
     (the P* = 0.01 stage's cap); None leaves the script's default."""
     var = method_variables(**variables)
-    own = dict(kappa_agg=kappa_agg, ramp_time=ramp_time, stop_unaggregated=stop_unaggregated,
+    own = dict(kappa_agg=kappa_agg, ramp_time=ramp_time, ramp_shape=ramp_shape,
+               stop_unaggregated=stop_unaggregated,
                agg_max_steps=agg_max_steps, resume=resume, agg_rattlers=agg_rattlers,
                erate=erate)
     var.update({k: v for k, v in own.items() if v is not None})
