@@ -84,3 +84,32 @@ def test_the_report_and_its_figures_regenerate_from_the_record_files(records, tm
     report.main(["--paths", str(records / "paths"), "--samples", str(records / "samples"),
                  "--to", str(tmp_path / "again")])
     assert (tmp_path / "again" / "report.md").read_text() == text
+
+
+def test_the_cap_check_table_compares_the_lower_cap_with_the_seed_spread(records, tmp_path):
+    """Two stages re-run with a lower cap (hand-made cap_check records): the table gives the
+    largest changes, Phi's in seed standard deviations of the case's paths at those stages."""
+    paths = report.with_moduli(report.read_paths(records / "paths"), {})
+    seeds = paths["A_rr_N1400"]
+    sd = {k: report.summarize([report.value(next(r for r in rs if r["stage"] == k), "phi")
+                               for rs in seeds.values()]).std for k in (2, 3)}
+
+    def check(stage, dphi, dz, db):
+        full = dict(phi=0.6, z=3.0, steps=4800000, bulk=100.0, shear=50.0)
+        low = dict(phi=0.6 + dphi, z=3.0 + dz, steps=1270000, bulk=100.0 + db, shear=50.0)
+        return dict(case="A_rr_N1400", run_folder="runs/A_rr_N1400/s3/path", stage=stage,
+                    cap=1200000, full_cap=4700000, full=full, low=low)
+    checks = [check(2, 1e-4, 0.0, -2.0), check(3, -3e-4, 0.01, 1.0)]
+    (row,) = report.cap_check_rows(checks, paths)
+    assert row[:5] == ["A_rr_N1400", "1.2e+06", "4.7e+06", 2, 1]
+    assert row[7] == f"{report.fmt(3e-4, 2)} ({3e-4 / ((sd[2] + sd[3]) / 2):.2f} sd)"
+    assert row[9] == report.fmt(0.02, 2) and row[10] == report.fmt(0.0, 2)
+    # without path records of the case there is no spread to compare with
+    (alone,) = report.cap_check_rows(checks, {})
+    assert alone[7].endswith("(no seed spread recorded)")
+    folder = tmp_path / "cap_check"
+    folder.mkdir()
+    (folder / "A_rr_s3.json").write_text(report.json.dumps(checks))
+    out = tmp_path / "report"
+    report.main(["--paths", str(records / "paths"), "--cap-check", str(folder), "--to", str(out)])
+    assert "## The RR paths' step cap" in (out / "report.md").read_text()
