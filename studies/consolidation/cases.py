@@ -15,6 +15,9 @@ KAPPA = 1e5
 MU = 0.5
 PSTAR_START = 0.01
 PER_DECADE = 3
+# the step cap per stage of the method-2 RR paths (at dt = tau/50): their samples keep the
+# paper's 4.7e6; README "The RR paths and their step cap" has the measurement behind it
+RR_PATH_MAX_STEPS = 1200000
 
 
 def log_steps(p_from, p_to, per_decade=PER_DECADE):
@@ -44,18 +47,28 @@ def rr_name(rolling):
     return "rr" if rolling else "norr"
 
 
+def with_rr_path_cap(c, cap=RR_PATH_MAX_STEPS):
+    """Case `c` with the RR paths' step cap per stage (pressure_path's max_steps) when it has
+    rolling resistance; the sample keeps the case's max_steps."""
+    return dict(c, path_max_steps=cap) if c["rolling"] > 0 else c
+
+
 def series_a(n=1400, seeds=tuple(range(1, 9)), rolling=(0.0, paper_rolling(MU)),
              max_steps=4700000):
-    """Series A (method 2, Phi_I = 0.36, V0 = 9.48 V*), without and with RR."""
-    return [case(f"A_{rr_name(r)}_N{n}", 2, 0.36, MU, r, series="A", kappa=KAPPA, n=n,
-                 seeds=seeds, max_steps=max_steps) for r in rolling]
+    """Series A (method 2, Phi_I = 0.36, V0 = 9.48 V*), without and with RR (its paths capped
+    at RR_PATH_MAX_STEPS per stage)."""
+    return [with_rr_path_cap(case(f"A_{rr_name(r)}_N{n}", 2, 0.36, MU, r, series="A",
+                                  kappa=KAPPA, n=n, seeds=seeds, max_steps=max_steps))
+            for r in rolling]
 
 
 def series_b(n=1400, seeds=(1, 2, 3, 4), max_steps=4700000):
     """Series B (method 2, Phi_I = 0.26, aggregated at kappa = 1e2, then ramped to KAPPA at
-    P* = 0), without and with RR."""
-    return [case(f"B_{rr_name(r)}_N{n}", 2, 0.26, MU, r, series="B", kappa=KAPPA,
-                 kappa_agg=1e2, n=n, seeds=seeds, max_steps=max_steps)
+    P* = 0 geometrically in 100 T0: the linear ramp breaks the aggregate at KAPPA = 1e5,
+    README "Series B"), without and with RR (its paths capped at RR_PATH_MAX_STEPS)."""
+    return [with_rr_path_cap(case(f"B_{rr_name(r)}_N{n}", 2, 0.26, MU, r, series="B",
+                                  kappa=KAPPA, kappa_agg=1e2, n=n, seeds=seeds,
+                                  max_steps=max_steps, ramp_shape="geometric"))
             for r in (0.0, paper_rolling(MU))]
 
 

@@ -97,7 +97,8 @@ def run(a):
     first = start_stage(run_folder, restart, c["path"])
     start = time.time()
     result = run_path(c, restart, run_folder, c["path"], nprocs=a.nprocs,
-                      couple=c.get("couple", "aniso"), first_stage=first)
+                      couple=c.get("couple", "aniso"), first_stage=first,
+                      max_steps=c.get("path_max_steps"))
     wall = time.time() - start
     if first > 1 and result.table:
         # with the LAMMPS wall time of the stages done before (the table's, ramps included)
@@ -106,6 +107,7 @@ def run(a):
                 rolling=c["rolling"], kappa=c["kappa"], N=c["N"], path=c["path"],
                 couple=c.get("couple", "aniso"), sample_of=c.get("sample_of") or c["case"],
                 nprocs=a.nprocs, resumed_at_stage=first if first > 1 else None,
+                max_steps_per_stage=c.get("path_max_steps") or c["max_steps"],
                 path_wall_s=round(wall, 1),
                 error=result.run.error)
     stages = stage_records(c, result) or [dict(stage=None)]
