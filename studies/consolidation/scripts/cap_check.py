@@ -4,11 +4,13 @@ again from the restart file of the stage before, alone, with the step cap CAP, a
 state is compared with the state of the full cap (Phi, z, the moduli B and G of
 scripts/moduli.py's stage_elastic).  One record per stage re-run, in a list:
 
-    cap_check.py --case CASE --run-folder DIR --cap CAP --scratch TMP --record OUT [--stages K ...]
+    cap_check.py --case CASE --run-folder DIR --cap CAP --scratch TMP --record OUT
+                 [--source LABEL] [--stages K ...]
 
 DIR is a path's run folder (path.table, path_<k>.restart and the stage states); TMP receives
 one folder per stage re-run (the folder is only read).  Without --stages, every settled stage
-whose previous stage's restart file exists.  Re-runs already in OUT are kept (the script
+whose previous stage's restart file exists.  LABEL names the run folder in the records (default
+DIR: a run folder is a machine's, a record is the study's).  Re-runs already in OUT are kept (the script
 resumes)."""
 import argparse
 import json
@@ -78,7 +80,8 @@ def run(a):
             continue
         row, prefix = rerun_stage(c, a.run_folder, k, a.cap, a.scratch)
         full = dict(stage_row(table, k), **moduli(os.path.join(a.run_folder, f"{PREFIX}_{k}")))
-        records.append(dict(case=c["case"], run_folder=a.run_folder, stage=k, cap=a.cap,
+        records.append(dict(case=c["case"], run_folder=a.source or a.run_folder, stage=k,
+                            cap=a.cap,
                             full_cap=c["max_steps"], full=full, low=dict(row, **moduli(prefix))))
         write_json_atomic(a.record, records)
         print(f"stage {k}: Phi {full['phi']:.6f} -> {row['phi']:.6f}, z {full['z']:.5g} -> "
@@ -94,6 +97,7 @@ def main(argv):
     ap.add_argument("--scratch", required=True)
     ap.add_argument("--record", required=True)
     ap.add_argument("--stages", type=int, nargs="*")
+    ap.add_argument("--source", help="the run folder's name in the records (default DIR)")
     a = ap.parse_args(argv)
     main_guard(lambda: run(a), "cap_check.py")
 
