@@ -87,3 +87,33 @@ def test_bad_stage_names_are_errors_naming_them(tmp_path, var, value, message):
     run = run_lammps(method_script(2), {var: value}, str(tmp_path), lmp=ENV["LMP"])
     assert run.returncode == 2
     assert f"-var {var} {value}: {message}" in run.log_text
+
+
+@requires_lammps
+def test_a_stage_does_not_continue_from_files_of_another_design(tmp_path):
+    """A run folder left by another design (here: the linear stiffness ramp, before the case
+    asked for the geometric one) holds the P* = 0 stage's restart and outcome files; the
+    P* = 0.01 job of the new design must not continue from them (it did, on 2026-12-24: a
+    series-B sample recorded as geometric from a P* = 0 state of the linear ramp)."""
+    runs = str(tmp_path / "runs")
+    for stage in method_sample.METHOD2_STAGES[:2]:
+        method_sample.run_stage(CASE, 1, runs, stage)
+    folder = method_sample.sample_folder(runs, CASE["case"], 1)
+    p0 = method_sample.outcome_file(folder, "P0")
+    assert all(o["variables"]["kappa_agg"] == 1e2 for o in json.load(open(p0)))
+    geometric = dict(CASE, ramp_shape="geometric")
+    record = str(tmp_path / "s1.json")
+    with pytest.raises(method_sample.StaleStage, match=r"stage AGGREGATE was run with other "
+                       r"variables: ramp_shape None \(now 'geometric'\)"):
+        method_sample.run_stage(geometric, 1, runs, "P001", record)
+    assert not os.path.exists(record)
+    # an outcome without its variables (written by an older version) is refused too
+    outcomes = json.load(open(p0))
+    json.dump([{k: v for k, v in o.items() if k != "variables"} for o in outcomes],
+              open(p0, "w"))
+    with pytest.raises(method_sample.StaleStage, match="without its variables"):
+        method_sample.run_stage(CASE, 1, runs, "P001", record)
+    # the same design continues
+    json.dump(outcomes, open(p0, "w"))
+    method_sample.run_stage(CASE, 1, runs, "P001", record)
+    assert {r["stage"] for r in json.load(open(record))} == {"P0", "P001"}

@@ -33,7 +33,7 @@ from .aggregates import aggregate_sizes
 from .dump import read_state
 from .lammps_run import LammpsRun, run_lammps
 from .measure import measure_state, rigidity_model
-from .record_store import main_guard, write_json_atomic
+from .record_store import StoreError, main_guard, write_json_atomic
 from .scene import default_cell_mass, method_script, step_scale, steps_at_divisor
 
 VSTAR = math.sqrt(1e-3)  # V* = sqrt(F0 D0), F0 = 1, D0 = 1e-3 a
@@ -308,20 +308,48 @@ def outcome_file(folder, stage):
     return os.path.join(folder, f"outcome{STATE_SUFFIX[stage]}.json")
 
 
+class StaleStage(StoreError):
+    """A method-2 stage would continue from an earlier stage's files in the run folder that
+    were made with other variables (another case design, or an older version that did not
+    record them): never continued silently."""
+
+
+def check_earlier_variables(earlier, var, folder):
+    """Refuse (StaleStage) to continue from the earlier stages' outcomes `earlier` unless each
+    was run with the variables `var` of this case."""
+    for o in earlier:
+        if "variables" not in o:
+            raise StaleStage(f"{folder}: stage {o['stage']}'s outcome was written without its "
+                             "variables (an older version): its restart file may come from "
+                             "another design; remove the run folder to make the sample again")
+        if o["variables"] != var:
+            diff = sorted(k for k in set(o["variables"]) | set(var)
+                          if o["variables"].get(k) != var.get(k))
+            named = ", ".join(f"{k} {o['variables'].get(k)!r} (now {var.get(k)!r})"
+                              for k in diff)
+            raise StaleStage(f"{folder}: stage {o['stage']} was run with other variables: "
+                             f"{named}; remove the run folder to make the sample again")
+
+
 def run_stage(c, seed, runs, stage, record=None, nprocs=1, keep_restart=False):
     """Run one method-2 stage of a sample (in.method2 -var resume/stop_after), continuing from
     the restart file the stage before wrote.  AGGREGATE and P0 write their restart file and
     outcome_file (a stage after a failed one is not run: its outcome repeats the error); P001
     writes the sample's records to `record`, from the three stages' logs, and keeps its
-    restart file as LAST_RESTART with keep_restart (else removes it)."""
+    restart file as LAST_RESTART with keep_restart (else removes it).  Each outcome records the
+    stage's variables (case_variables): a stage continues only from earlier stages run with
+    its own (StaleStage otherwise, e.g. a run folder left by another design)."""
     folder = sample_folder(runs, c["case"], seed)
     data, cell_mass = write_istate(c, seed, folder)
     k = METHOD2_STAGES.index(stage)
     earlier = read_outcome(outcome_file(folder, METHOD2_STAGES[k - 1])) if k else []
     failed = next((o for o in earlier if o["error"]), None)
     wall = 0.0
+    stage_var = case_variables(c, data, os.path.join(folder, "state"), cell_mass)
+    stage_var = json.loads(json.dumps(stage_var))      # as an outcome file holds them
+    check_earlier_variables(earlier, stage_var, folder)
     if failed is None:
-        var = case_variables(c, data, os.path.join(folder, "state"), cell_mass)
+        var = dict(stage_var)
         if RESUME[stage]:
             var["resume"] = RESUME[stage]
         if STOP_AFTER[stage]:
@@ -332,7 +360,8 @@ def run_stage(c, seed, runs, stage, record=None, nprocs=1, keep_restart=False):
         error = run.error
     else:
         error = failed["error"]
-    outcomes = earlier + [{"stage": stage, "wall_s": wall, "error": error}]
+    outcomes = earlier + [{"stage": stage, "wall_s": wall, "error": error,
+                           "variables": stage_var}]
     if stage != "P001":
         restart = os.path.join(folder, f"state{STATE_SUFFIX[stage]}.restart")
         if not os.path.exists(restart):
