@@ -473,19 +473,20 @@ def cap_check_rows(checks, paths):
                     sds.append(summarize(vals).std)
             spread[key] = sum(sds) / len(sds) if sds else None
 
-        def against(key, digits):
+        def small(d):
+            return "—" if d is None else f"{d:.2g}"
+
+        def against(key):
             d = largest(key)
-            if d is None:
-                return fmt(d)
-            if not spread[key]:
-                return f"{fmt(d, digits)} (no seed spread recorded)"
-            return f"{fmt(d, digits)} ({d / spread[key]:.2f} sd)"
+            if d is None or not spread[key]:
+                return f"{small(d)} (no seed spread recorded)" if d is not None else small(d)
+            return f"{small(d)} ({d / spread[key]:.2g} sd)"
         seeds = sorted({r["run_folder"] for r in rs})
         rows.append([case, f"{cap:.3g}", f"{rs[0]['full_cap']:.3g}", len(rs), len(seeds),
                      fmt(sum(r["full"]["steps"] for r in rs) / len(rs), 3),
                      fmt(sum(r["low"]["steps"] for r in rs) / len(rs), 3),
-                     against("phi", 2), against("z", 2), fmt(largest("bulk", True), 2),
-                     fmt(largest("shear", True), 2)])
+                     against("phi"), against("z"), small(largest("bulk", True)),
+                     small(largest("shear", True))])
     return rows
 
 

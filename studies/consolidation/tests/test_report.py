@@ -102,8 +102,8 @@ def test_the_cap_check_table_compares_the_lower_cap_with_the_seed_spread(records
     checks = [check(2, 1e-4, 0.0, -2.0), check(3, -3e-4, 0.01, 1.0)]
     (row,) = report.cap_check_rows(checks, paths)
     assert row[:5] == ["A_rr_N1400", "1.2e+06", "4.7e+06", 2, 1]
-    assert row[7] == f"{report.fmt(3e-4, 2)} ({3e-4 / ((sd[2] + sd[3]) / 2):.2f} sd)"
-    assert row[9] == report.fmt(0.02, 2) and row[10] == report.fmt(0.0, 2)
+    assert row[7] == f"0.0003 ({3e-4 / ((sd[2] + sd[3]) / 2):.2g} sd)"
+    assert row[8].startswith("0.01 (") and row[9] == "0.02" and row[10] == "0"
     # without path records of the case there is no spread to compare with
     (alone,) = report.cap_check_rows(checks, {})
     assert alone[7].endswith("(no seed spread recorded)")
