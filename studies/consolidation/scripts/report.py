@@ -536,8 +536,8 @@ def report(paths, folder, refs=None, networks=None, cap_checks=None):
                   markdown.table(cap_check_rows(cap_checks, paths),
                                  ["case", "lower cap", "full cap", "stages", "run folders",
                                   "steps per stage (full)", "steps per stage (lower)",
-                                  "largest |ΔΦ|", "largest |Δz|", "largest |ΔB|/B",
-                                  "largest |ΔG|/G"]), ""]
+                                  "largest ΔΦ (abs.)", "largest Δz (abs.)", "largest ΔB/B (abs.)",
+                                  "largest ΔG/G (abs.)"]), ""]
     lines += ["## Figures", ""]
     for name, keys, log_y, caption in FIGURES:
         curves(keys, paths, name, folder, log_y)
