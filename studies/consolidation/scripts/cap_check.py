@@ -51,10 +51,8 @@ def rerun_stage(c, folder, k, cap, scratch):
     shutil.copy(os.path.join(folder, f"{PREFIX}_{k - 1}.restart"), work)
     for ext in (".atoms", ".contacts", ".json"):
         shutil.copy(os.path.join(folder, f"{PREFIX}_{k - 1}{ext}"), work)
-    with open(os.path.join(folder, f"{PREFIX}.table")) as fh:
-        lines = [line for line in fh.read().splitlines() if line.strip()]
-    with open(os.path.join(work, f"{PREFIX}.table"), "w") as fh:
-        fh.write("\n".join(lines[:k]) + "\n")
+    # run_path from stage k cuts the table to its first k - 1 stage lines
+    shutil.copy(os.path.join(folder, f"{PREFIX}.table"), work)
     path = [float(p) for p in table["pstar"][:k]]
     result = run_path(dict(c, max_steps=cap), None, work, path, first_stage=k)
     if result.run.error:

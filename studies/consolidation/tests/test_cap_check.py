@@ -40,7 +40,8 @@ def test_a_stage_is_run_alone_from_the_restart_before_with_the_lower_cap(tmp_pat
         calls.append(dict(c=c, work=work, path=path, first_stage=first_stage))
         with open(f"{work}/path.table") as fh:
             kept = fh.read()
-        with open(f"{work}/path.table", "a") as fh:
+        with open(f"{work}/path.table", "w") as fh:     # cut to stage first_stage - 1, as run_path
+            fh.write("".join(kept.splitlines(True)[:first_stage]))
             fh.write(f"{path[-1]:.6g} 0.7 1 3 0 1 1270000 4.0 1 1\n")
         Result.table = cap_check.read_table(f"{work}/path.table")
         Result.kept = kept
@@ -52,7 +53,8 @@ def test_a_stage_is_run_alone_from_the_restart_before_with_the_lower_cap(tmp_pat
     (call,) = calls
     assert call["first_stage"] == 3 and call["c"]["max_steps"] == 1200000
     assert call["path"] == [0.01, 0.02, 0.04]
-    assert Result.kept.count("\n") == 3                      # the header and stages 1, 2
+    # the table whole: run_path from stage 3 cuts it to stages 1, 2 (test_consolidation_example)
+    assert Result.kept == (folder / "path.table").read_text()
     assert open(f"{call['work']}/path_2.restart").read() == "stage 2"
     assert row["steps"] == 1270000 and prefix.endswith("stage_3/path_3")
     json.dumps(row)                                          # plain numbers, as recorded
