@@ -31,3 +31,32 @@ def test_new_equilibrium_lines_give_the_stage_steps_and_wall_seconds():
         7000, True, 4000, 12.5)
     assert p001["criteria"] == [6.7e-05, 1e-06, 2e-06, 4.8e-09]
     assert log.cell_rate_lines(NEW) == {"P001": dict(axis=0.01, area=0.02)}
+
+
+RAMP = "RAMP kappa 100 -> 10000 geometric in 71062 steps (dt 0.00140)\n"
+
+
+def test_the_ramp_line_gives_the_shape_that_ran():
+    assert log.ramp_line(OLD) is None
+    assert log.ramp_line(NEW + RAMP) == dict(kappa_from=100.0, kappa_to=10000.0,
+                                             shape="geometric", steps=71062)
+    # a log of before the shape was printed has no RAMP line that says it
+    assert log.ramp_line("RAMP kappa 100 -> 10000 in 71062 steps (dt 0.00140)\n") is None
+
+
+def test_a_sample_whose_log_ramp_is_not_the_case_s_is_an_error():
+    from cohesive_disk import method_sample
+    from cohesive_disk.lammps_run import LammpsRun
+    b = method_sample.case("B", 2, 0.26, 0.5, 0.0, series="B", kappa=1e4, kappa_agg=1e2,
+                           ramp_time=100, ramp_shape="geometric")
+    a = method_sample.case("A", 2, 0.36, 0.5, 0.0, kappa=1e4)
+    run = LammpsRun.from_log(0, OLD + RAMP)
+    assert method_sample.ramp_error(b, run, log.ramp_line(run.log_text)) is None
+    linear = RAMP.replace("geometric", "linear")
+    assert "RAMP line is linear, the case's stiffness ramp geometric" in method_sample.ramp_error(
+        b, run, log.ramp_line(linear))
+    assert "no RAMP line" in method_sample.ramp_error(b, run, None)
+    # P* = 0 not reached: the run's own error is the record's
+    assert method_sample.ramp_error(b, LammpsRun.from_log(0, ""), None) is None
+    assert "the case no stiffness ramp" in method_sample.ramp_error(a, run, log.ramp_line(RAMP))
+    assert method_sample.ramp_error(a, run, None) is None

@@ -116,4 +116,6 @@ def test_a_stage_does_not_continue_from_files_of_another_design(tmp_path):
     # the same design continues
     json.dump(outcomes, open(p0, "w"))
     method_sample.run_stage(CASE, 1, runs, "P001", record)
-    assert {r["stage"] for r in json.load(open(record))} == {"P0", "P001"}
+    records = json.load(open(record))
+    assert {r["stage"] for r in records} == {"P0", "P001"}
+    assert {r["ramp_shape"] for r in records} == {"linear"}    # the RAMP line of its log

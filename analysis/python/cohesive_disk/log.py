@@ -17,7 +17,12 @@ the stage's own steps and wall-clock seconds, and where the cell is controlled b
     CELLRATE STAGE max|eps_dot_a| max|Adot/A|
 
 the peak strain rates (per axis, and of the area) of the stage's runs (before December 2026:
-since the stage's fix pr/baro was defined).
+since the stage's fix pr/baro was defined).  Series B's stiffness ramp
+(examples/method2/ramp_stiffness.lmp) ends on
+
+    RAMP kappa FROM -> TO SHAPE in STEPS steps (dt DT)
+
+(SHAPE linear or geometric, since 24 December 2026).
 """
 
 import re
@@ -27,6 +32,7 @@ import numpy as np
 _EQUILIBRIUM = re.compile(r"^EQUILIBRIUM (\S+) (.*)$", re.M)
 _CELLRATE = re.compile(r"^CELLRATE (\S+) (\S+) (\S+)\s*$", re.M)
 _STAGECOST = re.compile(r"^STAGECOST (\S+) (\S+) (\S+)\s*$", re.M)
+_RAMP = re.compile(r"^RAMP kappa (\S+) -> (\S+) (linear|geometric) in (\d+) steps", re.M)
 _THERMO = re.compile(r"^\s*Step(.*?)\n(.*?)^Loop time", re.M | re.S)
 _LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
 _TIMER_ROW = re.compile(r"^(\w+)\s*\|[^|\n]*\|\s*(\S+)\s*\|", re.M)    # name | min | avg |
@@ -64,6 +70,17 @@ def cell_rate_lines(log_text):
     one of a stage), in 1/time units."""
     return {stage: dict(axis=float(axis), area=float(area))
             for stage, axis, area in _CELLRATE.findall(log_text)}
+
+
+def ramp_line(log_text):
+    """dict(kappa_from, kappa_to, shape, steps) of the log's last RAMP line, None if it has
+    none (no ramp ran, or a log of before the ramp's shape was printed)."""
+    found = _RAMP.findall(log_text)
+    if not found:
+        return None
+    kappa_from, kappa_to, shape, steps = found[-1]
+    return dict(kappa_from=float(kappa_from), kappa_to=float(kappa_to), shape=shape,
+                steps=int(steps))
 
 
 def _is_number(word):

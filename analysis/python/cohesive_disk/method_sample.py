@@ -28,7 +28,7 @@ import time
 
 import numpy as np
 
-from . import aggregation_rate, istate
+from . import aggregation_rate, istate, log
 from .aggregates import aggregate_sizes
 from .dump import read_state
 from .lammps_run import LammpsRun, run_lammps
@@ -213,23 +213,39 @@ def measure_record(r, prefix):
         r["equilibrated"] = False  # not measured
 
 
+def ramp_error(c, run, ramp):
+    """Why the stiffness ramp in the log `run` of a sample of case `c` is not the case's (a
+    method-2 case whose kappa_agg differs from kappa ramps before P* = 0 with its ramp_shape,
+    linear by default): a message, or None."""
+    designed = c["method"] == 2 and c["kappa_agg"] != c["kappa"]
+    if not designed:
+        return "the log has a RAMP line, the case no stiffness ramp" if ramp else None
+    shape = c.get("ramp_shape") or "linear"
+    if ramp is None:
+        return (f"the log has no RAMP line, the case a {shape} stiffness ramp"
+                if "P0" in run.stages else None)    # not reached: the run's own error says why
+    if ramp["shape"] != shape:
+        return f"the log's RAMP line is {ramp['shape']}, the case's stiffness ramp {shape}"
+    return None
+
+
 def sample_records(c, seed, folder, run, wall, nprocs, parts):
     """The records of one sample (one per equilibrium stage) from its finished LAMMPS run
     `run` (a LammpsRun of every part's log), measured on the states in `folder`."""
+    ramp = log.ramp_line(run.log_text)    # the shape that ran, as the log says it
     base = {k: c.get(k) for k in ("case", "method", "series", "phi_I", "cohesive", "mu",
                                   "rolling", "kappa", "N", "undamped", "erate", "dt_divisor",
                                   "tolerance", "mass_scale")}
     base.update(seed=seed, wall_s=round(wall, 1), v0=c["v0"] if c["method"] == 2 else None,
                 kappa_agg=c["kappa_agg"] if c["method"] == 2 else None,
-                ramp_shape=(c.get("ramp_shape") or "linear")
-                if c["method"] == 2 and c["kappa_agg"] != c["kappa"] else None,
+                ramp_shape=ramp["shape"] if ramp else None,
                 max_steps_per_stage=c["max_steps"], agg_max_steps=c.get("agg_max_steps"),
                 nprocs=nprocs, settle_protocol=SETTLE_PROTOCOL, resumed=None,
                 parts=parts, **SETTLE)
     stages_pstar = ([("METHOD1", 0.01 if c["cohesive"] else None)] if c["method"] == 1
                     else [("P0", 0.0), ("P001", 0.01)])
     out = os.path.join(folder, "state")
-    error = run.error
+    error = run.error or ramp_error(c, run, ramp)
     aggregation = run.stages.get("AGGREGATE")
     agg_series = aggregation_rate.aggregation_series(run.log_text) if c["method"] == 2 else []
     agg_exact = isolated = None
