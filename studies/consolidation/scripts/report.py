@@ -312,8 +312,10 @@ def pair_claims(paths, label, pairs, what):
 
 def cross_claims(paths):
     names = sorted(paths)
+    # RR against no RR where the campaign has both (N = 1400; N = 5600 is without RR only)
     rr = [(n, n.replace("_norr_", "_rr_")) for n in names if "_norr_" in n
-          and not n.startswith("smoke") and not n.endswith("_iso")]
+          and not n.startswith("smoke") and not n.endswith("_iso")
+          and (n.endswith("_N1400") or n.replace("_norr_", "_rr_") in paths)]
     ab = [(f"A_{r}_N1400", f"B_{r}_N1400") for r in ("norr", "rr")
           if f"A_{r}_N1400" in paths]
     what = (f"the first-loading Φ curves merge where ΔΦ stays within ± 2 combined standard "
@@ -323,11 +325,14 @@ def cross_claims(paths):
     am = [(f"A_{r}_N1400", f"M1_{r}_N1400") for r in ("norr", "rr")
           if f"A_{r}_N1400" in paths or f"M1_{r}_N1400" in paths]
     iso = [(n[:-len("_iso")], n) for n in names if n.endswith("_iso")]
+    # the size effect: series A without RR at N = 1400 and 5600
+    size = [("A_norr_N1400", "A_norr_N5600")] if "A_norr_N1400" in paths else []
     return (pair_claims(paths, "RR against no RR", rr, what)
             + pair_claims(paths, "series A against series B (regime I's memory)", ab, what)
             + pair_claims(paths, "series A against method 1 (the initial state forgotten)", am,
                           what)
-            + pair_claims(paths, "aniso against iso loading", iso, what))
+            + pair_claims(paths, "aniso against iso loading", iso, what)
+            + pair_claims(paths, "N = 1400 against N = 5600 (the size effect)", size, what))
 
 
 def stage_table(seeds, columns=COLUMNS):

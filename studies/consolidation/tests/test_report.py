@@ -56,6 +56,19 @@ def test_the_verdicts_of_curves_with_known_answers(records):
     assert c[("RR against no RR", "A_norr_N1400")][1] == "merge"
 
 
+def test_the_size_effect_is_measured_where_n5600_has_paths(records):
+    c = claims_of(records)
+    assert c[("N = 1400 against N = 5600 (the size effect)", "A_norr_N1400")] == (
+        "A_norr_N5600: no record", "not measured")
+    # the same curve at N = 5600 (its seeds' offsets halved): it merges everywhere
+    syn.write(records / "paths", "A_norr_N5600", [1, 2], [-0.01, 0.01])
+    c = claims_of(records)
+    measured, verdict = c[("N = 1400 against N = 5600 (the size effect)", "A_norr_N1400")]
+    assert verdict == "merge" and "from P* 0.01 on" in measured
+    # N = 5600 is without RR only: no RR-against-no-RR row for it
+    assert ("RR against no RR", "A_norr_N5600") not in c
+
+
 def test_a_packing_still_compacting_at_the_top_contradicts_regime_three(records, tmp_path):
     syn.BREAKS, saved = (-1.0, 2.0), syn.BREAKS
     try:
