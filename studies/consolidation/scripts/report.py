@@ -298,13 +298,17 @@ def pair_claims(paths, label, pairs, what):
             dist.append(None if sa.n == 0 or sb.n == 0 else sa.mean - sb.mean)
             tol.append(None if sa.sem is None or sb.sem is None else 2 * math.hypot(sa.sem, sb.sem))
         merge = claims.merge_index(dist, tol)
+        # how many loading stages are within, so that a verdict flipped by one stage shows
+        within = sum(1 for d, t in zip(dist, tol)
+                     if d is not None and t is not None and abs(d) <= t)
         p0, d0 = claims.differ(at(a, 0, "phi"), at(b, 0, "phi"))
         pt, dt = claims.differ(at(a, env[-1], "phi"), at(b, env[-1], "phi"))
         p = [stages(a)[k]["pstar"] for k in env]
         rows.append([label, f"{one} ({len(a)}) vs {two} ({len(b)})", what,
                      f"ΔΦ {fmt(dist[0], 4)} (p {fmt(p0)}) at P* {p[0]:g}, {fmt(dist[-1], 4)} "
                      f"(p {fmt(pt)}) at P* {p[-1]:g}; within 2 combined s.e. from "
-                     + ("no P*" if merge is None else f"P* {p[merge]:g} on"),
+                     + ("no P*" if merge is None else f"P* {p[merge]:g} on")
+                     + f" (within at {within} of {len(env)} loading stages)",
                      "undecided" if dt is None else ("merge" if merge is not None else
                                                      "distinct")])
     return rows

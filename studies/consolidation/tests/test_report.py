@@ -51,6 +51,7 @@ def test_the_verdicts_of_curves_with_known_answers(records):
         == "contradicted"
     measured, verdict = c[("series A against series B (regime I's memory)", "A_norr_N1400")]
     assert verdict == "merge" and "ΔΦ -0.0500" in measured and "from P* 10 on" in measured
+    assert "(within at 4 of 13 loading stages)" in measured     # P* 10, 21.5, 46.4, 100
     assert c[("series A against series B (regime I's memory)", "A_rr_N1400")][1] \
         == "not measured"
     assert c[("RR against no RR", "A_norr_N1400")][1] == "merge"
