@@ -15,9 +15,10 @@ KAPPA = 1e5
 MU = 0.5
 PSTAR_START = 0.01
 PER_DECADE = 3
-# the step cap per stage of the method-2 RR paths (at dt = tau/50): their samples keep the
-# paper's 4.7e6; README "The RR paths and their step cap" has the measurement behind it
-RR_PATH_MAX_STEPS = 1200000
+# the step cap per stage of the method-2 paths with RR or with N > 1400 (at dt = tau/50):
+# their samples keep the paper's 4.7e6; README "The RR paths and their step cap" has the
+# measurements behind it (RR at N = 1400: 20 stages; no RR at N = 5600: stage 2 of seed 1)
+PATH_MAX_STEPS = 1200000
 
 
 def log_steps(p_from, p_to, per_decade=PER_DECADE):
@@ -47,17 +48,19 @@ def rr_name(rolling):
     return "rr" if rolling else "norr"
 
 
-def with_rr_path_cap(c, cap=RR_PATH_MAX_STEPS):
-    """Case `c` with the RR paths' step cap per stage (pressure_path's max_steps) when it has
-    rolling resistance; the sample keeps the case's max_steps."""
-    return dict(c, path_max_steps=cap) if c["rolling"] > 0 else c
+def with_path_cap(c, cap=PATH_MAX_STEPS):
+    """Case `c` with the lower step cap per stage of its path (pressure_path's max_steps) when
+    its stages meet the undamped mode that holds the force criterion above its tolerance long
+    after Phi and z are final (README "The RR paths and their step cap"): with rolling
+    resistance, and at N above 1400; the sample keeps the case's max_steps."""
+    return dict(c, path_max_steps=cap) if c["rolling"] > 0 or c["N"] > 1400 else c
 
 
 def series_a(n=1400, seeds=tuple(range(1, 9)), rolling=(0.0, paper_rolling(MU)),
              max_steps=4700000):
     """Series A (method 2, Phi_I = 0.36, V0 = 9.48 V*), without and with RR (its paths capped
-    at RR_PATH_MAX_STEPS per stage)."""
-    return [with_rr_path_cap(case(f"A_{rr_name(r)}_N{n}", 2, 0.36, MU, r, series="A",
+    at PATH_MAX_STEPS per stage with RR or above N = 1400)."""
+    return [with_path_cap(case(f"A_{rr_name(r)}_N{n}", 2, 0.36, MU, r, series="A",
                                   kappa=KAPPA, n=n, seeds=seeds, max_steps=max_steps))
             for r in rolling]
 
@@ -65,8 +68,8 @@ def series_a(n=1400, seeds=tuple(range(1, 9)), rolling=(0.0, paper_rolling(MU)),
 def series_b(n=1400, seeds=(1, 2, 3, 4), max_steps=4700000):
     """Series B (method 2, Phi_I = 0.26, aggregated at kappa = 1e2, then ramped to KAPPA at
     P* = 0 geometrically in 100 T0: the linear ramp breaks the aggregate at KAPPA = 1e5,
-    README "Series B"), without and with RR (its paths capped at RR_PATH_MAX_STEPS)."""
-    return [with_rr_path_cap(case(f"B_{rr_name(r)}_N{n}", 2, 0.26, MU, r, series="B",
+    README "Series B"), without and with RR (its paths capped at PATH_MAX_STEPS with RR)."""
+    return [with_path_cap(case(f"B_{rr_name(r)}_N{n}", 2, 0.26, MU, r, series="B",
                                   kappa=KAPPA, kappa_agg=1e2, n=n, seeds=seeds,
                                   max_steps=max_steps, ramp_shape="geometric"))
             for r in (0.0, paper_rolling(MU))]

@@ -535,7 +535,7 @@ def report(paths, folder, refs=None, networks=None, cap_checks=None):
               markdown.table(cost_rows(paths), ["case", "seeds", "stages", "steps per curve",
                                                 "wall s per curve"]), ""]
     if cap_checks:
-        lines += ["## The RR paths' step cap", "",
+        lines += ["## The paths' step cap (RR, N = 5600)", "",
                   "Each stage of a path's run folder that reached the full cap and was settled, "
                   "run again alone from the restart file of the stage before with a lower cap "
                   "and settled the same way (`scripts/cap_check.py`, records/cap_check/): the "

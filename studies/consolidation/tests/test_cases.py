@@ -46,15 +46,17 @@ def test_the_cohesionless_reference_is_method_1_without_cohesion_and_without_a_p
                         and c["phi_I"] == 0.36 and c["mu"] == cases.MU for c in refs)
 
 
-def test_the_method_2_rr_paths_are_capped_lower_than_their_samples_and_b_ramps_geometrically():
+def test_the_method_2_rr_and_n5600_paths_are_capped_lower_than_their_samples_and_b_ramps_geometrically():
     from cohesive_disk.method_sample import case_variables
     from cohesive_disk.pressure_path import path_variables
+    capped = set()
     for (name, seed), c in cases.samples().items():
-        if c["method"] == 2 and c["rolling"] > 0:
-            assert c["path_max_steps"] == cases.RR_PATH_MAX_STEPS < c["max_steps"] == 4700000
+        if c["method"] == 2 and (c["rolling"] > 0 or c["N"] > 1400):
+            capped.add(name)
+            assert c["path_max_steps"] == cases.PATH_MAX_STEPS < c["max_steps"] == 4700000
             # the path job's variables carry the lower cap, the sample's the case's
             var = path_variables(c, "r", c["path"], max_steps=c["path_max_steps"])
-            assert var["max_steps"] == cases.RR_PATH_MAX_STEPS
+            assert var["max_steps"] == cases.PATH_MAX_STEPS
             assert case_variables(c, "d", "o", 0.0)["max_steps"] == 4700000
         else:
             assert "path_max_steps" not in c, name
@@ -62,3 +64,4 @@ def test_the_method_2_rr_paths_are_capped_lower_than_their_samples_and_b_ramps_g
             assert case_variables(c, "d", "o", 0.0)["ramp_shape"] == "geometric"
         elif c["method"] == 2:
             assert "ramp_shape" not in case_variables(c, "d", "o", 0.0)
+    assert capped == {"A_rr_N1400", "B_rr_N1400", "A_norr_N5600"}

@@ -126,4 +126,4 @@ def test_the_cap_check_table_compares_the_lower_cap_with_the_seed_spread(records
     (folder / "A_rr_s3.json").write_text(report.json.dumps(checks))
     out = tmp_path / "report"
     report.main(["--paths", str(records / "paths"), "--cap-check", str(folder), "--to", str(out)])
-    assert "## The RR paths' step cap" in (out / "report.md").read_text()
+    assert "## The paths' step cap (RR, N = 5600)" in (out / "report.md").read_text()
