@@ -1,5 +1,5 @@
 """cohesive_disk.pressure_path: in.consolidation's variables for a method_sample case."""
-from cohesive_disk import method_sample, pressure_path
+from cohesive_disk import method_sample, pressure_path, record_store
 
 
 def test_path_variables_carry_the_case_law_caps_and_settling_not_the_assembling_method():
@@ -70,3 +70,24 @@ def test_a_path_step_cap_replaces_the_samples_and_is_counted_at_the_case_dt():
             assert "max_steps" in str(e)
         else:
             raise AssertionError(f"max_steps {bad!r} accepted")
+
+
+def test_a_path_goes_on_only_from_stages_run_with_its_variables(tmp_path):
+    """pressure_path.StalePath: a run folder of another design (here another step cap), or
+    one without path_variables.json (an older version), is refused before anything runs."""
+    import pytest
+    c = method_sample.case("A", 2, 0.36, 0.5, 0.0, kappa=1e5, max_steps=4700000)
+    path = [0.01, 0.0215, 0.0464]
+    folder = stage_folder(tmp_path, path[:2])
+    with pytest.raises(pressure_path.StalePath, match="without path_variables.json"):
+        pressure_path.run_path(c, "r", str(folder), path, first_stage=3)
+    pressure_path.record_variables(str(folder), c, path)
+    var = pressure_path.path_variables(c, str(folder / "path_2.restart"), path)
+    pressure_path.check_variables(str(folder), var)                    # the same design
+    with pytest.raises(pressure_path.StalePath,
+                       match=r"max_steps 4700000 \(now 1200000\); remove the folder"):
+        pressure_path.run_path(c, "r", str(folder), path, first_stage=3, max_steps=1200000)
+    with pytest.raises(pressure_path.StalePath, match=r"path '0.01 0.0215 0.0464' \(now"):
+        pressure_path.run_path(c, "r", str(folder), path[:2] + [0.1], first_stage=3)
+    assert not (folder / "log_from_3.lammps").exists()
+    assert issubclass(pressure_path.StalePath, record_store.StoreError)    # one line, main_guard

@@ -184,6 +184,8 @@ def cut_after_stage_one(folder, to):
         shutil.copy(os.path.join(folder, "path_1" + ext), to / ("path_1" + ext))
     lines = open(os.path.join(folder, "path.table")).read().splitlines()
     (to / "path.table").write_text("\n".join(lines[:2]) + "\n")
+    if os.path.exists(os.path.join(folder, "path_variables.json")):    # run_path's
+        shutil.copy(os.path.join(folder, "path_variables.json"), to / "path_variables.json")
     return to
 
 
@@ -231,6 +233,10 @@ def test_run_path_resumes_a_cut_path_and_returns_every_stage(loose, tmp_path):
     cut = cut_after_stage_one(str(first), tmp_path)
     shutil.copy(first / "log.lammps", cut / "log.lammps")
     assert pressure_path.resume_stage(str(cut), [0.01, 1.0, 0.01]) == 2
+    # a path goes on only from stages run with its own variables (here another ramp time)
+    with pytest.raises(pressure_path.StalePath, match=r"ramp_time 2 \(now None\)"):
+        pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], first_stage=2)
+    assert not (cut / "log_from_2.lammps").exists()
     resumed = pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], ramp_time=2,
                                      first_stage=2)
     assert resumed.run.returncode == 0 and (cut / "log_from_2.lammps").exists()
@@ -238,7 +244,8 @@ def test_run_path_resumes_a_cut_path_and_returns_every_stage(loose, tmp_path):
     assert resumed.run.stages["PATH1"] == full.run.stages["PATH1"]
     assert resumed.table["pstar"].tolist() == [0.01, 1.0, 0.01] and len(resumed.states) == 3
     assert pressure_path.resume_stage(str(cut), [0.01, 1.0, 0.01]) == 4
-    again = pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], first_stage=4)
+    again = pressure_path.run_path(c, "not used", str(cut), [0.01, 1.0, 0.01], ramp_time=2,
+                                   first_stage=4)
     assert again.run.stages == resumed.run.stages and again.table["phi"].tolist() == \
         resumed.table["phi"].tolist()
     assert not (cut / "log_from_4.lammps").exists()

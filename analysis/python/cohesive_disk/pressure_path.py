@@ -19,19 +19,25 @@ A path cut short (a machine stopped, a session ended) goes on from its last fini
 
 with first_stage > 1 the run starts from <folder>/path_<k-1>.restart (the `restart` argument
 is then not used), its log is <folder>/log_from_<k>.lammps, and the result holds every stage,
-the earlier ones read back from the folder.
+the earlier ones read back from the folder.  A path goes on only from stages run with its own
+variables (the law, the caps, the path, the coupling: <folder>/path_variables.json, written
+by the run from stage 1); a folder of another design, or of a version that did not write the
+file, is refused with StalePath, never continued silently.
 """
 import glob
+import json
 import os
 import re
 from dataclasses import dataclass, field
 
 from .lammps_run import LammpsRun, run_lammps
 from .method_sample import case_variables
+from .record_store import StoreError, write_json_atomic
 from .scene import examples_folder
 from .state_change import read_table
 
 PREFIX = "path"
+VARIABLES_FILE = "path_variables.json"    # the variables the folder's stages were run with
 # case_variables' keys that in.consolidation takes (the others are the assembling method's:
 # its data file, in.method2's ramp of kappa, its aggregation caps, the cell fix's extras)
 PATH_KEYS = ("kappa", "mu", "mur", "cohesion", "max_steps", "thermo_every", "settle_damping",
@@ -100,6 +106,44 @@ def resume_stage(folder, path):
     return finished_stages(folder, path) + 1
 
 
+class StalePath(StoreError):
+    """A path would go on from stages of its run folder that were run with other variables
+    (another design, another step cap), or by a version that did not record them."""
+
+
+def _design(var):
+    """The variables that make a path's design: all but its start (restart, first_stage)."""
+    return {k: v for k, v in var.items() if k not in ("restart", "first_stage")}
+
+
+def record_variables(folder, c, path, **options):
+    """Write <folder>/path_variables.json: the stages in `folder` were run with case `c`
+    along `path` with `options` (path_variables').  run_path writes it when it starts from
+    stage 1; call it to declare the design of stages run otherwise (copied into a scratch
+    folder to be run again under another cap, or run by a version that did not write it)."""
+    os.makedirs(folder, exist_ok=True)
+    write_json_atomic(os.path.join(folder, VARIABLES_FILE),
+                      _design(path_variables(c, "", path, **options)))
+
+
+def check_variables(folder, var):
+    """Refuse (StalePath) to go on in `folder` unless its stages were run with `var`."""
+    file = os.path.join(folder, VARIABLES_FILE)
+    if not os.path.exists(file):
+        raise StalePath(f"{folder}: its stages were run without {VARIABLES_FILE} (an older "
+                        "version, or by hand): they may be of another design; remove the "
+                        "folder to run the path again, or declare their variables with "
+                        "pressure_path.record_variables")
+    with open(file) as fh:
+        earlier = json.load(fh)
+    now = _design(var)
+    if earlier != now:
+        diff = sorted(k for k in set(earlier) | set(now) if earlier.get(k) != now.get(k))
+        named = ", ".join(f"{k} {earlier.get(k)!r} (now {now.get(k)!r})" for k in diff)
+        raise StalePath(f"{folder}: its stages were run with other variables: {named}; remove "
+                        "the folder to run the path again")
+
+
 def _keep_table_lines(folder, n):
     """Cut the table to its header and first n stage lines (a line of a stage whose restart
     file was not written is run again)."""
@@ -132,13 +176,18 @@ def run_path(c, restart, folder, path, nprocs=1, first_stage=1, **options):
     log_file = "log.lammps"
     if first_stage > 1:
         restart = os.path.join(folder, f"{PREFIX}_{first_stage - 1}.restart")
+        var = path_variables(c, restart, path, **options)
+        check_variables(folder, var)
         _keep_table_lines(folder, first_stage - 1)
         log_file = f"log_from_{first_stage}.lammps"
+    else:
+        var = path_variables(c, restart, path, **options)
+        os.makedirs(folder, exist_ok=True)
+        write_json_atomic(os.path.join(folder, VARIABLES_FILE), _design(var))
     if first_stage > len(path):
         # every stage finished: nothing to run, the result read back from the folder
         run = LammpsRun.from_log(0, "")
     else:
-        var = path_variables(c, restart, path, **options)
         if first_stage > 1:
             var["first_stage"] = first_stage
         run = run_lammps(consolidation_script(), var, folder, nprocs=nprocs, log_file=log_file)

@@ -18,7 +18,7 @@ import os
 import shutil
 import sys
 
-from cohesive_disk.pressure_path import PREFIX, run_path
+from cohesive_disk.pressure_path import PREFIX, record_variables, run_path
 from cohesive_disk.record_store import main_guard, write_json_atomic
 from cohesive_disk.state_change import read_table
 
@@ -54,7 +54,10 @@ def rerun_stage(c, folder, k, cap, scratch):
     # run_path from stage k cuts the table to its first k - 1 stage lines
     shutil.copy(os.path.join(folder, f"{PREFIX}.table"), work)
     path = [float(p) for p in table["pstar"][:k]]
-    result = run_path(dict(c, max_steps=cap), None, work, path, first_stage=k)
+    lower = dict(c, max_steps=cap)
+    # the stage is run as if the earlier ones had had the lower cap: its design, declared
+    record_variables(work, lower, path)
+    result = run_path(lower, None, work, path, first_stage=k)
     if result.run.error:
         raise RuntimeError(f"stage {k}: {result.run.error}")
     return stage_row(result.table, k), os.path.join(work, f"{PREFIX}_{k}")
