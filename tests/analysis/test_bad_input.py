@@ -184,6 +184,19 @@ def test_the_implied_pair_law_is_one_per_pair_of_types(tmp_path):
     prefix = save(tmp_path, "two", state)
     assert read_states(prefix)[0].n_pairs == 2
     run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts")
+    # a description without the coefficients that differ between the types keeps that
+    # (docs/analysis.rst, "Several atom types"); one with its single f0 checks every pair by it
+    Path(f"{prefix}.json").write_text(json.dumps({"coefficients": {"mu": 0.5, "zeta": 0.8}}))
+    assert read_states(prefix)[0].n_pairs == 2
+    run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts")
+    Path(f"{prefix}.json").write_text(json.dumps({"coefficients": {"f0": 1}}))
+    with pytest.raises(DumpError, match=r"pair \(3, 4\): columns N, Ne, Nv contradict .* F0 = 1 "
+                                        r"\(from .*two.json"):
+        read_states(prefix)
+    proc = run("cd-forces", "--atoms", f"{prefix}.atoms", "--contacts", f"{prefix}.contacts",
+               check=False)
+    assert proc.returncode == 2 and "pair (3, 4)" in proc.stderr and "two.json" in proc.stderr
+    Path(f"{prefix}.json").unlink()
     state.types = np.array([1, 1, 1, 1])
     prefix = save(tmp_path, "one", state)
     with pytest.raises(DumpError) as err:
