@@ -176,12 +176,12 @@ def run_path(c, restart, folder, path, nprocs=1, first_stage=1, **options):
     log_file = "log.lammps"
     if first_stage > 1:
         restart = os.path.join(folder, f"{PREFIX}_{first_stage - 1}.restart")
-        var = path_variables(c, restart, path, **options)
+    var = path_variables(c, restart, path, **options)
+    if first_stage > 1:
         check_variables(folder, var)
         _keep_table_lines(folder, first_stage - 1)
         log_file = f"log_from_{first_stage}.lammps"
     else:
-        var = path_variables(c, restart, path, **options)
         os.makedirs(folder, exist_ok=True)
         write_json_atomic(os.path.join(folder, VARIABLES_FILE), _design(var))
     if first_stage > len(path):
