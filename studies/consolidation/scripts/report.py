@@ -225,9 +225,16 @@ def case_claims(case, seeds, refs):
             f"{stages(seeds)[resolved[-1]]['pstar']:g}",
             "undecided" if down is None else ("holds" if down else "contradicted"))
     else:
+        first_xi = at(seeds, env[0], "xi")
+        with_range = sum(v is not None for v in first_xi)
+        last_seen = [k for k in env if summarize(at(seeds, k, "xi")).n > 0]
+        seen = (f"the last in any seed at P* {stages(seeds)[last_seen[-1]]['pstar']:g}"
+                if last_seen else "none in any seed at any loading stage")
         row("the fractal range (ξ) shrinks",
             f"a fractal range ({fractal}) in most seeds at 2 loading stages",
-            f"{len(resolved)} loading stage(s) with one", "undecided")
+            f"{len(resolved)} loading stage(s) where most seeds have one; at P* "
+            f"{stages(seeds)[env[0]]['pstar']:g} {with_range} of {len(first_xi)} seeds have "
+            f"one; {seen}", "undecided")
     changed, steps = [], 0
     for rs in seeds.values():
         env_seed = [k for k in env if len(rs) > k]
