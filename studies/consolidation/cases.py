@@ -115,8 +115,21 @@ def smoke():
     return base + iso_variants(base, seeds=(1,))
 
 
+def smoke_failed():
+    """The workflow's test of a failed sample: a tiny method-2 sample whose aggregation stops
+    at its cap with several aggregates (in.method2's stop_unaggregated), and its path."""
+    return with_path([case("smoke_M2_N60_capped", 2, 0.36, MU, 0.0, series="A", kappa=1e4,
+                           n=60, seeds=(1,), max_steps=200000, agg_max_steps=2000)],
+                     [0.01, 1.0, 0.01])
+
+
 CASE_SETS = {
     "seriesA": lambda: with_path(series_a(), protocol_path()),
+    # seed 8 of series A with RR did not aggregate: its aggregation reached the cap (4.7e6
+    # steps, 660 tau) with 2 aggregates (its sample record says so; the report lists its path
+    # as left out).  Seed 9 is the eighth path of the case (README "What is left")
+    "seriesA_rr_seed9": lambda: with_path(series_a(seeds=(9,), rolling=(paper_rolling(MU),)),
+                                          protocol_path()),
     "seriesA_N5600": lambda: with_path(series_a(n=5600, seeds=(1, 2), rolling=(0.0,)),
                                        protocol_path()),
     "seriesB": lambda: with_path(series_b(), protocol_path()),
@@ -125,8 +138,9 @@ CASE_SETS = {
     # not in the campaign yet (4 more paths, ~5 min each): --config sets=seriesA,iso_aniso
     "iso_aniso": iso_aniso,
     "smoke": smoke,
+    "smoke_failed": smoke_failed,
 }
-NOT_CAMPAIGN = ("smoke", "iso_aniso")
+NOT_CAMPAIGN = ("smoke", "smoke_failed", "iso_aniso")
 
 
 def samples(sets=None):

@@ -19,6 +19,13 @@ def test_the_last_restart_is_removed_unless_kept(tmp_path):
                 assert kept.read_text() == "restart"
 
 
-def test_a_missing_last_restart_is_no_error(tmp_path):
-    method_sample.last_restart(str(tmp_path), "P001", True)
-    assert os.listdir(tmp_path) == []
+def test_a_failed_sample_keeps_an_empty_last_restart_only_when_asked(tmp_path):
+    # a sample that stopped before its last stage wrote a restart file (its record says why):
+    # the kept restart exists, empty, so that a workflow keeps the record beside it
+    for keep in (False, True):
+        folder = tmp_path / str(keep)
+        folder.mkdir()
+        method_sample.last_restart(str(folder), "P001", keep)
+        assert os.listdir(folder) == ([method_sample.LAST_RESTART] if keep else [])
+        if keep:
+            assert (folder / method_sample.LAST_RESTART).stat().st_size == 0

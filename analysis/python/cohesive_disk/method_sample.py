@@ -290,12 +290,18 @@ def sample_records(c, seed, folder, run, wall, nprocs, parts):
 
 def last_restart(folder, stage, keep):
     """The restart file the last stage (METHOD1 or P001) wrote in `folder`: renamed to
-    LAST_RESTART when `keep`, else removed (the chain's restart files are temporary)."""
+    LAST_RESTART when `keep`, else removed (the chain's restart files are temporary).  A
+    sample that failed before writing it (e.g. an aggregation capped with several aggregates)
+    gets an empty LAST_RESTART when `keep`, as the chain's files do: the rule's second output
+    exists, so its record, which says why, is kept (a path must read the record first)."""
     path = os.path.join(folder, f"state{STATE_SUFFIX[stage]}.restart")
+    kept = os.path.join(folder, LAST_RESTART)
     if not os.path.exists(path):
+        if keep:
+            open(kept, "w").close()
         return
     if keep:
-        os.replace(path, os.path.join(folder, LAST_RESTART))
+        os.replace(path, kept)
     else:
         os.remove(path)
 

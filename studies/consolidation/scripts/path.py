@@ -7,7 +7,7 @@ the stage before (cohesive_disk.state_change: contacts opened, closed, slid; the
 displacement field's rms).  The record file is a list of those records, each with the
 sample's case, seed and the path's wall time (one record with stage None if no stage ended).
 
-    path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P]
+    path.py --case CASE --seed S --runs DIR --record FILE [--nprocs P] [--sample-record F]
 
 The path's run folder is DIR/<case>/s<seed>/path/; it starts from the last restart file of
 the sample DIR/<sample_of>/s<seed>/, or, when the folder holds finished stages of an earlier
@@ -15,8 +15,9 @@ job cut short, from the last of them (cohesive_disk.pressure_path.resume_stage; 
 says resumed_at_stage) (sample_of: the case itself, or its base case for a
 variant of cases.iso_variants, loaded under the case's couple).  A failure of the machine is
 raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is
-recorded."""
+recorded, and so is a sample that failed (--sample-record: no path is run from it)."""
 import argparse
+import json
 import os
 import sys
 import time
@@ -88,12 +89,26 @@ def stage_records(c, result):
     return records
 
 
+def sample_error(record_file):
+    """The error of the sample a path starts from (its record file), None if it has none: a
+    failed sample (e.g. its aggregation capped with several aggregates) keeps an empty restart
+    file (method_sample.last_restart), from which no path is run."""
+    with open(record_file) as fh:
+        records = json.load(fh)
+    return next((r["error"] for r in records if r.get("error")), None)
+
+
 def run(a):
     c = cases.find_case(a.case)
     folder = method_sample.sample_folder(a.runs, c["case"], a.seed)
     sample = method_sample.sample_folder(a.runs, c.get("sample_of") or c["case"], a.seed)
     restart = os.path.join(sample, method_sample.LAST_RESTART)
     run_folder = os.path.join(folder, "path")
+    failed = sample_error(a.sample_record) if a.sample_record else None
+    if failed:
+        write_json_atomic(a.record, [dict(case=c["case"], seed=a.seed, series=c["series"],
+                                          stage=None, error=f"its sample failed: {failed}")])
+        return
     first = start_stage(run_folder, restart, c["path"])
     start = time.time()
     result = run_path(c, restart, run_folder, c["path"], nprocs=a.nprocs,
@@ -122,6 +137,8 @@ def main(argv):
     ap.add_argument("--runs", required=True)
     ap.add_argument("--record", required=True)
     ap.add_argument("--nprocs", type=int, default=1)
+    ap.add_argument("--sample-record", help="the sample's record file: a failed sample's path "
+                    "is recorded as not run (one record of stage None with its error)")
     a = ap.parse_args(argv)
     main_guard(lambda: run(a), "path.py")
 

@@ -23,7 +23,8 @@ def test_every_campaign_case_is_in_the_rigid_limit_with_the_seeds_asked():
         assert c["kappa"] / pressure >= 1e3
         seeds.setdefault((c["series"], c["rolling"] > 0, c["N"]), set()).add(seed)
     assert {k: len(v) for k, v in seeds.items()} == {
-        ("A", False, 1400): 8, ("A", True, 1400): 8, ("A", False, 5600): 2,
+        # with RR, 9 samples: seed 8's aggregation did not end in one aggregate (cases.py)
+        ("A", False, 1400): 8, ("A", True, 1400): 9, ("A", False, 5600): 2,
         ("B", False, 1400): 4, ("B", True, 1400): 4, ("M1", False, 1400): 4,
         ("M1", True, 1400): 4, ("M1c", False, 1400): 4, ("M1c", True, 1400): 4}
 

@@ -15,12 +15,13 @@ SMOKE = "smoke_M1_N60"
 
 
 def test_dry_run_lists_every_job_of_the_campaign(tmp_path):
-    """34 samples with a path (series A 2 x 8 + 2 at N = 5600, series B 2 x 4, method 1 2 x 4),
-    the method-2 ones (26) in three stage jobs, one path job and one moduli job each, and the
-    8 cohesionless references (samples only): 163 jobs."""
+    """35 samples with a path (series A 8 + 9 (seed 9 for the failed seed 8 with RR) + 2 at
+    N = 5600, series B 2 x 4, method 1 2 x 4), the method-2 ones (27) in three stage jobs, one
+    path job and one moduli job each, and the 8 cohesionless references (samples only): 168
+    jobs."""
     needs_build()
     assert planned_jobs(snakemake(tmp_path, "-n")) == {
-        "aggregate": 26, "free_cell": 26, "sample": 42, "path": 34, "moduli": 34, "all": 1}
+        "aggregate": 27, "free_cell": 27, "sample": 43, "path": 35, "moduli": 35, "all": 1}
 
 
 def test_the_iso_paths_start_from_the_aniso_samples_in_a_dry_run(tmp_path):
@@ -111,3 +112,25 @@ def test_a_record_of_a_set_not_asked_for_does_not_break_the_default_workflow(tmp
     (folder / "s1.json").write_text("[]")
     text = snakemake(tmp_path, "-n", "report")
     assert "report" in planned_jobs(text)
+
+
+def test_a_failed_sample_is_recorded_and_its_path_says_so_without_running(tmp_path):
+    """A method-2 sample whose aggregation stops at its cap with several aggregates: the
+    workflow ends (exit 0) with its sample record (the error), a path record of stage None
+    that names it, no path run, and the report listing the path as left out."""
+    needs_build()
+    case = "smoke_M2_N60_capped"
+    snakemake(tmp_path, "--cores", "1", config=["sets=smoke_failed"])
+    sample = json.loads((tmp_path / "records" / case / "s1.json").read_text())
+    assert all(r["error"].startswith("STOP: the aggregation stage reached its cap")
+               for r in sample)
+    path = json.loads((tmp_path / "paths" / case / "s1.json").read_text())
+    assert [r["stage"] for r in path] == [None]
+    assert path[0]["error"] == f"its sample failed: {sample[0]['error']}"
+    assert not (tmp_path / "runs" / case / "s1" / "path").exists()
+    moduli = json.loads((tmp_path / "moduli" / case / "s1.json").read_text())
+    assert [r["stage"] for r in moduli] == [None]
+    assert "Nothing to be done" in snakemake(tmp_path, "-n", config=["sets=smoke_failed"])
+    snakemake(tmp_path, "--cores", "1", "report", config=["sets=smoke_failed"])
+    text = (tmp_path / "report" / "report.md").read_text()
+    assert f"left out): {case} seed 1: its sample failed: STOP:" in text
