@@ -70,6 +70,26 @@ def test_the_size_effect_is_measured_where_n5600_has_paths(records):
     assert ("RR against no RR", "A_norr_N5600") not in c
 
 
+def test_each_verdict_says_whether_one_seed_left_out_changes_it(records):
+    syn.write(records / "paths", "A_norr_N5600", [1, 2], [-0.01, 0.01])
+    paths = report.with_moduli(report.read_paths(records / "paths"), {})
+    refs = report.references(report.read_paths(records / "samples"))
+    rows = [r for case, seeds in sorted(paths.items())
+            for r in report.case_claims(case, seeds, refs)] + report.cross_claims(paths)
+    robust = {report.row_key(r): k for r, k in zip(rows, report.leave_one_out(paths, refs, rows))}
+    # the synthetic seeds differ only by their memory of the start: 2 of 3 keep every verdict
+    assert robust[("the seed spread of Φ shrinks (the initial state forgotten)",
+                   "A_norr_N1400")] == "3 of 3 the same"
+    # the size effect merges with 2 seeds of N = 5600 and of N = 1400 alike; with one seed of
+    # N = 5600 its standard error is gone: undecided
+    assert robust[("N = 1400 against N = 5600 (the size effect)",
+                   "A_norr_N1400 vs A_norr_N5600")] == (
+        "3 of 5 the same (undecided without A_norr_N5600 s1, A_norr_N5600 s2)")
+    # a case's own rows name the seed alone
+    assert robust[("the seed spread of Φ shrinks (the initial state forgotten)",
+                   "A_norr_N5600")] == "0 of 2 the same (undecided without s1, s2)"
+
+
 def test_a_packing_still_compacting_at_the_top_contradicts_regime_three(records, tmp_path):
     syn.BREAKS, saved = (-1.0, 2.0), syn.BREAKS
     try:
