@@ -1,4 +1,8 @@
 """cohesive_disk.pressure_path: in.consolidation's variables for a method_sample case."""
+import os
+
+import pytest
+
 from cohesive_disk import method_sample, pressure_path, record_store
 
 
@@ -91,3 +95,13 @@ def test_a_path_goes_on_only_from_stages_run_with_its_variables(tmp_path):
         pressure_path.run_path(c, "r", str(folder), path[:2] + [0.1], first_stage=3)
     assert not (folder / "log_from_3.lammps").exists()
     assert issubclass(pressure_path.StalePath, record_store.StoreError)    # one line, main_guard
+
+
+def test_a_failed_samples_empty_restart_is_refused_naming_it_before_anything_runs(tmp_path):
+    c = method_sample.case("A", 2, 0.36, 0.5, 0.0, kappa=1e5)
+    restart = tmp_path / method_sample.LAST_RESTART
+    method_sample.last_restart(str(tmp_path), "P001", True)      # a sample that failed
+    folder = tmp_path / "path"
+    with pytest.raises(ValueError, match=f"restart {restart}: the file is empty"):
+        pressure_path.run_path(c, str(restart), str(folder), [0.01, 0.1])
+    assert not os.path.exists(folder)

@@ -172,10 +172,16 @@ def run_path(c, restart, folder, path, nprocs=1, first_stage=1, **options):
     first_stage K > 1 (resume_stage), from stage K-1's restart file in `folder`: stages
     K, K+1, ... are run, and the result's stages and cell rates of the earlier stages come from
     the folder's earlier logs (first_stage = len(path) + 1: nothing is run, every stage is read
-    back)."""
+    back).  An empty restart file (a failed sample's, method_sample.last_restart) is a
+    ValueError naming it, before anything runs."""
     log_file = "log.lammps"
     if first_stage > 1:
         restart = os.path.join(folder, f"{PREFIX}_{first_stage - 1}.restart")
+    elif os.path.isfile(restart) and os.path.getsize(restart) == 0:
+        # LAMMPS would say "Invalid LAMMPS restart file" only
+        raise ValueError(f"restart {restart}: the file is empty, there is no state to start "
+                         "from (method_sample leaves an empty last restart file beside the "
+                         "record of a sample that failed: the record says why)")
     var = path_variables(c, restart, path, **options)
     if first_stage > 1:
         check_variables(folder, var)
