@@ -126,7 +126,7 @@ def smoke_failed():
 CASE_SETS = {
     "seriesA": lambda: with_path(series_a(), protocol_path()),
     # seed 8 of series A with RR did not aggregate: its aggregation reached the cap (4.7e6
-    # steps, 660 tau) with 2 aggregates (its sample record says so; the report lists its path
+    # steps, 660 T0) with 2 aggregates (its sample record says so; the report lists its path
     # as left out).  Seed 9 is the eighth path of the case (README "What is left")
     "seriesA_rr_seed9": lambda: with_path(series_a(seeds=(9,), rolling=(paper_rolling(MU),)),
                                           protocol_path()),

@@ -79,7 +79,6 @@ def test_a_path_step_cap_replaces_the_samples_and_is_counted_at_the_case_dt():
 def test_a_path_goes_on_only_from_stages_run_with_its_variables(tmp_path):
     """pressure_path.StalePath: a run folder of another design (here another step cap), or
     one without path_variables.json (an older version), is refused before anything runs."""
-    import pytest
     c = method_sample.case("A", 2, 0.36, 0.5, 0.0, kappa=1e5, max_steps=4700000)
     path = [0.01, 0.0215, 0.0464]
     folder = stage_folder(tmp_path, path[:2])

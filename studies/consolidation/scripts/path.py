@@ -17,7 +17,6 @@ variant of cases.iso_variants, loaded under the case's couple).  A failure of th
 raised and nothing is recorded (cohesive_disk.record_store.main_guard); a LAMMPS error is
 recorded, and so is a sample that failed (--sample-record: no path is run from it)."""
 import argparse
-import json
 import os
 import sys
 import time
@@ -27,7 +26,7 @@ import numpy as np
 from cohesive_disk import method_sample, read_state
 from cohesive_disk.measure import measure_state, rigidity_model
 from cohesive_disk.pressure_path import resume_stage, run_path
-from cohesive_disk.record_store import main_guard, write_json_atomic
+from cohesive_disk.record_store import main_guard, read_records, write_json_atomic
 from cohesive_disk.state_change import contact_changes, nonaffine_displacements
 
 import cases
@@ -93,9 +92,7 @@ def sample_error(record_file):
     """The error of the sample a path starts from (its record file), None if it has none: a
     failed sample (e.g. its aggregation capped with several aggregates) keeps an empty restart
     file (method_sample.last_restart), from which no path is run."""
-    with open(record_file) as fh:
-        records = json.load(fh)
-    return next((r["error"] for r in records if r.get("error")), None)
+    return next((r["error"] for r in read_records(record_file) if r.get("error")), None)
 
 
 def run(a):

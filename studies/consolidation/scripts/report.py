@@ -529,9 +529,11 @@ def leave_one_out(paths, refs, rows):
             fewer = dict(paths, **{case: subset})
             for r in case_claims(case, subset, refs) + cross_claims(fewer):
                 key = row_key(r)
+                if key not in others:       # a row the whole set does not have
+                    continue
                 if key[1] == case:
                     others[key].append((r[4], f"s{seed}"))
-                elif key in others and case in key[1].split(" vs "):
+                elif case in key[1].split(" vs "):
                     others[key].append((r[4], f"{case} s{seed}"))
     out = []
     for r in rows:

@@ -77,7 +77,8 @@ def test_each_verdict_says_whether_one_seed_left_out_changes_it(records):
     rows = [r for case, seeds in sorted(paths.items())
             for r in report.case_claims(case, seeds, refs)] + report.cross_claims(paths)
     robust = {report.row_key(r): k for r, k in zip(rows, report.leave_one_out(paths, refs, rows))}
-    # the synthetic seeds differ only by their memory of the start: 2 of 3 keep every verdict
+    # the synthetic seeds differ only by their memory of the start: any 2 of the 3 give
+    # every verdict of the 3
     assert robust[("the seed spread of Φ shrinks (the initial state forgotten)",
                    "A_norr_N1400")] == "3 of 3 the same"
     # the size effect merges with 2 seeds of N = 5600 and of N = 1400 alike; with one seed of
